@@ -1,0 +1,1 @@
+"""Classical baselines: gain/cost matrices, exact assignment, OMPL paths, CasADi tracking."""

@@ -24,6 +24,7 @@ class Figure:
 #: Provider functions, ``"module:function"``; each returns ``list[Figure]``.
 PROVIDERS: dict[str, str] = {
     "physics": "toolkit.perf.physics:measure",
+    "sim": "toolkit.perf.sim:measure",
     "env": "toolkit.perf.env:measure",
     "train": "toolkit.perf.train:measure",
     "baselines": "baselines.perf:measure",

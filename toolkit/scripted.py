@@ -1,0 +1,120 @@
+"""ScriptedSweep: a hand-written reference method, a lawnmower sweep per UAV strip.
+
+The arena is cut into one vertical strip per UAV; each UAV flies a boustrophedon inside
+its strip at cruise altitude and speed, with lanes one camera footprint apart
+(paper Eq. 9), steering round obstacles with a repulsive term from the world's distance
+field. It knows the map (obstacles and bounds) but not the targets, so it scores what a
+blind search achieves: a floor that learned and planned methods should beat.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from toolkit.controller import Observation
+from toolkit.sim.control import CommandLevel, Commands
+from toolkit.sim.sensors import footprint_width
+from toolkit.sim.simulation import Simulation
+from toolkit.sim.world import obstacle_distance
+
+
+@dataclass(frozen=True)
+class SweepConfig:
+    """Options of the scripted sweep."""
+
+    lane_overlap: float = 0.0
+    """Fraction of the footprint width by which neighbouring lanes overlap."""
+    lane_spacing_min: float = 2.0
+    """Smallest lane spacing, m: a 0.7 m footprint makes impractically many lanes."""
+    waypoint_tolerance: float = 1.0
+    """Distance at which a waypoint counts as reached, m."""
+    clearance: float = 2.5
+    """Obstacle distance below which the repulsive steering acts, m."""
+    repulsion_gain: float = 1.5
+    """Weight of the repulsive direction relative to the goal direction at zero distance."""
+    wall_margin: float = 1.5
+    """Distance kept from the arena walls, m."""
+
+
+def lawnmower(x_lo: float, x_hi: float, y_lo: float, y_hi: float, spacing: float) -> np.ndarray:
+    """Boustrophedon waypoints (K,2) covering a rectangle with lanes along y."""
+    n_lanes = max(1, int(np.floor((x_hi - x_lo) / spacing)) + 1)
+    xs = np.linspace(x_lo, x_hi, n_lanes) if n_lanes > 1 else np.array([(x_lo + x_hi) / 2])
+    points = []
+    for k, x in enumerate(xs):
+        ys = (y_lo, y_hi) if k % 2 == 0 else (y_hi, y_lo)
+        points.extend([(x, ys[0]), (x, ys[1])])
+    return np.array(points, dtype=np.float64)
+
+
+class ScriptedSweep:
+    """Lawnmower sweep of one strip per UAV, with reactive obstacle avoidance."""
+
+    name = "sweep"
+
+    def __init__(self, config: SweepConfig | None = None) -> None:
+        self.config = config if config is not None else SweepConfig()
+
+    def reset(self, sim: Simulation, seed: int) -> None:
+        """Cut the arena into strips and build each UAV's waypoint list."""
+        cfg = self.config
+        scenario = sim.scenario
+        self._sim = sim
+        self._altitude = float(scenario.uavs.cruise_altitude)
+        self._speed = float(scenario.uavs.cruise_speed)
+        width = footprint_width(self._altitude, np.radians(scenario.uavs.camera.view_angle_deg))
+        spacing = max(cfg.lane_spacing_min, width * (1.0 - cfg.lane_overlap))
+        (x0, x1), (y0, y1) = sim.bounds[0], sim.bounds[1]
+        m = cfg.wall_margin
+        n = sim.n_uavs
+        edges = np.linspace(x0 + m, x1 - m, n + 1)
+        self._routes = []
+        for i in range(n):
+            route = lawnmower(edges[i], edges[i + 1], y0 + m, y1 - m, spacing)
+            pts = np.column_stack([route, np.full(len(route), self._altitude)])
+            free = obstacle_distance(pts, sim.world.boxes, sim.world.cylinders) > cfg.clearance
+            self._routes.append(route[free] if free.any() else route)
+        self._next = np.zeros(n, dtype=np.int64)
+
+    def _repulsion(self, p: np.ndarray) -> tuple[np.ndarray, float]:
+        """Unit gradient of the obstacle distance field at ``p`` (xy) and the distance."""
+        h = 0.05
+        world = self._sim.world
+        probes = np.array([p, p + (h, 0, 0), p + (0, h, 0)])
+        d = obstacle_distance(probes, world.boxes, world.cylinders)
+        grad = np.array([d[1] - d[0], d[2] - d[0]]) / h
+        norm = float(np.linalg.norm(grad))
+        return (grad / norm if norm > 0 else np.zeros(2)), float(d[0])
+
+    def act(self, obs: Observation) -> Commands:
+        """Velocity set-points toward each UAV's next waypoint, bent away from obstacles."""
+        sim = obs.sim
+        cfg = self.config
+        n = sim.n_uavs
+        values = np.zeros((n, 4))
+        values[:, 2] = self._altitude
+        values[:, 3] = np.nan
+        for i in range(n):
+            route = self._routes[i]
+            p = sim.pos[i]
+            while self._next[i] < len(route) and (
+                np.linalg.norm(route[self._next[i]] - p[:2]) < cfg.waypoint_tolerance
+            ):
+                self._next[i] += 1
+            if self._next[i] >= len(route) or not sim.alive[i]:
+                continue
+            to_goal = route[self._next[i]] - p[:2]
+            direction = to_goal / max(float(np.linalg.norm(to_goal)), 1e-9)
+            away, dist = self._repulsion(p)
+            if dist < cfg.clearance:
+                weight = cfg.repulsion_gain * (1.0 - max(dist, 0.0) / cfg.clearance)
+                tangent = np.array([-away[1], away[0]])
+                if tangent @ direction < 0:
+                    tangent = -tangent
+                direction = direction + weight * (away + tangent)
+                direction /= max(float(np.linalg.norm(direction)), 1e-9)
+            speed = min(self._speed, float(np.linalg.norm(to_goal)) / sim.decision_dt)
+            values[i, :2] = direction * speed
+        return Commands(np.full(n, int(CommandLevel.VELOCITY_ALTITUDE)), values)

@@ -1,0 +1,453 @@
+"""Simulation: steps every UAV of B episode copies through physics, control and sensors.
+
+One decision period (``timing.decision_dt``) is split into sensor periods
+(``timing.sensor_dt``), each split into physics steps (``timing.physics_dt``):
+
+- every physics step: the shared flight controller turns each UAV's command into motor
+  inputs and the rigid body advances (``toolkit.sim.control.control_and_step``);
+- every sensor period: targets move, the camera marks coverage and detections, and
+  collisions (obstacles, teammates), arena bounds, threat exposure and separations are
+  checked; a UAV that collides or leaves the arena is lost (it stops and stays put);
+- end of the decision period: the range sensors are read.
+
+Collision and distance checks in this hot loop use the exact analytic kernels of
+``toolkit.sim.world`` for the scenario's boxes and cylinders (cross-checked against
+python-fcl in the tests): python-fcl has no batched query, so one call per UAV per
+sensor period would cost more than the physics itself.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+
+from toolkit.scenario import Scenario
+from toolkit.sim.control import CTRL_MEM, Commands, ControllerGains, control_and_step
+from toolkit.sim.log import EpisodeLog
+from toolkit.sim.quadrotor import QuadrotorParams, QuadState, for_preset
+from toolkit.sim.sensors import GridSpec, range_beam_dirs, update_camera
+from toolkit.sim.targets import TargetSet
+from toolkit.sim.world import World, obstacle_distance, ray_cast
+
+
+def _ratio(a: float, b: float) -> int:
+    """Return ``a / b`` as an integer count (the scenario guarantees it is whole)."""
+    return max(1, int(round(a / b)))
+
+
+def quat_to_euler(q: np.ndarray) -> np.ndarray:
+    """Quaternions ``[w, x, y, z]`` (…,4) → ZYX Euler angles ``[roll, pitch, yaw]`` (…,3)."""
+    w, x, y, z = q[..., 0], q[..., 1], q[..., 2], q[..., 3]
+    roll = np.arctan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y))
+    pitch = np.arcsin(np.clip(2.0 * (w * y - z * x), -1.0, 1.0))
+    yaw = np.arctan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
+    return np.stack([roll, pitch, yaw], axis=-1)
+
+
+class BatchSimulation:
+    """B independent copies of one scenario, stepped together (arrays lead with B)."""
+
+    def __init__(
+        self,
+        scenario: Scenario,
+        seeds: Sequence[int],
+        *,
+        log: bool = False,
+        gains: ControllerGains | None = None,
+    ) -> None:
+        self.scenario = scenario
+        self.params: QuadrotorParams = for_preset(scenario.uavs.airframe)
+        self.gains = gains if gains is not None else ControllerGains()
+        self._params_arr = self.params.as_array()
+        self._gains_arr = self.gains.as_array()
+        self.world = World(scenario)
+        self.targets = TargetSet.from_scenario(scenario)
+        self.grid = GridSpec.from_arena(scenario.arena)
+        timing = scenario.timing
+        self.physics_dt = float(timing.physics_dt)
+        self.sensor_dt = float(timing.sensor_dt)
+        self.decision_dt = float(timing.decision_dt)
+        self._steps_per_sensor = _ratio(timing.sensor_dt, timing.physics_dt)
+        self._sensors_per_decision = _ratio(timing.decision_dt, timing.sensor_dt)
+        self._log_every = _ratio(timing.log_dt, timing.sensor_dt)
+        self.n_uavs = len(scenario.uavs.starts)
+        self.n_targets = len(scenario.targets)
+        self.beam_dirs = range_beam_dirs(scenario.uavs.range_sensors.count)
+        self.max_range = float(scenario.uavs.range_sensors.max_range)
+        self.range_noise = float(scenario.uavs.range_sensors.noise_std)
+        camera = scenario.uavs.camera
+        self._tan_half = float(np.tan(np.radians(camera.view_angle_deg) / 2.0))
+        self._gimbal = camera.mount == "gimbal"
+        self.radius = float(self.params.collision_radius)
+        self.bounds = np.asarray(self.world.bounds, dtype=np.float64)
+        self.target_value = self.targets.value
+        self.target_high = self.targets.high
+        self.threat_radius = self.targets.threat_radius
+        self.report_sigma = self.targets.report_sigma
+        self._log_enabled = log
+        self.reset(seeds)
+
+    # ------------------------------------------------------------------ reset
+    def reset(self, seeds: Sequence[int] | None = None) -> None:
+        """Start every copy anew; ``seeds`` (one per copy) fixes jitter, reports and noise."""
+        if seeds is not None:
+            self.seeds = [int(s) for s in seeds]
+        B, N, M = len(self.seeds), self.n_uavs, self.n_targets
+        self.n_copies = B
+        self.rngs = [np.random.default_rng(s) for s in self.seeds]
+        starts = np.array([s.position for s in self.scenario.uavs.starts], dtype=np.float64)
+        yaws = np.radians([s.yaw_deg for s in self.scenario.uavs.starts])
+        jitter = float(self.scenario.uavs.start_jitter)
+        positions = np.repeat(starts[None], B, axis=0)
+        reports = np.empty((B, M, 3))
+        for b, rng in enumerate(self.rngs):
+            if jitter > 0.0:
+                positions[b, :, :2] += rng.uniform(-jitter, jitter, size=(N, 2))
+            reports[b] = self.targets.draw_reports(rng)
+        self._quad = QuadState.hover(
+            positions.reshape(B * N, 3), np.tile(yaws, B), self.params
+        )
+        P = B * N
+        self._level = np.zeros(P, dtype=np.int64)
+        self._cmd = np.zeros((P, 4))
+        self._ctrl_mem = np.zeros((P, CTRL_MEM))
+        self._alive_flat = np.ones(P, dtype=np.bool_)
+        self._power_flat = np.zeros(P)
+        self._energy_flat = np.zeros(P)
+        self._path_flat = np.zeros(P)
+        self.time = 0.0
+        self.step_count = 0
+        self.reports = reports
+        self.target_pos = np.repeat(self.targets.positions_at(0.0)[None], B, axis=0)
+        self.detected = np.zeros((B, M), dtype=np.bool_)
+        self.detect_time = np.full((B, M), np.nan)
+        self.detected_by = np.zeros((B, N, M), dtype=np.bool_)
+        self.in_view = np.zeros((B, N, M), dtype=np.bool_)
+        gx, gy = self.grid.shape
+        self.coverage_bits = np.zeros((B, gx, gy), dtype=np.int64)
+        self.first_seen = np.full((B, gx, gy), np.inf)
+        self.collided = np.zeros((B, N), dtype=np.bool_)
+        self.out_of_bounds = np.zeros((B, N), dtype=np.bool_)
+        self.lost_time = np.full((B, N), np.nan)
+        self.threat_exposure = np.zeros((B, N))
+        self.min_separation = np.full(B, np.inf)
+        self.min_obstacle_distance = np.full((B, N), np.inf)
+        self.ranges = np.full((B, N, len(self.beam_dirs)), self.max_range)
+        self.events: list[list[dict[str, object]]] = [[] for _ in range(B)]
+        self._samples: list[tuple[np.ndarray, ...]] = []
+        self._sensor_count = 0
+        self._sense()
+        self._read_ranges()
+        if self._log_enabled:
+            self._record()
+
+    # ------------------------------------------------------------------ views
+    @property
+    def pos(self) -> np.ndarray:
+        """UAV positions (B,N,3), m, ENU."""
+        return self._quad.pos.reshape(self.n_copies, self.n_uavs, 3)
+
+    @property
+    def vel(self) -> np.ndarray:
+        """UAV velocities (B,N,3), m/s, world frame."""
+        return self._quad.vel.reshape(self.n_copies, self.n_uavs, 3)
+
+    @property
+    def quat(self) -> np.ndarray:
+        """UAV attitudes (B,N,4), quaternion [w,x,y,z] body → world."""
+        return self._quad.quat.reshape(self.n_copies, self.n_uavs, 4)
+
+    @property
+    def omega(self) -> np.ndarray:
+        """Body rates (B,N,3), rad/s."""
+        return self._quad.omega.reshape(self.n_copies, self.n_uavs, 3)
+
+    @property
+    def motor(self) -> np.ndarray:
+        """Rotor inputs after the motor lag (B,N,4), in [0, 1]."""
+        return self._quad.motor.reshape(self.n_copies, self.n_uavs, 4)
+
+    @property
+    def euler(self) -> np.ndarray:
+        """ZYX Euler angles [roll, pitch, yaw] (B,N,3), rad."""
+        return quat_to_euler(self.quat)
+
+    @property
+    def alive(self) -> np.ndarray:
+        """Whether each UAV still flies (B,N)."""
+        return self._alive_flat.reshape(self.n_copies, self.n_uavs)
+
+    @property
+    def power(self) -> np.ndarray:
+        """Mechanical rotor power at the last physics step (B,N), W."""
+        return self._power_flat.reshape(self.n_copies, self.n_uavs)
+
+    @property
+    def energy(self) -> np.ndarray:
+        """Rotor energy spent so far (B,N), J."""
+        return self._energy_flat.reshape(self.n_copies, self.n_uavs)
+
+    @property
+    def path_length(self) -> np.ndarray:
+        """Distance flown so far (B,N), m."""
+        return self._path_flat.reshape(self.n_copies, self.n_uavs)
+
+    # ------------------------------------------------------------------ stepping
+    def step(self, commands: Commands) -> None:
+        """Advance every copy by one decision period under ``commands`` (…,N)."""
+        B, N = self.n_copies, self.n_uavs
+        level = np.broadcast_to(np.asarray(commands.level, dtype=np.int64), (B, N))
+        values = np.broadcast_to(np.asarray(commands.values, dtype=np.float64), (B, N, 4))
+        self._level[:] = level.reshape(-1)
+        self._cmd[:] = values.reshape(-1, 4)
+        for _ in range(self._sensors_per_decision):
+            control_and_step(
+                self._quad,
+                self._level,
+                self._cmd,
+                self._ctrl_mem,
+                self._params_arr,
+                self._gains_arr,
+                self.physics_dt,
+                self._steps_per_sensor,
+                self._alive_flat,
+                self._power_flat,
+                self._energy_flat,
+                self._path_flat,
+            )
+            self._sensor_count += 1
+            self.time = self._sensor_count * self.sensor_dt
+            self._sense()
+            if self._log_enabled and self._sensor_count % self._log_every == 0:
+                self._record()
+        self._read_ranges()
+        self.step_count += 1
+
+    def _sense(self) -> None:
+        """Sensor period: targets, camera, collisions, bounds, threats, separations."""
+        B, N = self.n_copies, self.n_uavs
+        t = self.time
+        self.target_pos[:] = self.targets.positions_at(t)[None]
+        update_camera(
+            self.pos,
+            self.quat,
+            self.alive,
+            self._gimbal,
+            self._tan_half,
+            self.grid.origin,
+            self.grid.cell,
+            self.coverage_bits,
+            self.first_seen,
+            t,
+            self.target_pos,
+            self.in_view,
+            self.detected,
+            self.detect_time,
+            self.detected_by,
+        )
+        alive = self.alive
+        pos = self.pos
+        flat = self._quad.pos
+        dist = obstacle_distance(flat, self.world.boxes, self.world.cylinders).reshape(B, N)
+        np.minimum(self.min_obstacle_distance, np.where(alive, dist, np.inf),
+                   out=self.min_obstacle_distance)
+        hit_obstacle = alive & (dist < self.radius)
+        if N > 1:
+            diff = pos[:, :, None, :] - pos[:, None, :, :]
+            sep = np.sqrt(np.einsum("bijk,bijk->bij", diff, diff))
+            both = alive[:, :, None] & alive[:, None, :]
+            sep = np.where(both, sep, np.inf)
+            idx = np.arange(N)
+            sep[:, idx, idx] = np.inf
+            np.minimum(self.min_separation, sep.min(axis=(1, 2)), out=self.min_separation)
+            hit_teammate = (sep < 2.0 * self.radius).any(axis=2)
+        else:
+            hit_teammate = np.zeros((B, N), dtype=np.bool_)
+        lo, hi = self.bounds[:, 0], self.bounds[:, 1]
+        outside = alive & ((pos < lo) | (pos > hi)).any(axis=2)
+        if self.n_targets:
+            d_xy = pos[:, :, None, :2] - self.target_pos[:, None, :, :2]
+            inside = (np.einsum("bnmk,bnmk->bnm", d_xy, d_xy)
+                      < self.threat_radius[None, None, :] ** 2)
+            self.threat_exposure += np.where(alive, inside.any(axis=2), False) * self.sensor_dt
+        crashed = hit_obstacle | (alive & hit_teammate)
+        lost = crashed | outside
+        if lost.any():
+            self._lose(crashed, outside, dist, t)
+
+    def _lose(self, crashed: np.ndarray, outside: np.ndarray, dist: np.ndarray,
+              t: float) -> None:
+        """Mark crashed / out-of-bounds UAVs as lost and record the events."""
+        for b, i in zip(*np.nonzero(crashed | outside), strict=True):
+            kind = "collision" if crashed[b, i] else "out_of_bounds"
+            detail = "obstacle" if dist[b, i] < self.radius else "teammate"
+            self.events[b].append(
+                {"t": t, "kind": kind, "uav": int(i), "detail": detail if crashed[b, i] else ""}
+            )
+        self.collided |= crashed
+        self.out_of_bounds |= outside
+        lost = crashed | outside
+        self.lost_time[lost & np.isnan(self.lost_time)] = t
+        self.alive[lost] = False
+        self.vel[lost] = 0.0
+        self.omega[lost] = 0.0
+
+    def _read_ranges(self) -> None:
+        """Read the ring of range beams, rotated by each UAV's yaw, against the obstacles."""
+        yaw = self.euler[..., 2].reshape(-1)
+        c, s = np.cos(yaw), np.sin(yaw)
+        bx, by, bz = self.beam_dirs[:, 0], self.beam_dirs[:, 1], self.beam_dirs[:, 2]
+        dirs = np.empty((yaw.shape[0], len(self.beam_dirs), 3))
+        dirs[..., 0] = c[:, None] * bx - s[:, None] * by
+        dirs[..., 1] = s[:, None] * bx + c[:, None] * by
+        dirs[..., 2] = bz
+        r = ray_cast(self._quad.pos, dirs, self.max_range, self.world.boxes,
+                     self.world.cylinders)
+        r = r.reshape(self.n_copies, self.n_uavs, -1)
+        if self.range_noise > 0.0:
+            for b, rng in enumerate(self.rngs):
+                r[b] += rng.normal(0.0, self.range_noise, size=r[b].shape)
+            np.clip(r, 0.0, self.max_range, out=r)
+        self.ranges = r
+
+    # ------------------------------------------------------------------ test & log helpers
+    def place_uav(self, copy: int, uav: int, position: Sequence[float],
+                  velocity: Sequence[float] = (0.0, 0.0, 0.0), yaw: float = 0.0) -> None:
+        """Put one UAV at a pose (level attitude, hover motors); for tests and tools."""
+        k = copy * self.n_uavs + uav
+        self._quad.pos[k] = position
+        self._quad.vel[k] = velocity
+        self._quad.quat[k] = (np.cos(yaw / 2.0), 0.0, 0.0, np.sin(yaw / 2.0))
+        self._quad.omega[k] = 0.0
+        self._quad.motor[k] = self.params.hover_input
+        self._ctrl_mem[k] = 0.0
+
+    def _record(self) -> None:
+        """Append one log sample of copy 0."""
+        self._samples.append(
+            (
+                self.time,
+                self.pos[0].copy(),
+                self.vel[0].copy(),
+                self.euler[0].copy(),
+                self.omega[0].copy(),
+                self.motor[0].copy(),
+                self.power[0].copy(),
+                self.energy[0].copy(),
+                self.alive[0].copy(),
+                self.target_pos[0].copy(),
+                self.detected[0].copy(),
+            )
+        )
+
+    def episode_log(self, copy: int = 0) -> EpisodeLog:
+        """The episode so far as an :class:`EpisodeLog` (series only for a logging copy 0)."""
+        if not self._samples or copy != 0:
+            raise ValueError("this simulation keeps no log for that copy (log=False)")
+        cols = list(zip(*self._samples, strict=True))
+        t = np.array(cols[0])
+        stacked = [np.stack(c) for c in cols[1:]]
+        return EpisodeLog(
+            t=t,
+            pos=stacked[0],
+            vel=stacked[1],
+            euler=stacked[2],
+            omega=stacked[3],
+            motor=stacked[4],
+            power=stacked[5],
+            energy=stacked[6],
+            alive=stacked[7],
+            target_pos=stacked[8],
+            detected=stacked[9],
+            coverage_bits=self.coverage_bits[copy].copy(),
+            first_seen=self.first_seen[copy].copy(),
+            detect_time=self.detect_time[copy].copy(),
+            detected_by=self.detected_by[copy].copy(),
+            path_length=self.path_length[copy].copy(),
+            energy_final=self.energy[copy].copy(),
+            collided=self.collided[copy].copy(),
+            out_of_bounds=self.out_of_bounds[copy].copy(),
+            lost_time=self.lost_time[copy].copy(),
+            min_separation=float(self.min_separation[copy]),
+            threat_exposure=self.threat_exposure[copy].copy(),
+            min_obstacle_distance=self.min_obstacle_distance[copy].copy(),
+            reports=self.reports[copy].copy(),
+            steps=self.step_count,
+            grid_origin=np.asarray(self.grid.origin, dtype=np.float64),
+            grid_cell=float(self.grid.cell),
+            grid_shape=np.asarray(self.grid.shape, dtype=np.int64),
+            bounds=self.bounds.copy(),
+            boxes=np.asarray(self.world.boxes).copy(),
+            cylinders=np.asarray(self.world.cylinders).copy(),
+            target_value=np.asarray(self.target_value, dtype=np.float64),
+            target_high=np.asarray(self.target_high, dtype=np.bool_),
+            threat_radius=np.asarray(self.threat_radius, dtype=np.float64),
+            report_sigma=np.asarray(self.report_sigma, dtype=np.float64),
+            target_ids=[t.id for t in self.scenario.targets],
+            scenario_name=self.scenario.name,
+            seed=self.seeds[copy],
+            decision_dt=self.decision_dt,
+            physics_dt=self.physics_dt,
+            events=list(self.events[copy]),
+        )
+
+
+class Simulation:
+    """One episode of a scenario: a :class:`BatchSimulation` with B = 1 and a log.
+
+    Array attributes are those of the batch without the leading copy axis (views, so
+    writing into them changes the simulation).
+    """
+
+    _BATCHED = (
+        "pos", "vel", "quat", "omega", "motor", "euler", "alive", "power", "energy",
+        "path_length", "collided", "out_of_bounds", "lost_time", "ranges", "target_pos",
+        "reports", "detected", "detect_time", "detected_by", "in_view", "coverage_bits",
+        "first_seen", "threat_exposure", "min_obstacle_distance",
+    )
+
+    def __init__(self, scenario: Scenario, seed: int = 0, *, log: bool = True,
+                 gains: ControllerGains | None = None) -> None:
+        self.batch = BatchSimulation(scenario, [seed], log=log, gains=gains)
+
+    def __getattr__(self, name: str) -> object:
+        batch = self.__dict__.get("batch")
+        if batch is None:
+            raise AttributeError(name)
+        if name in Simulation._BATCHED:
+            return getattr(batch, name)[0]
+        return getattr(batch, name)
+
+    @property
+    def seed(self) -> int:
+        """The episode seed."""
+        return self.batch.seeds[0]
+
+    @property
+    def min_separation(self) -> float:
+        """Closest approach of two alive UAVs so far, m (inf with one UAV)."""
+        return float(self.batch.min_separation[0])
+
+    @property
+    def events(self) -> list[dict[str, object]]:
+        """Collisions and losses so far: dicts ``{t, kind, uav, detail}``."""
+        return self.batch.events[0]
+
+    @property
+    def log(self) -> EpisodeLog:
+        """The episode log so far."""
+        return self.batch.episode_log(0)
+
+    def reset(self, seed: int | None = None) -> None:
+        """Start the episode anew (with a new seed if given)."""
+        self.batch.reset(None if seed is None else [seed])
+
+    def step(self, commands: Commands) -> None:
+        """Advance one decision period under one command per UAV."""
+        self.batch.step(commands)
+
+    def place_uav(self, uav: int, position: Sequence[float],
+                  velocity: Sequence[float] = (0.0, 0.0, 0.0), yaw: float = 0.0) -> None:
+        """Put UAV ``uav`` at a pose (level, hovering motors); for tests and tools."""
+        self.batch.place_uav(0, uav, position, velocity, yaw)

@@ -1,0 +1,106 @@
+"""Runner: parallel episodes, append-as-you-go results, resume after a kill, no duplicates."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from toolkit.errors import ConfigError
+from toolkit.eval.benchmark import Task, run_benchmark
+from toolkit.eval.metrics import COLUMNS, TIMING_COLUMNS
+from toolkit.eval.results import read_results, row_key
+from toolkit.eval.suite import suite_from_dict
+
+PAPER = Path(__file__).resolve().parents[2] / "scenarios" / "paper.yaml"
+
+
+def fake_episode(task: Task) -> dict:
+    """A deterministic stand-in episode: every value drawn from the task's seed."""
+    rng = np.random.default_rng([task.seed, len(task.label)])
+    row = {c: float(rng.random()) for c in COLUMNS}
+    row.update(scenario=task.scenario, method=task.label, seed=task.seed)
+    for c in ("steps", "targets_detected", "targets_total", "high_detected", "high_total",
+              "low_detected", "low_total", "collisions", "out_of_bounds", "success"):
+        row[c] = int(rng.integers(0, 5))
+    row["time_to_all_detected_s"] = float("nan")
+    return row
+
+
+def _suite(seeds: int = 3):
+    data = {"name": "t", "scenarios": [str(PAPER)], "methods": ["sweep", {"name": "sweep",
+            "label": "sweep2"}], "seeds": seeds, "keep_logs": 0}
+    return suite_from_dict(data, "t.yaml")
+
+
+def _scored(rows):
+    return sorted(
+        [{k: v for k, v in r.items() if k not in TIMING_COLUMNS} for r in rows], key=row_key
+    )
+
+
+def _same(a, b):
+    assert len(a) == len(b)
+    for x, y in zip(_scored(a), _scored(b), strict=True):
+        assert x.keys() == y.keys()
+        for k in x:
+            if isinstance(x[k], float) and np.isnan(x[k]):
+                assert np.isnan(y[k])
+            else:
+                assert x[k] == y[k], k
+
+
+def test_killed_run_resumes_to_the_uninterrupted_result(tmp_path):
+    suite = _suite()
+    full = run_benchmark(suite, tmp_path / "full", workers=2, fn=fake_episode)
+    assert full.ran == 6
+
+    part_dir = tmp_path / "part"
+    first = run_benchmark(suite, part_dir, workers=1, fn=fake_episode, limit=2)
+    assert first.ran == 2
+    assert len(read_results(part_dir / "results.csv")) == 2
+    # a kill in the middle of a write leaves a partial line: it must be dropped, not parsed
+    with open(part_dir / "results.csv", "a") as fh:
+        fh.write("paper,sweep,2,17,0.3")
+    assert len(read_results(part_dir / "results.csv")) == 2
+
+    with pytest.raises(ConfigError, match="not empty"):
+        run_benchmark(suite, part_dir, workers=1, fn=fake_episode)
+    second = run_benchmark(suite, part_dir, workers=2, fn=fake_episode, resume=True)
+    assert second.ran == 4 and second.skipped == 2
+    resumed = read_results(part_dir / "results.csv")
+    _same(resumed, read_results(tmp_path / "full" / "results.csv"))
+    keys = [row_key(r) for r in resumed]
+    assert len(keys) == len(set(keys)) == 6
+    assert keys == sorted(keys)  # a finished run leaves the file sorted
+
+    again = run_benchmark(suite, part_dir, workers=1, fn=fake_episode, resume=True)
+    assert again.ran == 0
+    assert len(read_results(part_dir / "results.csv")) == 6
+
+
+def test_resume_refuses_another_suite(tmp_path):
+    run_benchmark(_suite(2), tmp_path, workers=1, fn=fake_episode)
+    with pytest.raises(ConfigError, match="suite differs"):
+        run_benchmark(_suite(3), tmp_path, workers=1, fn=fake_episode, resume=True)
+
+
+def test_bad_runner_options(tmp_path):
+    with pytest.raises(ConfigError, match="backend"):
+        run_benchmark(_suite(1), tmp_path / "a", backend="slurm", fn=fake_episode)
+    with pytest.raises(ConfigError, match="workers"):
+        run_benchmark(_suite(1), tmp_path / "b", workers=0, fn=fake_episode)
+
+
+def test_versions_and_resolved_suite_are_written(tmp_path):
+    run_benchmark(_suite(1), tmp_path, workers=1, fn=fake_episode)
+    import json
+
+    import yaml
+
+    v = json.loads((tmp_path / "versions.json").read_text())
+    assert {"python", "numpy", "torch", "ompl", "casadi", "cvxpy", "python-fcl"} <= v.keys()
+    resolved = yaml.safe_load((tmp_path / "suite.resolved.yaml").read_text())
+    assert resolved["seeds"] == [0]
+    assert [m["name"] for m in resolved["methods"]] == ["sweep", "sweep"]

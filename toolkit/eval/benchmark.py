@@ -1,0 +1,246 @@
+"""Benchmark = scenarios × methods × seeds, run on local processes or a Ray cluster.
+
+:func:`run_benchmark` expands a :class:`~toolkit.eval.suite.Suite` into episode tasks,
+skips the ones already in ``DIR/results.csv`` (``resume``), runs the rest in parallel and
+appends each row as its episode ends (:class:`~toolkit.eval.results.ResultsWriter`), then
+sorts the file and writes the report. ``suite.resolved.yaml`` and ``versions.json`` are
+written beside the results.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import platform
+from collections.abc import Callable, Iterator, Sequence
+from dataclasses import dataclass
+from importlib import metadata
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from toolkit.errors import ConfigError
+from toolkit.eval.results import Key, ResultsWriter, read_results, row_key, write_sorted
+from toolkit.eval.suite import Suite
+
+#: Software whose versions are recorded in ``versions.json`` (distribution names).
+VERSIONED = ("numpy", "numba", "torch", "ompl", "casadi", "cvxpy", "python-fcl", "ray")
+
+#: The repository root, put on the workers' ``PYTHONPATH``.
+ROOT = Path(__file__).resolve().parents[2]
+
+Row = dict[str, Any]
+
+
+@dataclass(frozen=True)
+class Task:
+    """One episode to run: where the scenario is, which method (label + spec), which seed."""
+
+    scenario_path: str
+    scenario: str
+    label: str
+    spec: str
+    seed: int
+    log_path: str | None = None
+
+    @property
+    def key(self) -> Key:
+        """The (scenario, method, seed) identity of this episode."""
+        return (self.scenario, self.label, self.seed)
+
+
+def run_task(task: Task) -> Row:
+    """Run one episode (in a worker) and return its row; keep its log when asked."""
+    from toolkit.eval.harness import run_episode
+
+    result = run_episode(task.scenario_path, task.spec, task.seed, label=task.label)
+    if task.log_path:
+        result.log.save(task.log_path)
+    return result.row
+
+
+def versions() -> dict[str, str]:
+    """Python, platform and package versions (``"absent"`` where not installed)."""
+    out = {"python": platform.python_version(), "platform": platform.platform()}
+    for dist in VERSIONED:
+        try:
+            out[dist] = metadata.version(dist)
+        except metadata.PackageNotFoundError:
+            out[dist] = "absent"
+    return out
+
+
+def log_name(scenario: str, label: str, seed: int) -> str:
+    """File name of a kept episode log."""
+    return f"{scenario}__{label}__seed{seed}.npz"
+
+
+def scenario_names(suite: Suite) -> dict[str, str]:
+    """Map each scenario path of the suite to its scenario ``name``."""
+    from toolkit.scenario import load_scenario
+
+    return {path: load_scenario(path).name for path in suite.scenarios}
+
+
+def make_tasks(
+    suite: Suite, out_dir: Path, specs: dict[tuple[str, str], str], names: dict[str, str]
+) -> list[Task]:
+    """Expand the suite into tasks; ``specs[(label, scenario_path)]`` is the method spec."""
+    tasks = []
+    for path in suite.scenarios:
+        for method in suite.methods:
+            for k, seed in enumerate(suite.seeds):
+                keep = k < suite.keep_logs
+                name = names[path]
+                log = str(out_dir / "logs" / log_name(name, method.column, seed)) if keep else None
+                spec = specs[(method.column, path)]
+                tasks.append(Task(path, name, method.column, spec, seed, log))
+    return tasks
+
+
+def _run_local(fn: Callable[[Task], Row], tasks: Sequence[Task], workers: int) -> Iterator[Row]:
+    """Run tasks on a spawn-started process pool, yielding rows as episodes end."""
+    import multiprocessing
+    from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+
+    os.environ.setdefault("OMP_NUM_THREADS", "1")
+    os.environ.setdefault("MKL_NUM_THREADS", "1")
+    ctx = multiprocessing.get_context("spawn")
+    with ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
+        pending = {pool.submit(fn, t) for t in tasks}
+        try:
+            while pending:
+                done, pending = wait(pending, return_when=FIRST_COMPLETED)
+                for fut in done:
+                    yield fut.result()
+        finally:
+            for fut in pending:
+                fut.cancel()
+
+
+def _run_ray(
+    fn: Callable[[Task], Row], tasks: Sequence[Task], workers: int, address: str | None
+) -> Iterator[Row]:
+    """Run tasks as Ray tasks (a local instance, or the cluster at ``address``)."""
+    import ray
+
+    started = False
+    if not ray.is_initialized():
+        env = {"env_vars": {"PYTHONPATH": str(ROOT), "OMP_NUM_THREADS": "1"}}
+        if address:
+            ray.init(address=address, runtime_env=env, log_to_driver=False)
+        else:
+            ray.init(
+                num_cpus=workers,
+                include_dashboard=False,
+                runtime_env=env,
+                log_to_driver=False,
+            )
+        started = True
+    try:
+        remote = ray.remote(num_cpus=1)(fn)
+        pending = [remote.remote(t) for t in tasks]
+        while pending:
+            done, pending = ray.wait(pending, num_returns=1)
+            yield ray.get(done[0])
+    finally:
+        if started:
+            ray.shutdown()
+
+
+def run_tasks(
+    tasks: Sequence[Task],
+    *,
+    workers: int = 1,
+    backend: str = "local",
+    address: str | None = None,
+    fn: Callable[[Task], Row] = run_task,
+) -> Iterator[Row]:
+    """Run tasks on ``backend`` (``local`` or ``ray``) and yield rows as they finish."""
+    if workers < 1:
+        raise ConfigError("--workers", "workers", f"must be >= 1 (got {workers})")
+    if not tasks:
+        return iter(())
+    if backend == "local":
+        return _run_local(fn, tasks, workers)
+    if backend == "ray":
+        return _run_ray(fn, tasks, workers, address)
+    raise ConfigError("--backend", "backend", f"unknown backend {backend!r} (local, ray)")
+
+
+def prepare_out_dir(out_dir: Path, suite: Suite, resume: bool) -> None:
+    """Create ``out_dir``; refuse a non-empty one unless resuming the same suite."""
+    resolved = out_dir / "suite.resolved.yaml"
+    if out_dir.exists() and any(out_dir.iterdir()):
+        if not resume:
+            raise ConfigError(
+                str(out_dir), "--out", "directory is not empty; pass --resume or another --out"
+            )
+        if resolved.is_file():
+            before = yaml.safe_load(resolved.read_text())
+            if before != suite.to_dict():
+                raise ConfigError(
+                    str(out_dir), "--resume", "the suite differs from the one run there"
+                )
+    out_dir.mkdir(parents=True, exist_ok=True)
+    resolved.write_text(yaml.safe_dump(suite.to_dict(), sort_keys=False))
+    (out_dir / "versions.json").write_text(json.dumps(versions(), indent=2) + "\n")
+
+
+@dataclass
+class BenchmarkRun:
+    """What a benchmark run did: the rows now in ``results.csv`` and how many it ran."""
+
+    rows: list[Row]
+    ran: int
+    skipped: int
+
+
+def run_benchmark(
+    suite: Suite,
+    out_dir: str | os.PathLike[str],
+    *,
+    workers: int = 1,
+    backend: str = "local",
+    address: str | None = None,
+    resume: bool = False,
+    fn: Callable[[Task], Row] = run_task,
+    progress: Callable[[int, int], None] | None = None,
+    limit: int | None = None,
+) -> BenchmarkRun:
+    """Run ``suite`` into ``out_dir`` (see module doc).
+
+    ``progress(done, total)`` is called as episodes end; ``limit`` stops after that many
+    new episodes (what a killed run leaves behind, for tests and tools).
+    """
+    from toolkit.eval.training import train_methods
+
+    out = Path(out_dir)
+    prepare_out_dir(out, suite, resume)
+    names = scenario_names(suite)
+    specs = train_methods(suite, out, names)
+    tasks = make_tasks(suite, out, specs, names)
+    results_path = out / "results.csv"
+    done_rows = [r for r in read_results(results_path)]
+    wanted = {t.key for t in tasks}
+    done = {row_key(r) for r in done_rows} & wanted
+    todo = [t for t in tasks if t.key not in done]
+    if limit is not None:
+        todo = todo[:limit]
+    total = len(tasks)
+    if progress:
+        progress(len(done), total)
+    rows = list(done_rows)
+    with ResultsWriter(results_path) as writer:
+        for row in run_tasks(todo, workers=workers, backend=backend, address=address, fn=fn):
+            if row_key(row) in done:  # never write one episode twice
+                continue
+            writer.write(row)
+            done.add(row_key(row))
+            rows.append(row)
+            if progress:
+                progress(len(done), total)
+    if done >= wanted:
+        write_sorted(results_path, rows)
+    return BenchmarkRun(rows=sorted(rows, key=row_key), ran=len(todo), skipped=total - len(todo))

@@ -1,0 +1,114 @@
+"""Run one episode of one method on one scenario and score it.
+
+The harness is the same loop for every method: build the simulation, ``reset`` the
+controller, then ``act`` → ``sim.step`` until the episode ends, timing each decision and
+summing the shared team reward, and finally score the log with
+:func:`toolkit.eval.metrics.episode_metrics`.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from toolkit.controller import Controller, Observation
+from toolkit.eval.metrics import episode_metrics
+
+if TYPE_CHECKING:
+    from toolkit.scenario import Scenario
+    from toolkit.sim.log import EpisodeLog
+    from toolkit.sim.simulation import Simulation
+
+
+@dataclass
+class EpisodeResult:
+    """One scored episode: its ``results.csv`` row and its log."""
+
+    row: dict[str, Any]
+    log: EpisodeLog
+
+
+def as_scenario(scenario: Scenario | str | Path) -> Scenario:
+    """Return ``scenario`` itself, or load it from a file path."""
+    if isinstance(scenario, (str, Path)):
+        from toolkit.scenario import load_scenario
+
+        return load_scenario(scenario)
+    return scenario
+
+
+def episode_over(sim: Simulation) -> bool:
+    """The episode's end rules: all targets found, step limit, every UAV lost, or
+    (with ``env.end_on_loss``) any UAV lost."""
+    from toolkit.envs.termination import episode_done
+
+    return bool(episode_done(sim))
+
+
+class TeamReturn:
+    """Sums the env's shared reward over steps and UAVs (``compute_rewards``)."""
+
+    def __init__(self, sim: Simulation) -> None:
+        from toolkit.envs.reward import RewardConfig, snapshot
+
+        self._cfg = RewardConfig.from_scenario(sim.scenario)
+        self._snapshot = snapshot
+        self._prev = snapshot(sim)
+        self.total = 0.0
+
+    def update(self, sim: Simulation) -> None:
+        """Add the rewards of the decision period that just ended."""
+        from toolkit.envs.reward import compute_rewards
+
+        rewards, _ = compute_rewards(sim, self._prev, self._cfg)
+        self.total += float(np.sum(rewards))
+        self._prev = self._snapshot(sim)
+
+
+def run_episode(
+    scenario: Scenario | str | Path,
+    method: str | Controller,
+    seed: int,
+    *,
+    label: str | None = None,
+) -> EpisodeResult:
+    """Run one episode of ``method`` (a registry spec or a controller) and score it.
+
+    ``label`` is the ``method`` column (default: the spec's name or the controller's name).
+    """
+    from toolkit.methods import make_method, parse_spec
+    from toolkit.sim.simulation import Simulation
+
+    scen = as_scenario(scenario)
+    if isinstance(method, str):
+        name, _ = parse_spec(method)
+        controller = make_method(method)
+    else:
+        name, controller = method.name, method
+    sim = Simulation(scen, seed, log=True)
+    controller.reset(sim, seed)
+    team = TeamReturn(sim)
+    decision_s = 0.0
+    steps = 0
+    while not episode_over(sim):
+        start = time.perf_counter()
+        commands = controller.act(Observation(sim=sim, step=steps, time=float(sim.time)))
+        decision_s += time.perf_counter() - start
+        sim.step(commands)
+        steps += 1
+        team.update(sim)
+    log = sim.log
+    row = episode_metrics(
+        log,
+        scenario=scen.name,
+        method=label or name,
+        seed=seed,
+        steps=steps,
+        team_return=team.total,
+        decision_ms_mean=1000.0 * decision_s / steps if steps else 0.0,
+    )
+    return EpisodeResult(row=row, log=log)

@@ -1,0 +1,207 @@
+"""Benchmark suite files: scenarios × methods × seeds, validated into a :class:`Suite`.
+
+A suite file (``scenarios/suites/*.yaml``)::
+
+    name: quick                     # str, required
+    description: "..."              # str [""]
+    scenarios: [tiny, paper]        # scenario names (scenarios/NAME.yaml) or paths
+                                    # relative to the suite file
+    methods:                        # registry names (toolkit.methods.METHODS)
+      - sweep                       # a plain name
+      - classical
+      - vdn=runs/vdn/checkpoint.pt  # name=ARG, ARG passed to the method
+      - {name: vdn, label: vdn-50, train: {episodes: 50}}   # train first, per scenario
+      - {name: qmix, checkpoint: runs/qmix/checkpoint.pt}
+    seeds: 5                        # int n (seeds 0..n-1) or an explicit list [0, 7, 9]
+    keep_logs: 1                    # episode logs kept per (scenario, method) for figures [1]
+
+Labels (the ``method`` column of ``results.csv``) default to the method name and must be
+unique within a suite. A bad file raises :class:`~toolkit.errors.SuiteError` naming the
+file, the field and the reason.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
+
+from toolkit.errors import SuiteError
+
+#: Directory holding the scenario files that bare names in a suite refer to.
+SCENARIO_DIR = Path(__file__).resolve().parents[2] / "scenarios"
+
+
+class TrainSpec(BaseModel):
+    """Training a learned method before it is benchmarked (one run per scenario)."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    episodes: int = Field(gt=0, description="Training episodes.")
+    seed: int = Field(default=0, ge=0, description="Training seed.")
+    options: dict[str, Any] = Field(
+        default_factory=dict, description="Further learner config fields, passed through."
+    )
+
+
+class MethodEntry(BaseModel):
+    """One method of a suite: a registry name, an optional argument, checkpoint or training."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    name: str = Field(min_length=1, description="Registry name (toolkit.methods.METHODS).")
+    label: str | None = Field(default=None, description="Column label [name].")
+    arg: str | None = Field(default=None, description="Argument after '=' in name=ARG.")
+    checkpoint: str | None = Field(default=None, description="Checkpoint path (learned).")
+    train: TrainSpec | None = Field(default=None, description="Train first at this budget.")
+
+    @property
+    def column(self) -> str:
+        """The label written in the ``method`` column."""
+        return self.label or self.name
+
+    def spec(self, checkpoint: str | None = None) -> str:
+        """The ``make_method`` spec string, with ``checkpoint`` overriding the stored one."""
+        arg = checkpoint or self.checkpoint or self.arg
+        return f"{self.name}={arg}" if arg else self.name
+
+
+class Suite(BaseModel):
+    """A validated suite: scenario paths, method entries and seeds."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    name: str = Field(min_length=1, description="Suite name.")
+    description: str = Field(default="", description="Free text.")
+    scenarios: tuple[str, ...] = Field(min_length=1, description="Scenario file paths.")
+    methods: tuple[MethodEntry, ...] = Field(min_length=1, description="Methods to run.")
+    seeds: tuple[int, ...] = Field(min_length=1, description="Episode seeds.")
+    keep_logs: int = Field(default=1, ge=0, description="Logs kept per (scenario, method).")
+
+    @field_validator("seeds", mode="before")
+    @classmethod
+    def _expand_seeds(cls, value: Any) -> Any:
+        if isinstance(value, bool):
+            raise ValueError("must be a positive integer or a list of integers")
+        if isinstance(value, int):
+            if value <= 0:
+                raise ValueError("must be a positive integer or a list of integers")
+            return tuple(range(value))
+        return value
+
+    @field_validator("seeds")
+    @classmethod
+    def _unique_seeds(cls, value: tuple[int, ...]) -> tuple[int, ...]:
+        if len(set(value)) != len(value):
+            raise ValueError("seeds repeat")
+        if any(s < 0 for s in value):
+            raise ValueError("seeds must be >= 0")
+        return value
+
+    @field_validator("methods", mode="before")
+    @classmethod
+    def _parse_methods(cls, value: Any) -> Any:
+        if not isinstance(value, Sequence) or isinstance(value, str):
+            raise ValueError("must be a list of method names or mappings")
+        return tuple(_method_item(v) for v in value)
+
+    def labels(self) -> list[str]:
+        """The method labels, in suite order."""
+        return [m.column for m in self.methods]
+
+    def to_dict(self) -> dict[str, Any]:
+        """A plain dict (for ``suite.resolved.yaml``)."""
+        return self.model_dump(mode="json", exclude_none=True)
+
+
+def _method_item(value: Any) -> Any:
+    """Turn a ``name`` or ``name=ARG`` string into a mapping; pass mappings through."""
+    if isinstance(value, str):
+        name, sep, arg = value.partition("=")
+        return {"name": name.strip(), "arg": arg.strip()} if sep else {"name": name.strip()}
+    return value
+
+
+def _resolve_scenario(entry: str, suite_dir: Path) -> Path | None:
+    """Find a scenario file for a suite entry (bare name or relative path)."""
+    candidates = []
+    raw = Path(entry)
+    if raw.suffix in {".yaml", ".yml"}:
+        candidates += [raw if raw.is_absolute() else suite_dir / raw, Path.cwd() / raw]
+    else:
+        candidates += [suite_dir / f"{entry}.yaml", suite_dir.parent / f"{entry}.yaml"]
+        candidates += [SCENARIO_DIR / f"{entry}.yaml"]
+    for path in candidates:
+        if path.is_file():
+            return path.resolve()
+    return None
+
+
+def _relative(path: Path) -> str:
+    """``path`` relative to the current directory when it lies below it, else absolute."""
+    try:
+        return str(path.resolve().relative_to(Path.cwd().resolve()))
+    except ValueError:
+        return str(path.resolve())
+
+
+def _field_of(error: dict[str, Any]) -> str:
+    """A dotted field path for a pydantic error."""
+    parts = [str(p) for p in error["loc"]]
+    return ".".join(parts) if parts else "<root>"
+
+
+def suite_from_dict(data: Any, file: str | Path = "<suite>") -> Suite:
+    """Validate a suite mapping; scenario entries resolve relative to ``file``'s folder."""
+    file = str(file)
+    if not isinstance(data, dict):
+        raise SuiteError(file, "<root>", "a suite file must be a mapping")
+    try:
+        suite = Suite.model_validate(data)
+    except ValidationError as exc:
+        err = exc.errors()[0]
+        raise SuiteError(file, _field_of(err), err["msg"]) from None
+
+    suite_dir = Path(file).parent if file != "<suite>" else Path.cwd()
+    resolved = []
+    for i, entry in enumerate(suite.scenarios):
+        path = _resolve_scenario(entry, suite_dir)
+        if path is None:
+            raise SuiteError(file, f"scenarios.{i}", f"no scenario file found for {entry!r}")
+        resolved.append(_relative(path))
+
+    from toolkit.methods import METHODS
+
+    seen: set[str] = set()
+    for i, method in enumerate(suite.methods):
+        if method.name not in METHODS:
+            names = ", ".join(sorted(METHODS))
+            raise SuiteError(
+                file, f"methods.{i}.name", f"unknown method {method.name!r} (known: {names})"
+            )
+        if method.column in seen:
+            raise SuiteError(
+                file, f"methods.{i}.label", f"label {method.column!r} repeats; give a label"
+            )
+        seen.add(method.column)
+        given = [k for k in ("arg", "checkpoint", "train") if getattr(method, k) is not None]
+        if len(given) > 1:
+            raise SuiteError(
+                file, f"methods.{i}", f"give at most one of arg, checkpoint, train (got {given})"
+            )
+    return suite.model_copy(update={"scenarios": tuple(resolved)})
+
+
+def load_suite(path: str | Path) -> Suite:
+    """Load and validate a suite file (raises :class:`SuiteError`)."""
+    path = Path(path)
+    if not path.is_file():
+        raise SuiteError(str(path), "<file>", "no such file")
+    try:
+        data = yaml.safe_load(path.read_text())
+    except yaml.YAMLError as exc:
+        raise SuiteError(str(path), "<file>", f"not valid YAML: {exc}") from None
+    return suite_from_dict(data, path)

@@ -37,7 +37,7 @@ for _module_name in _VERB_MODULES:
 def main() -> None:
     """Run the CLI; a user error prints one line and exits with code 2."""
     try:
-        app(standalone_mode=False)
+        code = app(standalone_mode=False)  # a verb's typer.Exit(n) comes back as n here
     except ReconError as exc:
         typer.echo(f"error: {exc}", err=True)
         sys.exit(2)
@@ -49,10 +49,14 @@ def main() -> None:
     except Exception as exc:  # click usage errors come through here in non-standalone mode
         import click
 
-        if isinstance(exc, click.ClickException):
+        # typer vendors its own click, whose exceptions derive from typer.TyperException
+        usage = (click.ClickException, typer.TyperException)
+        if isinstance(exc, usage) and hasattr(exc, "show"):
             exc.show()
             sys.exit(2)
         raise
+    if isinstance(code, int) and code != 0:
+        sys.exit(code)
 
 
 if __name__ == "__main__":

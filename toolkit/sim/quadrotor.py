@@ -1,0 +1,515 @@
+"""Quadrotor rigid-body model (paper Eqs. 3-8): airframe parameters, state and the batched kernel.
+
+Frames: world ENU (z up), body FLU (x forward, y left, z up); quaternions ``[w, x, y, z]`` rotate
+body vectors into the world; Euler angles are ZYX ``[roll, pitch, yaw]`` (positive pitch lowers
+the nose, positive yaw turns counter-clockwise seen from above).
+
+Model, per UAV and physics step ``dt`` (semi-implicit Euler, see :func:`step_dynamics`):
+
+- motor lag: ``u += (1 - exp(-dt/tau)) * (u_cmd - u)`` (exact for a first-order lag with the
+  command held over the step), ``u`` clipped to ``[0, 1]``;
+- rotor ``i``: thrust ``F_i = u_i * F_max`` along body +z, reaction torque
+  ``-s_i * u_i * tau_max`` about body z (``s_i = +1`` for a rotor spinning counter-clockwise
+  seen from above), ``F_max = C_T rho n_max^2 D^4``, ``tau_max = C_P rho n_max^2 D^5 / 2pi``
+  with ``n_max`` in rev/s (paper Eqs. 3-4, AirSim's rotor); rotor speed ``n_i = n_max sqrt(u_i)``
+  because thrust is proportional to ``n^2``;
+- translation: ``v' = -g e3 + (F/m) R e3 - (c/m) v`` (ENU), with a linear-in-velocity drag
+  ``c`` (AirSim's ``linear_drag_coefficient`` = 0.325 used as N·s/m on the world velocity;
+  AirSim itself integrates a quadratic drag over the body-box and rotor faces);
+- rotation: ``I w' = -w x (I w) + G_a + tau``, gyroscopic ``G_a = -w x (J_r sum_i s_i Omega_i e3)``
+  with ``Omega_i = 2 pi n_i`` the rotor's angular speed;
+- attitude: ``q0' = -1/2 q_v . w``, ``q_v' = 1/2 (q0 I + [q_v]x) w`` (paper Eqs. 5-6), then
+  renormalised;
+- ground: the plane ``z = 0`` is inelastic with full friction: a UAV at or below it moving down
+  is put on it with zero velocity and zero body rates (attitude kept), so a landed UAV rests.
+
+Rotor power (for energy): ``P_i = C_P rho n_i^3 D^5 = tau_i * Omega_i``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numba as nb
+import numpy as np
+
+# ---------------------------------------------------------------------------------------------
+# Layout of ``QuadrotorParams.as_array()`` (float64 vector read by the numba kernels).
+P_MASS = 0  #: mass m (kg)
+P_GRAVITY = 1  #: gravity g (m/s^2)
+P_IXX = 2  #: principal inertia Ixx (kg m^2); Iyy, Izz follow
+P_IYY = 3
+P_IZZ = 4
+P_MAX_THRUST = 5  #: F_max per rotor (N)
+P_MAX_TORQUE = 6  #: tau_max per rotor (N m)
+P_MOTOR_TC = 7  #: motor time constant tau (s)
+P_DRAG = 8  #: linear drag c (N s/m)
+P_ROTOR_INERTIA = 9  #: rotor inertia J_r (kg m^2)
+P_MAX_OMEGA = 10  #: rotor angular speed at u = 1 (rad/s)
+P_MAX_POWER = 11  #: mechanical power per rotor at u = 1 (W); P = P_max u^1.5
+P_HOVER = 12  #: hover input u_h = m g / (4 F_max)
+P_COLLISION_RADIUS = 13  #: collision radius (m)
+P_ROTOR_POS = 14  #: rotor positions, 4 x (x, y, z) row-major (m), body frame
+P_ROTOR_SPIN = 26  #: rotor spin s_i (+1 counter-clockwise seen from above), 4 entries
+P_MIXER = 30  #: 4 x 4 row-major inverse allocation: f_i = sum_k M[i,k] * [T, tx, ty, tz][k]
+N_PARAMS = 46  #: length of the parameter vector
+
+
+def _airsim_quad_x_positions(arm: float, rotor_z: float) -> np.ndarray:
+    """Rotor positions (FLU), AirSim QuadX order: front-right, rear-left, front-left, rear-right."""
+    d = arm / math.sqrt(2.0)
+    return np.array(
+        [[d, -d, rotor_z], [-d, d, rotor_z], [d, d, rotor_z], [-d, -d, rotor_z]], dtype=np.float64
+    )
+
+
+@dataclass(frozen=True)
+class QuadrotorParams:
+    """Airframe of an X-layout quadrotor; defaults are AirSim's generic quad (AirLib).
+
+    Rotor order and spin follow AirSim's ``initializeRotorQuadX``: 0 front-right (CCW),
+    1 rear-left (CCW), 2 front-left (CW), 3 rear-right (CW), spins seen from above.
+    """
+
+    name: str = "airsim_generic"
+    """Preset name."""
+    mass: float = 1.0
+    """Total mass m (kg); AirSim ``setupFrameGenericQuad``."""
+    gravity: float = 9.80665
+    """Gravitational acceleration g (m/s^2)."""
+    arm_length: float = 0.2275
+    """Distance from the centre of mass to each rotor axis (m), X layout."""
+    rotor_z: float = 0.025
+    """Rotor height offset from the centre of mass (m); AirSim's 2.5 cm (affects inertia only)."""
+    thrust_coefficient: float = 0.109919
+    """Rotor thrust coefficient C_T (-), GWS 9x5 propeller (AirSim ``RotorParams``)."""
+    power_coefficient: float = 0.040164
+    """Rotor power/torque coefficient C_P (-)."""
+    air_density: float = 1.225
+    """Air density rho (kg/m^3)."""
+    max_rpm: float = 6396.667
+    """Rotor speed at full input u = 1 (rev/min)."""
+    propeller_diameter: float = 0.2286
+    """Propeller diameter D (m)."""
+    motor_time_constant: float = 0.005
+    """First-order motor lag time constant tau (s); AirSim ``control_signal_filter_tc``."""
+    body_box: tuple[float, float, float] = (0.18, 0.11, 0.04)
+    """Central body box x, y, z edge lengths (m), used for the inertia."""
+    motor_mass: float = 0.055
+    """Mass of one motor assembly (kg), a point mass at each rotor position for the inertia."""
+    linear_drag: float = 0.325
+    """Linear drag c (N s/m): drag force -c v on the world velocity (AirSim's coefficient)."""
+    rotor_inertia: float = 5.0e-5
+    """Rotor + propeller inertia J_r about its axis (kg m^2) for the gyroscopic term: a 10 g
+    9-inch propeller as a thin rod (m D^2 / 12 = 4.4e-5) plus the motor bell."""
+    rotor_spin: tuple[float, float, float, float] = (1.0, 1.0, -1.0, -1.0)
+    """Spin of each rotor, +1 counter-clockwise seen from above (AirSim QuadX order)."""
+
+    # --- derived ---------------------------------------------------------------------------
+    @property
+    def max_rev_per_s(self) -> float:
+        """Rotor speed at u = 1 (rev/s)."""
+        return self.max_rpm / 60.0
+
+    @property
+    def max_thrust(self) -> float:
+        """Thrust of one rotor at u = 1 (N): C_T rho n^2 D^4."""
+        n = self.max_rev_per_s
+        return self.thrust_coefficient * self.air_density * n * n * self.propeller_diameter**4
+
+    @property
+    def max_torque(self) -> float:
+        """Reaction torque of one rotor at u = 1 (N m): C_P rho n^2 D^5 / (2 pi)."""
+        n = self.max_rev_per_s
+        d5 = self.propeller_diameter**5
+        return self.power_coefficient * self.air_density * n * n * d5 / (2.0 * math.pi)
+
+    @property
+    def max_power(self) -> float:
+        """Mechanical power of one rotor at u = 1 (W): C_P rho n^3 D^5."""
+        n = self.max_rev_per_s
+        return self.power_coefficient * self.air_density * n**3 * self.propeller_diameter**5
+
+    @property
+    def rotor_positions(self) -> np.ndarray:
+        """Rotor positions in the body frame (4, 3) (m)."""
+        return _airsim_quad_x_positions(self.arm_length, self.rotor_z)
+
+    @property
+    def rotor_spin_array(self) -> np.ndarray:
+        """Rotor spins as a (4,) array."""
+        return np.asarray(self.rotor_spin, dtype=np.float64)
+
+    @property
+    def inertia(self) -> np.ndarray:
+        """Principal inertia (3,) (kg m^2): box of the non-motor mass plus motor point masses."""
+        bx, by, bz = self.body_box
+        box_mass = self.mass - 4.0 * self.motor_mass
+        box = np.array([by * by + bz * bz, bx * bx + bz * bz, bx * bx + by * by])
+        inertia = box_mass / 12.0 * box
+        r = self.rotor_positions
+        inertia[0] += self.motor_mass * np.sum(r[:, 1] ** 2 + r[:, 2] ** 2)
+        inertia[1] += self.motor_mass * np.sum(r[:, 0] ** 2 + r[:, 2] ** 2)
+        inertia[2] += self.motor_mass * np.sum(r[:, 0] ** 2 + r[:, 1] ** 2)
+        return inertia
+
+    @property
+    def hover_input(self) -> float:
+        """Rotor input that holds the UAV in hover: m g / (4 F_max)."""
+        return self.mass * self.gravity / (4.0 * self.max_thrust)
+
+    @property
+    def collision_radius(self) -> float:
+        """Radius of the sphere that encloses the airframe (m): arm length + propeller radius."""
+        return self.arm_length + 0.5 * self.propeller_diameter
+
+    @property
+    def allocation(self) -> np.ndarray:
+        """Allocation matrix A (4, 4): ``[T, tau_x, tau_y, tau_z] = A @ f`` for rotor thrusts f."""
+        r = self.rotor_positions
+        k = self.max_torque / self.max_thrust
+        return np.array(
+            [np.ones(4), r[:, 1], -r[:, 0], -k * self.rotor_spin_array], dtype=np.float64
+        )
+
+    def as_array(self) -> np.ndarray:
+        """Pack the parameters into the float64 vector the kernels read (layout: ``P_*``)."""
+        a = np.zeros(N_PARAMS, dtype=np.float64)
+        a[P_MASS] = self.mass
+        a[P_GRAVITY] = self.gravity
+        a[P_IXX : P_IZZ + 1] = self.inertia
+        a[P_MAX_THRUST] = self.max_thrust
+        a[P_MAX_TORQUE] = self.max_torque
+        a[P_MOTOR_TC] = self.motor_time_constant
+        a[P_DRAG] = self.linear_drag
+        a[P_ROTOR_INERTIA] = self.rotor_inertia
+        a[P_MAX_OMEGA] = 2.0 * math.pi * self.max_rev_per_s
+        a[P_MAX_POWER] = self.max_power
+        a[P_HOVER] = self.hover_input
+        a[P_COLLISION_RADIUS] = self.collision_radius
+        a[P_ROTOR_POS : P_ROTOR_POS + 12] = self.rotor_positions.ravel()
+        a[P_ROTOR_SPIN : P_ROTOR_SPIN + 4] = self.rotor_spin_array
+        a[P_MIXER : P_MIXER + 16] = np.linalg.inv(self.allocation).ravel()
+        return a
+
+
+def airsim_generic() -> QuadrotorParams:
+    """AirSim's generic quad (``setupFrameGenericQuad`` with the default ``RotorParams``)."""
+    return QuadrotorParams()
+
+
+def airsim_flamewheel() -> QuadrotorParams:
+    """AirSim's DJI Flamewheel F450 frame (``setupFrameFlamewheel``), drag x4 as AirSim does."""
+    return QuadrotorParams(
+        name="airsim_flamewheel",
+        mass=1.635,
+        arm_length=0.225,
+        rotor_z=0.15,
+        thrust_coefficient=0.11,
+        power_coefficient=0.047,
+        max_rpm=9500.0,
+        body_box=(0.16, 0.10, 0.14),
+        motor_mass=0.052,
+        linear_drag=0.325 * 4.0,
+    )
+
+
+#: Airframe presets by name (the scenario's ``uavs.airframe``).
+PRESETS = {"airsim_generic": airsim_generic, "airsim_flamewheel": airsim_flamewheel}
+
+
+def for_preset(name: str) -> QuadrotorParams:
+    """Return the airframe preset ``name``; ``ValueError`` lists the known presets."""
+    try:
+        return PRESETS[name]()
+    except KeyError:
+        known = ", ".join(sorted(PRESETS))
+        raise ValueError(f"unknown airframe {name!r}; known presets: {known}") from None
+
+
+# ---------------------------------------------------------------------------------------------
+@dataclass
+class QuadState:
+    """State of P quadrotors (flat ``P = B*N``), float64 C-contiguous arrays, world ENU."""
+
+    pos: np.ndarray = field(repr=False)
+    """Positions (P, 3) (m)."""
+    vel: np.ndarray = field(repr=False)
+    """World velocities (P, 3) (m/s)."""
+    quat: np.ndarray = field(repr=False)
+    """Attitudes (P, 4), unit quaternions [w, x, y, z] body -> world."""
+    omega: np.ndarray = field(repr=False)
+    """Body rates (P, 3) (rad/s), FLU."""
+    motor: np.ndarray = field(repr=False)
+    """Filtered rotor inputs (P, 4) in [0, 1]."""
+
+    @property
+    def n(self) -> int:
+        """Number of UAVs P."""
+        return self.pos.shape[0]
+
+    @classmethod
+    def zeros(cls, n: int) -> QuadState:
+        """P UAVs at the origin, level, at rest, motors off."""
+        quat = np.zeros((n, 4))
+        quat[:, 0] = 1.0
+        return cls(np.zeros((n, 3)), np.zeros((n, 3)), quat, np.zeros((n, 3)), np.zeros((n, 4)))
+
+    @classmethod
+    def hover(
+        cls, positions: np.ndarray, yaw: np.ndarray | float, params: QuadrotorParams
+    ) -> QuadState:
+        """UAVs at ``positions`` (P, 3), level with heading ``yaw`` (rad), motors at hover input."""
+        pos = np.ascontiguousarray(positions, dtype=np.float64).reshape(-1, 3).copy()
+        n = pos.shape[0]
+        yaw_arr = np.broadcast_to(np.asarray(yaw, dtype=np.float64), (n,))
+        state = cls.zeros(n)
+        state.pos[:] = pos
+        state.quat[:] = quat_from_euler(np.stack([np.zeros(n), np.zeros(n), yaw_arr], axis=1))
+        state.motor[:] = params.hover_input
+        return state
+
+    def copy(self) -> QuadState:
+        """Deep copy."""
+        return QuadState(
+            self.pos.copy(), self.vel.copy(), self.quat.copy(), self.omega.copy(), self.motor.copy()
+        )
+
+
+def quat_from_euler(euler: np.ndarray) -> np.ndarray:
+    """ZYX Euler angles (..., 3) [roll, pitch, yaw] (rad) -> quaternions (..., 4) [w, x, y, z]."""
+    e = np.asarray(euler, dtype=np.float64)
+    cr, sr = np.cos(e[..., 0] / 2), np.sin(e[..., 0] / 2)
+    cp, sp = np.cos(e[..., 1] / 2), np.sin(e[..., 1] / 2)
+    cy, sy = np.cos(e[..., 2] / 2), np.sin(e[..., 2] / 2)
+    return np.stack(
+        [
+            cr * cp * cy + sr * sp * sy,
+            sr * cp * cy - cr * sp * sy,
+            cr * sp * cy + sr * cp * sy,
+            cr * cp * sy - sr * sp * cy,
+        ],
+        axis=-1,
+    )
+
+
+def quat_to_euler(quat: np.ndarray) -> np.ndarray:
+    """Quaternions (..., 4) [w, x, y, z] -> ZYX Euler angles (..., 3) [roll, pitch, yaw] (rad)."""
+    q = np.asarray(quat, dtype=np.float64)
+    w, x, y, z = q[..., 0], q[..., 1], q[..., 2], q[..., 3]
+    roll = np.arctan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y))
+    pitch = np.arcsin(np.clip(2 * (w * y - z * x), -1.0, 1.0))
+    yaw = np.arctan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
+    return np.stack([roll, pitch, yaw], axis=-1)
+
+
+def rotor_power(motor: np.ndarray, params: QuadrotorParams) -> np.ndarray:
+    """Mechanical power per rotor (W), ``C_P rho n^3 D^5`` with ``n = n_max sqrt(u)``."""
+    u = np.clip(np.asarray(motor, dtype=np.float64), 0.0, 1.0)
+    return params.max_power * u * np.sqrt(u)
+
+
+# ---------------------------------------------------------------------------------------------
+# Kernels. ``_physics_step`` advances one UAV by one step; both ``step_dynamics`` and the flight
+# controller's ``control_and_step`` call it, so there is one dynamics implementation.
+
+
+@nb.njit(cache=True, inline="always")
+def _physics_step(pos, vel, quat, omega, motor, i, c0, c1, c2, c3, prm, dt, alpha):  # noqa: ANN001
+    """Advance UAV ``i`` one step with rotor commands c0..c3; return (total power W, |dpos| m).
+
+    ``alpha = 1 - exp(-dt / tau)`` is the exact motor-lag blend for the step.
+    """
+    # motor lag (exact first-order discretisation), inputs in [0, 1]
+    c0 = min(max(c0, 0.0), 1.0)
+    c1 = min(max(c1, 0.0), 1.0)
+    c2 = min(max(c2, 0.0), 1.0)
+    c3 = min(max(c3, 0.0), 1.0)
+    u0 = motor[i, 0] + alpha * (c0 - motor[i, 0])
+    u1 = motor[i, 1] + alpha * (c1 - motor[i, 1])
+    u2 = motor[i, 2] + alpha * (c2 - motor[i, 2])
+    u3 = motor[i, 3] + alpha * (c3 - motor[i, 3])
+    motor[i, 0] = u0
+    motor[i, 1] = u1
+    motor[i, 2] = u2
+    motor[i, 3] = u3
+
+    fmax = prm[P_MAX_THRUST]
+    tmax = prm[P_MAX_TORQUE]
+    f0 = u0 * fmax
+    f1 = u1 * fmax
+    f2 = u2 * fmax
+    f3 = u3 * fmax
+    thrust = f0 + f1 + f2 + f3
+    rp = P_ROTOR_POS
+    tx = prm[rp + 1] * f0 + prm[rp + 4] * f1 + prm[rp + 7] * f2 + prm[rp + 10] * f3
+    ty = -(prm[rp + 0] * f0 + prm[rp + 3] * f1 + prm[rp + 6] * f2 + prm[rp + 9] * f3)
+    s0 = prm[P_ROTOR_SPIN]
+    s1 = prm[P_ROTOR_SPIN + 1]
+    s2 = prm[P_ROTOR_SPIN + 2]
+    s3 = prm[P_ROTOR_SPIN + 3]
+    tz = -tmax * (s0 * u0 + s1 * u1 + s2 * u2 + s3 * u3)
+    # rotor speeds: thrust ~ n^2 ~ u
+    r0 = math.sqrt(u0)
+    r1 = math.sqrt(u1)
+    r2 = math.sqrt(u2)
+    r3 = math.sqrt(u3)
+    h = prm[P_ROTOR_INERTIA] * prm[P_MAX_OMEGA] * (s0 * r0 + s1 * r1 + s2 * r2 + s3 * r3)
+    power = prm[P_MAX_POWER] * (u0 * r0 + u1 * r1 + u2 * r2 + u3 * r3)
+
+    qw = quat[i, 0]
+    qx = quat[i, 1]
+    qy = quat[i, 2]
+    qz = quat[i, 3]
+    # R e3 (body z axis in the world)
+    bx = 2.0 * (qx * qz + qw * qy)
+    by = 2.0 * (qy * qz - qw * qx)
+    bz = 1.0 - 2.0 * (qx * qx + qy * qy)
+
+    m = prm[P_MASS]
+    kd = prm[P_DRAG] / m
+    vx = vel[i, 0]
+    vy = vel[i, 1]
+    vz = vel[i, 2]
+    ax = thrust / m * bx - kd * vx
+    ay = thrust / m * by - kd * vy
+    az = thrust / m * bz - kd * vz - prm[P_GRAVITY]
+
+    # rotational dynamics: I w' = -w x (I w) - w x (h e3) + tau
+    p = omega[i, 0]
+    q = omega[i, 1]
+    r = omega[i, 2]
+    ixx = prm[P_IXX]
+    iyy = prm[P_IYY]
+    izz = prm[P_IZZ]
+    dp = ((iyy - izz) * q * r - q * h + tx) / ixx
+    dq = ((izz - ixx) * r * p + p * h + ty) / iyy
+    dr = ((ixx - iyy) * p * q + tz) / izz
+
+    # semi-implicit Euler: velocities first, then positions/attitude with the new velocities
+    vx += ax * dt
+    vy += ay * dt
+    vz += az * dt
+    p += dp * dt
+    q += dq * dt
+    r += dr * dt
+    dx = vx * dt
+    dy = vy * dt
+    dz = vz * dt
+    z_new = pos[i, 2] + dz
+    if z_new <= 0.0 and vz <= 0.0:
+        # ground contact: inelastic, full friction; the UAV rests on the plane
+        dz = -pos[i, 2]
+        dx = 0.0
+        dy = 0.0
+        vx = 0.0
+        vy = 0.0
+        vz = 0.0
+        p = 0.0
+        q = 0.0
+        r = 0.0
+    pos[i, 0] += dx
+    pos[i, 1] += dy
+    pos[i, 2] += dz
+    vel[i, 0] = vx
+    vel[i, 1] = vy
+    vel[i, 2] = vz
+    omega[i, 0] = p
+    omega[i, 1] = q
+    omega[i, 2] = r
+
+    # quaternion kinematics (paper Eqs. 5-6) and renormalisation
+    hw = 0.5 * dt
+    nw = qw - hw * (qx * p + qy * q + qz * r)
+    nx = qx + hw * (qw * p + qy * r - qz * q)
+    ny = qy + hw * (qw * q + qz * p - qx * r)
+    nz = qz + hw * (qw * r + qx * q - qy * p)
+    inv = 1.0 / math.sqrt(nw * nw + nx * nx + ny * ny + nz * nz)
+    quat[i, 0] = nw * inv
+    quat[i, 1] = nx * inv
+    quat[i, 2] = ny * inv
+    quat[i, 3] = nz * inv
+    return power, math.sqrt(dx * dx + dy * dy + dz * dz)
+
+
+@nb.njit(cache=True)
+def step_dynamics_arrays(
+    pos, vel, quat, omega, motor, motor_cmd, prm, dt, n_steps, alive, power_out, energy, path_length
+):  # noqa: ANN001
+    """Array form of :func:`step_dynamics` (numba kernel; all arguments are arrays or scalars)."""
+    alpha = 1.0 - math.exp(-dt / prm[P_MOTOR_TC])
+    for i in range(pos.shape[0]):
+        if not alive[i]:
+            continue
+        c0 = motor_cmd[i, 0]
+        c1 = motor_cmd[i, 1]
+        c2 = motor_cmd[i, 2]
+        c3 = motor_cmd[i, 3]
+        e = 0.0
+        d = 0.0
+        pw = 0.0
+        for _ in range(n_steps):
+            pw, dl = _physics_step(pos, vel, quat, omega, motor, i, c0, c1, c2, c3, prm, dt, alpha)
+            e += pw * dt
+            d += dl
+        energy[i] += e
+        path_length[i] += d
+        power_out[i] = pw
+
+
+def step_dynamics(
+    state: QuadState,
+    motor_cmd: np.ndarray,
+    params_arr: np.ndarray,
+    dt: float,
+    n_steps: int,
+    alive: np.ndarray,
+    power_out: np.ndarray,
+    energy: np.ndarray,
+    path_length: np.ndarray,
+) -> None:
+    """Integrate ``n_steps`` physics steps of ``dt`` (s) in place with rotor commands held.
+
+    Args:
+        state: the UAVs (P); updated in place.
+        motor_cmd: rotor input commands (P, 4) in [0, 1] (clipped).
+        params_arr: ``QuadrotorParams.as_array()``.
+        dt: physics step (s).
+        n_steps: number of steps.
+        alive: (P,) bool; UAVs with False are not moved.
+        power_out: (P,) written with the total rotor power of the last step (W).
+        energy: (P,) incremented by the sum of rotor power x dt (J).
+        path_length: (P,) incremented by the distance flown (m).
+    """
+    step_dynamics_arrays(
+        state.pos,
+        state.vel,
+        state.quat,
+        state.omega,
+        state.motor,
+        motor_cmd,
+        params_arr,
+        float(dt),
+        int(n_steps),
+        alive,
+        power_out,
+        energy,
+        path_length,
+    )
+
+
+__all__ = [
+    "N_PARAMS",
+    "PRESETS",
+    "QuadState",
+    "QuadrotorParams",
+    "airsim_flamewheel",
+    "airsim_generic",
+    "for_preset",
+    "quat_from_euler",
+    "quat_to_euler",
+    "rotor_power",
+    "step_dynamics",
+    "step_dynamics_arrays",
+]

@@ -412,7 +412,8 @@ class RewardConfig(_Model):
     teammate_distance_factor: Positive = 0.1
     """A teammate closer than factor × safety_distance counts as a collision."""
     target_distance: Positive = 1.0
-    """Horizontal distance to a target that counts as a collision, m."""
+    """3-D distance to a target's true position that counts as a collision, m (3-D: the
+    camera must pass right over a target to detect it)."""
     speed_gain: Real = 0.03
     """r_speed = speed_gain × |v_xy| (m/s) when not flying back towards −x −y."""
     backward_penalty: Real = -0.1
@@ -423,6 +424,8 @@ class RewardConfig(_Model):
     """r_finish per target first detected, times its share of the total target value."""
     priority_gain: Real = 1.0
     """Scale of r_priority (approach to the UAV's value group's targets)."""
+    backward_speed_threshold: NonNegative = 0.1
+    """r_speed's backward test: both v_x and v_y below −threshold, m/s (ignores hover jitter)."""
 
 
 class EnvConfig(_Model):
@@ -434,6 +437,12 @@ class EnvConfig(_Model):
     """Whether a UAV that collides is removed (alive = False)."""
     end_on_loss: StrictBool = False
     """Whether losing any UAV ends the episode."""
+    body_rate_scale: Positive = 3.141592653589793
+    """Body rate that maps to 1 in the observation, rad/s."""
+    outside_cell_value: Real = -1.0
+    """Value of coverage-window cells that lie outside the arena (scouted = 1, not = 0)."""
+    obs_clip: Positive = 5.0
+    """Every observation and state value is clipped to ±obs_clip (the spaces' bounds)."""
 
     @field_validator("coverage_window")
     @classmethod

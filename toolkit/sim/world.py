@@ -141,9 +141,10 @@ class World:
         self.box_ids = tuple(box_ids)
         self.cylinder_ids = tuple(cylinder_ids)
         self.obstacles = [
-            ObstacleSpec(i, "box", tuple(r)) for i, r in zip(box_ids, boxes, strict=True)
+            ObstacleSpec(i, "box", tuple(map(float, r)))
+            for i, r in zip(box_ids, boxes, strict=True)
         ] + [
-            ObstacleSpec(i, "cylinder", tuple(r))
+            ObstacleSpec(i, "cylinder", tuple(map(float, r)))
             for i, r in zip(cylinder_ids, cylinders, strict=True)
         ]
         self.fcl_objects: list[fcl.CollisionObject] = []
@@ -212,8 +213,27 @@ class World:
     def segment_collides(self, p0: np.ndarray, p1: np.ndarray, radius: float) -> bool:
         """Whether a sphere of ``radius`` swept from ``p0`` to ``p1`` touches an obstacle.
 
-        The swept volume is an fcl capsule (a sphere when the segment is shorter than 1e-9 m).
-        Arena bounds are not checked here; use `inside_bounds`.
+        Decided from the exact signed distance where that suffices (an end within ``radius``
+        of an obstacle; or the midpoint farther than half the length plus ``radius`` from
+        every obstacle), otherwise by `capsule_collides`. Arena bounds are not checked here;
+        use `inside_bounds`.
+        """
+        if not self.fcl_objects:
+            return False
+        a = np.asarray(p0, dtype=np.float64)
+        b = np.asarray(p1, dtype=np.float64)
+        length = float(np.linalg.norm(b - a))
+        d = obstacle_distance(np.stack([a, b, 0.5 * (a + b)]), self.boxes, self.cylinders)
+        if d[0] < radius or d[1] < radius:
+            return True
+        if d[2] > 0.5 * length + radius:
+            return False
+        return self.capsule_collides(a, b, radius)
+
+    def capsule_collides(self, p0: np.ndarray, p1: np.ndarray, radius: float) -> bool:
+        """fcl test of the capsule (swept sphere) from ``p0`` to ``p1`` against the obstacles.
+
+        A segment shorter than 1e-9 m is tested as a sphere.
         """
         if not self.fcl_objects:
             return False

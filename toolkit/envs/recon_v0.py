@@ -1,0 +1,211 @@
+"""recon_v0: the paper's multi-UAV reconnaissance decision problem as a PettingZoo env.
+
+``parallel_env(scenario=..., seed=None, render_mode=None)`` returns a
+:class:`ReconParallelEnv`; ``env(...)`` its AEC form (``parallel_to_aec`` plus the
+standard out-of-bounds and order-enforcing wrappers); ``raw_env(...)`` the unwrapped AEC.
+The env adds no physics: each step maps actions to flight commands, runs one decision
+period of the shared :class:`~toolkit.sim.simulation.Simulation`, and reads its state.
+
+Agents
+    ``uav_0 … uav_{N-1}`` in the scenario's order.
+
+Observation
+    A flat float32 ``Box`` per agent (paper Eq. 22); layout and scaling in
+    :mod:`toolkit.envs.observation`. ``state()`` returns the global state
+    (``state_space``) for centralised mixers.
+
+Action
+    ``Discrete(9)`` per agent (paper Fig. 7): 0 hold, 1..8 = E, NE, N, NW, W, SW, S, SE at
+    cruise speed and cruise altitude (:mod:`toolkit.envs.actions`). A live agent missing
+    from the action dict holds.
+
+Reward
+    Per agent, paper Eqs. 26-32 (:mod:`toolkit.envs.reward`); ``infos[agent]`` holds every
+    unweighted term as ``r_<term>`` plus ``reward`` (the weighted sum) and
+    ``team_reward`` (sum over all UAVs alive at the start of the step).
+
+Episode end
+    * A UAV is *lost* when the simulation marks it no longer alive: it crashed (into an
+      obstacle or a teammate) or left the arena. The lost agent gets ``terminated = True``
+      on that step and leaves ``agents``; the others fly on.
+    * The episode *terminates* for every remaining agent when every target has been
+      detected, when no UAV is left, or, with ``env.end_on_loss``, on the step any UAV
+      is lost.
+    * Otherwise it is *truncated* for every remaining agent after ``timing.max_steps``
+      decision steps.
+
+Seeding
+    ``reset(seed=s)`` runs the episode with seed ``s`` and reseeds the env's seed stream
+    with ``s``; a later ``reset()`` without a seed draws the next episode seed from that
+    stream (:func:`next_seed`). The constructor's ``seed`` seeds the stream for a first
+    ``reset()`` without one.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from gymnasium import spaces
+from pettingzoo import ParallelEnv
+from pettingzoo.utils import parallel_to_aec, wrappers
+
+from toolkit.envs.actions import HOLD, N_ACTIONS, action_commands
+from toolkit.envs.observation import ObservationBuilder
+from toolkit.envs.reward import TERMS, RewardContext, compute_rewards, snapshot
+from toolkit.errors import ConfigError
+from toolkit.scenario import Scenario, load_scenario
+from toolkit.sim.simulation import BatchSimulation
+
+SEED_BOUND = 2**31 - 1
+"""Episode seeds drawn from a seed stream lie in ``[0, SEED_BOUND)``."""
+
+
+def next_seed(rng: np.random.Generator) -> int:
+    """Draw the next episode seed from a seed stream."""
+    return int(rng.integers(0, SEED_BOUND))
+
+
+def as_scenario(scenario: str | Path | Scenario) -> Scenario:
+    """Accept a scenario object or a path to a scenario file."""
+    if isinstance(scenario, Scenario):
+        return scenario
+    return load_scenario(scenario)
+
+
+def agent_names(n: int) -> list[str]:
+    """The agent ids ``uav_0 … uav_{n-1}``."""
+    return [f"uav_{i}" for i in range(n)]
+
+
+class ReconParallelEnv(ParallelEnv):
+    """The recon_v0 parallel environment (see the module docstring for the full contract)."""
+
+    metadata = {"name": "recon_v0", "render_modes": ["rgb_array"], "is_parallelizable": True}
+
+    def __init__(
+        self,
+        scenario: str | Path | Scenario = "scenarios/paper.yaml",
+        seed: int | None = None,
+        render_mode: str | None = None,
+    ) -> None:
+        self.scenario = as_scenario(scenario)
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise ConfigError("recon_v0", "render_mode",
+                              f"unknown mode {render_mode!r}; known: rgb_array or None")
+        self.render_mode = render_mode
+        sc = self.scenario
+        self.sim = BatchSimulation(sc, [0 if seed is None else int(seed)])
+        self.builder = ObservationBuilder(sc)
+        self.reward_ctx = RewardContext.from_scenario(sc, task=self.builder.task)
+        self.possible_agents = agent_names(sc.n_uavs)
+        self.agents: list[str] = []
+        self._index = {a: i for i, a in enumerate(self.possible_agents)}
+        clip = np.float32(sc.env.obs_clip)
+        obs_space = spaces.Box(-clip, clip, shape=(self.builder.obs_dim,), dtype=np.float32)
+        self.observation_spaces = {a: obs_space for a in self.possible_agents}
+        self.action_spaces = {a: spaces.Discrete(N_ACTIONS) for a in self.possible_agents}
+        self.state_space = spaces.Box(-clip, clip, shape=(self.builder.state_dim,),
+                                      dtype=np.float32)
+        self._seed_rng = np.random.default_rng(seed)
+        self._actions = np.zeros(sc.n_uavs, dtype=np.int64)
+        self.episode_seed: int | None = None
+
+    # ------------------------------------------------------------------ spaces
+    def observation_space(self, agent: str) -> spaces.Box:
+        """The (cached) observation space of ``agent``."""
+        return self.observation_spaces[agent]
+
+    def action_space(self, agent: str) -> spaces.Discrete:
+        """The (cached) action space of ``agent``."""
+        return self.action_spaces[agent]
+
+    # ------------------------------------------------------------------ episode
+    def reset(
+        self, seed: int | None = None, options: dict[str, Any] | None = None
+    ) -> tuple[dict[str, np.ndarray], dict[str, dict[str, Any]]]:
+        """Start an episode; returns observations and (empty) infos of every agent."""
+        if seed is not None:
+            self._seed_rng = np.random.default_rng(seed)
+            self.episode_seed = int(seed)
+        else:
+            self.episode_seed = next_seed(self._seed_rng)
+        self.sim.reset([self.episode_seed])
+        self.agents = list(self.possible_agents)
+        obs = self.builder.observe(self.sim)[0]
+        return ({a: obs[i] for i, a in enumerate(self.agents)},
+                {a: {} for a in self.agents})
+
+    def step(self, actions: dict[str, int]) -> tuple[
+        dict[str, np.ndarray], dict[str, float], dict[str, bool], dict[str, bool],
+        dict[str, dict[str, Any]],
+    ]:
+        """Fly one decision period; returns the PettingZoo parallel step tuple."""
+        if not self.agents:
+            raise RuntimeError("step() called on a finished episode; call reset() first")
+        sc = self.scenario
+        acts = self._actions
+        acts[:] = HOLD
+        for agent, a in actions.items():
+            if agent in self._index:
+                acts[self._index[agent]] = int(a)
+        prev = snapshot(self.sim)
+        self.sim.step(action_commands(acts[None], sc.uavs.cruise_speed, sc.uavs.cruise_altitude))
+        rewards, terms = compute_rewards(self.sim, prev, ctx=self.reward_ctx)
+        obs = self.builder.observe(self.sim)[0]
+        alive = self.sim.alive[0]
+        lost = prev.alive[0] & ~alive
+        all_found = bool(self.sim.detected[0].all())
+        end = all_found or not alive.any() or (sc.env.end_on_loss and bool(lost.any()))
+        trunc = (not end) and self.sim.step_count >= sc.timing.max_steps
+        team = float(rewards[0].sum())
+        out_obs, out_rew, out_term, out_trunc, out_info = {}, {}, {}, {}, {}
+        for agent in self.agents:
+            i = self._index[agent]
+            out_obs[agent] = obs[i]
+            out_rew[agent] = float(rewards[0, i])
+            out_term[agent] = bool(end or lost[i])
+            out_trunc[agent] = bool(trunc and not lost[i])
+            info = {f"r_{k}": float(terms[k][0, i]) for k in TERMS}
+            info["reward"] = out_rew[agent]
+            info["team_reward"] = team
+            out_info[agent] = info
+        self.agents = [a for a in self.agents if not (out_term[a] or out_trunc[a])]
+        return out_obs, out_rew, out_term, out_trunc, out_info
+
+    def state(self) -> np.ndarray:
+        """The global state vector (``state_space``)."""
+        return self.builder.state(self.sim)[0]
+
+    def render(self) -> np.ndarray | None:
+        """Top-down RGB image (``rgb_array`` mode) of coverage, obstacles, targets, UAVs."""
+        if self.render_mode is None:
+            return None
+        from toolkit.envs.render import top_down
+
+        return top_down(self.sim, 0)
+
+    def close(self) -> None:
+        """Nothing to release."""
+
+
+def parallel_env(
+    scenario: str | Path | Scenario = "scenarios/paper.yaml",
+    seed: int | None = None,
+    render_mode: str | None = None,
+) -> ReconParallelEnv:
+    """The recon_v0 parallel environment."""
+    return ReconParallelEnv(scenario=scenario, seed=seed, render_mode=render_mode)
+
+
+def raw_env(**kwargs: Any) -> Any:
+    """The recon_v0 AEC environment without wrappers (``parallel_to_aec``)."""
+    return parallel_to_aec(parallel_env(**kwargs))
+
+
+def env(**kwargs: Any) -> Any:
+    """The recon_v0 AEC environment with PettingZoo's standard wrappers."""
+    e = raw_env(**kwargs)
+    e = wrappers.AssertOutOfBoundsWrapper(e)
+    return wrappers.OrderEnforcingWrapper(e)

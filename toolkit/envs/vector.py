@@ -1,0 +1,205 @@
+"""ReconVectorEnv: B copies of recon_v0 stepped at once on one BatchSimulation (training).
+
+Same observation, action, reward and episode-end rules as
+:class:`toolkit.envs.recon_v0.ReconParallelEnv`, on arrays instead of agent dicts, so the
+learners can collect B·N transitions per call with no Python loop over copies or agents.
+
+Shapes: ``B = num_envs``, ``N`` UAVs, ``D = obs_dim``, ``S = state_dim``, ``A = 9``.
+
+``reset(seed=None) -> (obs (B,N,D) float32, state (B,S) float32, info)``
+    ``info``: ``avail_actions (B,N,A) bool``, ``alive (B,N) bool``, ``active (B,) bool``
+    (all True after a reset).
+
+``step(actions (B,N) int) -> (obs, state, rewards (B,N) float64, terminated (B,) bool,
+truncated (B,) bool, info)``
+    ``info`` holds (all arrays):
+
+    * ``avail_actions``, ``alive``, ``active``: masks for the *returned* ``obs``;
+    * ``next_obs (B,N,D)``, ``next_state (B,S)``, ``next_alive (B,N)``,
+      ``next_avail_actions (B,N,A)``: the observation each copy reached by this step,
+      before any reset: use these, not ``obs``, as the transition's next observation
+      (they equal ``obs`` except on a step that reset the copies);
+    * ``was_active (B,)``: which copies this step belongs to (a transition of a copy with
+      ``was_active`` False must be ignored);
+    * ``agent_done (B,N)``: the UAV was lost on this step (its own termination);
+    * ``r_<term> (B,N)`` for each term of :data:`toolkit.envs.reward.TERMS` (unweighted),
+      ``team_reward (B,)``;
+    * ``episode_return (B,)``, ``episode_length (B,)``: team return and length of each
+      copy's episode so far (final values on the step where it ends);
+    * ``reset (B,)``: the copies reset at the end of this step (all or none).
+
+Episodes run in lock-step, because the simulation's clock (and with it the targets'
+motion) is shared by its copies: every copy starts together. A copy whose episode ends
+(``terminated`` or ``truncated`` True on that step only) becomes inactive: its UAVs are
+sent the hold action, its rewards are 0, its ``obs`` stays frozen at its final
+observation and ``active`` is False, until every copy has ended. On the step the last copy
+ends, all copies are reset at once and that step returns the new episodes' first ``obs``,
+``state`` and masks (``info["next_obs"]`` keeps the final ones). Truncation at
+``timing.max_steps`` is simultaneous for all copies still running, so only terminations
+(all targets detected, or a loss with ``env.end_on_loss``) leave copies idle.
+
+Lost UAVs inside a running copy: observation all zeros, ``alive`` False, reward 0, and
+only the hold action available (``avail_actions[..., 0]``); the action sent for them is
+ignored.
+
+Seeding: copy ``b`` uses the seed stream of a single env seeded ``seed + b``: its first
+episode has seed ``seed + b`` and each later one draws
+:func:`toolkit.envs.recon_v0.next_seed` from ``np.random.default_rng(seed + b)``, so copy
+``b`` replays exactly the episodes of ``recon_v0.parallel_env`` reset with ``seed + b``
+and then reset without a seed (for the same actions).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+from gymnasium import spaces
+
+from toolkit.envs.actions import HOLD, N_ACTIONS, action_commands
+from toolkit.envs.observation import ObservationBuilder
+from toolkit.envs.recon_v0 import agent_names, as_scenario, next_seed
+from toolkit.envs.reward import TERMS, RewardContext, compute_rewards, snapshot
+from toolkit.errors import ConfigError
+from toolkit.scenario import Scenario
+from toolkit.sim.simulation import BatchSimulation
+
+Info = dict[str, np.ndarray]
+"""The info dict of :class:`ReconVectorEnv`: name → array."""
+
+
+class ReconVectorEnv:
+    """``num_envs`` lock-stepped copies of recon_v0 (see the module docstring)."""
+
+    def __init__(self, scenario: str | Path | Scenario, num_envs: int, seed: int = 0) -> None:
+        if int(num_envs) < 1:
+            raise ConfigError("ReconVectorEnv", "num_envs", f"must be >= 1, got {num_envs}")
+        self.scenario = as_scenario(scenario)
+        sc = self.scenario
+        self.num_envs = int(num_envs)
+        self.n_agents = sc.n_uavs
+        self.n_actions = N_ACTIONS
+        self.agents = agent_names(sc.n_uavs)
+        self.builder = ObservationBuilder(sc)
+        self.reward_ctx = RewardContext.from_scenario(sc, task=self.builder.task)
+        self.obs_dim = self.builder.obs_dim
+        self.state_dim = self.builder.state_dim
+        clip = np.float32(sc.env.obs_clip)
+        self.observation_space = spaces.Box(-clip, clip, shape=(self.obs_dim,),
+                                            dtype=np.float32)
+        self.state_space = spaces.Box(-clip, clip, shape=(self.state_dim,), dtype=np.float32)
+        self.action_space = spaces.Discrete(N_ACTIONS)
+        self.max_steps = sc.timing.max_steps
+        self._seed = int(seed)
+        self._streams = [np.random.default_rng(self._seed + b) for b in range(self.num_envs)]
+        self._first = True
+        self.sim = BatchSimulation(sc, [self._seed + b for b in range(self.num_envs)])
+        B, N = self.num_envs, self.n_agents
+        self.active = np.ones(B, dtype=np.bool_)
+        self._frozen_obs = np.zeros((B, N, self.obs_dim), dtype=np.float32)
+        self._frozen_state = np.zeros((B, self.state_dim), dtype=np.float32)
+        self._frozen_alive = np.zeros((B, N), dtype=np.bool_)
+        self._return = np.zeros(B)
+        self._length = np.zeros(B, dtype=np.int64)
+        self.episode_seeds = [self._seed + b for b in range(B)]
+
+    # ------------------------------------------------------------------ helpers
+    @staticmethod
+    def avail_from_alive(alive: np.ndarray) -> np.ndarray:
+        """Available actions (…, N, 9): all for a live UAV, only hold for a lost one."""
+        avail = np.repeat(alive[..., None], N_ACTIONS, axis=-1)
+        avail[..., HOLD] = True
+        return avail
+
+    def _begin(self, seeds: list[int]) -> tuple[np.ndarray, np.ndarray, Info]:
+        """Reset every copy with ``seeds`` and return the first observations."""
+        self.episode_seeds = seeds
+        self.sim.reset(seeds)
+        self.active[:] = True
+        self._return[:] = 0.0
+        self._length[:] = 0
+        obs = self.builder.observe(self.sim)
+        state = self.builder.state(self.sim)
+        alive = self.sim.alive.copy()
+        info = {"avail_actions": self.avail_from_alive(alive), "alive": alive,
+                "active": self.active.copy()}
+        return obs, state, info
+
+    def _next_seeds(self) -> list[int]:
+        """Each copy's next episode seed from its stream."""
+        return [next_seed(rng) for rng in self._streams]
+
+    # ------------------------------------------------------------------ API
+    def reset(self, seed: int | None = None) -> tuple[np.ndarray, np.ndarray, Info]:
+        """Reset every copy (reseeding the streams with ``seed`` when given)."""
+        if seed is not None:
+            self._seed = int(seed)
+            self._streams = [np.random.default_rng(self._seed + b)
+                             for b in range(self.num_envs)]
+            self._first = True
+        if self._first:
+            seeds = [self._seed + b for b in range(self.num_envs)]
+            self._first = False
+        else:
+            seeds = self._next_seeds()
+        return self._begin(seeds)
+
+    def step(self, actions: np.ndarray) -> tuple[
+        np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, Info
+    ]:
+        """Fly one decision period in every copy (see the module docstring)."""
+        sc = self.scenario
+        B, N = self.num_envs, self.n_agents
+        acts = np.asarray(actions, dtype=np.int64)
+        if acts.shape != (B, N):
+            raise ValueError(f"actions must have shape {(B, N)}, got {acts.shape}")
+        was_active = self.active.copy()
+        prev = snapshot(self.sim)
+        acts = np.where(was_active[:, None] & prev.alive, acts, HOLD)
+        self.sim.step(action_commands(acts, sc.uavs.cruise_speed, sc.uavs.cruise_altitude))
+        rewards, terms = compute_rewards(self.sim, prev, ctx=self.reward_ctx)
+        rewards = np.where(was_active[:, None], rewards, 0.0)
+        obs = self.builder.observe(self.sim)
+        state = self.builder.state(self.sim)
+        alive = self.sim.alive.copy()
+        lost = prev.alive & ~alive
+        end = self.sim.detected.all(axis=1) | ~alive.any(axis=1)
+        if sc.env.end_on_loss:
+            end |= lost.any(axis=1)
+        terminated = was_active & end
+        truncated = was_active & ~end & (self.sim.step_count >= self.max_steps)
+        finished = terminated | truncated
+        # frozen copies keep their final observation
+        idle = ~was_active
+        obs[idle] = self._frozen_obs[idle]
+        state[idle] = self._frozen_state[idle]
+        alive[idle] = self._frozen_alive[idle]
+        self._frozen_obs[finished] = obs[finished]
+        self._frozen_state[finished] = state[finished]
+        self._frozen_alive[finished] = alive[finished]
+        team = rewards.sum(axis=1)
+        self._return += team
+        self._length += was_active
+        self.active &= ~finished
+        avail = self.avail_from_alive(alive)
+        info: Info = {f"r_{k}": np.where(was_active[:, None], terms[k], 0.0) for k in TERMS}
+        info.update(
+            team_reward=team,
+            next_obs=obs,
+            next_state=state,
+            next_alive=alive,
+            next_avail_actions=avail,
+            was_active=was_active,
+            agent_done=lost & was_active[:, None],
+            episode_return=self._return.copy(),
+            episode_length=self._length.copy(),
+            reset=np.zeros(B, dtype=np.bool_),
+        )
+        if not self.active.any():
+            obs, state, first = self._begin(self._next_seeds())
+            alive, avail = first["alive"], first["avail_actions"]
+            info["reset"][:] = True
+        else:
+            obs, state = obs.copy(), state.copy()
+        info.update(avail_actions=avail, alive=alive, active=self.active.copy())
+        return obs, state, rewards, terminated, truncated, info

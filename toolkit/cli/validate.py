@@ -9,10 +9,13 @@ import typer
 __all__ = ["register", "validate"]
 
 
+def _count(n: int, word: str) -> str:
+    """``3 UAVs``, ``1 target``."""
+    return f"{n} {word}{'' if n == 1 else 's'}"
+
+
 def validate(
-    files: list[Path] = typer.Argument(
-        ..., metavar="FILE...", help="Scenario YAML files to check."
-    ),
+    files: list[Path] = typer.Argument(..., metavar="FILE", help="Scenario YAML files to check."),
 ) -> None:
     """Check scenario files; print one line per file, exit 2 if any is invalid."""
     from toolkit.errors import ScenarioError
@@ -26,10 +29,15 @@ def validate(
             typer.echo(f"error: {exc}", err=True)
             failed += 1
             continue
-        typer.echo(
-            f"ok  {path}  ({scenario.n_uavs} UAVs, {scenario.n_targets} targets, "
-            f"{scenario.n_obstacles} obstacles)"
+        counts = ", ".join(
+            _count(n, word)
+            for n, word in (
+                (scenario.n_uavs, "UAV"),
+                (scenario.n_targets, "target"),
+                (scenario.n_obstacles, "obstacle"),
+            )
         )
+        typer.echo(f"ok  {path}  ({counts})")
     if failed:
         raise typer.Exit(2)
 

@@ -42,20 +42,24 @@ def as_scenario(scenario: Scenario | str | Path) -> Scenario:
 
 
 def episode_over(sim: Simulation) -> bool:
-    """The episode's end rules: all targets found, step limit, every UAV lost, or
-    (with ``env.end_on_loss``) any UAV lost."""
-    from toolkit.envs.termination import episode_done
-
-    return bool(episode_done(sim))
+    """The end rules of ``recon_v0``: every target detected, no UAV left, with
+    ``env.end_on_loss`` any UAV lost, or ``timing.max_steps`` decision steps flown."""
+    scen = sim.scenario
+    alive = np.asarray(sim.alive, dtype=bool)
+    if bool(np.all(sim.detected)) or not alive.any():
+        return True
+    if scen.env.end_on_loss and not alive.all():
+        return True
+    return int(sim.step_count) >= scen.timing.max_steps
 
 
 class TeamReturn:
-    """Sums the env's shared reward over steps and UAVs (``compute_rewards``)."""
+    """Sums the env's shared reward (``compute_rewards``) over decision steps and UAVs."""
 
     def __init__(self, sim: Simulation) -> None:
-        from toolkit.envs.reward import RewardConfig, snapshot
+        from toolkit.envs.reward import RewardContext, snapshot
 
-        self._cfg = RewardConfig.from_scenario(sim.scenario)
+        self._ctx = RewardContext.from_scenario(sim.scenario)
         self._snapshot = snapshot
         self._prev = snapshot(sim)
         self.total = 0.0
@@ -64,7 +68,7 @@ class TeamReturn:
         """Add the rewards of the decision period that just ended."""
         from toolkit.envs.reward import compute_rewards
 
-        rewards, _ = compute_rewards(sim, self._prev, self._cfg)
+        rewards, _ = compute_rewards(sim, self._prev, ctx=self._ctx)
         self.total += float(np.sum(rewards))
         self._prev = self._snapshot(sim)
 

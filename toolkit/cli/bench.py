@@ -1,0 +1,159 @@
+"""``recon bench | compare | report | show``: run suites, compare methods, draw episodes."""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+from typing import Any
+
+import typer
+
+__all__ = ["register", "bench", "compare", "report", "show"]
+
+_WORKERS = typer.Option(1, "--workers", "-j", help="Episodes run at once (processes).")
+_BACKEND = typer.Option("local", "--backend", help="local (process pool) or ray.")
+_ADDRESS = typer.Option(None, "--address", help="Ray cluster address (default: start one).")
+_RESUME = typer.Option(False, "--resume", help="Keep finished episodes in DIR, run the rest.")
+_FIGURES = typer.Option(True, "--figures/--no-figures", help="Draw the report's figures.")
+
+
+class _Bar:
+    """A rich progress bar: episodes done / total, rate and time left."""
+
+    def __init__(self) -> None:
+        from rich.progress import (
+            BarColumn,
+            MofNCompleteColumn,
+            Progress,
+            TextColumn,
+            TimeElapsedColumn,
+            TimeRemainingColumn,
+        )
+
+        self.progress = Progress(
+            TextColumn("[bold]episodes"),
+            BarColumn(),
+            MofNCompleteColumn(),
+            TextColumn("{task.fields[rate]}"),
+            TimeElapsedColumn(),
+            TextColumn("left"),
+            TimeRemainingColumn(),
+            transient=False,
+        )
+        self.task: Any = None
+        self.start = time.perf_counter()
+        self.first: int | None = None
+
+    def __call__(self, done: int, total: int) -> None:
+        """Update the bar (called by the runner as episodes end)."""
+        if self.task is None:
+            self.first = done
+            self.task = self.progress.add_task("bench", total=total, completed=done, rate="")
+            return
+        elapsed = time.perf_counter() - self.start
+        rate = (done - (self.first or 0)) / elapsed if elapsed > 0 else 0.0
+        self.progress.update(self.task, completed=done, rate=f"{rate:.2f} ep/s")
+
+    def __enter__(self) -> _Bar:
+        self.progress.start()
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.progress.stop()
+
+
+def _run(suite: Any, out: Path, workers: int, backend: str, address: str | None,
+         resume: bool, figures: bool) -> None:
+    """Run a validated suite into ``out`` with a progress bar, then write the report."""
+    from toolkit.eval.benchmark import run_benchmark
+    from toolkit.eval.report import write_report
+
+    start = time.perf_counter()
+    with _Bar() as bar:
+        run = run_benchmark(suite, out, workers=workers, backend=backend, address=address,
+                            resume=resume, progress=bar)
+    wall = time.perf_counter() - start
+    path = write_report(out, figures=figures)
+    typer.echo(
+        f"{run.ran} episodes run, {run.skipped} already done, {wall:.1f} s; "
+        f"results: {out / 'results.csv'}; report: {path}"
+    )
+
+
+def bench(
+    suite: Path = typer.Option(..., "--suite", help="Suite file (scenarios/suites/*.yaml)."),
+    out: Path = typer.Option(..., "--out", help="Output directory (must be new or empty)."),
+    workers: int = _WORKERS,
+    backend: str = _BACKEND,
+    address: str | None = _ADDRESS,
+    resume: bool = _RESUME,
+    figures: bool = _FIGURES,
+) -> None:
+    """Run a suite: scenarios × methods × seeds into DIR/results.csv, then the report."""
+    from toolkit.eval.suite import load_suite
+
+    _run(load_suite(suite), out, workers, backend, address, resume, figures)
+
+
+def compare(
+    scenario: Path = typer.Option(..., "--scenario", help="Scenario file."),
+    methods: str = typer.Option(..., "--methods", help="Comma-separated specs: vdn=CKPT,sweep"),
+    seeds: int = typer.Option(10, "--seeds", help="Episodes per method (seeds 0..n-1)."),
+    out: Path = typer.Option(..., "--out", help="Output directory (must be new or empty)."),
+    workers: int = _WORKERS,
+    backend: str = _BACKEND,
+    address: str | None = _ADDRESS,
+    resume: bool = _RESUME,
+    figures: bool = _FIGURES,
+) -> None:
+    """Compare methods on one scenario (a one-scenario bench)."""
+    from toolkit.eval.suite import suite_from_dict
+
+    specs = [m.strip() for m in methods.split(",") if m.strip()]
+    data = {
+        "name": f"compare-{scenario.stem}",
+        "scenarios": [str(scenario)],
+        "methods": specs,
+        "seeds": seeds,
+    }
+    _run(suite_from_dict(data, "--methods"), out, workers, backend, address, resume, figures)
+
+
+def report(
+    run_dir: Path = typer.Argument(..., metavar="DIR", help="A bench/compare output directory."),
+    figures: bool = _FIGURES,
+) -> None:
+    """(Re)write DIR/report.md, DIR/summary.csv and DIR/figures/ from DIR/results.csv."""
+    from toolkit.eval.report import write_report
+
+    typer.echo(f"report: {write_report(run_dir, figures=figures)}")
+
+
+def show(
+    scenario: Path = typer.Option(..., "--scenario", help="Scenario file."),
+    method: str = typer.Option(..., "--method", help="Method spec: sweep, classical, vdn=CKPT."),
+    seed: int = typer.Option(0, "--seed", help="Episode seed."),
+    out: Path = typer.Option(..., "--out", help="Figure file (.png)."),
+) -> None:
+    """Run one episode and draw it (top view, 3-D, coverage, speed and rates)."""
+    from toolkit.eval.figures import show_episode
+    from toolkit.eval.harness import run_episode
+    from toolkit.methods import parse_spec
+
+    parse_spec(method, "--method")
+    result = run_episode(scenario, method, seed)
+    row = result.row
+    title = (
+        f"{row['scenario']} · {row['method']} · seed {seed}: coverage {row['coverage']:.3f}, "
+        f"{row['targets_detected']}/{row['targets_total']} targets, "
+        f"{row['collisions']} collisions"
+    )
+    typer.echo(f"figure: {show_episode(result.log, out, title)}")
+
+
+def register(app: typer.Typer) -> None:
+    """Add the ``bench``, ``compare``, ``report`` and ``show`` verbs to the CLI."""
+    app.command("bench")(bench)
+    app.command("compare")(compare)
+    app.command("report")(report)
+    app.command("show")(show)

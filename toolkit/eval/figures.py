@@ -1,0 +1,281 @@
+"""Report figures (matplotlib, Agg backend): trajectories, rates, coverage, curves, metrics.
+
+Episode figures read the kept logs ``DIR/logs/SCENARIO__METHOD__seedS.npz``; metric charts
+read the summary table; learning curves read ``DIR/train/METHOD/SCENARIO/curve.csv``.
+Files go to ``DIR/figures/``; paths are returned relative to ``DIR`` for the markdown.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import defaultdict
+from pathlib import Path
+from typing import Any
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
+from matplotlib.patches import Circle, Polygon, Rectangle  # noqa: E402
+
+from toolkit.eval.metrics import DIRECTIONS, popcount  # noqa: E402
+from toolkit.sim.log import EpisodeLog  # noqa: E402
+
+#: Pixels per inch of saved figures.
+DPI = 110
+
+_COLOURS = plt.get_cmap("tab10").colors
+
+
+def _box_corners(row: np.ndarray) -> np.ndarray:
+    """The four ground corners (4,2) of a box row ``cx, cy, cz, hx, hy, hz, yaw, _``."""
+    cx, cy, _, hx, hy, _, yaw = row[:7]
+    c, s = math.cos(yaw), math.sin(yaw)
+    local = np.array([[-hx, -hy], [hx, -hy], [hx, hy], [-hx, hy]])
+    return local @ np.array([[c, s], [-s, c]]) + np.array([cx, cy])
+
+
+def draw_top_view(ax: Any, log: EpisodeLog, title: str = "") -> None:
+    """Top view (paper Fig. 11): arena, obstacles, threat zones, targets, reports, paths."""
+    (x0, x1), (y0, y1) = log.bounds[0], log.bounds[1]
+    ax.add_patch(Rectangle((x0, y0), x1 - x0, y1 - y0, fill=False, ec="black", lw=1))
+    for row in np.asarray(log.boxes).reshape(-1, 8):
+        ax.add_patch(Polygon(_box_corners(row), closed=True, fc="0.55", ec="0.3"))
+    for row in np.asarray(log.cylinders).reshape(-1, 5):
+        ax.add_patch(Circle((row[0], row[1]), row[2], fc="0.55", ec="0.3"))
+    final_targets = log.target_pos[-1]
+    for j in range(log.n_targets):
+        tx, ty = final_targets[j, 0], final_targets[j, 1]
+        if log.threat_radius[j] > 0:
+            ax.add_patch(
+                Circle((tx, ty), log.threat_radius[j], fc=(1, 0, 0, 0.08), ec="red", ls="--")
+            )
+        high = bool(log.target_high[j])
+        found = bool(np.isfinite(log.detect_time[j]))
+        ax.plot(
+            tx, ty, marker="*" if high else "^", ms=14 if high else 10,
+            mfc="red" if high else "orange", mec="black" if found else "none", ls="none",
+        )
+        ax.plot(*log.reports[j, :2], marker="x", color="purple", ms=7, ls="none")
+        if log.target_pos.shape[0] > 1 and np.ptp(log.target_pos[:, j, :2], axis=0).max() > 0:
+            ax.plot(log.target_pos[:, j, 0], log.target_pos[:, j, 1], color="red", lw=0.8, ls=":")
+    for i in range(log.n_uavs):
+        colour = _COLOURS[i % len(_COLOURS)]
+        path = log.pos[:, i, :2]
+        ax.plot(path[:, 0], path[:, 1], color=colour, lw=1.2, label=f"UAV{i + 1}")
+        ax.plot(*path[0], marker="o", color=colour, ms=5)
+        ax.plot(*path[-1], marker="X" if not log.alive[-1, i] else "s", color=colour, ms=6)
+    ax.set_xlim(x0 - 1, x1 + 1)
+    ax.set_ylim(y0 - 1, y1 + 1)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x east (m)")
+    ax.set_ylabel("y north (m)")
+    ax.set_title(title, fontsize=9)
+
+
+def draw_3d(ax: Any, log: EpisodeLog, title: str = "") -> None:
+    """3-D trajectories with obstacle outlines and targets."""
+    for row in np.asarray(log.boxes).reshape(-1, 8):
+        corners = _box_corners(row)
+        z_lo, z_hi = row[2] - row[5], row[2] + row[5]
+        ring = np.vstack([corners, corners[:1]])
+        for z in (z_lo, z_hi):
+            ax.plot(ring[:, 0], ring[:, 1], z, color="0.4", lw=0.7)
+        for cx, cy in corners:
+            ax.plot([cx, cx], [cy, cy], [z_lo, z_hi], color="0.4", lw=0.7)
+    theta = np.linspace(0, 2 * np.pi, 40)
+    for row in np.asarray(log.cylinders).reshape(-1, 5):
+        xs, ys = row[0] + row[2] * np.cos(theta), row[1] + row[2] * np.sin(theta)
+        for z in (row[3], row[4]):
+            ax.plot(xs, ys, np.full_like(xs, z), color="0.4", lw=0.7)
+    tp = log.target_pos[-1]
+    ax.scatter(tp[:, 0], tp[:, 1], tp[:, 2], c=["red" if h else "orange" for h in log.target_high],
+               marker="*", s=60)
+    for i in range(log.n_uavs):
+        p = log.pos[:, i]
+        ax.plot(p[:, 0], p[:, 1], p[:, 2], color=_COLOURS[i % len(_COLOURS)], lw=1.0)
+    ax.set_xlim(*log.bounds[0])
+    ax.set_ylim(*log.bounds[1])
+    ax.set_zlim(*log.bounds[2])
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.set_zlabel("z (m)")
+    ax.set_title(title, fontsize=9)
+
+
+def draw_rates(axes: Any, log: EpisodeLog, title: str = "") -> None:
+    """Speed, angular rate and roll/pitch over time per UAV (paper Fig. 12), on 3 axes."""
+    speed = np.linalg.norm(log.vel, axis=-1)
+    rate = np.linalg.norm(log.omega, axis=-1)
+    for i in range(log.n_uavs):
+        c = _COLOURS[i % len(_COLOURS)]
+        axes[0].plot(log.t, speed[:, i], color=c, lw=0.9, label=f"UAV{i + 1}")
+        axes[1].plot(log.t, rate[:, i], color=c, lw=0.9)
+        axes[2].plot(log.t, np.degrees(log.euler[:, i, 0]), color=c, lw=0.8)
+        axes[2].plot(log.t, np.degrees(log.euler[:, i, 1]), color=c, lw=0.8, ls="--")
+    axes[0].set_ylabel("speed (m/s)")
+    axes[1].set_ylabel("|ω| (rad/s)")
+    axes[2].set_ylabel("roll — / pitch -- (°)")
+    axes[2].set_xlabel("t (s)")
+    axes[0].set_title(title, fontsize=9)
+    if log.n_uavs <= 6:
+        axes[0].legend(fontsize=7, loc="upper right")
+
+
+def draw_coverage(ax: Any, log: EpisodeLog, title: str = "") -> None:
+    """Coverage map: how many distinct UAVs saw each cell (0 = never)."""
+    counts = popcount(log.coverage_bits)
+    ox, oy = log.grid_origin
+    gx, gy = log.grid_shape
+    cell = log.grid_cell
+    vmax = max(2, log.n_uavs)
+    im = ax.imshow(
+        counts.T, origin="lower", extent=(ox, ox + gx * cell, oy, oy + gy * cell),
+        cmap="viridis", vmin=0, vmax=vmax, interpolation="nearest",
+    )
+    ax.set_aspect("equal")
+    ax.set_title(title, fontsize=9)
+    plt.colorbar(im, ax=ax, fraction=0.046, label="UAVs that saw the cell")
+
+
+def _save(fig: Any, run: Path, name: str) -> str:
+    """Save a figure under ``run/figures`` and return its path relative to ``run``."""
+    (run / "figures").mkdir(parents=True, exist_ok=True)
+    rel = f"figures/{name}"
+    fig.savefig(run / rel, dpi=DPI, bbox_inches="tight")
+    plt.close(fig)
+    return rel
+
+
+def _grid(n: int, width: float = 4.2, height: float = 4.0, **kw: Any) -> tuple[Any, np.ndarray]:
+    """A row of ``n`` panels (wrapped at 4 per row)."""
+    cols = min(n, 4)
+    rows = math.ceil(n / cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(width * cols, height * rows), squeeze=False, **kw)
+    for ax in axes.flat[n:]:
+        ax.set_visible(False)
+    return fig, axes.flat[:n]
+
+
+def episode_figures(run: Path, scenario: str, logs: dict[str, EpisodeLog]) -> dict[str, list[str]]:
+    """Top view, 3-D, rates and coverage figures of one scenario, one panel per method."""
+    out: dict[str, list[str]] = {}
+    methods = list(logs)
+    titles = {m: f"{m} (seed {logs[m].seed})" for m in methods}
+    fig, axes = _grid(len(methods))
+    for ax, m in zip(axes, methods, strict=True):
+        draw_top_view(ax, logs[m], titles[m])
+    axes[0].legend(fontsize=7, loc="lower right")
+    out["Trajectories, top view"] = [_save(fig, run, f"{scenario}_top.png")]
+
+    fig, axes = _grid(len(methods), subplot_kw={"projection": "3d"})
+    for ax, m in zip(axes, methods, strict=True):
+        draw_3d(ax, logs[m], titles[m])
+    out["Trajectories, 3-D"] = [_save(fig, run, f"{scenario}_3d.png")]
+
+    fig, axes = plt.subplots(3, len(methods), figsize=(4.5 * len(methods), 7), squeeze=False,
+                             sharex="col")
+    for k, m in enumerate(methods):
+        draw_rates(axes[:, k], logs[m], titles[m])
+    out["Speed, angular rate and attitude"] = [_save(fig, run, f"{scenario}_rates.png")]
+
+    fig, axes = _grid(len(methods))
+    for ax, m in zip(axes, methods, strict=True):
+        draw_coverage(ax, logs[m], titles[m])
+    out["Coverage maps"] = [_save(fig, run, f"{scenario}_coverage.png")]
+    return out
+
+
+def learning_curve_figure(run: Path, label: str, scenario: str, curve: Path) -> str | None:
+    """Team return per training episode (paper Fig. 10) with a moving average."""
+    data = pd.read_csv(curve)
+    if data.empty or "episode" not in data or "team_return" not in data:
+        return None
+    fig, ax = plt.subplots(figsize=(6, 3.5))
+    ax.plot(data["episode"], data["team_return"], color="0.7", lw=0.8, label="episode")
+    window = max(1, len(data) // 10)
+    smooth = data["team_return"].rolling(window, min_periods=1).mean()
+    ax.plot(data["episode"], smooth, color="C0", lw=1.6, label=f"mean of {window}")
+    ax.set_xlabel("training episode")
+    ax.set_ylabel("team return")
+    ax.set_title(f"{label} on {scenario}", fontsize=9)
+    ax.legend(fontsize=8)
+    return _save(fig, run, f"learning_{label}_{scenario}.png")
+
+
+def metric_figure(run: Path, summary: pd.DataFrame, metric: str) -> str:
+    """Grouped bars, one group per scenario, one bar per method, with the 95 % intervals."""
+    part = summary[(summary["metric"] == metric) & (summary["scenario"] != "ALL")]
+    scenarios = list(dict.fromkeys(part["scenario"]))
+    methods = list(dict.fromkeys(part["method"]))
+    width = 0.8 / max(1, len(methods))
+    fig, ax = plt.subplots(figsize=(max(5.0, 1.2 * len(scenarios) + 2), 3.4))
+    x = np.arange(len(scenarios))
+    for k, m in enumerate(methods):
+        rows = part[part["method"] == m].set_index("scenario").reindex(scenarios)
+        mean = rows["mean"].to_numpy(dtype=float)
+        lo, hi = rows["ci_low"].to_numpy(float), rows["ci_high"].to_numpy(float)
+        err = np.clip(np.vstack([mean - lo, hi - mean]), 0.0, None)
+        ax.bar(x + (k - (len(methods) - 1) / 2) * width, np.nan_to_num(mean), width,
+               yerr=np.nan_to_num(err), capsize=2, label=m, color=_COLOURS[k % len(_COLOURS)])
+    ax.set_xticks(x, scenarios, rotation=20, ha="right", fontsize=8)
+    better = {"higher": " (higher is better)", "lower": " (lower is better)"}.get(
+        DIRECTIONS[metric], ""
+    )
+    ax.set_title(metric + better, fontsize=9)
+    ax.legend(fontsize=7, ncols=min(len(methods), 4))
+    return _save(fig, run, f"metric_{metric}.png")
+
+
+def kept_logs(run: Path) -> dict[str, dict[str, EpisodeLog]]:
+    """The kept logs of a run, ``[scenario][method]``, lowest seed of each pair."""
+    found: dict[str, dict[str, tuple[int, Path]]] = defaultdict(dict)
+    for path in sorted((run / "logs").glob("*__*__seed*.npz")):
+        scenario, method, seed = path.stem.split("__")
+        s = int(seed.removeprefix("seed"))
+        if method not in found[scenario] or s < found[scenario][method][0]:
+            found[scenario][method] = (s, path)
+    return {
+        sc: {m: EpisodeLog.load(p) for m, (_, p) in by.items()} for sc, by in found.items()
+    }
+
+
+def draw_all(run: Path, df: pd.DataFrame, summary: pd.DataFrame) -> dict[str, dict[str, list[str]]]:
+    """Every figure of a report; returns ``[scenario or ALL][title] -> paths``."""
+    from toolkit.eval.report import ALL, METRICS, method_order
+
+    out: dict[str, dict[str, list[str]]] = defaultdict(dict)
+    order = method_order(df)
+    for scenario, by_method in kept_logs(run).items():
+        logs = {m: by_method[m] for m in order if m in by_method}
+        out[scenario].update(episode_figures(run, scenario, logs))
+    curves = sorted((run / "train").glob("*/*/curve.csv")) if (run / "train").is_dir() else []
+    for curve in curves:
+        label, scenario = curve.parent.parent.name, curve.parent.name
+        rel = learning_curve_figure(run, label, scenario, curve)
+        if rel:
+            out[scenario].setdefault("Learning curves", []).append(rel)
+    charts = [metric_figure(run, summary, m) for m in METRICS if DIRECTIONS[m] != "none"]
+    out[ALL]["Metric comparison (mean and 95 % interval per scenario)"] = charts
+    return dict(out)
+
+
+def show_episode(log: EpisodeLog, out: str | Path, title: str = "") -> Path:
+    """One episode on one page: top view, 3-D, coverage and speed/rates."""
+    fig = plt.figure(figsize=(13, 9))
+    draw_top_view(fig.add_subplot(2, 3, 1), log, "top view")
+    draw_3d(fig.add_subplot(2, 3, 2, projection="3d"), log, "3-D")
+    draw_coverage(fig.add_subplot(2, 3, 3), log, "coverage")
+    rate_axes = [fig.add_subplot(2, 3, k) for k in (4, 5, 6)]
+    draw_rates(rate_axes, log)
+    for ax in rate_axes:
+        ax.set_xlabel("t (s)")
+    fig.suptitle(title or f"{log.scenario_name}, seed {log.seed}")
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=DPI, bbox_inches="tight")
+    plt.close(fig)
+    return out

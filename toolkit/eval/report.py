@@ -1,0 +1,269 @@
+"""Reports from a benchmark directory: ``report.md``, ``summary.csv`` and ``figures/``.
+
+The only place that formats. For every scenario and every scored metric, each method gets
+its mean over seeds and a 95 % percentile-bootstrap interval of that mean (seeded, so the
+report is reproducible); the best method per metric is in bold, by the metric's direction
+(:data:`toolkit.eval.metrics.DIRECTIONS`). The overall table pools all episodes of a
+method (every scenario has the same seeds, so each counts alike). A metric defined only for
+some episodes (e.g. ``time_to_all_detected_s``) is averaged over those, and its cell says
+how many ``(k/n)``.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import zlib
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import yaml
+
+from toolkit.errors import ConfigError
+from toolkit.eval.metrics import COLUMNS, DIRECTIONS
+from toolkit.eval.results import read_results
+
+
+@dataclass(frozen=True)
+class ReportConfig:
+    """Options of the statistics in a report."""
+
+    n_boot: int = 2000
+    """Bootstrap resamples per interval."""
+    level: float = 0.95
+    """Confidence level of the intervals."""
+    seed: int = 0
+    """Seed of the bootstrap resampling (each cell derives its own stream from it)."""
+
+
+#: Metrics shown in the tables, in order (constant scenario counts are left out).
+METRICS: tuple[str, ...] = tuple(
+    c for c in COLUMNS[3:] if c not in ("targets_total", "high_total", "low_total")
+)
+
+#: Metrics of the overall table.
+OVERALL: tuple[str, ...] = (
+    "success",
+    "coverage",
+    "redundant_coverage",
+    "value_detected",
+    "targets_detected",
+    "time_to_first_detection_s",
+    "time_to_all_detected_s",
+    "energy_J",
+    "path_length_m",
+    "collisions",
+    "out_of_bounds",
+    "min_separation_m",
+    "threat_exposure_s",
+    "team_return",
+    "decision_ms_mean",
+)
+
+_ARROW = {"higher": "↑", "lower": "↓", "none": ""}
+
+ALL = "ALL"
+
+
+def bootstrap_ci(
+    values: np.ndarray, rng: np.random.Generator, n_boot: int, level: float
+) -> tuple[float, float]:
+    """Percentile-bootstrap interval of the mean of ``values`` (NaN-free, non-empty)."""
+    n = values.size
+    if n == 1 or np.all(values == values[0]):
+        return float(values[0]), float(values[0])
+    idx = rng.integers(0, n, size=(n_boot, n))
+    means = values[idx].mean(axis=1)
+    alpha = (1.0 - level) / 2.0
+    lo, hi = np.quantile(means, [alpha, 1.0 - alpha])
+    return float(lo), float(hi)
+
+
+def _cell_rng(seed: int, *names: str) -> np.random.Generator:
+    """A generator for one table cell, independent of which other cells exist."""
+    return np.random.default_rng([seed, zlib.crc32("|".join(names).encode())])
+
+
+def summarize(df: pd.DataFrame, cfg: ReportConfig | None = None) -> pd.DataFrame:
+    """One row per (scenario or ``ALL``, method, metric): n, k, mean, interval, best."""
+    cfg = cfg or ReportConfig()
+    records = []
+    groups = [(s, df[df["scenario"] == s]) for s in sorted(df["scenario"].unique())]
+    groups.append((ALL, df))
+    methods = method_order(df)
+    for scenario, part in groups:
+        for method in methods:
+            rows = part[part["method"] == method]
+            for metric in METRICS:
+                raw = rows[metric].to_numpy(dtype=np.float64)
+                vals = raw[~np.isnan(raw)]
+                mean = lo = hi = math.nan
+                if vals.size:
+                    mean = float(vals.mean())
+                    rng = _cell_rng(cfg.seed, scenario, method, metric)
+                    lo, hi = bootstrap_ci(vals, rng, cfg.n_boot, cfg.level)
+                records.append(
+                    {
+                        "scenario": scenario,
+                        "method": method,
+                        "metric": metric,
+                        "direction": DIRECTIONS[metric],
+                        "n": int(raw.size),
+                        "k": int(vals.size),
+                        "mean": mean,
+                        "ci_low": lo,
+                        "ci_high": hi,
+                    }
+                )
+    out = pd.DataFrame.from_records(records)
+    out["best"] = _best_flags(out)
+    return out
+
+
+def _best_flags(summary: pd.DataFrame) -> np.ndarray:
+    """True where a method has the best mean of its (scenario, metric) among >= 2 methods."""
+    best = np.zeros(len(summary), dtype=bool)
+    for (_, metric), part in summary.groupby(["scenario", "metric"], sort=False):
+        direction = DIRECTIONS[metric]
+        means = part["mean"].to_numpy(dtype=np.float64)
+        ok = ~np.isnan(means)
+        if direction == "none" or ok.sum() < 2:
+            continue
+        target = np.nanmax(means) if direction == "higher" else np.nanmin(means)
+        if np.all(means[ok] == target):
+            continue  # every method ties: nothing to mark
+        hit = ok & np.isclose(means, target, rtol=1e-12, atol=0.0)
+        best[part.index.to_numpy()[hit]] = True
+    return best
+
+
+def method_order(df: pd.DataFrame) -> list[str]:
+    """Methods in the order they first appear in the results."""
+    return list(dict.fromkeys(df["method"].tolist()))
+
+
+def _num(v: float) -> str:
+    """A number at a precision that suits its size."""
+    if math.isnan(v):
+        return "—"
+    a = abs(v)
+    if a >= 100:
+        return f"{v:.1f}"
+    if a >= 1:
+        return f"{v:.2f}"
+    return f"{v:.3f}"
+
+
+def _cell(rec: pd.Series) -> str:
+    """``mean [lo, hi]`` with a ``(k/n)`` note when some episodes have no value."""
+    if rec["k"] == 0:
+        return "—"
+    text = f"{_num(rec['mean'])} [{_num(rec['ci_low'])}, {_num(rec['ci_high'])}]"
+    if rec["k"] < rec["n"]:
+        text += f" ({rec['k']}/{rec['n']})"
+    return f"**{text}**" if rec["best"] else text
+
+
+def metric_table(summary: pd.DataFrame, scenario: str, metrics: tuple[str, ...]) -> str:
+    """A markdown table: one row per metric, one column per method."""
+    part = summary[summary["scenario"] == scenario]
+    methods = list(dict.fromkeys(part["method"].tolist()))
+    lines = [
+        "| metric | better | " + " | ".join(methods) + " |",
+        "|---|:-:|" + "---|" * len(methods),
+    ]
+    for metric in metrics:
+        rows = part[part["metric"] == metric].set_index("method")
+        cells = [_cell(rows.loc[m]) for m in methods]
+        lines.append(f"| {metric} | {_ARROW[DIRECTIONS[metric]]} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def _figure_block(title: str, paths: list[str]) -> list[str]:
+    """Markdown lines embedding figures by relative path."""
+    if not paths:
+        return []
+    lines = [f"**{title}**", ""]
+    lines += [f"![{Path(p).stem}]({p})" for p in paths]
+    return lines + [""]
+
+
+def render_markdown(
+    df: pd.DataFrame,
+    summary: pd.DataFrame,
+    *,
+    suite: dict | None = None,
+    figures: dict[str, dict[str, list[str]]] | None = None,
+    cfg: ReportConfig | None = None,
+) -> str:
+    """The whole ``report.md`` text; ``figures[scenario or ALL][title]`` lists figure paths."""
+    cfg = cfg or ReportConfig()
+    figures = figures or {}
+    suite = suite or {}
+    scenarios = sorted(df["scenario"].unique())
+    methods = method_order(df)
+    seeds = sorted(df["seed"].unique())
+    name = suite.get("name", "benchmark")
+    out = [f"# Benchmark report: {name}", ""]
+    if suite.get("description"):
+        out += [str(suite["description"]).strip(), ""]
+    out += [
+        f"{len(scenarios)} scenarios × {len(methods)} methods × {len(seeds)} seeds = "
+        f"{len(df)} episodes. Methods: {', '.join(methods)}. Seeds: "
+        f"{', '.join(str(s) for s in seeds)}.",
+        "",
+        f"Each cell: mean over seeds [{cfg.level:.0%} percentile-bootstrap interval of the "
+        f"mean, {cfg.n_boot} resamples, seed {cfg.seed}]. **Bold**: the best method for that "
+        "metric (↑ higher is better, ↓ lower is better; rows without an arrow are "
+        "descriptive). `(k/n)`: the metric exists for k of n episodes only (e.g. time to "
+        "all detected). Metric definitions: `toolkit/eval/metrics.py`.",
+        "",
+        "## Overall (all scenarios pooled)",
+        "",
+        metric_table(summary, ALL, OVERALL),
+        "",
+    ]
+    for title, paths in figures.get(ALL, {}).items():
+        out += _figure_block(title, paths)
+    for scenario in scenarios:
+        out += [f"## Scenario: {scenario}", "", metric_table(summary, scenario, METRICS), ""]
+        for title, paths in figures.get(scenario, {}).items():
+            out += _figure_block(title, paths)
+    return "\n".join(out).rstrip() + "\n"
+
+
+def load_frame(path: str | os.PathLike[str]) -> pd.DataFrame:
+    """``results.csv`` as a DataFrame (raises ConfigError when missing or empty)."""
+    rows = read_results(path)
+    if not rows:
+        raise ConfigError(str(path), "<file>", "no results to report")
+    return pd.DataFrame.from_records(rows)
+
+
+def write_report(
+    run_dir: str | os.PathLike[str],
+    *,
+    figures: bool = True,
+    cfg: ReportConfig | None = None,
+) -> Path:
+    """Write ``report.md``, ``summary.csv`` (and ``figures/``) for a benchmark directory."""
+    run = Path(run_dir)
+    if not run.is_dir():
+        raise ConfigError(str(run), "DIR", "no such benchmark directory")
+    df = load_frame(run / "results.csv")
+    cfg = cfg or ReportConfig()
+    summary = summarize(df, cfg)
+    summary.to_csv(run / "summary.csv", index=False, float_format="%.6g")
+    suite_path = run / "suite.resolved.yaml"
+    suite = yaml.safe_load(suite_path.read_text()) if suite_path.is_file() else {}
+    figs: dict[str, dict[str, list[str]]] = {}
+    if figures:
+        from toolkit.eval.figures import draw_all
+
+        figs = draw_all(run, df, summary)
+    text = render_markdown(df, summary, suite=suite, figures=figs, cfg=cfg)
+    path = run / "report.md"
+    path.write_text(text)
+    return path

@@ -1,0 +1,349 @@
+"""OMPL 3-D path planning for one UAV among the world's obstacles and threat zones.
+
+Planning happens in a ``RealVectorStateSpace(3)`` bounded by the arena (minus a wall
+margin) horizontally and by an altitude band around the cruise altitude vertically.
+
+Validity (both checked with python-fcl on the world inflated by the UAV's collision radius
+plus `PlannerConfig.margin`):
+
+* a state is valid when the inflated obstacles do not contain it and it lies outside every
+  keep-out disc;
+* a motion is valid when the segment does not touch an inflated obstacle (fcl capsule of
+  negligible radius, so the whole segment is checked, not samples of it) and keeps clear of
+  every keep-out disc (analytic segment-to-centre distance).
+
+Threat zones are **keep-out cylinders**: the pipeline passes the threat discs of every
+target other than the one being flown to (the destination's own zone must be entered to
+see it). A zone that contains the start or goal is dropped for that query.
+
+After the planner, OMPL's `PathSimplifier` shortens the path (vertex reduction and
+shortcutting); `baselines.reference` turns it into a time-parameterised reference.
+
+OMPL objects are created and freed inside `plan_path`, so nanobind never finds live
+instances at interpreter exit (it would print "leaked" warnings), and OMPL's own log is
+switched off when this module is imported.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+from typing import Literal
+
+import fcl
+import numpy as np
+from ompl import base as ob
+from ompl import geometric as og
+from ompl import util as ou
+
+from toolkit.errors import PlanningError
+from toolkit.sim.world import World
+
+ou.setLogLevel(ou.LOG_NONE)
+ou.noOutputHandler()
+
+PlannerName = Literal["rrtstar", "informed_rrtstar", "bitstar", "rrtconnect"]
+
+_PLANNERS = {
+    "rrtstar": og.RRTstar,
+    "informed_rrtstar": og.InformedRRTstar,
+    "bitstar": og.BITstar,
+    "rrtconnect": og.RRTConnect,
+}
+
+#: Radius (m) of the fcl capsule that stands for a segment (fcl needs a positive radius).
+_SEGMENT_RADIUS = 1e-4
+
+
+@dataclass(frozen=True)
+class PlannerConfig:
+    """Settings of one OMPL query; every field has a default."""
+
+    planner: PlannerName = "bitstar"
+    """OMPL planner: rrtstar, informed_rrtstar, bitstar or rrtconnect."""
+    check_budget: int = 1000
+    """Validity checks (states plus motions) the planner may spend; counting work instead
+    of wall time makes a seed fix the path whatever the machine's load."""
+    time_limit_s: float = 0.5
+    """Wall-clock cap per attempt, s (a safety net; when it bites, determinism is lost)."""
+    margin: float = 0.3
+    """Clearance added to the UAV's collision radius when inflating obstacles, m."""
+    wall_margin: float = 0.5
+    """Horizontal distance kept from the arena walls, m."""
+    altitude_band: float = 0.5
+    """Half-height of the allowed altitude band around the cruise altitude, m."""
+    threat_margin: float = 0.3
+    """Clearance added to every keep-out threat radius, m."""
+    retries: int = 2
+    """Extra attempts (with the next seeds) when the first one finds no exact path."""
+
+
+@dataclass(frozen=True)
+class PlannedPath:
+    """A collision-free polyline and how it was found."""
+
+    points: np.ndarray
+    """Waypoints (K, 3), m, from start to goal."""
+    length: float
+    """Polyline length, m."""
+    planner: str
+    """Planner that found it."""
+    solve_s: float
+    """Wall time of planning plus simplification, s."""
+
+
+@dataclass
+class PlanningSpace:
+    """The free space of one UAV: inflated world, keep-out discs, bounds and altitude band."""
+
+    world: World
+    """World already inflated by collision radius plus margin."""
+    bounds: np.ndarray
+    """(3, 2) planning bounds (arena minus wall margin, altitude band)."""
+    keepouts: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
+    """(Kd, 3) keep-out discs ``cx, cy, radius`` (radius already includes the margin)."""
+
+    @classmethod
+    def build(
+        cls,
+        world: World,
+        collision_radius: float,
+        altitude: float,
+        cfg: PlannerConfig,
+        threat_discs: np.ndarray | None = None,
+    ) -> PlanningSpace:
+        """Inflate ``world`` and bound the space around ``altitude`` (m)."""
+        inflated = world.inflated(collision_radius + cfg.margin)
+        b = np.array(world.bounds, dtype=float)
+        b[:2, 0] += cfg.wall_margin
+        b[:2, 1] -= cfg.wall_margin
+        lo = max(altitude - cfg.altitude_band, b[2, 0] + collision_radius)
+        hi = min(altitude + cfg.altitude_band, b[2, 1] - collision_radius)
+        b[2] = [lo, hi]
+        discs = np.zeros((0, 3)) if threat_discs is None else np.array(threat_discs, float)
+        discs = discs.reshape(-1, 3)
+        discs = discs[discs[:, 2] > 0.0].copy()
+        discs[:, 2] += cfg.threat_margin
+        return cls(world=inflated, bounds=b, keepouts=discs)
+
+    def without_discs_containing(self, *points: np.ndarray) -> PlanningSpace:
+        """The same space minus keep-out discs that contain any of ``points``."""
+        keep = np.ones(len(self.keepouts), dtype=bool)
+        for p in points:
+            d = np.hypot(self.keepouts[:, 0] - p[0], self.keepouts[:, 1] - p[1])
+            keep &= d > self.keepouts[:, 2]
+        return PlanningSpace(self.world, self.bounds, self.keepouts[keep])
+
+    def point_valid(self, p: np.ndarray) -> bool:
+        """Whether the point lies in bounds, outside inflated obstacles and keep-outs."""
+        b = self.bounds
+        for k in range(3):
+            if p[k] < b[k, 0] - 1e-9 or p[k] > b[k, 1] + 1e-9:
+                return False
+        for cx, cy, r in self.keepouts:
+            if (p[0] - cx) ** 2 + (p[1] - cy) ** 2 <= r * r:
+                return False
+        return not _sphere_collides(self.world, p)
+
+    def segment_valid(self, a: np.ndarray, b: np.ndarray) -> bool:
+        """Whether the straight segment a → b stays in free space (bounds are convex)."""
+        if len(self.keepouts):
+            a = np.asarray(a, dtype=float)
+            b = np.asarray(b, dtype=float)
+            ab = (b - a)[:2]
+            denom = float(ab @ ab)
+            c = self.keepouts[:, :2]
+            t = np.zeros(len(c)) if denom < 1e-18 else np.clip((c - a[:2]) @ ab / denom, 0, 1)
+            closest = a[:2] + t[:, None] * ab
+            if np.any(np.linalg.norm(closest - c, axis=1) <= self.keepouts[:, 2]):
+                return False
+        return not _capsule_collides(self.world, a, b)
+
+    def polyline_valid(self, points: np.ndarray) -> bool:
+        """Whether every vertex and segment of the polyline is valid."""
+        pts = np.asarray(points, dtype=float)
+        if not all(self.point_valid(p) for p in pts):
+            return False
+        return all(self.segment_valid(pts[k], pts[k + 1]) for k in range(len(pts) - 1))
+
+
+def _sphere_collides(world: World, p: np.ndarray) -> bool:
+    """fcl check of a tiny sphere at p against the world's broad-phase manager."""
+    if not world.fcl_objects:
+        return False
+    obj = fcl.CollisionObject(fcl.Sphere(_SEGMENT_RADIUS), fcl.Transform(np.asarray(p, float)))
+    data = fcl.CollisionData(fcl.CollisionRequest())
+    world.manager.collide(obj, data, fcl.defaultCollisionCallback)
+    return bool(data.result.is_collision)
+
+
+def _capsule_collides(world: World, a: np.ndarray, b: np.ndarray) -> bool:
+    """fcl check of a thin capsule from a to b against the world's broad-phase manager."""
+    if not world.fcl_objects:
+        return False
+    dx, dy, dz = float(b[0] - a[0]), float(b[1] - a[1]), float(b[2] - a[2])
+    length = math.sqrt(dx * dx + dy * dy + dz * dz)
+    centre = np.array([(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2])
+    if length < 1e-9:
+        geom: fcl.CollisionGeometry = fcl.Sphere(_SEGMENT_RADIUS)
+        quat = np.array([1.0, 0.0, 0.0, 0.0])
+    else:
+        geom = fcl.Capsule(_SEGMENT_RADIUS, length)
+        ux, uy, uz = dx / length, dy / length, dz / length
+        # quaternion (w, x, y, z) of the shortest rotation taking +z onto u = z × u, 1 + z·u
+        w = 1.0 + uz
+        if w < 1e-12:
+            quat = np.array([0.0, 1.0, 0.0, 0.0])
+        else:
+            quat = np.array([w, -uy, ux, 0.0])
+            quat /= math.sqrt(float(quat @ quat))
+    obj = fcl.CollisionObject(geom, fcl.Transform(quat, centre))
+    data = fcl.CollisionData(fcl.CollisionRequest())
+    world.manager.collide(obj, data, fcl.defaultCollisionCallback)
+    return bool(data.result.is_collision)
+
+
+class _Counter:
+    """Validity checks done by one OMPL query, and when it should stop."""
+
+    def __init__(self, space: PlanningSpace, budget: int, time_limit_s: float) -> None:
+        self.space = space
+        self.checks = 0
+        self.budget = budget
+        self.deadline = time.perf_counter() + time_limit_s
+
+    def state(self, s: object) -> bool:
+        """OMPL state validity callback."""
+        self.checks += 1
+        return self.space.point_valid(_to_array(s))
+
+    def motion(self, s1: object, s2: object) -> bool:
+        """OMPL motion validity callback."""
+        self.checks += 1
+        return self.space.segment_valid(_to_array(s1), _to_array(s2))
+
+    def done(self) -> bool:
+        """Planner termination: check budget spent or wall-clock cap reached."""
+        return self.checks >= self.budget or time.perf_counter() > self.deadline
+
+
+class _MotionValidator(ob.MotionValidator):
+    """Exact segment check of OMPL motions, delegated to a `_Counter`."""
+
+    counter: _Counter | None = None
+
+    def checkMotion(self, s1: object, s2: object) -> bool:  # noqa: N802 (OMPL's name)
+        """Whether the straight motion s1 → s2 is collision-free."""
+        assert self.counter is not None
+        return self.counter.motion(s1, s2)
+
+
+def _polyline_length(points: np.ndarray) -> float:
+    return float(np.linalg.norm(np.diff(points, axis=0), axis=1).sum())
+
+
+def _to_array(state: object) -> np.ndarray:
+    return np.array([state[0], state[1], state[2]])  # type: ignore[index]
+
+
+def _solve_once(
+    space: PlanningSpace, start: np.ndarray, goal: np.ndarray, cfg: PlannerConfig, seed: int
+) -> np.ndarray | None:
+    """One OMPL query; returns the simplified waypoints or None. Frees every OMPL object."""
+    ou.RNG.setSeed(max(1, int(seed)))
+    ss_space = ob.RealVectorStateSpace(3)
+    bounds = ob.RealVectorBounds(3)
+    for k in range(3):
+        bounds.setLow(k, float(space.bounds[k, 0]))
+        bounds.setHigh(k, float(space.bounds[k, 1]))
+    ss_space.setBounds(bounds)
+    setup = og.SimpleSetup(ss_space)
+    counter = _Counter(space, cfg.check_budget, cfg.time_limit_s)
+    setup.setStateValidityChecker(counter.state)
+    si = setup.getSpaceInformation()
+    motion = _MotionValidator(si)
+    motion.counter = counter
+    si.setMotionValidator(motion)
+    s_state = ss_space.allocState()
+    g_state = ss_space.allocState()
+    for k in range(3):
+        s_state[k] = float(start[k])
+        g_state[k] = float(goal[k])
+    setup.setStartAndGoalStates(s_state, g_state)
+    objective = ob.PathLengthOptimizationObjective(si)
+    setup.setOptimizationObjective(objective)
+    planner = _PLANNERS[cfg.planner](si)
+    setup.setPlanner(planner)
+    result = None
+    ptc = ob.PlannerTerminationCondition(counter.done)
+    try:
+        setup.solve(ptc)
+        if setup.haveExactSolutionPath():
+            path = setup.getSolutionPath()
+            simplifier = og.PathSimplifier(si)
+            simplifier.reduceVertices(path)
+            simplifier.partialShortcutPath(path)
+            simplifier.reduceVertices(path)
+            result = np.array([_to_array(path.getState(i)) for i in range(path.getStateCount())])
+            del path, simplifier
+    finally:
+        motion.counter = None
+        del ptc, planner, objective, s_state, g_state, setup, si, motion, bounds, ss_space
+    return result
+
+
+def _shortcut(space: PlanningSpace, points: np.ndarray) -> np.ndarray:
+    """Greedy visibility shortcut: from each kept vertex jump to the furthest visible one."""
+    out = [points[0]]
+    i = 0
+    n = len(points)
+    while i < n - 1:
+        j = n - 1
+        while j > i + 1 and not space.segment_valid(points[i], points[j]):
+            j -= 1
+        out.append(points[j])
+        i = j
+    return np.array(out)
+
+
+def plan_path(
+    space: PlanningSpace,
+    start: np.ndarray,
+    goal: np.ndarray,
+    cfg: PlannerConfig = PlannerConfig(),
+    seed: int = 1,
+) -> PlannedPath:
+    """Plan a collision-free polyline from ``start`` to ``goal`` (both (3,), m).
+
+    The same seed gives the same path. Raises PlanningError when the start or goal is not
+    valid or no exact path is found within ``1 + cfg.retries`` attempts of the time budget.
+    """
+    t0 = time.perf_counter()
+    start = np.asarray(start, dtype=float)
+    goal = np.asarray(goal, dtype=float)
+    local = space.without_discs_containing(start, goal)
+    for name, p in (("start", start), ("goal", goal)):
+        if not local.point_valid(p):
+            raise PlanningError(
+                f"path planning: {name} {np.round(p, 3).tolist()} is in collision or outside "
+                f"the planning bounds {np.round(local.bounds, 3).tolist()}"
+            )
+    if local.segment_valid(start, goal):
+        pts = np.array([start, goal])
+        return PlannedPath(pts, _polyline_length(pts), "straight", time.perf_counter() - t0)
+    for attempt in range(1 + max(0, cfg.retries)):
+        pts = _solve_once(local, start, goal, cfg, seed + attempt)
+        if pts is not None:
+            pts = _shortcut(local, pts)
+            return PlannedPath(pts, _polyline_length(pts), cfg.planner, time.perf_counter() - t0)
+    raise PlanningError(
+        f"path planning: no path from {np.round(start, 2).tolist()} to "
+        f"{np.round(goal, 2).tolist()} in {1 + cfg.retries} attempts of {cfg.check_budget} "
+        f"checks ({cfg.planner})"
+    )
+
+
+def horizontal_distance(a: np.ndarray, b: np.ndarray) -> float:
+    """Horizontal distance between two points, m."""
+    return math.hypot(float(b[0] - a[0]), float(b[1] - a[1]))

@@ -1,0 +1,37 @@
+# Two entry points, each creating or reusing the virtual environment in .venv:
+#   make quick   the main job: validate the scenarios and run the quick benchmark suite
+#   make test    install what the tests need, lint, and run the test suite
+VENV ?= .venv
+PY := $(VENV)/bin/python
+PIP := $(PY) -m pip
+OUT ?= runs/quick
+
+.PHONY: quick test lint perf clean
+
+$(VENV)/bin/python:
+	python3 -m venv $(VENV)
+	$(PIP) install -q --upgrade pip
+
+$(VENV)/.base: $(VENV)/bin/python pyproject.toml constraints.txt
+	$(PIP) install -q -c constraints.txt -e .
+	touch $@
+
+$(VENV)/.test: $(VENV)/.base
+	$(PIP) install -q -c constraints.txt -e ".[test]"
+	touch $@
+
+quick: $(VENV)/.base
+	$(VENV)/bin/recon validate scenarios/*.yaml
+	$(VENV)/bin/recon bench --suite scenarios/suites/quick.yaml --out $(OUT) --workers 2 --resume
+
+lint: $(VENV)/.test
+	$(VENV)/bin/ruff check .
+
+test: lint
+	$(VENV)/bin/python -m pytest -q
+
+perf: $(VENV)/.base
+	$(VENV)/bin/recon perf
+
+clean:
+	rm -rf $(VENV) .pytest_cache .ruff_cache

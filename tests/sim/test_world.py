@@ -147,6 +147,8 @@ def test_horizontal_distance_ignores_obstacles_above_and_below() -> None:
     dh = horizontal_obstacle_distance(pts, boxes, CYLS)
     out = d3 > 0
     np.testing.assert_allclose(dh[out], d3[out], atol=1e-12)
+    fcl_world = World.from_arrays(BOUNDS, boxes, CYLS)
+    np.testing.assert_allclose(dh[out][:300], fcl_world.distance(pts[out][:300]), atol=1e-6)
     assert (dh[~out] < 0).all()
     # Above everything: +inf. Under the floating box (bottom z = 5) it is ignored.
     assert np.isinf(horizontal_obstacle_distance(np.array([[10.0, 10.0, 9.5]]), BOXES, CYLS))[0]

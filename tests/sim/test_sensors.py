@@ -131,6 +131,20 @@ def test_footprint_shifts_with_pitch(pitch_deg: float) -> None:
     assert sees(p, q, [[0.0, 0.0, 0.0]], gimbal=True)[0]
 
 
+def test_footprint_shifts_with_roll_and_with_pitch_after_yaw() -> None:
+    z, phi, theta = 4.0, math.radians(7.0), math.radians(12.0)
+    p = [1.0, 2.0, z]
+    # Positive roll lowers the right side: the camera swings to the left (+y).
+    left = [1.0, 2.0 + z * math.tan(phi), 0.0]
+    assert sees(p, quat(roll=phi), [left])[0] and not sees(p, quat(roll=phi), [[1, 2, 0]])[0]
+    # Facing +y (yaw 90°), nose down: the camera swings to −y.
+    q = quat(pitch=theta, yaw=math.pi / 2)
+    edge = z * math.tan(theta - SIGMA / 2)
+    pts = [[1.0, 2.0 - z * math.tan(theta), 0.0], [1.0, 2.0 - edge + 1e-3, 0.0],
+           [1.0, 2.0 - edge - 1e-3, 0.0]]
+    np.testing.assert_array_equal(sees(p, q, pts), [True, False, True])
+
+
 def test_straight_sweep_covers_exactly_the_analytic_strip() -> None:
     grid = GridSpec.from_bounds(np.array([[0.0, 20.0], [0.0, 20.0], [0.0, 10.0]]), 0.2)
     cam = Camera(grid, 2, 2, 0)

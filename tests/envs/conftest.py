@@ -1,0 +1,82 @@
+"""Shared scenarios and helpers of the recon_v0 tests."""
+
+from __future__ import annotations
+
+import copy
+from pathlib import Path
+from typing import Any
+
+import pytest
+import yaml
+
+from toolkit.scenario import Scenario, load_scenario, scenario_from_dict
+
+ROOT = Path(__file__).resolve().parents[2]
+PAPER = ROOT / "scenarios" / "paper.yaml"
+TINY = ROOT / "scenarios" / "tiny.yaml"
+
+
+def variant(path: Path, changes: dict[str, Any]) -> Scenario:
+    """A scenario read from ``path`` with nested ``changes`` merged into its mapping."""
+    data = yaml.safe_load(path.read_text())
+
+    def merge(dst: dict[str, Any], src: dict[str, Any]) -> None:
+        for k, v in src.items():
+            if isinstance(v, dict) and isinstance(dst.get(k), dict):
+                merge(dst[k], v)
+            else:
+                dst[k] = copy.deepcopy(v)
+
+    merge(data, changes)
+    return scenario_from_dict(data, f"{path.name} (test variant)")
+
+
+@pytest.fixture(scope="session")
+def make_variant():
+    """``make_variant(name, changes)``: a scenario file of ``scenarios/`` with changes merged."""
+    return lambda name, changes: variant(ROOT / "scenarios" / name, changes)
+
+
+@pytest.fixture(scope="session")
+def paper() -> Scenario:
+    return load_scenario(PAPER)
+
+
+@pytest.fixture(scope="session")
+def tiny() -> Scenario:
+    return load_scenario(TINY)
+
+
+@pytest.fixture(scope="session")
+def tiny_random() -> Scenario:
+    """tiny.yaml with per-seed start jitter and a drawn report: episodes differ by seed."""
+    data = yaml.safe_load(TINY.read_text())
+    data["uavs"]["start_jitter"] = 0.5
+    data["targets"][0]["report"] = {"position": None, "sigma": 0.5}
+    return scenario_from_dict(data, "tiny.yaml (random variant)")
+
+
+PARK = ((5.0, 35.0, 5.0), (10.0, 35.0, 5.0), (15.0, 35.0, 5.0))
+"""Hover spots of the paper scenario far from obstacles, targets, threat zones and walls."""
+
+
+def place(env: Any, positions: dict[int, tuple[float, float, float]]) -> None:
+    """Put UAVs of a recon_v0 env at positions, hovering (the sim's ``place_uav`` helper)."""
+    for i, p in positions.items():
+        env.sim.place_uav(0, i, p)
+
+
+@pytest.fixture()
+def hover_env(paper: Scenario) -> Any:
+    """Factory: a reset paper env with every UAV hovering at PARK, then ``moves`` applied."""
+    from toolkit.envs import recon_v0
+
+    def make(moves: dict[int, tuple[float, float, float]] | None = None, scenario=None):
+        env = recon_v0.parallel_env(scenario=scenario or paper)
+        env.reset(seed=0)
+        n = env.scenario.n_uavs
+        place(env, {i: PARK[i % len(PARK)] for i in range(n)})
+        place(env, moves or {})
+        return env
+
+    return make

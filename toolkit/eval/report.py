@@ -6,7 +6,7 @@ report is reproducible); the best method per metric is in bold, by the metric's 
 (:data:`toolkit.eval.metrics.DIRECTIONS`). The overall table pools all episodes of a
 method (every scenario has the same seeds, so each counts alike). A metric defined only for
 some episodes (e.g. ``time_to_all_detected_s``) is averaged over those, and its cell says
-how many ``(k/n)``.
+how many ``(k/n)``; for "best", a value in more episodes beats a better mean over fewer.
 """
 
 from __future__ import annotations
@@ -123,18 +123,27 @@ def summarize(df: pd.DataFrame, cfg: ReportConfig | None = None) -> pd.DataFrame
 
 
 def _best_flags(summary: pd.DataFrame) -> np.ndarray:
-    """True where a method has the best mean of its (scenario, metric) among >= 2 methods."""
+    """True where a method is best for its (scenario, metric), among two or more methods.
+
+    Best means: the metric exists for the most episodes (``k``; a method that never
+    detects every target has no time to all detected, which is worse than any time), then
+    the best mean in the metric's direction. Nothing is marked when every method ties.
+    """
     best = np.zeros(len(summary), dtype=bool)
     for (_, metric), part in summary.groupby(["scenario", "metric"], sort=False):
         direction = DIRECTIONS[metric]
-        means = part["mean"].to_numpy(dtype=np.float64)
-        ok = ~np.isnan(means)
-        if direction == "none" or ok.sum() < 2:
+        if direction == "none" or len(part) < 2:
             continue
-        target = np.nanmax(means) if direction == "higher" else np.nanmin(means)
-        if np.all(means[ok] == target):
+        k = part["k"].to_numpy()
+        sign = 1.0 if direction == "higher" else -1.0
+        score = sign * part["mean"].to_numpy(dtype=np.float64)
+        if k.max() == 0:
+            continue
+        cand = k == k.max()
+        top = np.max(score[cand])
+        hit = cand & np.isclose(score, top, rtol=1e-12, atol=0.0)
+        if hit.all():
             continue  # every method ties: nothing to mark
-        hit = ok & np.isclose(means, target, rtol=1e-12, atol=0.0)
         best[part.index.to_numpy()[hit]] = True
     return best
 
@@ -218,7 +227,8 @@ def render_markdown(
         f"mean, {cfg.n_boot} resamples, seed {cfg.seed}]. **Bold**: the best method for that "
         "metric (↑ higher is better, ↓ lower is better; rows without an arrow are "
         "descriptive). `(k/n)`: the metric exists for k of n episodes only (e.g. time to "
-        "all detected). Metric definitions: `toolkit/eval/metrics.py`.",
+        "all detected); a value in more episodes beats a better mean over fewer. Metric "
+        "definitions: `toolkit/eval/metrics.py`.",
         "",
         "## Overall (all scenarios pooled)",
         "",

@@ -1,0 +1,89 @@
+"""Suite files: the shipped ones load; bad ones name file, field and reason."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+import yaml
+
+from toolkit.errors import SuiteError
+from toolkit.eval.suite import load_suite
+
+SUITES = Path(__file__).resolve().parents[2] / "scenarios" / "suites"
+
+
+@pytest.mark.parametrize("name", ["quick", "full"])
+def test_shipped_suites_load(name):
+    suite = load_suite(SUITES / f"{name}.yaml")
+    assert suite.name == name
+    assert all(Path(p).is_file() for p in suite.scenarios)
+    assert len(set(suite.labels())) == len(suite.methods)
+
+
+def test_names_specs_and_seeds_expand(tmp_path):
+    path = tmp_path / "s.yaml"
+    path.write_text(yaml.safe_dump({
+        "name": "s",
+        "scenarios": ["tiny"],
+        "methods": ["sweep", "vdn=ck.pt", {"name": "qmix", "label": "qmix-10",
+                                           "train": {"episodes": 10}}],
+        "seeds": [4, 2],
+    }))
+    suite = load_suite(path)
+    assert suite.seeds == (4, 2)
+    assert suite.labels() == ["sweep", "vdn", "qmix-10"]
+    assert [m.spec() for m in suite.methods] == ["sweep", "vdn=ck.pt", "qmix"]
+    assert suite.methods[2].spec(checkpoint="x.pt") == "qmix=x.pt"
+    assert suite.methods[2].train.episodes == 10
+    assert Path(suite.scenarios[0]).name == "tiny.yaml"
+
+
+GOOD = {"name": "s", "scenarios": ["tiny"], "methods": ["sweep"], "seeds": 2}
+
+
+@pytest.mark.parametrize(
+    ("change", "field", "reason"),
+    [
+        ({"methods": ["nosuch"]}, "methods.0.name", "unknown method 'nosuch'"),
+        ({"methods": ["sweep", "sweep"]}, "methods.1.label", "repeats"),
+        ({"scenarios": ["atlantis"]}, "scenarios.0", "no scenario file"),
+        ({"scenarios": []}, "scenarios", "at least 1"),
+        ({"seeds": 0}, "seeds", "positive integer"),
+        ({"seeds": [1, 1]}, "seeds", "repeat"),
+        ({"seeds": [-1]}, "seeds", ">= 0"),
+        ({"colour": "red"}, "colour", "Extra inputs"),
+        ({"methods": [{"name": "vdn", "train": {"episodes": 0}}]}, "methods.0.train.episodes",
+         "greater than 0"),
+        ({"methods": [{"name": "vdn", "checkpoint": "a", "train": {"episodes": 3}}]},
+         "methods.0", "at most one"),
+        ({"keep_logs": -1}, "keep_logs", "greater than or equal"),
+    ],
+)
+def test_bad_suites_name_file_field_and_reason(tmp_path, change, field, reason):
+    path = tmp_path / "bad.yaml"
+    data = dict(GOOD)
+    data.update(change)
+    path.write_text(yaml.safe_dump(data))
+    with pytest.raises(SuiteError) as info:
+        load_suite(path)
+    err = info.value
+    assert err.file == str(path)
+    assert err.field == field
+    assert reason in err.reason
+    assert str(err).startswith(f"{path}: {field}: ")
+
+
+def test_missing_name_unreadable_and_non_mapping_files(tmp_path):
+    with pytest.raises(SuiteError, match="no such file"):
+        load_suite(tmp_path / "nope.yaml")
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("name: [unclosed\n")
+    with pytest.raises(SuiteError, match="not valid YAML"):
+        load_suite(bad)
+    bad.write_text("- just\n- a list\n")
+    with pytest.raises(SuiteError, match="must be a mapping"):
+        load_suite(bad)
+    bad.write_text(yaml.safe_dump({"scenarios": ["tiny"], "methods": ["sweep"], "seeds": 1}))
+    with pytest.raises(SuiteError, match="name: Field required"):
+        load_suite(bad)

@@ -258,6 +258,8 @@ def located_error(exc: ValidationError, data: Any, source: str) -> ScenarioError
         for e in errors
         if not (e["type"] in ("too_short", "too_long") and tuple(e["loc"]) in child_locs)
     ] or errors
+    # A misspelt key also shows up as a missing field; the unknown key explains both.
+    errors.sort(key=lambda e: e["type"] != "extra_forbidden")
     path, reason = _reason(errors[0], Scenario, data)
     if len(errors) > 1:
         more = len(errors) - 1

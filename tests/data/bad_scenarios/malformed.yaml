@@ -1,0 +1,7 @@
+# expect: line 7, column 1: malformed YAML: expected ',' or ']'
+name: bad
+arena: {x: [0.0, 20.0], y: [0.0, 20.0], z: [0.0, 8.0], cell_size: 0.5}
+timing: {physics_dt: 0.005, sensor_dt: 0.05, decision_dt: 0.1, log_dt: 0.05, max_steps: 60}
+uavs:
+  starts: [{position: [2.0, 2.0, 0.0]}
+targets: []

@@ -1,0 +1,3 @@
+# expect: <top level>: expected a mapping of sections, got list
+- name: bad
+- arena: {}

@@ -329,3 +329,22 @@ def test_grid_must_tile_the_arena() -> None:
 
 def test_unknown_airframe() -> None:
     reject(set_("uavs.airframe", "jumbo"), "uavs.airframe", "unknown airframe 'jumbo'")
+
+
+def test_team_and_grid_fit_the_simulation_arrays() -> None:
+    grid = [{"position": [2.0 + 2.0 * (k % 8), 2.0 + 2.0 * (k // 8), 0.0]} for k in range(64)]
+    reject(set_("uavs.starts", grid), "uavs.starts", "64 UAVs, at most 63")
+
+    def team63(d: dict[str, Any]) -> None:
+        d["uavs"]["starts"] = grid[:63]
+        d["obstacles"] = []
+
+    assert accept(team63).n_uavs == 63
+    huge = {"x": [0.0, 4096.0], "y": [0.0, 4096.0], "z": [0.0, 8.0], "cell_size": 0.5}
+    reject(set_("arena", huge), "arena.cell_size", "8192 × 8192 coverage cells, at most 16777216")
+    assert accept(set_("arena.x", [0.0, 2000.0])).grid_shape == (4000, 40)
+
+
+def test_non_text_keys() -> None:
+    reject(lambda d: d.__setitem__(1, "x"), "<top level>", "key 1 is not text")
+    reject(lambda d: d["arena"].__setitem__(None, 2), "arena", "is not text")

@@ -41,6 +41,8 @@ if TYPE_CHECKING:
     )
 
 __all__ = [
+    "MAX_GRID_CELLS",
+    "MAX_UAVS",
     "ROUTE_SAMPLE_STEP",
     "UAV_COLLISION_RADIUS",
     "airframe_radius",
@@ -52,6 +54,12 @@ UAV_COLLISION_RADIUS = 0.35
 """Fallback airframe clearance, m, used only while ``toolkit.sim.quadrotor`` is not installed:
 the AirSim generic quad's arm (0.2275 m) plus a rotor radius (0.1143 m), rounded up. Normally
 the clearance is the preset's own ``collision_radius``."""
+
+MAX_UAVS = 63
+"""Most UAVs in one scenario: the coverage grid keeps one bit per UAV in an int64 cell."""
+
+MAX_GRID_CELLS = 1 << 24
+"""Most coverage-grid cells (4096 × 4096): each cell costs 16 bytes per episode copy."""
 
 ROUTE_SAMPLE_STEP = 0.1
 """Spacing of the points at which a waypoint route is checked against obstacles, m."""
@@ -286,8 +294,24 @@ def _check_uavs(scenario: Scenario) -> None:
                 )
 
 
+def _check_sizes(scenario: Scenario) -> None:
+    """The team and the coverage grid fit the simulation's arrays."""
+    if scenario.n_uavs > MAX_UAVS:
+        raise ScenarioCheckError(
+            "uavs.starts",
+            f"{scenario.n_uavs} UAVs, at most {MAX_UAVS} (one coverage bit per UAV)",
+        )
+    gx, gy = scenario.grid_shape
+    if gx * gy > MAX_GRID_CELLS:
+        raise ScenarioCheckError(
+            "arena.cell_size",
+            f"{gx} × {gy} coverage cells, at most {MAX_GRID_CELLS}; use larger cells",
+        )
+
+
 def check_scenario(scenario: Scenario) -> None:
     """Run every cross-field check; raise ScenarioCheckError at the first problem."""
+    _check_sizes(scenario)
     _check_timing(scenario.timing)
     _check_ids(scenario)
     _check_obstacles(scenario)

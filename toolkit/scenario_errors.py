@@ -187,6 +187,8 @@ def _reason(err: Any, root: type[BaseModel], data: Any) -> tuple[str, str]:
         if isinstance(cause, ScenarioCheckError):
             return cause.field, cause.reason
         return path, str(cause) if cause is not None else err["msg"]
+    if kind == "invalid_key":
+        return field_path(loc[:-1], data), f"key {loc[-1]!r} is not text"
     if kind == "missing":
         return path, "required field is missing"
     if kind == "extra_forbidden":
@@ -259,7 +261,7 @@ def located_error(exc: ValidationError, data: Any, source: str) -> ScenarioError
         if not (e["type"] in ("too_short", "too_long") and tuple(e["loc"]) in child_locs)
     ] or errors
     # A misspelt key also shows up as a missing field; the unknown key explains both.
-    errors.sort(key=lambda e: e["type"] != "extra_forbidden")
+    errors.sort(key=lambda e: e["type"] not in ("extra_forbidden", "invalid_key"))
     path, reason = _reason(errors[0], Scenario, data)
     if len(errors) > 1:
         more = len(errors) - 1

@@ -21,8 +21,6 @@ from typing import Annotated, Any, Literal
 
 import numpy as np
 from pydantic import (
-    BaseModel,
-    ConfigDict,
     Field,
     PrivateAttr,
     StrictBool,
@@ -34,6 +32,21 @@ from pydantic import (
 
 from toolkit.errors import ScenarioError
 from toolkit.scenario_errors import ScenarioCheckError
+from toolkit.scenario_settings import AssignmentConfig, EnvConfig, RewardConfig, RewardWeights
+from toolkit.scenario_types import (
+    Ident,
+    Interval,
+    NonNegative,
+    NonNegativeInt,
+    Positive,
+    PositiveInt,
+    PositiveVec3,
+    Real,
+    ScenarioModel,
+    Vec2,
+    Vec3,
+    ordered,
+)
 
 __all__ = [
     "ArenaConfig",
@@ -65,35 +78,9 @@ __all__ = [
 MEMORY_SOURCE = "<memory>"
 """``Scenario.source`` of a scenario that was not read from a file."""
 
-Real = Annotated[float, Field(strict=True, allow_inf_nan=False)]
-Positive = Annotated[float, Field(strict=True, allow_inf_nan=False, gt=0.0)]
-NonNegative = Annotated[float, Field(strict=True, allow_inf_nan=False, ge=0.0)]
-Vec2 = Annotated[tuple[Real, ...], Field(min_length=2, max_length=2)]
-Vec3 = Annotated[tuple[Real, ...], Field(min_length=3, max_length=3)]
-PositiveVec3 = Annotated[tuple[Positive, ...], Field(min_length=3, max_length=3)]
-Interval = Annotated[tuple[Real, ...], Field(min_length=2, max_length=2)]
-PositiveInt = Annotated[int, Field(strict=True, ge=1)]
-NonNegativeInt = Annotated[int, Field(strict=True, ge=0)]
-Ident = Annotated[StrictStr, Field(min_length=1)]
-
-
-class _Model(BaseModel):
-    """Base of every scenario model: frozen, unknown keys rejected, field docstrings kept."""
-
-    model_config = ConfigDict(
-        frozen=True, extra="forbid", use_attribute_docstrings=True, validate_default=True
-    )
-
-
-def _ordered(value: tuple[float, ...]) -> tuple[float, ...]:
-    """Check that an interval is written ``[min, max]`` with min < max."""
-    if not value[0] < value[1]:
-        raise ValueError(f"min must be < max, got [{value[0]}, {value[1]}]")
-    return value
-
 
 # --------------------------------------------------------------------------- arena, timing
-class ArenaConfig(_Model):
+class ArenaConfig(ScenarioModel):
     """The bounded region the UAVs fly in, and the coverage grid laid over its ground."""
 
     x: Interval
@@ -105,8 +92,8 @@ class ArenaConfig(_Model):
     cell_size: Positive
     """Edge of one square coverage-grid cell, m; must divide the x and y extents."""
 
-    _check_x = field_validator("x")(_ordered)
-    _check_y = field_validator("y")(_ordered)
+    _check_x = field_validator("x")(ordered)
+    _check_y = field_validator("y")(ordered)
 
     @field_validator("z")
     @classmethod
@@ -114,7 +101,7 @@ class ArenaConfig(_Model):
         """The arena floor is the ground plane z = 0 and the ceiling lies above it."""
         if value[0] != 0.0:
             raise ValueError(f"the arena floor must be the ground z = 0, got {value[0]}")
-        return _ordered(value)
+        return ordered(value)
 
     @model_validator(mode="after")
     def _check_cells(self) -> ArenaConfig:
@@ -148,7 +135,7 @@ class ArenaConfig(_Model):
         return (self.x[0], self.y[0])
 
 
-class TimingConfig(_Model):
+class TimingConfig(ScenarioModel):
     """Periods of the simulation loop and the episode length.
 
     Each period must be a whole multiple of the one it is built from (tolerance 1e-6 of the
@@ -193,7 +180,7 @@ class TimingConfig(_Model):
 
 
 # --------------------------------------------------------------------------------- UAVs
-class StartPose(_Model):
+class StartPose(ScenarioModel):
     """Where one UAV starts: position and heading."""
 
     position: Vec3
@@ -202,7 +189,7 @@ class StartPose(_Model):
     """Initial heading, degrees; 0 faces +x (east), counter-clockwise positive."""
 
 
-class CameraConfig(_Model):
+class CameraConfig(ScenarioModel):
     """The downward image sensor (paper Eq. 9)."""
 
     view_angle_deg: Annotated[float, Field(strict=True, allow_inf_nan=False, gt=0.0, lt=180.0)]
@@ -211,7 +198,7 @@ class CameraConfig(_Model):
     """``body``: strap-down, tilts with the attitude; ``gimbal``: stays nadir, turns with yaw."""
 
 
-class RangeSensorConfig(_Model):
+class RangeSensorConfig(ScenarioModel):
     """A horizontal ring of range beams (distance sensors) measuring obstacles."""
 
     count: NonNegativeInt = 8
@@ -222,7 +209,7 @@ class RangeSensorConfig(_Model):
     """Standard deviation of additive Gaussian range noise, m."""
 
 
-class UavConfig(_Model):
+class UavConfig(ScenarioModel):
     """The UAV team: airframe, start poses (their count is the team size), cruise, sensors."""
 
     airframe: Ident = "airsim_generic"
@@ -244,14 +231,14 @@ class UavConfig(_Model):
 
 
 # ------------------------------------------------------------------------------- targets
-class StaticMotion(_Model):
+class StaticMotion(ScenarioModel):
     """A target that does not move."""
 
     type: Literal["static"]
     """Motion kind tag."""
 
 
-class ConstantVelocityMotion(_Model):
+class ConstantVelocityMotion(ScenarioModel):
     """A target moving at a constant ground velocity, reflecting off the arena walls."""
 
     type: Literal["constant_velocity"]
@@ -268,7 +255,7 @@ class ConstantVelocityMotion(_Model):
         return value
 
 
-class WaypointMotion(_Model):
+class WaypointMotion(ScenarioModel):
     """A target driving a piecewise-linear route.
 
     The route starts at the target's ``position`` and visits ``points`` in order; with
@@ -292,7 +279,7 @@ Motion = Annotated[
 """A target's motion, selected by its ``type`` key."""
 
 
-class ReportConfig(_Model):
+class ReportConfig(ScenarioModel):
     """The ground report of a target's position, known before take-off."""
 
     position: Vec3 | None = None
@@ -301,7 +288,7 @@ class ReportConfig(_Model):
     """Report uncertainty (standard deviation per horizontal axis), m."""
 
 
-class TargetConfig(_Model):
+class TargetConfig(ScenarioModel):
     """One point target: value, motion, threat zone and reported position."""
 
     id: Ident
@@ -334,7 +321,7 @@ class TargetConfig(_Model):
 
 
 # ----------------------------------------------------------------------------- obstacles
-class BoxObstacle(_Model):
+class BoxObstacle(ScenarioModel):
     """A box, optionally turned about the vertical axis."""
 
     id: Ident
@@ -354,7 +341,7 @@ class BoxObstacle(_Model):
         return (self.center[2] - self.size[2] / 2, self.center[2] + self.size[2] / 2)
 
 
-class CylinderObstacle(_Model):
+class CylinderObstacle(ScenarioModel):
     """A vertical cylinder standing on the ground."""
 
     id: Ident
@@ -380,92 +367,8 @@ Obstacle = ObstacleConfig
 """Alias of :data:`ObstacleConfig`."""
 
 
-# ------------------------------------------------------------------ reward, env, assignment
-class RewardWeights(_Model):
-    """Weights e1..e5 of the reward terms (paper Eq. 26)."""
-
-    safe: Real = 1.0
-    """e1, weight of r_safe."""
-    priority: Real = 1.0
-    """e2, weight of r_priority."""
-    speed: Real = 1.0
-    """e3, weight of r_speed."""
-    guide: Real = 1.0
-    """e4, weight of r_guide."""
-    finish: Real = 1.0
-    """e5, weight of r_finish."""
-
-
-class RewardConfig(_Model):
-    """Numbers of the reward (paper Eqs. 26-32) that the paper leaves open or states."""
-
-    weights: RewardWeights = RewardWeights()
-    """Term weights e1..e5."""
-    collision_penalty: Real = -5.0
-    """r_collision when too close to an obstacle, a teammate or a target (per step)."""
-    out_of_bounds_penalty: Real = -10.0
-    """r_out when outside the arena (per step)."""
-    target_proximity_penalty: Real = -1.0
-    """Penalty for coming within a target's threat radius (counter-reconnaissance), per step."""
-    obstacle_distance: Positive = 1.0
-    """d_obstacle: horizontal distance to an obstacle that counts as a collision, m."""
-    teammate_distance_factor: Positive = 0.1
-    """A teammate closer than factor × safety_distance counts as a collision."""
-    target_distance: Positive = 1.0
-    """3-D distance to a target's true position that counts as a collision, m (3-D: the
-    camera must pass right over a target to detect it)."""
-    speed_gain: Real = 0.03
-    """r_speed = speed_gain × |v_xy| (m/s) when not flying back towards −x −y."""
-    backward_penalty: Real = -0.1
-    """r_speed when v_x < 0 and v_y < 0."""
-    guide_distance_scale: Positive = 10.0
-    """The 10 in r_guide = max(0, M − Σ_j |P_i − P̂_j| / (10·M))."""
-    finish_reward: Real = 10.0
-    """r_finish per target first detected, times its share of the total target value."""
-    priority_gain: Real = 1.0
-    """Scale of r_priority (approach to the UAV's value group's targets)."""
-    backward_speed_threshold: NonNegative = 0.1
-    """r_speed's backward test: both v_x and v_y below −threshold, m/s (ignores hover jitter)."""
-
-
-class EnvConfig(_Model):
-    """Settings of the multi-agent environment built on the simulation."""
-
-    coverage_window: PositiveInt = 9
-    """Edge of the local coverage-history window in the observation, cells; odd."""
-    lose_on_collision: StrictBool = True
-    """Whether a UAV that collides is removed (alive = False)."""
-    end_on_loss: StrictBool = False
-    """Whether losing any UAV ends the episode."""
-    body_rate_scale: Positive = 3.141592653589793
-    """Body rate that maps to 1 in the observation, rad/s."""
-    outside_cell_value: Real = -1.0
-    """Value of coverage-window cells that lie outside the arena (scouted = 1, not = 0)."""
-    obs_clip: Positive = 5.0
-    """Every observation and state value is clipped to ±obs_clip (the spaces' bounds)."""
-
-    @field_validator("coverage_window")
-    @classmethod
-    def _odd(cls, value: int) -> int:
-        """The window is centred on the UAV's cell, so its edge is odd."""
-        if value % 2 == 0:
-            raise ValueError(f"must be odd (the window is centred on the UAV), got {value}")
-        return value
-
-
-class AssignmentConfig(_Model):
-    """Settings of the target assignment (paper Eq. 16)."""
-
-    cost: Literal["length", "energy"] = "length"
-    """Cost of sending a UAV to a target: path length (m) or energy (J)."""
-    objective: Literal["weighted", "maxmin"] = "weighted"
-    """``weighted``: maximise Σ gain − λ·cost; ``maxmin``: maximise the worst UAV's net gain."""
-    cost_weight: NonNegative = 0.01
-    """λ in gain − λ·cost."""
-
-
 # ------------------------------------------------------------------------------ scenario
-class Scenario(_Model):
+class Scenario(ScenarioModel):
     """A complete reconnaissance scenario.
 
     Cross-field checks (objects inside the arena and clear of obstacles, start separations,

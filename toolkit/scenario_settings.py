@@ -1,0 +1,94 @@
+"""Scenario sections that configure the learning and planning layers: reward, env, assignment."""
+
+from __future__ import annotations
+
+from typing import Literal
+
+from pydantic import StrictBool, field_validator
+
+from toolkit.scenario_types import NonNegative, Positive, PositiveInt, Real, ScenarioModel
+
+__all__ = ["AssignmentConfig", "EnvConfig", "RewardConfig", "RewardWeights"]
+
+
+class RewardWeights(ScenarioModel):
+    """Weights e1..e5 of the reward terms (paper Eq. 26)."""
+
+    safe: Real = 1.0
+    """e1, weight of r_safe."""
+    priority: Real = 1.0
+    """e2, weight of r_priority."""
+    speed: Real = 1.0
+    """e3, weight of r_speed."""
+    guide: Real = 1.0
+    """e4, weight of r_guide."""
+    finish: Real = 1.0
+    """e5, weight of r_finish."""
+
+
+class RewardConfig(ScenarioModel):
+    """Numbers of the reward (paper Eqs. 26-32) that the paper leaves open or states."""
+
+    weights: RewardWeights = RewardWeights()
+    """Term weights e1..e5."""
+    collision_penalty: Real = -5.0
+    """r_collision when too close to an obstacle, a teammate or a target (per step)."""
+    out_of_bounds_penalty: Real = -10.0
+    """r_out when outside the arena (per step)."""
+    target_proximity_penalty: Real = -1.0
+    """Penalty for coming within a target's threat radius (counter-reconnaissance), per step."""
+    obstacle_distance: Positive = 1.0
+    """d_obstacle: horizontal distance to an obstacle that counts as a collision, m."""
+    teammate_distance_factor: Positive = 0.1
+    """A teammate closer than factor × safety_distance counts as a collision."""
+    target_distance: Positive = 1.0
+    """3-D distance to a target's true position that counts as a collision, m (3-D: the
+    camera must pass right over a target to detect it)."""
+    speed_gain: Real = 0.03
+    """r_speed = speed_gain × |v_xy| (m/s) when not flying back towards −x −y."""
+    backward_penalty: Real = -0.1
+    """r_speed when v_x < 0 and v_y < 0."""
+    guide_distance_scale: Positive = 10.0
+    """The 10 in r_guide = max(0, M − Σ_j |P_i − P̂_j| / (10·M))."""
+    finish_reward: Real = 10.0
+    """r_finish per target first detected, times its share of the total target value."""
+    priority_gain: Real = 1.0
+    """Scale of r_priority (approach to the UAV's value group's targets)."""
+    backward_speed_threshold: NonNegative = 0.1
+    """r_speed's backward test: both v_x and v_y below −threshold, m/s (ignores hover jitter)."""
+
+
+class EnvConfig(ScenarioModel):
+    """Settings of the multi-agent environment built on the simulation."""
+
+    coverage_window: PositiveInt = 9
+    """Edge of the local coverage-history window in the observation, cells; odd."""
+    lose_on_collision: StrictBool = True
+    """Whether a UAV that collides is removed (alive = False)."""
+    end_on_loss: StrictBool = False
+    """Whether losing any UAV ends the episode."""
+    body_rate_scale: Positive = 3.141592653589793
+    """Body rate that maps to 1 in the observation, rad/s."""
+    outside_cell_value: Real = -1.0
+    """Value of coverage-window cells that lie outside the arena (scouted = 1, not = 0)."""
+    obs_clip: Positive = 5.0
+    """Every observation and state value is clipped to ±obs_clip (the spaces' bounds)."""
+
+    @field_validator("coverage_window")
+    @classmethod
+    def _odd(cls, value: int) -> int:
+        """The window is centred on the UAV's cell, so its edge is odd."""
+        if value % 2 == 0:
+            raise ValueError(f"must be odd (the window is centred on the UAV), got {value}")
+        return value
+
+
+class AssignmentConfig(ScenarioModel):
+    """Settings of the target assignment (paper Eq. 16)."""
+
+    cost: Literal["length", "energy"] = "length"
+    """Cost of sending a UAV to a target: path length (m) or energy (J)."""
+    objective: Literal["weighted", "maxmin"] = "weighted"
+    """``weighted``: maximise Σ gain − λ·cost; ``maxmin``: maximise the worst UAV's net gain."""
+    cost_weight: NonNegative = 0.01
+    """λ in gain − λ·cost."""

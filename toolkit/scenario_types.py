@@ -1,0 +1,58 @@
+"""Building blocks of the scenario models: strict finite number types and the frozen base."""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+from pydantic import BaseModel, ConfigDict, Field, StrictStr
+
+__all__ = [
+    "Ident",
+    "Interval",
+    "NonNegative",
+    "NonNegativeInt",
+    "Positive",
+    "PositiveInt",
+    "PositiveVec3",
+    "Real",
+    "ScenarioModel",
+    "Vec2",
+    "Vec3",
+    "ordered",
+]
+
+Real = Annotated[float, Field(strict=True, allow_inf_nan=False)]
+"""A finite float (NaN and inf rejected); ints are accepted, text and booleans are not."""
+Positive = Annotated[float, Field(strict=True, allow_inf_nan=False, gt=0.0)]
+"""A finite float > 0."""
+NonNegative = Annotated[float, Field(strict=True, allow_inf_nan=False, ge=0.0)]
+"""A finite float >= 0."""
+Vec2 = Annotated[tuple[Real, ...], Field(min_length=2, max_length=2)]
+"""Two finite floats."""
+Vec3 = Annotated[tuple[Real, ...], Field(min_length=3, max_length=3)]
+"""Three finite floats."""
+PositiveVec3 = Annotated[tuple[Positive, ...], Field(min_length=3, max_length=3)]
+"""Three finite floats > 0."""
+Interval = Annotated[tuple[Real, ...], Field(min_length=2, max_length=2)]
+"""``[min, max]`` as two finite floats."""
+PositiveInt = Annotated[int, Field(strict=True, ge=1)]
+"""A whole number >= 1."""
+NonNegativeInt = Annotated[int, Field(strict=True, ge=0)]
+"""A whole number >= 0."""
+Ident = Annotated[StrictStr, Field(min_length=1)]
+"""A non-empty text id."""
+
+
+class ScenarioModel(BaseModel):
+    """Base of every scenario model: frozen, unknown keys rejected, field docstrings kept."""
+
+    model_config = ConfigDict(
+        frozen=True, extra="forbid", use_attribute_docstrings=True, validate_default=True
+    )
+
+
+def ordered(value: tuple[float, ...]) -> tuple[float, ...]:
+    """Check that an interval is written ``[min, max]`` with min < max."""
+    if not value[0] < value[1]:
+        raise ValueError(f"min must be < max, got [{value[0]}, {value[1]}]")
+    return value

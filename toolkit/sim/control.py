@@ -17,12 +17,14 @@ of defaults suits any airframe preset.
 from __future__ import annotations
 
 import math
+import os
 from dataclasses import astuple, dataclass, fields
 from enum import IntEnum
 
 import numba as nb
 import numpy as np
 
+from toolkit.sim import quadrotor as _quadrotor
 from toolkit.sim.quadrotor import (
     P_DRAG,
     P_GRAVITY,
@@ -53,15 +55,6 @@ class CommandLevel(IntEnum):
     """World vx, vy (m/s), altitude z (m), yaw (rad)."""
     POSITION = 5
     """World x, y, z (m), yaw (rad)."""
-
-
-#: Levels whose fourth value is a yaw angle (NaN holds the heading).
-_YAW_LEVELS = (
-    CommandLevel.ATTITUDE,
-    CommandLevel.VELOCITY,
-    CommandLevel.VELOCITY_ALTITUDE,
-    CommandLevel.POSITION,
-)
 
 
 @dataclass
@@ -97,9 +90,11 @@ class Commands:
             raise ValueError(f"commands: level shape {self.level.shape}, expected {tuple(shape)}")
         if self.level.size and (self.level.min() < 0 or self.level.max() > CommandLevel.POSITION):
             raise ValueError(f"commands: level outside 0..{int(CommandLevel.POSITION)}")
-        yaw_ok = np.isin(self.level, np.array(_YAW_LEVELS, dtype=np.int64))
         bad = ~np.isfinite(self.values)
-        bad[..., 3] &= ~(yaw_ok & np.isnan(self.values[..., 3]))
+        att = self.level == CommandLevel.ATTITUDE
+        high = self.level >= CommandLevel.VELOCITY
+        bad[..., 2] &= ~(att & np.isnan(self.values[..., 2]))
+        bad[..., 3] &= ~(high & np.isnan(self.values[..., 3]))
         if bad.any():
             raise ValueError("commands: non-finite value (only a yaw may be NaN, to hold heading)")
         return self
@@ -124,20 +119,24 @@ class ControllerGains:
     """Largest horizontal acceleration demand (m/s^2)."""
     max_accel_z: float = 5.0
     """Largest vertical acceleration demand, up or down (m/s^2)."""
-    pos_kp_xy: float = 1.2
+    pos_kp_xy: float = 1.0
     """Horizontal position gain (1/s): velocity set-point per metre of error."""
     pos_kp_z: float = 1.5
     """Vertical position / altitude gain (1/s)."""
     vel_kp_xy: float = 3.0
     """Horizontal velocity gain (1/s): acceleration per m/s of error."""
-    vel_ki_xy: float = 0.5
+    vel_ki_xy: float = 0.3
     """Horizontal velocity integral gain (1/s^2)."""
     vel_kp_z: float = 5.0
     """Vertical velocity gain (1/s)."""
-    vel_ki_z: float = 2.0
+    vel_ki_z: float = 0.5
     """Vertical velocity integral gain (1/s^2)."""
     vel_int_limit: float = 2.0
     """Limit on each velocity integrator (m/s^2)."""
+    vel_int_zone: float = 0.3
+    """Velocity integrators run only while the axis error is below this (m/s)."""
+    pos_decel_xy: float = 3.0
+    """Braking the position loop plans for (m/s^2): speed set-point <= sqrt(2 a d)."""
     att_kp_rp: float = 8.0
     """Roll/pitch attitude gain (1/s): rate set-point per radian of error."""
     att_kp_yaw: float = 3.0
@@ -177,6 +176,8 @@ G_VEL_KI_XY = _GAIN_NAMES.index("vel_ki_xy")
 G_VEL_KP_Z = _GAIN_NAMES.index("vel_kp_z")
 G_VEL_KI_Z = _GAIN_NAMES.index("vel_ki_z")
 G_VEL_INT_LIMIT = _GAIN_NAMES.index("vel_int_limit")
+G_VEL_INT_ZONE = _GAIN_NAMES.index("vel_int_zone")
+G_POS_DECEL_XY = _GAIN_NAMES.index("pos_decel_xy")
 G_ATT_KP_RP = _GAIN_NAMES.index("att_kp_rp")
 G_ATT_KP_YAW = _GAIN_NAMES.index("att_kp_yaw")
 G_RATE_KP_RP = _GAIN_NAMES.index("rate_kp_rp")
@@ -227,6 +228,64 @@ def _quat_from_matrix(r00, r01, r02, r10, r11, r12, r20, r21, r22):  # noqa: ANN
 
 
 @nb.njit(cache=True, inline="always")
+def _qmul(aw, ax, ay, az, bw, bx, by, bz):  # noqa: ANN001, ANN202
+    """Hamilton product a * b of quaternions given as components."""
+    return (
+        aw * bw - ax * bx - ay * by - az * bz,
+        aw * bx + ax * bw + ay * bz - az * by,
+        aw * by - ax * bz + ay * bw + az * bx,
+        aw * bz + ax * by - ay * bx + az * bw,
+    )
+
+
+@nb.njit(cache=True, inline="always")
+def _tilt_first(qw, qx, qy, qz, dw, dx, dy, dz, g):  # noqa: ANN001, ANN202
+    """Desired attitude with the yaw part scaled by att_kp_yaw / att_kp_rp (tilt first).
+
+    The reduced attitude turns the current thrust axis onto the desired one by the shortest
+    rotation; the remaining rotation about the thrust axis (yaw) is then added with the weight,
+    so a large heading change never disturbs roll and pitch.
+    """
+    zx = 2.0 * (qx * qz + qw * qy)
+    zy = 2.0 * (qy * qz - qw * qx)
+    zz = 1.0 - 2.0 * (qx * qx + qy * qy)
+    tx = 2.0 * (dx * dz + dw * dy)
+    ty = 2.0 * (dy * dz - dw * dx)
+    tz = 1.0 - 2.0 * (dx * dx + dy * dy)
+    c = zx * tx + zy * ty + zz * tz
+    ax = zy * tz - zz * ty
+    ay = zz * tx - zx * tz
+    az = zx * ty - zy * tx
+    if c > -0.999999:
+        rw = 1.0 + c
+    else:  # opposite axes: half turn about any axis normal to z
+        rw = 0.0
+        ax = -zy
+        ay = zx
+        az = 0.0
+        if ax * ax + ay * ay < 1e-12:
+            ax = 1.0
+    n = math.sqrt(rw * rw + ax * ax + ay * ay + az * az)
+    rw /= n
+    ax /= n
+    ay /= n
+    az /= n
+    # reduced desired attitude: the current one with its thrust axis turned onto the desired
+    sw, sx, sy, sz = _qmul(rw, ax, ay, az, qw, qx, qy, qz)
+    # remaining rotation about the body z axis
+    mw, mx, my, mz = _qmul(sw, -sx, -sy, -sz, dw, dx, dy, dz)
+    if mw < 0.0:
+        mw = -mw
+        mz = -mz
+    w = min(max(g[G_ATT_KP_YAW] / g[G_ATT_KP_RP], 0.0), 1.0)
+    mw = min(max(mw, -1.0), 1.0)
+    mz = min(max(mz, -1.0), 1.0)
+    yw = math.cos(w * math.acos(mw))
+    yz = math.sin(w * math.asin(mz))
+    return _qmul(sw, sx, sy, sz, yw, 0.0, 0.0, yz)
+
+
+@nb.njit(cache=True, inline="always")
 def _motor_commands(pos, vel, quat, omega, i, lev, k0, k1, k2, k3, mem, prm, g, dt):  # noqa: ANN001, ANN202
     """Run the cascade for UAV ``i`` from level ``lev`` with values k0..k3; return u0..u3."""
     m = prm[P_MASS]
@@ -242,7 +301,8 @@ def _motor_commands(pos, vel, quat, omega, i, lev, k0, k1, k2, k3, mem, prm, g, 
 
     yaw_d = 0.0
     if lev >= _ATTITUDE:
-        if math.isnan(k3):
+        yaw_cmd = k2 if lev == _ATTITUDE else k3
+        if math.isnan(yaw_cmd):
             if mem[i, M_YAW_HELD] == 0.0:
                 mem[i, M_HELD_YAW] = math.atan2(
                     2.0 * (qw * qz + qx * qy), 1.0 - 2.0 * (qy * qy + qz * qz)
@@ -251,7 +311,7 @@ def _motor_commands(pos, vel, quat, omega, i, lev, k0, k1, k2, k3, mem, prm, g, 
             yaw_d = mem[i, M_HELD_YAW]
         else:
             mem[i, M_YAW_HELD] = 0.0
-            yaw_d = k3
+            yaw_d = yaw_cmd
 
     wd0 = 0.0
     wd1 = 0.0
@@ -264,8 +324,16 @@ def _motor_commands(pos, vel, quat, omega, i, lev, k0, k1, k2, k3, mem, prm, g, 
     if lev >= _VELOCITY:
         # velocity set-point
         if lev == _POSITION:
-            vdx = g[G_POS_KP_XY] * (k0 - pos[i, 0])
-            vdy = g[G_POS_KP_XY] * (k1 - pos[i, 1])
+            ddx = k0 - pos[i, 0]
+            ddy = k1 - pos[i, 1]
+            dist = math.sqrt(ddx * ddx + ddy * ddy)
+            # P on the distance, capped by the speed from which braking at pos_decel_xy stops
+            vmag = min(g[G_POS_KP_XY] * dist, math.sqrt(2.0 * g[G_POS_DECEL_XY] * dist))
+            vdx = 0.0
+            vdy = 0.0
+            if dist > 0.0:
+                vdx = vmag * ddx / dist
+                vdy = vmag * ddy / dist
             vdz = g[G_POS_KP_Z] * (k2 - pos[i, 2])
         elif lev == _VEL_ALT:
             vdx = k0
@@ -290,9 +358,10 @@ def _motor_commands(pos, vel, quat, omega, i, lev, k0, k1, k2, k3, mem, prm, g, 
         az = g[G_VEL_KP_Z] * ez + mem[i, M_VEL_INT + 2] + kdrag * vel[i, 2]
         # integrate an axis only while its demand is inside the limits (anti-windup)
         lim = g[G_VEL_INT_LIMIT]
+        zone = g[G_VEL_INT_ZONE]
         if abs(az) > g[G_MAX_ACCEL_Z]:
             az = _clip(az, -g[G_MAX_ACCEL_Z], g[G_MAX_ACCEL_Z])
-        else:
+        elif abs(ez) < zone:
             kiz = g[G_VEL_KI_Z] * dt
             mem[i, M_VEL_INT + 2] = _clip(mem[i, M_VEL_INT + 2] + kiz * ez, -lim, lim)
         am = math.sqrt(ax * ax + ay * ay)
@@ -303,8 +372,10 @@ def _motor_commands(pos, vel, quat, omega, i, lev, k0, k1, k2, k3, mem, prm, g, 
             ay *= s
         else:
             kix = g[G_VEL_KI_XY] * dt
-            mem[i, M_VEL_INT] = _clip(mem[i, M_VEL_INT] + kix * ex, -lim, lim)
-            mem[i, M_VEL_INT + 1] = _clip(mem[i, M_VEL_INT + 1] + kix * ey, -lim, lim)
+            if abs(ex) < zone:
+                mem[i, M_VEL_INT] = _clip(mem[i, M_VEL_INT] + kix * ex, -lim, lim)
+            if abs(ey) < zone:
+                mem[i, M_VEL_INT + 1] = _clip(mem[i, M_VEL_INT + 1] + kix * ey, -lim, lim)
         # thrust vector, vertical part first, then the tilt limit
         fx = m * ax
         fy = m * ay
@@ -318,19 +389,20 @@ def _motor_commands(pos, vel, quat, omega, i, lev, k0, k1, k2, k3, mem, prm, g, 
         b3x = fx / fn
         b3y = fy / fn
         b3z = fz / fn
-        # desired attitude: body z along the thrust, heading yaw_d
+        # desired attitude: body z along the thrust; body x in the vertical plane of the heading
+        # yaw_d (b1 = y_c x b3 with y_c = (-sin, cos, 0)), so the ZYX yaw is exactly yaw_d
         cx = math.cos(yaw_d)
         cy = math.sin(yaw_d)
-        b2x = b3y * 0.0 - b3z * cy
-        b2y = b3z * cx - b3x * 0.0
-        b2z = b3x * cy - b3y * cx
-        nb2 = math.sqrt(b2x * b2x + b2y * b2y + b2z * b2z)
-        b2x /= nb2
-        b2y /= nb2
-        b2z /= nb2
-        b1x = b2y * b3z - b2z * b3y
-        b1y = b2z * b3x - b2x * b3z
-        b1z = b2x * b3y - b2y * b3x
+        b1x = cx * b3z
+        b1y = cy * b3z
+        b1z = -cy * b3y - cx * b3x
+        nb1 = math.sqrt(b1x * b1x + b1y * b1y + b1z * b1z)
+        b1x /= nb1
+        b1y /= nb1
+        b1z /= nb1
+        b2x = b3y * b1z - b3z * b1y
+        b2y = b3z * b1x - b3x * b1z
+        b2z = b3x * b1y - b3y * b1x
         dw, dx, dy, dz = _quat_from_matrix(b1x, b2x, b3x, b1y, b2y, b3y, b1z, b2z, b3z)
         # collective thrust: the thrust vector projected on the current body z axis
         zx = 2.0 * (qx * qz + qw * qy)
@@ -359,16 +431,14 @@ def _motor_commands(pos, vel, quat, omega, i, lev, k0, k1, k2, k3, mem, prm, g, 
         thrust = k3
 
     if lev >= _ATTITUDE:
+        dw, dx, dy, dz = _tilt_first(qw, qx, qy, qz, dw, dx, dy, dz, g)
         # error quaternion q_e = conj(q) * q_d (body frame), shortest way round
-        ew = qw * dw + qx * dx + qy * dy + qz * dz
-        ex_ = qw * dx - qx * dw - qy * dz + qz * dy
-        ey_ = qw * dy + qx * dz - qy * dw - qz * dx
-        ez_ = qw * dz - qx * dy + qy * dx - qz * dw
-        sgn = 2.0 if ew >= 0.0 else -2.0
+        ew, ex_, ey_, ez_ = _qmul(qw, -qx, -qy, -qz, dw, dx, dy, dz)
+        k = 2.0 * g[G_ATT_KP_RP] if ew >= 0.0 else -2.0 * g[G_ATT_KP_RP]
         rrp = g[G_MAX_RATE_RP]
-        wd0 = _clip(g[G_ATT_KP_RP] * sgn * ex_, -rrp, rrp)
-        wd1 = _clip(g[G_ATT_KP_RP] * sgn * ey_, -rrp, rrp)
-        wd2 = _clip(g[G_ATT_KP_YAW] * sgn * ez_, -g[G_MAX_RATE_YAW], g[G_MAX_RATE_YAW])
+        wd0 = _clip(k * ex_, -rrp, rrp)
+        wd1 = _clip(k * ey_, -rrp, rrp)
+        wd2 = _clip(k * ez_, -g[G_MAX_RATE_YAW], g[G_MAX_RATE_YAW])
 
     # body-rate PID -> angular acceleration -> torque
     if mem[i, M_STARTED] == 0.0:
@@ -508,6 +578,23 @@ def control_and_step_arrays(
         energy[i] += e
         path_length[i] += d
         power_out[i] = pw
+
+
+def _stamp_cache_with(dispatcher: object, path: str) -> None:
+    """Make a cached kernel's on-disk cache depend on another source file too.
+
+    numba keys its cache on the defining file only, so a change to the inlined dynamics in
+    ``quadrotor.py`` would otherwise leave a stale compiled controller in use.
+    """
+    try:
+        cache_file = dispatcher._cache._cache_file  # type: ignore[attr-defined]
+        st = os.stat(path)
+        cache_file._source_stamp = (cache_file._source_stamp, st.st_mtime, st.st_size)
+    except (AttributeError, OSError):
+        pass
+
+
+_stamp_cache_with(control_and_step_arrays, _quadrotor.__file__)
 
 
 def control_and_step(

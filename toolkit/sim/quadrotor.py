@@ -15,9 +15,10 @@ Model, per UAV and physics step ``dt`` (semi-implicit Euler, see :func:`step_dyn
   because thrust is proportional to ``n^2``;
 - translation: ``v' = -g e3 + (F/m) R e3 - (c/m) v`` (ENU), with a linear-in-velocity drag
   ``c`` (AirSim's ``linear_drag_coefficient`` = 0.325 used as N·s/m on the world velocity;
-  AirSim itself integrates a quadratic drag over the body-box and rotor faces);
-- rotation: ``I w' = -w x (I w) + G_a + tau``, gyroscopic ``G_a = -w x (J_r sum_i s_i Omega_i e3)``
-  with ``Omega_i = 2 pi n_i`` the rotor's angular speed;
+  AirSim itself integrates a quadratic drag over the body-box and rotor faces) and a quadratic
+  angular drag that bounds the spin of a tumbling airframe;
+- rotation: ``I w' = -w x (I w) + G_a + tau - k_w |w| w`` (drag per axis), gyroscopic
+  ``G_a = -w x (J_r sum_i s_i Omega_i e3)`` with ``Omega_i = 2 pi n_i`` the rotor's angular speed;
 - attitude: ``q0' = -1/2 q_v . w``, ``q_v' = 1/2 (q0 I + [q_v]x) w`` (paper Eqs. 5-6), then
   renormalised;
 - ground: the plane ``z = 0`` is inelastic with full friction: a UAV at or below it moving down
@@ -53,7 +54,8 @@ P_COLLISION_RADIUS = 13  #: collision radius (m)
 P_ROTOR_POS = 14  #: rotor positions, 4 x (x, y, z) row-major (m), body frame
 P_ROTOR_SPIN = 26  #: rotor spin s_i (+1 counter-clockwise seen from above), 4 entries
 P_MIXER = 30  #: 4 x 4 row-major inverse allocation: f_i = sum_k M[i,k] * [T, tx, ty, tz][k]
-N_PARAMS = 46  #: length of the parameter vector
+P_ANGULAR_DRAG = 46  #: quadratic angular drag k_w (N m s^2/rad^2)
+N_PARAMS = 47  #: length of the parameter vector
 
 
 def _airsim_quad_x_positions(arm: float, rotor_z: float) -> np.ndarray:
@@ -103,6 +105,10 @@ class QuadrotorParams:
     rotor_inertia: float = 5.0e-5
     """Rotor + propeller inertia J_r about its axis (kg m^2) for the gyroscopic term: a 10 g
     9-inch propeller as a thin rod (m D^2 / 12 = 4.4e-5) plus the motor bell."""
+    angular_drag: float = 1.36e-4
+    """Quadratic angular drag k_w (N m s^2/rad^2): torque -k_w |w_j| w_j on each body axis.
+    AirSim's face drag with its coefficient 0.325 on the four rotor discs (area pi D^2/4 at
+    arm/sqrt(2) from the roll and pitch axes): 4 * 0.5 rho 0.325 A r^3 = 1.36e-4."""
     rotor_spin: tuple[float, float, float, float] = (1.0, 1.0, -1.0, -1.0)
     """Spin of each rotor, +1 counter-clockwise seen from above (AirSim QuadX order)."""
 
@@ -191,6 +197,7 @@ class QuadrotorParams:
         a[P_ROTOR_POS : P_ROTOR_POS + 12] = self.rotor_positions.ravel()
         a[P_ROTOR_SPIN : P_ROTOR_SPIN + 4] = self.rotor_spin_array
         a[P_MIXER : P_MIXER + 16] = np.linalg.inv(self.allocation).ravel()
+        a[P_ANGULAR_DRAG] = self.angular_drag
         return a
 
 
@@ -383,9 +390,10 @@ def _physics_step(pos, vel, quat, omega, motor, i, c0, c1, c2, c3, prm, dt, alph
     ixx = prm[P_IXX]
     iyy = prm[P_IYY]
     izz = prm[P_IZZ]
-    dp = ((iyy - izz) * q * r - q * h + tx) / ixx
-    dq = ((izz - ixx) * r * p + p * h + ty) / iyy
-    dr = ((ixx - iyy) * p * q + tz) / izz
+    kw = prm[P_ANGULAR_DRAG]
+    dp = ((iyy - izz) * q * r - q * h + tx - kw * abs(p) * p) / ixx
+    dq = ((izz - ixx) * r * p + p * h + ty - kw * abs(q) * q) / iyy
+    dr = ((ixx - iyy) * p * q + tz - kw * abs(r) * r) / izz
 
     # semi-implicit Euler: velocities first, then positions/attitude with the new velocities
     vx += ax * dt

@@ -1,0 +1,286 @@
+"""CasADi nonlinear MPC that tracks a reference with attitude + collective-thrust commands.
+
+Command level: ``CommandLevel.ATTITUDE`` (roll, pitch, yaw, collective thrust N). The shared
+flight controller turns these into body rates and motor inputs, so the MPC flies the same
+airframe as every other method and never moves a UAV itself.
+
+Prediction model (a reduction of the shared quadrotor, numbers taken from
+`QuadrotorParams` and `ControllerGains`):
+
+* translational dynamics of the rigid body, ``p̈ = (T/m)·R(φ, θ, ψ)·e3 − g·e3 − (c/m)·ṗ``
+  (mass m, gravity g, linear drag c of the airframe; ψ held at the commanded heading);
+* the cascade's attitude loop as a first-order lag ``φ̇ = (φ_cmd − φ)/τ``, same for θ, with
+  ``τ = 1/att_kp_rp + 1/rate_kp_rp`` (attitude-loop plus rate-loop time constants).
+
+Motor lag (5 ms) and rotational dynamics are faster than the 0.1 s decision period and are
+left out; this is why the reduced model, not the full one, runs in the MPC.
+
+State ``x = [p (3), v (3), φ, θ]``, input ``u = [φ_cmd, θ_cmd, T]``, held for one decision
+period (the simulation's zero-order hold). Multiple shooting over `MPCConfig.horizon`
+steps, RK4 with `MPCConfig.substeps` per step. Constraints: thrust between
+``thrust_min_ratio·m·g`` and ``thrust_max_ratio·4·F_max``; tilt |φ|, |θ| ≤ the controller's
+``max_tilt`` (commands and states); attitude rate |φ_cmd − φ|/τ ≤ ``max_rate_rp``;
+altitude ≥ `MPCConfig.min_altitude`. Cost: weighted position and velocity errors, input
+deviation from the reference's feed-forward (thrust and tilt that produce the reference
+acceleration), and input changes.
+
+Solver: CasADi ``sqpmethod`` with the ``qrqp`` active-set QP solver, a fixed small number of
+SQP iterations (a real-time-iteration flavour), warm-started from the previous solution
+shifted by one step. A failed or non-finite solve falls back to a braking command (level
+attitude scaled by a velocity damping law, thrust holding altitude) and is counted in
+`MPCTracker.failures`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import casadi as ca
+import numpy as np
+
+from toolkit.sim.control import ControllerGains
+from toolkit.sim.quadrotor import QuadrotorParams
+
+NX = 8
+NU = 3
+
+
+@dataclass(frozen=True)
+class MPCConfig:
+    """Horizon, weights, limits and solver settings of the tracker."""
+
+    horizon: int = 15
+    """Prediction steps (each one decision period long)."""
+    substeps: int = 2
+    """RK4 sub-steps per prediction step."""
+    q_pos: tuple[float, float, float] = (20.0, 20.0, 30.0)
+    """Weights on x, y, z position error (1/m²)."""
+    q_vel: tuple[float, float, float] = (2.0, 2.0, 2.0)
+    """Weights on velocity error (s²/m²)."""
+    r_input: tuple[float, float, float] = (1.0, 1.0, 0.05)
+    """Weights on roll, pitch (1/rad²) and thrust (1/N²) deviation from the feed-forward."""
+    r_change: tuple[float, float, float] = (5.0, 5.0, 0.1)
+    """Weights on input changes between steps (same units)."""
+    thrust_max_ratio: float = 0.9
+    """Largest collective thrust as a fraction of the four rotors' maximum."""
+    thrust_min_ratio: float = 0.2
+    """Smallest collective thrust as a fraction of the weight."""
+    min_altitude: float = 0.5
+    """Lowest altitude the prediction may use, m."""
+    sqp_iterations: int = 2
+    """SQP iterations per solve (warm-started)."""
+    brake_gain: float = 1.0
+    """Velocity damping of the fallback command, 1/s."""
+
+
+class MPCTracker:
+    """One NMPC problem built once and re-solved for any UAV of one airframe.
+
+    Warm starts are kept per UAV index; `failures` counts fallbacks per UAV.
+    """
+
+    def __init__(
+        self,
+        params: QuadrotorParams,
+        gains: ControllerGains,
+        dt: float,
+        cfg: MPCConfig = MPCConfig(),
+        n_uavs: int = 1,
+    ) -> None:
+        self.params = params
+        self.gains = gains
+        self.cfg = cfg
+        self.dt = float(dt)
+        self.mass = float(params.mass)
+        self.g = float(params.gravity)
+        self.drag = float(params.linear_drag)
+        self.tau = 1.0 / gains.att_kp_rp + 1.0 / gains.rate_kp_rp
+        self.tilt = float(gains.max_tilt)
+        self.t_min = cfg.thrust_min_ratio * self.mass * self.g
+        self.t_max = cfg.thrust_max_ratio * 4.0 * float(params.max_thrust)
+        self._build()
+        self.failures = np.zeros(n_uavs, dtype=np.int64)
+        self.solves = np.zeros(n_uavs, dtype=np.int64)
+        self._warm: list[np.ndarray | None] = [None] * n_uavs
+        self._last_u: list[np.ndarray] = [self.hover_input() for _ in range(n_uavs)]
+
+    # ---------------------------------------------------------------- model
+    def _dynamics(self, x: ca.SX, u: ca.SX, psi: ca.SX) -> ca.SX:
+        phi, th = x[6], x[7]
+        zx = ca.cos(phi) * ca.sin(th) * ca.cos(psi) + ca.sin(phi) * ca.sin(psi)
+        zy = ca.cos(phi) * ca.sin(th) * ca.sin(psi) - ca.sin(phi) * ca.cos(psi)
+        zz = ca.cos(phi) * ca.cos(th)
+        a = u[2] / self.mass
+        acc = ca.vertcat(a * zx, a * zy, a * zz - self.g) - (self.drag / self.mass) * x[3:6]
+        return ca.vertcat(x[3:6], acc, (u[0] - phi) / self.tau, (u[1] - th) / self.tau)
+
+    def _build(self) -> None:
+        cfg = self.cfg
+        n = cfg.horizon
+        x = ca.SX.sym("x", NX)
+        u = ca.SX.sym("u", NU)
+        psi = ca.SX.sym("psi")
+        h = self.dt / cfg.substeps
+        xn = x
+        for _ in range(cfg.substeps):
+            k1 = self._dynamics(xn, u, psi)
+            k2 = self._dynamics(xn + h / 2 * k1, u, psi)
+            k3 = self._dynamics(xn + h / 2 * k2, u, psi)
+            k4 = self._dynamics(xn + h * k3, u, psi)
+            xn = xn + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+        self.step_fn = ca.Function("step", [x, u, psi], [xn])
+        X = ca.SX.sym("X", NX, n + 1)
+        U = ca.SX.sym("U", NU, n)
+        x0 = ca.SX.sym("x0", NX)
+        ref = ca.SX.sym("ref", 6, n + 1)
+        uref = ca.SX.sym("uref", NU, n)
+        yaw = ca.SX.sym("yaw")
+        uprev = ca.SX.sym("uprev", NU)
+        sq = np.sqrt
+        qp, qv = sq(np.array(cfg.q_pos)), sq(np.array(cfg.q_vel))
+        ru, rd = sq(np.array(cfg.r_input)), sq(np.array(cfg.r_change))
+        cost = 0
+        cons = [X[:, 0] - x0]
+        for k in range(n):
+            e = X[:6, k + 1] - ref[:, k + 1]
+            cost += ca.sumsqr(qp * e[:3]) + ca.sumsqr(qv * e[3:])
+            cost += ca.sumsqr(ru * (U[:, k] - uref[:, k]))
+            prev = uprev if k == 0 else U[:, k - 1]
+            cost += ca.sumsqr(rd * (U[:, k] - prev))
+            cons.append(X[:, k + 1] - self.step_fn(X[:, k], U[:, k], yaw))
+            cons.append((U[0:2, k] - X[6:8, k]) / self.tau)
+        nlp = {
+            "x": ca.vertcat(ca.vec(X), ca.vec(U)),
+            "p": ca.vertcat(x0, ca.vec(ref), ca.vec(uref), yaw, uprev),
+            "f": cost,
+            "g": ca.vertcat(*cons),
+        }
+        quiet = {"print_iter": False, "print_header": False, "print_info": False}
+        opts = {
+            "qpsol": "qrqp",
+            "max_iter": cfg.sqp_iterations,
+            "print_header": False,
+            "print_iteration": False,
+            "print_status": False,
+            "print_time": False,
+            "error_on_fail": False,
+            "show_eval_warnings": False,
+            "qpsol_options": {**quiet, "error_on_fail": False},
+        }
+        self.solver = ca.nlpsol("mpc", "sqpmethod", nlp, opts)
+        nxv = NX * (n + 1)
+        self._nx = nxv
+        xl = np.full((n + 1, NX), -np.inf)
+        xu = np.full((n + 1, NX), np.inf)
+        xl[1:, 2] = self.cfg.min_altitude
+        xl[1:, 6:8] = -self.tilt
+        xu[1:, 6:8] = self.tilt
+        ul = np.tile([-self.tilt, -self.tilt, self.t_min], n)
+        uu = np.tile([self.tilt, self.tilt, self.t_max], n)
+        self.lbx = np.r_[xl.ravel(), ul]
+        self.ubx = np.r_[xu.ravel(), uu]
+        rate = float(self.gains.max_rate_rp)
+        self.lbg = np.r_[np.zeros(NX), np.tile(np.r_[np.zeros(NX), -rate, -rate], n)]
+        self.ubg = np.r_[np.zeros(NX), np.tile(np.r_[np.zeros(NX), rate, rate], n)]
+
+    # ---------------------------------------------------------------- helpers
+    def hover_input(self) -> np.ndarray:
+        """Level attitude and the thrust that balances the weight."""
+        return np.array([0.0, 0.0, self.mass * self.g])
+
+    def feedforward(self, vel: np.ndarray, acc: np.ndarray, yaw: float) -> np.ndarray:
+        """Roll, pitch, thrust (K, 3) that produce acceleration ``acc`` at velocity ``vel``."""
+        f = self.mass * (acc + np.array([0.0, 0.0, self.g])) + self.drag * vel
+        thrust = np.linalg.norm(f, axis=1)
+        b3 = f / np.maximum(thrust, 1e-9)[:, None]
+        c, s = math.cos(yaw), math.sin(yaw)
+        # rotate into the yaw frame, then z = [cφ sθ, −sφ, cφ cθ]
+        bx = c * b3[:, 0] + s * b3[:, 1]
+        by = -s * b3[:, 0] + c * b3[:, 1]
+        roll = np.arcsin(np.clip(-by, -1.0, 1.0))
+        pitch = np.arctan2(bx, b3[:, 2])
+        out = np.column_stack([roll, pitch, thrust])
+        out[:, :2] = np.clip(out[:, :2], -self.tilt, self.tilt)
+        out[:, 2] = np.clip(out[:, 2], self.t_min, self.t_max)
+        return out
+
+    def reset(self, uav: int | None = None) -> None:
+        """Forget warm starts (one UAV or all)."""
+        idx = range(len(self._warm)) if uav is None else [uav]
+        for i in idx:
+            self._warm[i] = None
+            self._last_u[i] = self.hover_input()
+
+    def brake(self, vel: np.ndarray, z: float, z_ref: float, yaw: float) -> np.ndarray:
+        """Fallback command: tilt against the velocity, thrust towards altitude ``z_ref``."""
+        acc = -self.cfg.brake_gain * np.asarray(vel, dtype=float)
+        acc[2] += self.gains.pos_kp_z * (z_ref - z)
+        return self.feedforward(np.asarray(vel)[None], acc[None], yaw)[0]
+
+    # ---------------------------------------------------------------- solve
+    def solve(
+        self,
+        uav: int,
+        pos: np.ndarray,
+        vel: np.ndarray,
+        roll_pitch: np.ndarray,
+        yaw: float,
+        ref_pos: np.ndarray,
+        ref_vel: np.ndarray,
+        ref_acc: np.ndarray,
+    ) -> tuple[np.ndarray, bool]:
+        """One MPC solve; returns ``(roll, pitch, thrust)`` and whether the solve succeeded.
+
+        ``ref_*`` are (horizon + 1, 3) samples of the reference at the prediction times,
+        starting now. On failure the braking command is returned and counted.
+        """
+        n = self.cfg.horizon
+        x0 = np.r_[pos, vel, roll_pitch]
+        ff = self.feedforward(ref_vel[:n], ref_acc[:n], yaw)
+        ref = np.hstack([ref_pos, ref_vel]).T
+        p = np.r_[x0, ref.ravel(order="F"), ff.ravel(), yaw, self._last_u[uav]]
+        warm = self._warm[uav]
+        if warm is None:
+            xs = np.hstack([ref_pos, ref_vel, np.zeros((n + 1, 2))])
+            xs[0] = x0
+            warm = np.r_[xs.ravel(), ff.ravel()]
+        self.solves[uav] += 1
+        if not (np.all(np.isfinite(p)) and np.all(np.isfinite(warm))):
+            return self._fallback(uav, pos, vel, ref_pos, yaw)
+        try:
+            res = self.solver(x0=warm, p=p, lbx=self.lbx, ubx=self.ubx, lbg=self.lbg, ubg=self.ubg)
+            w = np.asarray(res["x"]).ravel()
+            ok = bool(self.solver.stats().get("success", False)) or self._acceptable(w)
+        except RuntimeError:
+            ok, w = False, np.full(self._nx + NU * n, np.nan)
+        if not ok or not np.all(np.isfinite(w)):
+            return self._fallback(uav, pos, vel, ref_pos, yaw)
+        xs = w[: self._nx].reshape(n + 1, NX)
+        us = w[self._nx :].reshape(n, NU)
+        self._warm[uav] = np.r_[
+            np.vstack([xs[1:], xs[-1:]]).ravel(), np.vstack([us[1:], us[-1:]]).ravel()
+        ]
+        u = np.clip(us[0], [-self.tilt, -self.tilt, self.t_min], [self.tilt, self.tilt, self.t_max])
+        self._last_u[uav] = u
+        return u, True
+
+    def _fallback(
+        self, uav: int, pos: np.ndarray, vel: np.ndarray, ref_pos: np.ndarray, yaw: float
+    ) -> tuple[np.ndarray, bool]:
+        """Count a failure and return the braking command (altitude: reference or current)."""
+        self.failures[uav] += 1
+        self._warm[uav] = None
+        z_ref = float(ref_pos[0, 2]) if np.isfinite(ref_pos[0, 2]) else float(pos[2])
+        u = self.brake(vel, float(pos[2]), z_ref, yaw)
+        self._last_u[uav] = u
+        return u, False
+
+    def _acceptable(self, w: np.ndarray) -> bool:
+        """An iteration-limited SQP stop is fine when the iterate satisfies the bounds."""
+        if not np.all(np.isfinite(w)):
+            return False
+        us = w[self._nx :].reshape(-1, NU)
+        lo = np.array([-self.tilt, -self.tilt, self.t_min]) - 1e-6
+        hi = np.array([self.tilt, self.tilt, self.t_max]) + 1e-6
+        return bool(np.all(us >= lo) and np.all(us <= hi))

@@ -1,0 +1,80 @@
+"""The MPC flies the shared simulation along a line and a turn at 5 m/s within 0.3 m RMS."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from baselines.reference import build_reference
+from baselines.tracking import MPCTracker
+from toolkit.scenario import scenario_from_dict
+from toolkit.sim.control import CommandLevel, Commands
+from toolkit.sim.simulation import Simulation
+
+PAPER = Path(__file__).resolve().parents[2] / "scenarios" / "paper.yaml"
+
+
+@pytest.fixture(scope="module")
+def open_scenario():  # noqa: ANN201
+    data = yaml.safe_load(PAPER.read_text())
+    data["obstacles"] = []
+    return scenario_from_dict(data)
+
+
+def fly(scenario, points: np.ndarray) -> tuple[np.ndarray, np.ndarray, MPCTracker]:  # noqa: ANN001
+    sim = Simulation(scenario, seed=0, log=False)
+    sim.place_uav(0, points[0], yaw=0.0)
+    tracker = MPCTracker(sim.params, sim.gains, sim.decision_dt, n_uavs=sim.n_uavs)
+    ref = build_reference(points, scenario.uavs.cruise_speed)
+    hold = sim.pos.copy()
+    n, dt = tracker.cfg.horizon, sim.decision_dt
+    errors, speeds = [], []
+    for k in range(int(ref.duration / dt) + 5):
+        t = k * dt
+        p, v, a = ref.sample(t + dt * np.arange(n + 1))
+        u, _ = tracker.solve(0, sim.pos[0], sim.vel[0], sim.euler[0, :2], 0.0, p, v, a)
+        values = np.zeros((sim.n_uavs, 4))
+        values[0] = [u[0], u[1], 0.0, u[2]]
+        values[1:, :3] = hold[1:]
+        values[1:, 3] = np.nan
+        level = np.full(sim.n_uavs, int(CommandLevel.POSITION))
+        level[0] = int(CommandLevel.ATTITUDE)
+        sim.step(Commands(level, values))
+        errors.append(np.linalg.norm(sim.pos[0] - ref.sample(t + dt)[0]))
+        speeds.append(np.linalg.norm(sim.vel[0, :2]))
+    assert sim.alive.all()
+    return np.array(errors), np.array(speeds), tracker
+
+
+def test_straight_line_at_cruise_speed(open_scenario) -> None:  # noqa: ANN001
+    pts = np.array([[5.0, 20.0, 5.0], [35.0, 20.0, 5.0]])
+    errors, speeds, tracker = fly(open_scenario, pts)
+    assert np.sqrt(np.mean(errors**2)) <= 0.3
+    assert errors[-1] <= 0.1
+    assert speeds.max() == pytest.approx(5.0, abs=0.25)  # it really flew at 5 m/s
+    assert tracker.failures[0] == 0
+
+
+def test_right_angle_turn(open_scenario) -> None:  # noqa: ANN001
+    pts = np.array([[5.0, 10.0, 5.0], [22.0, 10.0, 5.0], [22.0, 32.0, 5.0]])
+    errors, speeds, tracker = fly(open_scenario, pts)
+    assert np.sqrt(np.mean(errors**2)) <= 0.3
+    assert errors.max() <= 0.5
+    assert speeds.max() == pytest.approx(5.0, abs=0.25)
+    assert tracker.failures[0] == 0
+
+
+def test_failed_solve_falls_back_to_braking(open_scenario) -> None:  # noqa: ANN001
+    sim = Simulation(open_scenario, seed=0, log=False)
+    tracker = MPCTracker(sim.params, sim.gains, sim.decision_dt)
+    n = tracker.cfg.horizon
+    bad = np.full((n + 1, 3), np.nan)
+    vel = np.array([3.0, 0.0, 0.0])
+    u, ok = tracker.solve(0, np.array([5.0, 5.0, 5.0]), vel, np.zeros(2), 0.0, bad, bad, bad)
+    assert not ok and tracker.failures[0] == 1
+    # braking while flying +x: pitch back (negative), no roll, thrust near the weight
+    assert u[1] < -0.05 and abs(u[0]) < 1e-9
+    assert u[2] == pytest.approx(sim.params.mass * sim.params.gravity, rel=0.1)

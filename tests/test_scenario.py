@@ -348,3 +348,14 @@ def test_team_and_grid_fit_the_simulation_arrays() -> None:
 def test_non_text_keys() -> None:
     reject(lambda d: d.__setitem__(1, "x"), "<top level>", "key 1 is not text")
     reject(lambda d: d["arena"].__setitem__(None, 2), "arena", "is not text")
+
+
+def test_every_field_is_described() -> None:
+    import toolkit.scenario as sc
+
+    models = [getattr(sc, name) for name in sc.__all__]
+    models = [m for m in models if isinstance(m, type) and issubclass(m, pydantic.BaseModel)]
+    assert len(models) == 18
+    for model in models:
+        for name, field in model.model_fields.items():
+            assert field.description, f"{model.__name__}.{name}"

@@ -51,7 +51,7 @@ def tiny() -> Scenario:
 def tiny_random() -> Scenario:
     """tiny.yaml with per-seed start jitter and a drawn report: episodes differ by seed."""
     data = yaml.safe_load(TINY.read_text())
-    data["uavs"]["start_jitter"] = 0.5
+    data["uavs"]["start_jitter"] = 0.3
     data["targets"][0]["report"] = {"position": None, "sigma": 0.5}
     return scenario_from_dict(data, "tiny.yaml (random variant)")
 

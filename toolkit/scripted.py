@@ -30,12 +30,20 @@ class SweepConfig:
     """Smallest lane spacing, m: a 0.7 m footprint makes impractically many lanes."""
     waypoint_tolerance: float = 1.0
     """Distance at which a waypoint counts as reached, m."""
-    clearance: float = 2.5
-    """Obstacle distance below which the repulsive steering acts, m."""
-    repulsion_gain: float = 1.5
-    """Weight of the repulsive direction relative to the goal direction at zero distance."""
+    clearance: float = 5.0
+    """Obstacle distance below which the UAV steers along the obstacle and slows, m."""
+    min_speed_fraction: float = 0.2
+    """Fraction of cruise speed kept when touching the clearance of an obstacle or teammate."""
     wall_margin: float = 1.5
     """Distance kept from the arena walls, m."""
+    approach_gain: float = 1.0
+    """Speed set-point per metre of remaining distance near a waypoint, 1/s."""
+    teammate_clearance: float = 2.0
+    """Predicted closest teammate approach below which UAVs steer apart, m."""
+    lookahead: float = 1.5
+    """Horizon of the closest-approach prediction between teammates, s."""
+    hard_clearance: float = 1.0
+    """Obstacle distance below which the UAV only backs away, m."""
 
 
 def lawnmower(x_lo: float, x_hi: float, y_lo: float, y_hi: float, spacing: float) -> np.ndarray:
@@ -88,6 +96,35 @@ class ScriptedSweep:
         norm = float(np.linalg.norm(grad))
         return (grad / norm if norm > 0 else np.zeros(2)), float(d[0])
 
+    def _keep_apart(
+        self, sim: Simulation, i: int, direction: np.ndarray
+    ) -> tuple[np.ndarray, float]:
+        """Bend ``direction`` away from close teammates; return it and a speed factor.
+
+        Both turn away from the predicted closest approach; the higher-indexed one also
+        slows more, so two UAVs never stall head-on.
+        """
+        cfg = self.config
+        push = np.zeros(2)
+        give_way = 1.0
+        for j in range(sim.n_uavs):
+            if j == i or not sim.alive[j]:
+                continue
+            d = sim.pos[i, :2] - sim.pos[j, :2]
+            v = sim.vel[i, :2] - sim.vel[j, :2]
+            vv = float(v @ v)
+            tc = 0.0 if vv < 1e-9 else min(max(-float(d @ v) / vv, 0.0), cfg.lookahead)
+            closest = d + v * tc
+            dist = float(np.linalg.norm(closest))
+            if dist < cfg.teammate_clearance:
+                closeness = 1.0 - dist / cfg.teammate_clearance
+                away = closest if dist > 1e-6 else d
+                push += 2.0 * closeness * away / max(float(np.linalg.norm(away)), 1e-6)
+                yield_factor = 1.0 - closeness if i > j else 1.0 - 0.5 * closeness
+                give_way = min(give_way, max(cfg.min_speed_fraction, yield_factor))
+        out = direction + push
+        return out / max(float(np.linalg.norm(out)), 1e-9), give_way
+
     def act(self, obs: Observation) -> Commands:
         """Velocity set-points toward each UAV's next waypoint, bent away from obstacles."""
         sim = obs.sim
@@ -108,13 +145,21 @@ class ScriptedSweep:
             to_goal = route[self._next[i]] - p[:2]
             direction = to_goal / max(float(np.linalg.norm(to_goal)), 1e-9)
             away, dist = self._repulsion(p)
+            slow = 1.0
             if dist < cfg.clearance:
-                weight = cfg.repulsion_gain * (1.0 - max(dist, 0.0) / cfg.clearance)
+                weight = 1.0 - max(dist, 0.0) / cfg.clearance
                 tangent = np.array([-away[1], away[0]])
                 if tangent @ direction < 0:
                     tangent = -tangent
-                direction = direction + weight * (away + tangent)
+                if dist < cfg.hard_clearance:
+                    direction = away
+                elif away @ direction < 0:  # heading into it: follow its surface instead
+                    direction = (1.0 - weight) * direction + weight * tangent + weight**2 * away
                 direction /= max(float(np.linalg.norm(direction)), 1e-9)
-            speed = min(self._speed, float(np.linalg.norm(to_goal)) / sim.decision_dt)
+                span = cfg.clearance - cfg.hard_clearance
+                slow = max(cfg.min_speed_fraction, (dist - cfg.hard_clearance) / span)
+            direction, give_way = self._keep_apart(sim, i, direction)
+            speed = min(self._speed, cfg.approach_gain * float(np.linalg.norm(to_goal)))
+            speed *= min(slow, give_way)
             values[i, :2] = direction * speed
         return Commands(np.full(n, int(CommandLevel.VELOCITY_ALTITUDE)), values)

@@ -25,8 +25,8 @@ import numpy as np
 from toolkit.scenario import Scenario
 from toolkit.sim.control import CTRL_MEM, Commands, ControllerGains, control_and_step
 from toolkit.sim.log import EpisodeLog
-from toolkit.sim.quadrotor import QuadrotorParams, QuadState, for_preset
-from toolkit.sim.sensors import GridSpec, range_beam_dirs, update_camera
+from toolkit.sim.quadrotor import QuadrotorParams, QuadState, for_preset, quat_to_euler
+from toolkit.sim.sensors import GridSpec, beams_to_world, range_beam_dirs, update_camera
 from toolkit.sim.targets import TargetSet
 from toolkit.sim.world import World, obstacle_distance, ray_cast
 
@@ -34,15 +34,6 @@ from toolkit.sim.world import World, obstacle_distance, ray_cast
 def _ratio(a: float, b: float) -> int:
     """Return ``a / b`` as an integer count (the scenario guarantees it is whole)."""
     return max(1, int(round(a / b)))
-
-
-def quat_to_euler(q: np.ndarray) -> np.ndarray:
-    """Quaternions ``[w, x, y, z]`` (…,4) → ZYX Euler angles ``[roll, pitch, yaw]`` (…,3)."""
-    w, x, y, z = q[..., 0], q[..., 1], q[..., 2], q[..., 3]
-    roll = np.arctan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y))
-    pitch = np.arcsin(np.clip(2.0 * (w * y - z * x), -1.0, 1.0))
-    yaw = np.arctan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
-    return np.stack([roll, pitch, yaw], axis=-1)
 
 
 class BatchSimulation:
@@ -295,13 +286,7 @@ class BatchSimulation:
 
     def _read_ranges(self) -> None:
         """Read the ring of range beams, rotated by each UAV's yaw, against the obstacles."""
-        yaw = self.euler[..., 2].reshape(-1)
-        c, s = np.cos(yaw), np.sin(yaw)
-        bx, by, bz = self.beam_dirs[:, 0], self.beam_dirs[:, 1], self.beam_dirs[:, 2]
-        dirs = np.empty((yaw.shape[0], len(self.beam_dirs), 3))
-        dirs[..., 0] = c[:, None] * bx - s[:, None] * by
-        dirs[..., 1] = s[:, None] * bx + c[:, None] * by
-        dirs[..., 2] = bz
+        dirs = beams_to_world(self._quad.quat, self.beam_dirs, yaw_only=True)
         r = ray_cast(self._quad.pos, dirs, self.max_range, self.world.boxes,
                      self.world.cylinders)
         r = r.reshape(self.n_copies, self.n_uavs, -1)

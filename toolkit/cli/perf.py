@@ -26,7 +26,8 @@ def run_perf(only: list[str] | None = None) -> dict[str, object]:
     names = list(PROVIDERS) if not only else only
     unknown = [n for n in names if n not in PROVIDERS]
     if unknown:
-        raise ConfigError("--only", unknown[0], f"unknown provider; choose from {sorted(PROVIDERS)}")
+        choices = sorted(PROVIDERS)
+        raise ConfigError("--only", unknown[0], f"unknown provider; choose from {choices}")
     figures: list[dict[str, object]] = []
     skipped: dict[str, str] = {}
     for name in names:

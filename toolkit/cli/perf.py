@@ -62,13 +62,16 @@ def register(app: typer.Typer) -> None:
         from rich.table import Table
 
         table = Table(title="recon perf (one core)")
-        for col in ("figure", "value", "unit", "how measured"):
-            table.add_column(col, overflow="fold")
+        for col in ("figure", "value", "unit"):
+            table.add_column(col)
         for fig in result["figures"]:
-            value = fig["value"]
-            shown = f"{value:,.3g}" if abs(value) < 1000 else f"{value:,.0f}"
-            table.add_row(str(fig["name"]), shown, str(fig["unit"]), str(fig["how"]))
+            value = float(fig["value"])
+            shown = f"{value:,.0f}" if abs(value) >= 1000 else f"{value:.3g}"
+            table.add_row(str(fig["name"]), shown, str(fig["unit"]))
         console = Console()
         console.print(table)
+        console.print("How each figure was measured:")
+        for fig in result["figures"]:
+            console.print(f"  [bold]{fig['name']}[/]: {fig['how']}", highlight=False)
         for name, why in result["skipped"].items():
             console.print(f"[yellow]skipped[/] {name}: {why}")

@@ -206,12 +206,12 @@ _POSITION = int(CommandLevel.POSITION)
 
 
 @nb.njit(cache=True, inline="always")
-def _clip(x, lo, hi):  # noqa: ANN001, ANN202
+def _clip(x, lo, hi):
     return min(max(x, lo), hi)
 
 
 @nb.njit(cache=True, inline="always")
-def _quat_from_matrix(r00, r01, r02, r10, r11, r12, r20, r21, r22):  # noqa: ANN001, ANN202
+def _quat_from_matrix(r00, r01, r02, r10, r11, r12, r20, r21, r22):
     """Rotation matrix -> unit quaternion (w, x, y, z), numerically safe branch choice."""
     tr = r00 + r11 + r22
     if tr > 0.0:
@@ -228,7 +228,7 @@ def _quat_from_matrix(r00, r01, r02, r10, r11, r12, r20, r21, r22):  # noqa: ANN
 
 
 @nb.njit(cache=True, inline="always")
-def _qmul(aw, ax, ay, az, bw, bx, by, bz):  # noqa: ANN001, ANN202
+def _qmul(aw, ax, ay, az, bw, bx, by, bz):
     """Hamilton product a * b of quaternions given as components."""
     return (
         aw * bw - ax * bx - ay * by - az * bz,
@@ -239,7 +239,7 @@ def _qmul(aw, ax, ay, az, bw, bx, by, bz):  # noqa: ANN001, ANN202
 
 
 @nb.njit(cache=True, inline="always")
-def _tilt_first(qw, qx, qy, qz, dw, dx, dy, dz, g):  # noqa: ANN001, ANN202
+def _tilt_first(qw, qx, qy, qz, dw, dx, dy, dz, g):
     """Desired attitude with the yaw part scaled by att_kp_yaw / att_kp_rp (tilt first).
 
     The reduced attitude turns the current thrust axis onto the desired one by the shortest
@@ -278,16 +278,18 @@ def _tilt_first(qw, qx, qy, qz, dw, dx, dy, dz, g):  # noqa: ANN001, ANN202
         mw = -mw
         mz = -mz
     w = min(max(g[G_ATT_KP_YAW] / g[G_ATT_KP_RP], 0.0), 1.0)
-    mw = min(max(mw, -1.0), 1.0)
-    mz = min(max(mz, -1.0), 1.0)
-    yw = math.cos(w * math.acos(mw))
-    yz = math.sin(w * math.asin(mz))
+    half = w * math.atan2(mz, mw)
+    yw = math.cos(half)
+    yz = math.sin(half)
     return _qmul(sw, sx, sy, sz, yw, 0.0, 0.0, yz)
 
 
 @nb.njit(cache=True, inline="always")
-def _motor_commands(pos, vel, quat, omega, i, lev, k0, k1, k2, k3, mem, prm, g, dt):  # noqa: ANN001, ANN202
-    """Run the cascade for UAV ``i`` from level ``lev`` with values k0..k3; return u0..u3."""
+def _motor_commands(pos, vel, quat, omega, i, lev, k0, k1, k2, k3, mem, prm, g, dt, tan_tilt):
+    """Run the cascade for UAV ``i`` from level ``lev`` with values k0..k3; return u0..u3.
+
+    ``tan_tilt`` is ``tan(max_tilt)``, computed once per kernel call.
+    """
     m = prm[P_MASS]
     grav = prm[P_GRAVITY]
     fmax = prm[P_MAX_THRUST]
@@ -365,7 +367,7 @@ def _motor_commands(pos, vel, quat, omega, i, lev, k0, k1, k2, k3, mem, prm, g, 
             kiz = g[G_VEL_KI_Z] * dt
             mem[i, M_VEL_INT + 2] = _clip(mem[i, M_VEL_INT + 2] + kiz * ez, -lim, lim)
         am = math.sqrt(ax * ax + ay * ay)
-        amax = min(g[G_MAX_ACCEL_XY], max(az + grav, 0.0) * math.tan(g[G_MAX_TILT]))
+        amax = min(g[G_MAX_ACCEL_XY], max(az + grav, 0.0) * tan_tilt)
         if am > amax:
             s = amax / am
             ax *= s
@@ -381,7 +383,7 @@ def _motor_commands(pos, vel, quat, omega, i, lev, k0, k1, k2, k3, mem, prm, g, 
         fy = m * ay
         fz = max(m * (az + grav), g[G_MIN_THRUST_RATIO] * m * grav)
         fh = math.sqrt(fx * fx + fy * fy)
-        fh_max = fz * math.tan(g[G_MAX_TILT])
+        fh_max = fz * tan_tilt
         if fh > fh_max:
             fx *= fh_max / fh
             fy *= fh_max / fh
@@ -471,7 +473,7 @@ def _motor_commands(pos, vel, quat, omega, i, lev, k0, k1, k2, k3, mem, prm, g, 
 
 
 @nb.njit(cache=True, inline="always")
-def _mix(thrust, tx, ty, tz, prm):  # noqa: ANN001, ANN202
+def _mix(thrust, tx, ty, tz, prm):
     """Inverse allocation with saturation: roll/pitch over collective thrust, yaw scaled first."""
     inv_f = 1.0 / prm[P_MAX_THRUST]
     mx = P_MIXER
@@ -525,7 +527,7 @@ def _mix(thrust, tx, ty, tz, prm):  # noqa: ANN001, ANN202
 
 
 @nb.njit(cache=True, inline="always")
-def _yaw_room(u, y, k):  # noqa: ANN001, ANN202
+def _yaw_room(u, y, k):
     if y > 0.0:
         k = min(k, max(0.0, (1.0 - u) / y))
     elif y < 0.0:
@@ -551,9 +553,10 @@ def control_and_step_arrays(
     power_out,
     energy,
     path_length,
-):  # noqa: ANN001
+):
     """Array form of :func:`control_and_step` (numba kernel)."""
     alpha = 1.0 - math.exp(-dt / prm[P_MOTOR_TC])
+    tan_tilt = math.tan(gains[G_MAX_TILT])
     for i in range(pos.shape[0]):
         if not alive[i]:
             continue
@@ -570,7 +573,21 @@ def control_and_step_arrays(
                 c0, c1, c2, c3 = k0, k1, k2, k3
             else:
                 c0, c1, c2, c3 = _motor_commands(
-                    pos, vel, quat, omega, i, lev, k0, k1, k2, k3, ctrl_mem, prm, gains, dt
+                    pos,
+                    vel,
+                    quat,
+                    omega,
+                    i,
+                    lev,
+                    k0,
+                    k1,
+                    k2,
+                    k3,
+                    ctrl_mem,
+                    prm,
+                    gains,
+                    dt,
+                    tan_tilt,
                 )
             pw, dl = _physics_step(pos, vel, quat, omega, motor, i, c0, c1, c2, c3, prm, dt, alpha)
             e += pw * dt

@@ -323,7 +323,7 @@ def rotor_power(motor: np.ndarray, params: QuadrotorParams) -> np.ndarray:
 
 
 @nb.njit(cache=True, inline="always")
-def _physics_step(pos, vel, quat, omega, motor, i, c0, c1, c2, c3, prm, dt, alpha):  # noqa: ANN001
+def _physics_step(pos, vel, quat, omega, motor, i, c0, c1, c2, c3, prm, dt, alpha):
     """Advance UAV ``i`` one step with rotor commands c0..c3; return (total power W, |dpos| m).
 
     ``alpha = 1 - exp(-dt / tau)`` is the exact motor-lag blend for the step.
@@ -444,7 +444,7 @@ def _physics_step(pos, vel, quat, omega, motor, i, c0, c1, c2, c3, prm, dt, alph
 @nb.njit(cache=True)
 def step_dynamics_arrays(
     pos, vel, quat, omega, motor, motor_cmd, prm, dt, n_steps, alive, power_out, energy, path_length
-):  # noqa: ANN001
+):
     """Array form of :func:`step_dynamics` (numba kernel; all arguments are arrays or scalars)."""
     alpha = 1.0 - math.exp(-dt / prm[P_MOTOR_TC])
     for i in range(pos.shape[0]):

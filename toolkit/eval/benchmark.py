@@ -20,7 +20,7 @@ from typing import Any
 
 import yaml
 
-from toolkit.errors import ConfigError
+from toolkit.errors import ConfigError, LocatedError, ReconError
 from toolkit.eval.results import Key, ResultsWriter, read_results, row_key, write_sorted
 from toolkit.eval.suite import Suite
 
@@ -31,6 +31,9 @@ VERSIONED = ("numpy", "numba", "torch", "ompl", "casadi", "cvxpy", "python-fcl",
 ROOT = Path(__file__).resolve().parents[2]
 
 Row = dict[str, Any]
+
+#: Where episodes can run.
+BACKENDS = ("local", "ray")
 
 
 @dataclass(frozen=True)
@@ -50,11 +53,18 @@ class Task:
         return (self.scenario, self.label, self.seed)
 
 
+class EpisodeError(ReconError):
+    """A user error (bad checkpoint, impossible plan) met while running one episode."""
+
+
 def run_task(task: Task) -> Row:
     """Run one episode (in a worker) and return its row; keep its log when asked."""
     from toolkit.eval.harness import run_episode
 
-    result = run_episode(task.scenario_path, task.spec, task.seed, label=task.label)
+    try:
+        result = run_episode(task.scenario_path, task.spec, task.seed, label=task.label)
+    except LocatedError as exc:  # re-raised as a one-argument error, which pickles
+        raise EpisodeError(f"{task.scenario} / {task.label} / seed {task.seed}: {exc}") from None
     if task.log_path:
         result.log.save(task.log_path)
     return result.row
@@ -158,15 +168,30 @@ def run_tasks(
     fn: Callable[[Task], Row] = run_task,
 ) -> Iterator[Row]:
     """Run tasks on ``backend`` (``local`` or ``ray``) and yield rows as they finish."""
-    if workers < 1:
-        raise ConfigError("--workers", "workers", f"must be >= 1 (got {workers})")
+    check_options(workers, backend)
     if not tasks:
         return iter(())
     if backend == "local":
         return _run_local(fn, tasks, workers)
-    if backend == "ray":
-        return _run_ray(fn, tasks, workers, address)
-    raise ConfigError("--backend", "backend", f"unknown backend {backend!r} (local, ray)")
+    return _run_ray(fn, tasks, workers, address)
+
+
+def check_options(workers: int, backend: str) -> None:
+    """Reject a worker count below 1 and an unknown backend."""
+    if workers < 1:
+        raise ConfigError("--workers", "workers", f"must be >= 1 (got {workers})")
+    if backend not in BACKENDS:
+        known = ", ".join(BACKENDS)
+        raise ConfigError("--backend", "backend", f"unknown backend {backend!r} ({known})")
+
+
+def check_methods(specs: dict[tuple[str, str], str]) -> None:
+    """Build every method once here, so a bad name or checkpoint fails before any episode."""
+    from toolkit.methods import make_method
+
+    first = {spec: label for (label, _), spec in sorted(specs.items(), reverse=True)}
+    for spec, label in sorted(first.items()):
+        make_method(spec, f"method {label}")
 
 
 def prepare_out_dir(out_dir: Path, suite: Suite, resume: bool) -> None:
@@ -216,10 +241,13 @@ def run_benchmark(
     """
     from toolkit.eval.training import train_methods
 
+    check_options(workers, backend)
     out = Path(out_dir)
     prepare_out_dir(out, suite, resume)
     names = scenario_names(suite)
     specs = train_methods(suite, out, names)
+    if fn is run_task:
+        check_methods(specs)
     tasks = make_tasks(suite, out, specs, names)
     results_path = out / "results.csv"
     done_rows = [r for r in read_results(results_path)]

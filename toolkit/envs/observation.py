@@ -97,6 +97,118 @@ def coverage_window(
                     k += 1
 
 
+@njit(cache=True, inline="always")
+def _euler(q: np.ndarray) -> tuple[float, float, float]:
+    """ZYX Euler angles of a quaternion [w, x, y, z] (the simulation's convention)."""
+    w, x, y, z = q[0], q[1], q[2], q[3]
+    roll = math.atan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y))
+    pitch = math.asin(min(1.0, max(-1.0, 2.0 * (w * y - z * x))))
+    yaw = math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
+    return roll, pitch, yaw
+
+
+@njit(cache=True, inline="always")
+def _own_part(
+    b: int, i: int, pos: np.ndarray, vel: np.ndarray, quat: np.ndarray, omega: np.ndarray,
+    centre: np.ndarray, half_extent: np.ndarray, speed: float, rate: float, row: np.ndarray,
+) -> None:
+    """Write UAV (b, i)'s 12 scaled own values into ``row[0:12]``."""
+    for k in range(3):
+        row[k] = (pos[b, i, k] - centre[k]) / half_extent[k]
+        row[3 + k] = vel[b, i, k] / speed
+        row[9 + k] = omega[b, i, k] / rate
+    roll, pitch, yaw = _euler(quat[b, i])
+    row[6] = roll / math.pi
+    row[7] = pitch / math.pi
+    row[8] = yaw / math.pi
+
+
+@njit(cache=True)
+def _observe_kernel(
+    pos: np.ndarray, vel: np.ndarray, quat: np.ndarray, omega: np.ndarray,
+    alive: np.ndarray, ranges: np.ndarray, reports: np.ndarray, detected: np.ndarray,
+    task: np.ndarray, centre: np.ndarray, half_extent: np.ndarray, extent: np.ndarray,
+    speed: float, rate: float, max_range: float, clip: float, offsets: np.ndarray,
+    out: np.ndarray,
+) -> None:
+    """Every part except the coverage window, clipped; zero rows for lost UAVs.
+
+    ``offsets`` = start of teammates, task, ranges, targets (see ``layout``).
+    """
+    B, N = alive.shape
+    M, K = reports.shape[1], ranges.shape[2]
+    row = np.empty(out.shape[2])
+    t0, tk, tr, tt = offsets[0], offsets[1], offsets[2], offsets[3]
+    for b in range(B):
+        for i in range(N):
+            if not alive[b, i]:
+                continue
+            _own_part(b, i, pos, vel, quat, omega, centre, half_extent, speed, rate, row)
+            o = t0
+            for k in range(N):
+                if k == i:
+                    continue
+                if alive[b, k]:
+                    for a in range(3):
+                        row[o + a] = (pos[b, k, a] - pos[b, i, a]) / extent[a]
+                        row[o + 3 + a] = (vel[b, k, a] - vel[b, i, a]) / (2.0 * speed)
+                    row[o + 6] = 1.0
+                else:
+                    for a in range(7):
+                        row[o + a] = 0.0
+                o += 7
+            row[tk] = 1.0 if task[i] else 0.0
+            for k in range(K):
+                row[tr + k] = ranges[b, i, k] / max_range
+            for j in range(M):
+                for a in range(3):
+                    row[tt + 4 * j + a] = (reports[b, j, a] - pos[b, i, a]) / extent[a]
+                row[tt + 4 * j + 3] = 1.0 if detected[b, j] else 0.0
+            for k in range(tt + 4 * M):
+                out[b, i, k] = min(clip, max(-clip, row[k]))
+
+
+@njit(cache=True)
+def _state_kernel(
+    pos: np.ndarray, vel: np.ndarray, quat: np.ndarray, omega: np.ndarray,
+    alive: np.ndarray, task: np.ndarray, target_pos: np.ndarray, reports: np.ndarray,
+    detected: np.ndarray, bits: np.ndarray, centre: np.ndarray, half_extent: np.ndarray,
+    speed: float, rate: float, clip: float, elapsed: float, out: np.ndarray,
+) -> None:
+    """Fill the global states ``out`` (B, state_dim) (layout in the module docstring)."""
+    B, N = alive.shape
+    M = reports.shape[1]
+    gx, gy = bits.shape[1], bits.shape[2]
+    row = np.empty(14)
+    for b in range(B):
+        o = 0
+        for i in range(N):
+            if alive[b, i]:
+                _own_part(b, i, pos, vel, quat, omega, centre, half_extent, speed, rate, row)
+            else:
+                row[:12] = 0.0
+            row[12] = 1.0 if alive[b, i] else 0.0
+            row[13] = 1.0 if task[i] else 0.0
+            for k in range(14):
+                out[b, o + k] = min(clip, max(-clip, row[k]))
+            o += 14
+        for j in range(M):
+            for a in range(3):
+                out[b, o + a] = min(clip, max(-clip, (target_pos[b, j, a] - centre[a])
+                                              / half_extent[a]))
+                out[b, o + 3 + a] = min(clip, max(-clip, (reports[b, j, a] - centre[a])
+                                                  / half_extent[a]))
+            out[b, o + 6] = 1.0 if detected[b, j] else 0.0
+            o += 7
+        covered = 0
+        for x in range(gx):
+            for y in range(gy):
+                if bits[b, x, y] != 0:
+                    covered += 1
+        out[b, o] = covered / (gx * gy)
+        out[b, o + 1] = min(clip, elapsed)
+
+
 class ObservationBuilder:
     """Builds every UAV's observation and the global state from a batched simulation."""
 
@@ -134,67 +246,33 @@ class ObservationBuilder:
         self.obs_dim = start
         self.state_dim = N * (OWN_SIZE + 2) + M * 7 + 2
         # index of each UAV's teammates, in index order: (N, N-1)
-        self.mates = np.array([[j for j in range(N) if j != i] for i in range(N)],
-                              dtype=np.int64).reshape(N, max(N - 1, 0))
+        L = self.layout
+        self._offsets = np.array([L["teammates"].start, L["task"].start, L["ranges"].start,
+                                  L["targets"].start], dtype=np.int64)
 
-    # ------------------------------------------------------------------ parts
-    def _own(self, sim: BatchSimulation) -> np.ndarray:
-        """Own part (B, N, 12), scaled."""
-        own = np.empty(sim.alive.shape + (OWN_SIZE,))
-        own[..., 0:3] = (sim.pos - self.centre) / self.half_extent
-        own[..., 3:6] = sim.vel / self.cruise_speed
-        own[..., 6:9] = sim.euler / np.pi
-        own[..., 9:12] = sim.omega / self.rate_scale
-        return own
-
+    # ------------------------------------------------------------------ building
     def observe(self, sim: BatchSimulation) -> np.ndarray:
         """Observations (B, N, obs_dim) float32 of every UAV (zeros for lost UAVs)."""
         alive = sim.alive
         B, N = alive.shape
-        L = self.layout
-        obs = np.empty((B, N, self.obs_dim))
-        obs[..., :OWN_SIZE] = self._own(sim)
-        pos, vel = sim.pos, sim.vel
-        if N > 1:
-            mp = pos[:, self.mates]  # (B, N, N-1, 3)
-            mv = vel[:, self.mates]
-            ma = alive[:, self.mates]
-            team = np.empty((B, N, N - 1, TEAMMATE_SIZE))
-            team[..., 0:3] = (mp - pos[:, :, None, :]) / self.extent
-            team[..., 3:6] = (mv - vel[:, :, None, :]) / (2.0 * self.cruise_speed)
-            team[..., 6] = 1.0
-            team *= ma[..., None]
-            obs[..., L["teammates"]] = team.reshape(B, N, -1)
-        obs[..., L["task"]] = self.task[None, :, None]
-        obs[..., L["ranges"]] = sim.ranges / self.max_range
-        tg = np.empty((B, N, self.n_targets, TARGET_SIZE))
-        tg[..., 0:3] = (sim.reports[:, None, :, :] - pos[:, :, None, :]) / self.extent
-        tg[..., 3] = sim.detected[:, None, :]
-        obs[..., L["targets"]] = tg.reshape(B, N, -1)
-        win = np.empty((B, N, self.window * self.window))
-        coverage_window(pos, alive, sim.coverage_bits, self.origin[0], self.origin[1],
+        obs = np.zeros((B, N, self.obs_dim), dtype=np.float32)
+        _observe_kernel(sim.pos, sim.vel, sim.quat, sim.omega, alive, sim.ranges,
+                        sim.reports, sim.detected, self.task, self.centre, self.half_extent,
+                        self.extent, self.cruise_speed, self.rate_scale, self.max_range,
+                        self.clip, self._offsets, obs)
+        cov = self.layout["coverage"]
+        win = obs[:, :, cov.start:]
+        coverage_window(sim.pos, alive, sim.coverage_bits, self.origin[0], self.origin[1],
                         self.cell, self.window // 2, self.outside, win)
-        obs[..., L["coverage"]] = win
-        np.clip(obs, -self.clip, self.clip, out=obs)
-        obs *= alive[..., None]
-        return obs.astype(np.float32)
+        np.clip(win, -self.clip, self.clip, out=win)
+        return obs
 
     def state(self, sim: BatchSimulation) -> np.ndarray:
         """Global states (B, state_dim) float32."""
-        alive = sim.alive
-        B, N = alive.shape
-        per_uav = np.empty((B, N, OWN_SIZE + 2))
-        per_uav[..., :OWN_SIZE] = self._own(sim) * alive[..., None]
-        per_uav[..., OWN_SIZE] = alive
-        per_uav[..., OWN_SIZE + 1] = self.task[None, :]
-        per_tgt = np.empty((B, self.n_targets, 7))
-        per_tgt[..., 0:3] = (sim.target_pos - self.centre) / self.half_extent
-        per_tgt[..., 3:6] = (sim.reports - self.centre) / self.half_extent
-        per_tgt[..., 6] = sim.detected
-        covered = (sim.coverage_bits != 0).mean(axis=(1, 2))
-        elapsed = np.full(B, sim.step_count / self.max_steps)
-        out = np.concatenate(
-            [per_uav.reshape(B, -1), per_tgt.reshape(B, -1), covered[:, None],
-             elapsed[:, None]], axis=1)
-        np.clip(out, -self.clip, self.clip, out=out)
-        return out.astype(np.float32)
+        B = sim.alive.shape[0]
+        out = np.empty((B, self.state_dim), dtype=np.float32)
+        _state_kernel(sim.pos, sim.vel, sim.quat, sim.omega, sim.alive, self.task,
+                      sim.target_pos, sim.reports, sim.detected, sim.coverage_bits,
+                      self.centre, self.half_extent, self.cruise_speed, self.rate_scale,
+                      self.clip, sim.step_count / self.max_steps, out)
+        return out

@@ -47,16 +47,18 @@ for a UAV ``i`` that was alive at the start of the decision step (a UAV lost ear
     first time during that step. The team collects ``finish_reward`` in total when every
     target is detected.
 
-This module imports only numpy and the simulation's numba kernels (no gymnasium or
+This module imports only numpy, numba and the simulation's kernels (no gymnasium or
 pettingzoo) so the evaluation harness can score every method with it.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import math
+from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
 import numpy as np
+from numba import njit
 
 from toolkit.sim.world import horizontal_obstacle_distance
 
@@ -104,6 +106,10 @@ class RewardContext:
     step_distance: float  #: m, cruise_speed · decision_dt
     bounds: np.ndarray  #: (3, 2) arena bounds
     threat_radius: np.ndarray  #: (M,) m
+    constants: np.ndarray = field(default_factory=lambda: np.zeros(0))  #: packed numbers
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "constants", _constants(self))
 
     @classmethod
     def from_scenario(
@@ -161,9 +167,117 @@ def snapshot(sim: Simulation | BatchSimulation) -> RewardSnapshot:
     )
 
 
-def _horizontal_norm(d: np.ndarray) -> np.ndarray:
-    """Length of the x-y part of vectors (…, ≥2)."""
-    return np.sqrt(d[..., 0] ** 2 + d[..., 1] ** 2)
+# Order of the constants packed for the kernel (RewardContext.constants).
+_C_NAMES = (
+    "collision_penalty", "out_of_bounds_penalty", "target_proximity_penalty",
+    "obstacle_distance", "teammate_distance", "target_distance", "speed_gain",
+    "backward_penalty", "backward_speed_threshold", "guide_distance_scale", "finish_reward",
+    "priority_gain", "step_distance", "w_safe", "w_priority", "w_speed", "w_guide", "w_finish",
+)
+
+
+def _constants(ctx: RewardContext) -> np.ndarray:
+    """Pack the context's numbers in :data:`_C_NAMES` order for :func:`_reward_kernel`."""
+    c, w = ctx.cfg, ctx.cfg.weights
+    extra = {"teammate_distance": ctx.teammate_distance, "step_distance": ctx.step_distance,
+             "w_safe": w.safe, "w_priority": w.priority, "w_speed": w.speed,
+             "w_guide": w.guide, "w_finish": w.finish}
+    return np.array([extra[k] if k in extra else getattr(c, k) for k in _C_NAMES],
+                    dtype=np.float64)
+
+
+@njit(cache=True)
+def _reward_kernel(
+    pos: np.ndarray, vel: np.ndarray, prev_pos: np.ndarray,
+    prev_alive: np.ndarray, alive: np.ndarray, prev_collided: np.ndarray,
+    collided: np.ndarray, prev_oob: np.ndarray, oob: np.ndarray, h_obs: np.ndarray,
+    target_pos: np.ndarray, reports: np.ndarray, prev_detected: np.ndarray,
+    detected: np.ndarray, prev_detby: np.ndarray, detby: np.ndarray, group: np.ndarray,
+    value_share: np.ndarray, value_rel: np.ndarray, threat_radius: np.ndarray,
+    bounds: np.ndarray, c: np.ndarray, out: np.ndarray,
+) -> None:
+    """Fill ``out`` (9, B, N) with the terms in :data:`TERMS` order, then the total."""
+    B, N = alive.shape
+    M = target_pos.shape[1]
+    out[:] = 0.0
+    finders = np.zeros(M)
+    for b in range(B):
+        for j in range(M):
+            finders[j] = 0.0
+            if detected[b, j] and not prev_detected[b, j]:
+                for i in range(N):
+                    if detby[b, i, j] and not prev_detby[b, i, j]:
+                        finders[j] += 1.0
+        for i in range(N):
+            if not prev_alive[b, i]:
+                continue
+            px, py, pz = pos[b, i, 0], pos[b, i, 1], pos[b, i, 2]
+            # r_safe: collision (obstacle, teammate, target, crash), out of bounds, threat
+            near = h_obs[b, i] <= c[3]
+            for k in range(N):
+                if k != i and prev_alive[b, k]:
+                    dx = pos[b, k, 0] - px
+                    dy = pos[b, k, 1] - py
+                    dz = pos[b, k, 2] - pz
+                    if math.sqrt(dx * dx + dy * dy + dz * dz) <= c[4]:
+                        near = True
+            in_zone = False
+            for j in range(M):
+                dx = target_pos[b, j, 0] - px
+                dy = target_pos[b, j, 1] - py
+                dz = target_pos[b, j, 2] - pz
+                if dx * dx + dy * dy + dz * dz <= c[5] * c[5]:
+                    near = True
+                if math.sqrt(dx * dx + dy * dy) < threat_radius[j]:
+                    in_zone = True
+            if collided[b, i] and not prev_collided[b, i] and not alive[b, i]:
+                near = True
+            outside = (oob[b, i] and not prev_oob[b, i]) or (
+                px < bounds[0, 0] or px > bounds[0, 1] or py < bounds[1, 0]
+                or py > bounds[1, 1] or pz < bounds[2, 0] or pz > bounds[2, 1])
+            collision = c[0] if near else 0.0
+            out_pen = c[1] if outside else 0.0
+            proximity = c[2] if in_zone else 0.0
+            safe = collision + out_pen + proximity
+            # r_speed
+            vx, vy = vel[b, i, 0], vel[b, i, 1]
+            if vx < -c[8] and vy < -c[8]:
+                speed = c[7]
+            else:
+                speed = c[6] * math.sqrt(vx * vx + vy * vy)
+            # r_guide and r_priority (horizontal distances to the reports)
+            total_d = 0.0
+            best_j = -1
+            best_prev = np.inf
+            for j in range(M):
+                rx, ry = reports[b, j, 0], reports[b, j, 1]
+                total_d += math.sqrt((px - rx) ** 2 + (py - ry) ** 2)
+                if group[i, j] and not prev_detected[b, j]:
+                    dp = math.sqrt((prev_pos[b, i, 0] - rx) ** 2 + (prev_pos[b, i, 1] - ry) ** 2)
+                    if dp < best_prev:
+                        best_prev = dp
+                        best_j = j
+            guide = max(0.0, M - total_d / (c[9] * M))
+            priority = 0.0
+            if best_j >= 0:
+                rx, ry = reports[b, best_j, 0], reports[b, best_j, 1]
+                d_now = math.sqrt((px - rx) ** 2 + (py - ry) ** 2)
+                priority = c[11] * value_rel[best_j] * (best_prev - d_now) / c[12]
+            # r_finish: first detections, split between this step's finders
+            finish = 0.0
+            for j in range(M):
+                if finders[j] > 0.0 and detby[b, i, j] and not prev_detby[b, i, j]:
+                    finish += c[10] * value_share[j] / finders[j]
+            out[0, b, i] = safe
+            out[1, b, i] = collision
+            out[2, b, i] = out_pen
+            out[3, b, i] = proximity
+            out[4, b, i] = priority
+            out[5, b, i] = speed
+            out[6, b, i] = guide
+            out[7, b, i] = finish
+            out[8, b, i] = (c[13] * safe + c[14] * priority + c[15] * speed + c[16] * guide
+                            + c[17] * finish)
 
 
 def compute_rewards(
@@ -184,83 +298,19 @@ def compute_rewards(
     b, squeeze = _batch(sim)
     if ctx is None:
         ctx = RewardContext.from_scenario(b.scenario, cfg)
-    c = ctx.cfg
     B, N = b.alive.shape
-    active = prev.alive
-    pos, vel = b.pos, b.vel
-    lost_now = active & ~b.alive
-
-    # r_safe ------------------------------------------------------------------------------
-    flat = pos.reshape(B * N, 3)
-    h_obs = horizontal_obstacle_distance(flat, b.world.boxes, b.world.cylinders).reshape(B, N)
-    near = h_obs <= c.obstacle_distance
-    if N > 1:
-        diff = pos[:, :, None, :] - pos[:, None, :, :]
-        sep = np.sqrt(np.einsum("bijk,bijk->bij", diff, diff))
-        sep[:, np.arange(N), np.arange(N)] = np.inf
-        sep = np.where(active[:, None, :], sep, np.inf)
-        near |= (sep <= ctx.teammate_distance).any(axis=2)
-    tgt = b.target_pos
-    d_tgt = pos[:, :, None, :] - tgt[:, None, :, :]
-    near |= (np.einsum("bnmk,bnmk->bnm", d_tgt, d_tgt) <= c.target_distance**2).any(axis=2)
-    near |= lost_now & b.collided & ~prev.collided
-    collision = np.where(near, c.collision_penalty, 0.0)
-    lo, hi = ctx.bounds[:, 0], ctx.bounds[:, 1]
-    outside = ((pos < lo) | (pos > hi)).any(axis=2) | (b.out_of_bounds & ~prev.out_of_bounds)
-    out = np.where(outside, c.out_of_bounds_penalty, 0.0)
-    in_zone = (_horizontal_norm(d_tgt) < ctx.threat_radius[None, None, :]).any(axis=2)
-    proximity = np.where(in_zone, c.target_proximity_penalty, 0.0)
-    safe = collision + out + proximity
-
-    # r_speed -----------------------------------------------------------------------------
-    thr = c.backward_speed_threshold
-    backward = (vel[..., 0] < -thr) & (vel[..., 1] < -thr)
-    speed = np.where(backward, c.backward_penalty, c.speed_gain * _horizontal_norm(vel))
-
-    # r_guide -----------------------------------------------------------------------------
-    M = tgt.shape[1]
-    d_rep_now = _horizontal_norm(pos[:, :, None, :2] - b.reports[:, None, :, :2])  # (B,N,M)
-    guide = np.maximum(0.0, M - d_rep_now.sum(axis=2) / (c.guide_distance_scale * M))
-
-    # r_priority --------------------------------------------------------------------------
-    d_rep_prev = _horizontal_norm(prev.pos[:, :, None, :2] - b.reports[:, None, :, :2])
-    todo = ctx.group[None, :, :] & ~prev.detected[:, None, :]  # (B,N,M)
-    has_todo = todo.any(axis=2)
-    j = np.argmin(np.where(todo, d_rep_prev, np.inf), axis=2)[..., None]  # (B,N,1)
-    progress = (np.take_along_axis(d_rep_prev, j, 2) - np.take_along_axis(d_rep_now, j, 2))[
-        ..., 0
-    ]
-    weight = ctx.value_rel[j[..., 0]]
-    priority = np.where(has_todo, c.priority_gain * weight * progress / ctx.step_distance, 0.0)
-
-    # r_finish ----------------------------------------------------------------------------
-    newly = b.detected & ~prev.detected  # (B,M)
-    finders = b.detected_by & ~prev.detected_by & newly[:, None, :]  # (B,N,M)
-    n_finders = np.maximum(finders.sum(axis=1), 1)  # (B,M)
-    finish = c.finish_reward * (finders * (ctx.value_share / n_finders)[:, None, :]).sum(axis=2)
-
-    w = c.weights
-    terms = {
-        "safe": safe,
-        "collision": collision,
-        "out": out,
-        "proximity": proximity,
-        "priority": priority,
-        "speed": speed,
-        "guide": guide,
-        "finish": finish,
-    }
-    for k in terms:
-        terms[k] = np.where(active, terms[k], 0.0)
-    total = (
-        w.safe * terms["safe"]
-        + w.priority * terms["priority"]
-        + w.speed * terms["speed"]
-        + w.guide * terms["guide"]
-        + w.finish * terms["finish"]
+    pos = b.pos
+    h_obs = horizontal_obstacle_distance(
+        pos.reshape(B * N, 3), b.world.boxes, b.world.cylinders).reshape(B, N)
+    out = np.empty((len(TERMS) + 1, B, N))
+    _reward_kernel(
+        pos, b.vel, prev.pos, prev.alive, b.alive, prev.collided, b.collided,
+        prev.out_of_bounds, b.out_of_bounds, h_obs, b.target_pos, b.reports, prev.detected,
+        b.detected, prev.detected_by, b.detected_by, ctx.group, ctx.value_share,
+        ctx.value_rel, ctx.threat_radius, ctx.bounds, ctx.constants, out,
     )
-    terms["total"] = total
     if squeeze:
-        terms = {k: v[0] for k, v in terms.items()}
-        total = total[0]
-    return total, terms
+        out = out[:, 0]
+    terms = {k: out[n] for n, k in enumerate(TERMS)}
+    terms["total"] = out[-1]
+    return out[-1], terms

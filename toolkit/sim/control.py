@@ -149,10 +149,12 @@ class ControllerGains:
     """Roll/pitch rate derivative gain (-), on the measured rate."""
     rate_kp_yaw: float = 10.0
     """Yaw rate gain (1/s)."""
-    rate_ki_yaw: float = 2.0
+    rate_ki_yaw: float = 0.5
     """Yaw rate integral gain (1/s^2)."""
     rate_int_limit: float = 20.0
     """Limit on each rate integrator (rad/s^2)."""
+    rate_int_zone: float = 0.3
+    """Rate integrators run only while the axis error is below this (rad/s)."""
     min_thrust_ratio: float = 0.1
     """Smallest vertical thrust in the velocity loop, as a fraction of the weight (-)."""
 
@@ -186,6 +188,7 @@ G_RATE_KD_RP = _GAIN_NAMES.index("rate_kd_rp")
 G_RATE_KP_YAW = _GAIN_NAMES.index("rate_kp_yaw")
 G_RATE_KI_YAW = _GAIN_NAMES.index("rate_ki_yaw")
 G_RATE_INT_LIMIT = _GAIN_NAMES.index("rate_int_limit")
+G_RATE_INT_ZONE = _GAIN_NAMES.index("rate_int_zone")
 G_MIN_THRUST_RATIO = _GAIN_NAMES.index("min_thrust_ratio")
 
 # Layout of one row of ``ctrl_mem``.
@@ -452,9 +455,17 @@ def _motor_commands(pos, vel, quat, omega, i, lev, k0, k1, k2, k3, mem, prm, g, 
     e1 = wd1 - q
     e2 = wd2 - r
     lim = g[G_RATE_INT_LIMIT]
-    mem[i, M_RATE_INT] = _clip(mem[i, M_RATE_INT] + g[G_RATE_KI_RP] * e0 * dt, -lim, lim)
-    mem[i, M_RATE_INT + 1] = _clip(mem[i, M_RATE_INT + 1] + g[G_RATE_KI_RP] * e1 * dt, -lim, lim)
-    mem[i, M_RATE_INT + 2] = _clip(mem[i, M_RATE_INT + 2] + g[G_RATE_KI_YAW] * e2 * dt, -lim, lim)
+    zone = g[G_RATE_INT_ZONE]
+    if abs(e0) < zone:
+        mem[i, M_RATE_INT] = _clip(mem[i, M_RATE_INT] + g[G_RATE_KI_RP] * e0 * dt, -lim, lim)
+    if abs(e1) < zone:
+        mem[i, M_RATE_INT + 1] = _clip(
+            mem[i, M_RATE_INT + 1] + g[G_RATE_KI_RP] * e1 * dt, -lim, lim
+        )
+    if abs(e2) < zone:
+        mem[i, M_RATE_INT + 2] = _clip(
+            mem[i, M_RATE_INT + 2] + g[G_RATE_KI_YAW] * e2 * dt, -lim, lim
+        )
     kd = g[G_RATE_KD_RP] / dt
     a0 = g[G_RATE_KP_RP] * e0 + mem[i, M_RATE_INT] - kd * (p - mem[i, M_PREV_OMEGA])
     a1 = g[G_RATE_KP_RP] * e1 + mem[i, M_RATE_INT + 1] - kd * (q - mem[i, M_PREV_OMEGA + 1])

@@ -12,7 +12,8 @@ Model, per UAV and physics step ``dt`` (semi-implicit Euler, see :func:`step_dyn
   ``-s_i * u_i * tau_max`` about body z (``s_i = +1`` for a rotor spinning counter-clockwise
   seen from above), ``F_max = C_T rho n_max^2 D^4``, ``tau_max = C_P rho n_max^2 D^5 / 2pi``
   with ``n_max`` in rev/s (paper Eqs. 3-4, AirSim's rotor); rotor speed ``n_i = n_max sqrt(u_i)``
-  because thrust is proportional to ``n^2``;
+  because thrust is proportional to ``n^2``; thrust and torque both use the lagged input (AirSim
+  takes the torque from the unfiltered command);
 - translation: ``v' = -g e3 + (F/m) R e3 - (c/m) v`` (ENU), with a linear-in-velocity drag
   ``c`` (AirSim's ``linear_drag_coefficient`` = 0.325 used as N·s/m on the world velocity;
   AirSim itself integrates a quadratic drag over the body-box and rotor faces) and a quadratic

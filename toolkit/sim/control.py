@@ -11,13 +11,20 @@ thrust vector with a tilt limit + yaw --> desired attitude and collective thrust
 scaled down first) --> ``MOTORS`` (rotor inputs in [0, 1]) --> one dynamics step.
 
 The loop gains are bandwidths in 1/s (the controller multiplies by mass and inertia), so one set
-of defaults suits any airframe preset.
+of defaults suits any airframe preset. Attitude errors are tilt first: the shortest rotation of
+the thrust axis gets the roll/pitch gain, the heading error only ``att_kp_yaw``. Integrators run
+only inside an error zone and while their loop is not saturated (anti-windup).
+
+With the defaults on ``airsim_generic`` (physics_dt 0.005 s and 0.0025 s alike): a 0 -> 5 m/s
+``VELOCITY_ALTITUDE`` step settles within 5 % in about 1.2 s with under 1 % overshoot and 2 cm of
+altitude deviation; a take-off to 5 m stays within 1 cm after 4 s; a 10 m position step arrives
+without overshoot (see tests/sim/test_control.py for the asserted bounds).
 """
 
 from __future__ import annotations
 
+import hashlib
 import math
-import os
 from dataclasses import astuple, dataclass, fields
 from enum import IntEnum
 
@@ -616,8 +623,9 @@ def _stamp_cache_with(dispatcher: object, path: str) -> None:
     """
     try:
         cache_file = dispatcher._cache._cache_file  # type: ignore[attr-defined]
-        st = os.stat(path)
-        cache_file._source_stamp = (cache_file._source_stamp, st.st_mtime, st.st_size)
+        with open(path, "rb") as fh:
+            digest = hashlib.sha256(fh.read()).hexdigest()
+        cache_file._source_stamp = (cache_file._source_stamp, digest)
     except (AttributeError, OSError):
         pass
 

@@ -190,3 +190,17 @@ def test_commands_full_broadcasts_and_validate_rejects_bad_input() -> None:
         Commands(np.array([1, 1]), np.zeros((3, 4))).validate()
     with pytest.raises(ValueError, match="expected"):
         Commands.full(2, CommandLevel.MOTORS, [0.0] * 4).validate((3,))
+
+
+def test_saturated_thrust_keeps_roll_and_pitch_control() -> None:
+    # full collective demand: the mixer must give up thrust, not attitude
+    f = Flight(_hover_at(50.0))
+    full = 4.0 * PARAMS.max_thrust
+    rec = f.fly(CommandLevel.ATTITUDE, [0.3, -0.2, 0.0, 1.5 * full], 1.5)
+    np.testing.assert_allclose(rec[-1, 6:8], [0.3, -0.2], atol=0.01)
+    assert f.state.motor[0].max() == pytest.approx(1.0, abs=1e-3)
+    np.testing.assert_allclose(rec[int(0.5 / f.dt), 6:8], [0.3, -0.2], atol=0.03)  # promptly
+    # near-zero collective: the mixer raises thrust to keep the attitude
+    f = Flight(_hover_at(50.0))
+    rec = f.fly(CommandLevel.ATTITUDE, [-0.3, 0.2, 0.0, 0.0], 0.5)
+    np.testing.assert_allclose(rec[-1, 6:8], [-0.3, 0.2], atol=0.02)

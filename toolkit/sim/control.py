@@ -13,7 +13,8 @@ scaled down first) --> ``MOTORS`` (rotor inputs in [0, 1]) --> one dynamics step
 The loop gains are bandwidths in 1/s (the controller multiplies by mass and inertia), so one set
 of defaults suits any airframe preset. Attitude errors are tilt first: the shortest rotation of
 the thrust axis gets the roll/pitch gain, the heading error only ``att_kp_yaw``. Integrators run
-only inside an error zone and while their loop is not saturated (anti-windup).
+only while their axis error is inside a zone, the velocity ones also only while the acceleration
+demand is inside its limits (anti-windup).
 
 With the defaults on ``airsim_generic`` (physics_dt 0.005 s and 0.0025 s alike): a 0 -> 5 m/s
 ``VELOCITY_ALTITUDE`` step settles within 5 % in about 1.2 s with under 1 % overshoot and 2 cm of

@@ -4,7 +4,7 @@ Frames: world ENU (z up), body FLU (x forward, y left, z up); quaternions ``[w, 
 body vectors into the world; Euler angles are ZYX ``[roll, pitch, yaw]`` (positive pitch lowers
 the nose, positive yaw turns counter-clockwise seen from above).
 
-Model, per UAV and physics step ``dt`` (semi-implicit Euler, see :func:`step_dynamics`):
+Model, per UAV and physics step ``dt``:
 
 - motor lag: ``u += (1 - exp(-dt/tau)) * (u_cmd - u)`` (exact for a first-order lag with the
   command held over the step), ``u`` clipped to ``[0, 1]``;
@@ -26,6 +26,13 @@ Model, per UAV and physics step ``dt`` (semi-implicit Euler, see :func:`step_dyn
   is put on it with zero velocity and zero body rates (attitude kept), so a landed UAV rests.
 
 Rotor power (for energy): ``P_i = C_P rho n_i^3 D^5 = tau_i * Omega_i``.
+
+Integration is semi-implicit (symplectic) Euler: forces from the state at the start of the step
+(with the motors already lagged), velocities and rates first, then position and attitude from the
+new ones. It is first order, but the fastest closed-loop mode (the rate loop, about 40 ms) is
+eight steps long at dt = 5 ms and the motor lag is integrated exactly, so RK4 would cost four
+force evaluations for no visible gain; under constant acceleration the velocity is exact and the
+position lags by ``a dt t / 2`` (2.5 cm after 1 s of free fall at 5 ms).
 """
 
 from __future__ import annotations

@@ -107,3 +107,24 @@ def test_state_holds_coverage_fraction_and_time(hover_env):
     assert s[-2] == pytest.approx((bits != 0).mean())
     assert s[-1] == pytest.approx(3 / 400)
     assert s[-2] > 0.0
+
+
+def test_lost_agent_gets_its_final_observation(hover_env):
+    env = hover_env({1: (20.0, 40.4, 5.0)})
+    obs, _, term, _, _ = env.step({a: HOLD for a in env.agents})
+    assert term["uav_1"]
+    own = obs["uav_1"][env.builder.layout["own_pos"]]
+    np.testing.assert_allclose(own, (env.sim.pos[0, 1] - 20.0) / (20.0, 20.0, 5.0), atol=1e-6)
+    assert own[1] > 1.0  # beyond the north wall
+
+
+def test_state_layout_names_the_slices(hover_env):
+    env = hover_env({0: (27.0, 28.0, 5.0)})
+    env.step({a: HOLD for a in env.agents})
+    s, lay = env.state(), env.builder.state_layout
+    tg = s[lay["targets"]].reshape(2, 7)
+    assert tg[:, 6].tolist() == [1.0, 0.0]
+    np.testing.assert_allclose(tg[0, :3], ((27.0 - 20) / 20, (28.0 - 20) / 20, -1.0), atol=1e-6)
+    uavs = s[lay["uavs"]].reshape(3, 14)
+    assert uavs[:, 12].tolist() == [1.0, 1.0, 1.0] and uavs[:, 13].tolist() == [1.0, 1.0, 0.0]
+    assert s[lay["elapsed_fraction"]][0] == pytest.approx(1 / 400)

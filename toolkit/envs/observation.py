@@ -25,12 +25,15 @@ coverage   W·W                 Eq. 24 window of the coverage-history grid centr
 ========== =================== ==========================================================
 
 Every value is clipped to ``±env.obs_clip`` (the observation space's bounds); parts are
-scaled to about [−1, 1] in normal flight. The observation of a lost UAV is all zeros.
+scaled to about [−1, 1] in normal flight. The observation of a lost UAV is all zeros
+(``observe(sim, rows=...)`` can still give the final one of a UAV lost this step). The
+agent's own previous action (paper Eq. 17's history input) is not part of the
+observation: the learners append it.
 
 The global state (for centralised mixers) concatenates, for every UAV, its own part (12),
 alive flag and task flag; for every target its true position and reported centre (both
 scaled like ``own_pos``) and detected flag; then the covered fraction of the grid and the
-elapsed fraction of the episode.
+elapsed fraction of the episode (``state_layout`` names the slices).
 """
 
 from __future__ import annotations
@@ -69,8 +72,8 @@ def coverage_window(
 ) -> None:
     """Fill ``out`` (B, N, W·W) with each UAV's coverage window (W = 2·half + 1).
 
-    ``pos`` (B, N, 3), ``alive`` (B, N), ``bits`` (B, gx, gy) coverage bit masks. Lost
-    UAVs get zeros.
+    ``pos`` (B, N, 3), ``alive`` (B, N) (the UAVs to fill), ``bits`` (B, gx, gy) coverage
+    bit masks. The other UAVs get zeros.
     """
     B, N = alive.shape
     gx, gy = bits.shape[1], bits.shape[2]
@@ -126,14 +129,15 @@ def _own_part(
 @njit(cache=True)
 def _observe_kernel(
     pos: np.ndarray, vel: np.ndarray, quat: np.ndarray, omega: np.ndarray,
-    alive: np.ndarray, ranges: np.ndarray, reports: np.ndarray, detected: np.ndarray,
-    task: np.ndarray, centre: np.ndarray, half_extent: np.ndarray, extent: np.ndarray,
-    speed: float, rate: float, max_range: float, clip: float, offsets: np.ndarray,
-    out: np.ndarray,
+    alive: np.ndarray, rows: np.ndarray, ranges: np.ndarray, reports: np.ndarray,
+    detected: np.ndarray, task: np.ndarray, centre: np.ndarray, half_extent: np.ndarray,
+    extent: np.ndarray, speed: float, rate: float, max_range: float, clip: float,
+    offsets: np.ndarray, out: np.ndarray,
 ) -> None:
-    """Every part except the coverage window, clipped; zero rows for lost UAVs.
+    """Every part except the coverage window, clipped, for the UAVs with ``rows`` True.
 
-    ``offsets`` = start of teammates, task, ranges, targets (see ``layout``).
+    ``alive`` decides which teammates are shown; ``offsets`` = start of teammates, task,
+    ranges, targets (see ``layout``). Rows left out are not written.
     """
     B, N = alive.shape
     M, K = reports.shape[1], ranges.shape[2]
@@ -141,7 +145,7 @@ def _observe_kernel(
     t0, tk, tr, tt = offsets[0], offsets[1], offsets[2], offsets[3]
     for b in range(B):
         for i in range(N):
-            if not alive[b, i]:
+            if not rows[b, i]:
                 continue
             _own_part(b, i, pos, vel, quat, omega, centre, half_extent, speed, rate, row)
             o = t0
@@ -246,23 +250,37 @@ class ObservationBuilder:
         self.obs_dim = start
         self.state_dim = N * (OWN_SIZE + 2) + M * 7 + 2
         # index of each UAV's teammates, in index order: (N, N-1)
+        self.state_layout: dict[str, slice] = {
+            "uavs": slice(0, N * (OWN_SIZE + 2)),
+            "targets": slice(N * (OWN_SIZE + 2), N * (OWN_SIZE + 2) + 7 * M),
+            "coverage_fraction": slice(self.state_dim - 2, self.state_dim - 1),
+            "elapsed_fraction": slice(self.state_dim - 1, self.state_dim),
+        }
+        """Slices of the state: ``uavs`` (N × [own 12, alive, task]), ``targets`` (M ×
+        [true position 3, report 3, detected]), ``coverage_fraction``, ``elapsed_fraction``."""
         L = self.layout
         self._offsets = np.array([L["teammates"].start, L["task"].start, L["ranges"].start,
                                   L["targets"].start], dtype=np.int64)
 
     # ------------------------------------------------------------------ building
-    def observe(self, sim: BatchSimulation) -> np.ndarray:
-        """Observations (B, N, obs_dim) float32 of every UAV (zeros for lost UAVs)."""
+    def observe(self, sim: BatchSimulation, rows: np.ndarray | None = None) -> np.ndarray:
+        """Observations (B, N, obs_dim) float32 of every UAV.
+
+        ``rows`` (B, N) bool picks the UAVs to observe (default: the alive ones); the
+        others get zeros. A UAV lost this step can be included to get its final
+        observation (teammates are always shown by their current alive flag).
+        """
         alive = sim.alive
+        rows = alive if rows is None else rows
         B, N = alive.shape
         obs = np.zeros((B, N, self.obs_dim), dtype=np.float32)
-        _observe_kernel(sim.pos, sim.vel, sim.quat, sim.omega, alive, sim.ranges,
+        _observe_kernel(sim.pos, sim.vel, sim.quat, sim.omega, alive, rows, sim.ranges,
                         sim.reports, sim.detected, self.task, self.centre, self.half_extent,
                         self.extent, self.cruise_speed, self.rate_scale, self.max_range,
                         self.clip, self._offsets, obs)
         cov = self.layout["coverage"]
         win = obs[:, :, cov.start:]
-        coverage_window(sim.pos, alive, sim.coverage_bits, self.origin[0], self.origin[1],
+        coverage_window(sim.pos, rows, sim.coverage_bits, self.origin[0], self.origin[1],
                         self.cell, self.window // 2, self.outside, win)
         np.clip(win, -self.clip, self.clip, out=win)
         return obs

@@ -11,8 +11,9 @@ Agents
 
 Observation
     A flat float32 ``Box`` per agent (paper Eq. 22); layout and scaling in
-    :mod:`toolkit.envs.observation`. ``state()`` returns the global state
-    (``state_space``) for centralised mixers.
+    :mod:`toolkit.envs.observation` (the previous action is left to the learner). An agent
+    lost on a step receives its final observation on that step. ``state()`` returns the
+    global state (``state_space``) for centralised mixers.
 
 Action
     ``Discrete(9)`` per agent (paper Fig. 7): 0 hold, 1..8 = E, NE, N, NW, W, SW, S, SE at
@@ -58,6 +59,8 @@ from toolkit.errors import ConfigError
 from toolkit.scenario import Scenario, load_scenario
 from toolkit.sim.simulation import BatchSimulation
 
+PAPER_SCENARIO = Path(__file__).resolve().parents[2] / "scenarios" / "paper.yaml"
+"""The default scenario: the paper's experiment."""
 SEED_BOUND = 2**31 - 1
 """Episode seeds drawn from a seed stream lie in ``[0, SEED_BOUND)``."""
 
@@ -86,7 +89,7 @@ class ReconParallelEnv(ParallelEnv):
 
     def __init__(
         self,
-        scenario: str | Path | Scenario = "scenarios/paper.yaml",
+        scenario: str | Path | Scenario = PAPER_SCENARIO,
         seed: int | None = None,
         render_mode: str | None = None,
     ) -> None:
@@ -153,7 +156,7 @@ class ReconParallelEnv(ParallelEnv):
         prev = snapshot(self.sim)
         self.sim.step(action_commands(acts[None], sc.uavs.cruise_speed, sc.uavs.cruise_altitude))
         rewards, terms = compute_rewards(self.sim, prev, ctx=self.reward_ctx)
-        obs = self.builder.observe(self.sim)[0]
+        obs = self.builder.observe(self.sim, rows=prev.alive)[0]  # lost now: final obs
         alive = self.sim.alive[0]
         lost = prev.alive[0] & ~alive
         all_found = bool(self.sim.detected[0].all())
@@ -191,7 +194,7 @@ class ReconParallelEnv(ParallelEnv):
 
 
 def parallel_env(
-    scenario: str | Path | Scenario = "scenarios/paper.yaml",
+    scenario: str | Path | Scenario = PAPER_SCENARIO,
     seed: int | None = None,
     render_mode: str | None = None,
 ) -> ReconParallelEnv:

@@ -40,7 +40,8 @@ ends, all copies are reset at once and that step returns the new episodes' first
 
 Lost UAVs inside a running copy: observation all zeros, ``alive`` False, reward 0, and
 only the hold action available (``avail_actions[..., 0]``); the action sent for them is
-ignored.
+ignored. On the step a UAV is lost, ``next_obs`` holds its final observation (as the
+single env returns it) while ``obs`` already shows zeros.
 
 Seeding: copy ``b`` uses the seed stream of a single env seeded ``seed + b``: its first
 episode has seed ``seed + b`` and each later one draws
@@ -159,7 +160,7 @@ class ReconVectorEnv:
         self.sim.step(action_commands(acts, sc.uavs.cruise_speed, sc.uavs.cruise_altitude))
         rewards, terms = compute_rewards(self.sim, prev, ctx=self.reward_ctx)
         rewards = np.where(was_active[:, None], rewards, 0.0)
-        obs = self.builder.observe(self.sim)
+        obs = self.builder.observe(self.sim, rows=prev.alive)  # lost now: final obs
         state = self.builder.state(self.sim)
         alive = self.sim.alive.copy()
         lost = prev.alive & ~alive
@@ -200,6 +201,6 @@ class ReconVectorEnv:
             alive, avail = first["alive"], first["avail_actions"]
             info["reset"][:] = True
         else:
-            obs, state = obs.copy(), state.copy()
+            obs, state = obs * alive[..., None], state.copy()
         info.update(avail_actions=avail, alive=alive, active=self.active.copy())
         return obs, state, rewards, terminated, truncated, info

@@ -13,8 +13,10 @@ from toolkit.sim.control import (
     control_and_step,
 )
 from toolkit.sim.quadrotor import (
+    PRESETS,
     QuadState,
     airsim_generic,
+    for_preset,
     quat_to_euler,
     step_dynamics,
 )
@@ -30,9 +32,10 @@ GA = ControllerGains().as_array()
 class Flight:
     """One or more UAVs flown through ``control_and_step``, recording the first one."""
 
-    def __init__(self, state: QuadState, dt: float = 0.005) -> None:
+    def __init__(self, state: QuadState, dt: float = 0.005, params_arr: np.ndarray = PA) -> None:
         self.state = state
         self.dt = dt
+        self.pa = params_arr
         n = state.n
         self.mem = np.zeros((n, CTRL_MEM))
         self.alive = np.ones(n, bool)
@@ -46,7 +49,7 @@ class Flight:
         rows = []
         for _ in range(int(round(t / self.dt))):
             control_and_step(
-                self.state, c.level, c.values, self.mem, PA, GA, self.dt, 1,
+                self.state, c.level, c.values, self.mem, self.pa, GA, self.dt, 1,
                 self.alive, self.power, self.energy, self.path,
             )  # fmt: skip
             s = self.state
@@ -204,3 +207,17 @@ def test_saturated_thrust_keeps_roll_and_pitch_control() -> None:
     f = Flight(_hover_at(50.0))
     rec = f.fly(CommandLevel.ATTITUDE, [-0.3, 0.2, 0.0, 0.0], 0.5)
     np.testing.assert_allclose(rec[-1, 6:8], [-0.3, 0.2], atol=0.02)
+
+
+@pytest.mark.parametrize("preset", sorted(PRESETS))
+def test_default_gains_fly_every_preset(preset: str) -> None:
+    params = for_preset(preset)
+    state = QuadState.hover(np.array([[0.0, 0.0, 5.0]]), 0.0, params)
+    f = Flight(state, params_arr=params.as_array())
+    rec = f.fly(CommandLevel.VELOCITY_ALTITUDE, [0.0, 5.0, 5.0, 0.5], 5.0)
+    vy = rec[:, 4]
+    outside = np.flatnonzero(np.abs(vy - 5.0) > 0.25)
+    assert (outside[-1] + 1) * f.dt <= VELOCITY_STEP_SETTLE_S
+    assert vy.max() <= 5.5
+    assert np.abs(rec[:, 2] - 5.0).max() < 0.1
+    assert rec[-1, 8] == pytest.approx(0.5, abs=0.01)

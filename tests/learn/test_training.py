@@ -1,0 +1,105 @@
+"""Training runs on recon_v0: files written, resume equals uninterrupted, determinism."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+import torch
+
+from tests.learn.conftest import TINY_OPTIONS
+from toolkit.errors import ConfigError
+from toolkit.learn.checkpoint import load_checkpoint
+from toolkit.learn.run import resume_training, start_training
+from toolkit.learn.train import CHECKPOINT_FILE, CURVE_CSV, POLICY_FILE
+from toolkit.scenario import load_scenario
+
+
+def tiny_run(out: Path, scenario: Path, *, seed: int = 0, episodes: int = 8,
+             method: str = "vdn", stop_after: int | None = None, extra: tuple = ()) -> None:
+    start_training(method, out, scenario=scenario, episodes=episodes, seed=seed,
+                   overrides=TINY_OPTIONS + extra, progress=False, stop_after=stop_after)
+
+
+@pytest.mark.parametrize("method", ["vdn", "qmix", "idqn"])
+def test_smoke_run_writes_config_curve_checkpoint_policy(tmp_path, tiny_scenario, method) -> None:
+    out = tmp_path / method
+    tiny_run(out, tiny_scenario, method=method, episodes=4)
+    config = json.loads((out / "config.json").read_text())
+    assert config["learner"]["method"] == method
+    assert config["env"]["scenario"] == str(tiny_scenario)
+    assert len(config["env"]["scenario_sha256"]) == 64
+    curve = pd.read_csv(out / CURVE_CSV)
+    assert list(curve["episode"]) == [1, 2, 3, 4]
+    for col in ("team_return", "r_guide", "r_finish", "coverage", "targets_detected",
+                "epsilon", "lr", "loss"):
+        assert col in curve.columns
+    # Team return is the weighted sum of the terms (r_safe already sums collision, out and
+    # proximity).
+    weights = load_scenario(tiny_scenario).reward.weights
+    parts = sum(getattr(weights, t) * curve[f"r_{t}"]
+                for t in ("safe", "priority", "speed", "guide", "finish"))
+    np.testing.assert_allclose(curve["team_return"], parts, rtol=1e-4, atol=1e-3)
+    assert curve["coverage"].between(0.0, 1.0).all()
+    assert curve["loss"].notna().iloc[-1]  # learning happened in the second round
+    assert (out / "curve.png").stat().st_size > 0
+    ckpt = load_checkpoint(out / CHECKPOINT_FILE)
+    assert ckpt["kind"] == "training" and ckpt["progress"]["episodes"] == 4
+    assert load_checkpoint(out / POLICY_FILE)["kind"] == "policy"
+
+
+def test_checkpoint_loads_with_weights_only(tmp_path, tiny_scenario) -> None:
+    tiny_run(tmp_path, tiny_scenario, episodes=2)
+    data = torch.load(tmp_path / CHECKPOINT_FILE, weights_only=True)
+    assert data["format"] == "recon-learner"
+    assert isinstance(data["replay"]["obs"], torch.Tensor)
+
+
+def test_same_seed_same_curve_other_seed_other_curve(tmp_path, tiny_scenario) -> None:
+    for name, seed in (("a", 3), ("b", 3), ("c", 4)):
+        tiny_run(tmp_path / name, tiny_scenario, seed=seed, episodes=6)
+    a, b, c = ((tmp_path / n / CURVE_CSV).read_text() for n in "abc")
+    assert a == b
+    assert a != c
+    wa = load_checkpoint(tmp_path / "a" / POLICY_FILE)["agent"]
+    wb = load_checkpoint(tmp_path / "b" / POLICY_FILE)["agent"]
+    assert all(torch.equal(wa[k], wb[k]) for k in wa)
+
+
+@pytest.mark.parametrize("network", ["mlp", "gru"])
+def test_resume_after_interruption_equals_uninterrupted(tmp_path, tiny_scenario, network) -> None:
+    extra = (f"network={network}",)
+    full, cut = tmp_path / "full", tmp_path / "cut"
+    tiny_run(full, tiny_scenario, episodes=8, extra=extra)
+    # Killed after 6 episodes: the last checkpoint is at 4, rows 5-6 are beyond it.
+    tiny_run(cut, tiny_scenario, episodes=8, extra=extra, stop_after=6)
+    assert len(pd.read_csv(cut / CURVE_CSV)) == 6
+    assert load_checkpoint(cut / CHECKPOINT_FILE)["progress"]["episodes"] == 4
+    resume_training(cut, progress=False)
+    assert (cut / CURVE_CSV).read_text() == (full / CURVE_CSV).read_text()
+    wf = load_checkpoint(full / CHECKPOINT_FILE)
+    wc = load_checkpoint(cut / CHECKPOINT_FILE)
+    assert wf["progress"] == wc["progress"] and wf["rng"] == wc["rng"]
+    for key, value in wf["learner"]["agent"].items():
+        assert torch.equal(value, wc["learner"]["agent"][key])
+    for key, value in wf["replay"].items():
+        if isinstance(value, torch.Tensor):
+            assert torch.equal(value, wc["replay"][key])
+
+
+def test_fresh_run_refuses_existing_run_folder(tmp_path, tiny_scenario) -> None:
+    tiny_run(tmp_path, tiny_scenario, episodes=2)
+    with pytest.raises(ConfigError, match="--resume"):
+        tiny_run(tmp_path, tiny_scenario, episodes=2)
+
+
+def test_resume_refuses_changed_scenario(tmp_path, tiny_scenario) -> None:
+    scenario = tmp_path / "tiny.yaml"
+    scenario.write_text(tiny_scenario.read_text())
+    tiny_run(tmp_path / "run", scenario, episodes=4, stop_after=2)
+    scenario.write_text(tiny_scenario.read_text() + "\n# edited\n")
+    with pytest.raises(ConfigError, match="scenario file changed"):
+        resume_training(tmp_path / "run", progress=False)

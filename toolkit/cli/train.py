@@ -1,0 +1,66 @@
+"""``recon train``: train VDN, QMIX or IDQN on a scenario or on any PettingZoo env."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from toolkit.errors import ConfigError
+
+
+def register(app: typer.Typer) -> None:
+    """Add the ``train`` verb to the CLI."""
+
+    @app.command("train")
+    def train(
+        method: Annotated[str, typer.Option(help="vdn | qmix | idqn.")] = "vdn",
+        scenario: Annotated[
+            Path | None, typer.Option(help="Scenario file (recon_v0 vector env).")
+        ] = None,
+        episodes: Annotated[
+            int | None, typer.Option(help="Episodes in total [2000; a resumed run: its own].")
+        ] = None,
+        seed: Annotated[int, typer.Option(help="Seed of everything.")] = 0,
+        out: Annotated[Path | None, typer.Option(help="Run folder to write.")] = None,
+        resume: Annotated[
+            Path | None, typer.Option(help="Continue the run in this folder.")
+        ] = None,
+        env: Annotated[
+            str | None, typer.Option(help="PettingZoo ParallelEnv factory module:factory.")
+        ] = None,
+        preset: Annotated[str, typer.Option(help="Option preset: paper | fast.")] = "paper",
+        network: Annotated[str | None, typer.Option(help="Agent network: mlp | gru.")] = None,
+        num_envs: Annotated[
+            int | None, typer.Option(help="Episode copies stepped together.")
+        ] = None,
+        set_: Annotated[
+            list[str] | None,
+            typer.Option("--set", help="Learner option key=value (repeatable)."),
+        ] = None,
+        progress: Annotated[bool, typer.Option(help="Show the progress bar.")] = True,
+    ) -> None:
+        """Train a learner; writes config.json, curve.csv/png, checkpoint.pt, policy.pt."""
+        from toolkit.learn.run import resume_training, start_training
+
+        overrides = list(set_ or [])
+        if network is not None:
+            overrides.append(f"network={network}")
+        if num_envs is not None:
+            overrides.append(f"num_envs={num_envs}")
+        if resume is not None:
+            if overrides or env or scenario:
+                raise ConfigError("--resume", "options", "a resumed run keeps its own options; "
+                                  "only --episodes may change")
+            result = resume_training(resume, episodes, progress=progress)
+        else:
+            if out is None:
+                raise ConfigError("recon train", "--out", "give a run folder")
+            result = start_training(
+                method, out, scenario=scenario, env_factory=env,
+                episodes=2000 if episodes is None else episodes, seed=seed,
+                preset_name=preset, overrides=overrides, progress=progress,
+            )
+        typer.echo(f"trained {result.episodes} episodes ({result.env_steps} env steps, "
+                   f"{result.updates} updates) into {result.out_dir}")

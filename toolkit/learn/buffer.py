@@ -1,0 +1,150 @@
+"""Episode replay: whole episodes in fixed-size arrays, FIFO, sampled with a seeded Generator.
+
+Episodes are stored step-aligned so the MLP learner can draw single transitions (uniform
+over every stored step) and the GRU learner can draw whole episodes with padding masks.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import torch
+
+
+@dataclass
+class Batch:
+    """A minibatch as tensors with a (B, T) leading shape (T = 1 for transitions).
+
+    ``obs``/``state``/``alive`` carry T + 1 steps (the last is the next observation);
+    ``last_action`` (B, T + 1, N) is the previous action at each of those steps (-1 none);
+    ``mask`` marks real (unpadded) steps.
+    """
+
+    obs: torch.Tensor
+    state: torch.Tensor
+    alive: torch.Tensor
+    last_action: torch.Tensor
+    actions: torch.Tensor
+    reward: torch.Tensor
+    terminated: torch.Tensor
+    mask: torch.Tensor
+
+
+class EpisodeReplay:
+    """FIFO store of ``capacity`` episodes of at most ``max_steps`` steps."""
+
+    _ARRAYS = ("obs", "state", "alive", "actions", "reward", "terminated", "length")
+
+    def __init__(
+        self,
+        capacity: int,
+        max_steps: int,
+        n_agents: int,
+        obs_dim: int,
+        state_dim: int,
+        rng: np.random.Generator,
+    ) -> None:
+        self.capacity = capacity
+        self.max_steps = max_steps
+        self.rng = rng
+        t1 = max_steps + 1
+        self.obs = np.zeros((capacity, t1, n_agents, obs_dim), np.float32)
+        self.state = np.zeros((capacity, t1, state_dim), np.float32)
+        self.alive = np.zeros((capacity, t1, n_agents), np.bool_)
+        self.actions = np.zeros((capacity, max_steps, n_agents), np.int64)
+        self.reward = np.zeros((capacity, max_steps), np.float32)
+        self.terminated = np.zeros((capacity, max_steps), np.bool_)
+        self.length = np.zeros(capacity, np.int64)
+        self.ptr = 0
+        self.size = 0
+
+    @property
+    def transitions(self) -> int:
+        """Number of stored transitions."""
+        return int(self.length[: self.size].sum())
+
+    def add(
+        self,
+        obs: np.ndarray,
+        state: np.ndarray,
+        alive: np.ndarray,
+        actions: np.ndarray,
+        reward: np.ndarray,
+        terminated: np.ndarray,
+        length: np.ndarray,
+    ) -> None:
+        """Store B episodes: obs/state/alive are (B, T + 1, …), the rest (B, T, …), with
+        T = ``max_steps``; ``length`` (B,) steps each (later steps are stored as zeros)."""
+        length = np.asarray(length, np.int64).reshape(-1)
+        count = len(length)
+        idx = (self.ptr + np.arange(count)) % self.capacity
+        steps = np.arange(self.max_steps + 1)[None, :]
+        keep_next = steps <= length[:, None]
+        keep = keep_next[:, :-1] & (steps[:, :-1] < length[:, None])
+        for name, src, m in (
+            ("obs", obs, keep_next), ("state", state, keep_next), ("alive", alive, keep_next),
+            ("actions", actions, keep), ("reward", reward, keep), ("terminated", terminated, keep),
+        ):
+            src = np.asarray(src)
+            mask = m.reshape(m.shape + (1,) * (src.ndim - 2))
+            getattr(self, name)[idx] = np.where(mask, src, 0)
+        self.length[idx] = length
+        self.ptr = int((self.ptr + count) % self.capacity)
+        self.size = min(self.size + count, self.capacity)
+
+    def _gather(self, ep: np.ndarray, t0: np.ndarray, width: int) -> Batch:
+        """Steps t0 … t0 + width − 1 (plus the next observation) of episodes ``ep``."""
+        t = t0[:, None] + np.arange(width)[None, :]
+        t_next = t0[:, None] + np.arange(width + 1)[None, :]
+        e1 = ep[:, None]
+        prev = self.actions[e1, np.maximum(t_next - 1, 0)]
+        prev[t_next == 0] = -1
+        return Batch(
+            obs=torch.from_numpy(self.obs[e1, t_next]),
+            state=torch.from_numpy(self.state[e1, t_next]),
+            alive=torch.from_numpy(self.alive[e1, t_next]),
+            last_action=torch.from_numpy(prev),
+            actions=torch.from_numpy(self.actions[e1, t]),
+            reward=torch.from_numpy(self.reward[e1, t]),
+            terminated=torch.from_numpy(self.terminated[e1, t]),
+            mask=torch.from_numpy(t < self.length[ep][:, None]),
+        )
+
+    def sample_transitions(self, count: int) -> Batch:
+        """``count`` transitions drawn uniformly (with replacement) over every stored step."""
+        lengths = self.length[: self.size]
+        ends = np.cumsum(lengths)
+        flat = self.rng.integers(0, int(ends[-1]), size=count)
+        ep = np.searchsorted(ends, flat, side="right")
+        t0 = flat - (ends[ep] - lengths[ep])
+        return self._gather(ep, t0, 1)
+
+    def sample_episodes(self, count: int) -> Batch:
+        """``count`` whole episodes (without replacement while enough are stored)."""
+        ep = self.rng.choice(self.size, size=count, replace=self.size < count)
+        width = int(self.length[ep].max())
+        return self._gather(np.asarray(ep), np.zeros(count, np.int64), width)
+
+    # ----------------------------------------------------------------- persistence
+    def state_dict(self) -> dict[str, object]:
+        """Plain dict of tensors and ints (the stored part only)."""
+        out: dict[str, object] = {"ptr": self.ptr, "size": self.size}
+        for name in self._ARRAYS:
+            out[name] = torch.from_numpy(np.ascontiguousarray(getattr(self, name)[: self.size]))
+        return out
+
+    def load_state_dict(self, data: dict[str, object]) -> None:
+        """Restore from :meth:`state_dict`; raises ValueError on a shape mismatch."""
+        size = int(data["size"])
+        if size > self.capacity:
+            raise ValueError(f"replay holds {size} episodes, capacity is {self.capacity}")
+        for name in self._ARRAYS:
+            src = data[name].numpy()
+            dst = getattr(self, name)
+            if src.shape[1:] != dst.shape[1:] or src.shape[0] != size:
+                raise ValueError(f"replay array {name} has shape {src.shape}")
+            dst[:] = 0
+            dst[:size] = src
+        self.size = size
+        self.ptr = int(data["ptr"])

@@ -1,0 +1,205 @@
+"""The value-decomposition learner: one shared agent network, a mixer, target networks.
+
+``vdn``: Q_tot = Σ_i Q_i, target y = r_team + γ·Σ_i max_a Q_i'(h_i', a) (paper Eqs. 17-19).
+``qmix``: Q_tot = f_s(Q_1 … Q_N) monotonic, the same target through the target mixer.
+``idqn``: no mixer; every agent regresses its own Q_i on y_i = r_team + γ·max_a Q_i'.
+Dead agents (``alive`` False) contribute nothing to Q_tot and get no IDQN loss.
+"""
+
+from __future__ import annotations
+
+import copy
+from dataclasses import dataclass
+
+import numpy as np
+import torch
+from torch import nn
+
+from toolkit.learn.buffer import Batch
+from toolkit.learn.config import LearnerConfig
+from toolkit.learn.mixers import make_mixer
+from toolkit.learn.networks import AgentNetwork
+
+
+@dataclass(frozen=True)
+class EnvSpec:
+    """Shapes of a multi-agent environment, as the learner needs them."""
+
+    n_agents: int
+    obs_dim: int
+    state_dim: int
+    n_actions: int
+    max_steps: int
+    reward_terms: tuple[str, ...] = ()
+
+    def to_dict(self) -> dict[str, object]:
+        """Plain dict (JSON / checkpoint)."""
+        return {
+            "n_agents": self.n_agents, "obs_dim": self.obs_dim, "state_dim": self.state_dim,
+            "n_actions": self.n_actions, "max_steps": self.max_steps,
+            "reward_terms": list(self.reward_terms),
+        }
+
+    @classmethod
+    def from_dict(cls, data: dict[str, object]) -> EnvSpec:
+        """Inverse of :meth:`to_dict`."""
+        return cls(
+            n_agents=int(data["n_agents"]), obs_dim=int(data["obs_dim"]),
+            state_dim=int(data["state_dim"]), n_actions=int(data["n_actions"]),
+            max_steps=int(data["max_steps"]),
+            reward_terms=tuple(str(t) for t in data.get("reward_terms", ())),
+        )
+
+
+def build_agent(cfg: LearnerConfig, spec: EnvSpec) -> AgentNetwork:
+    """The agent network the config describes for this environment."""
+    return AgentNetwork(
+        spec.obs_dim, spec.n_agents, spec.n_actions, cfg.hidden, cfg.network,
+        cfg.agent_id_input, cfg.last_action_input,
+    )
+
+
+class ValueDecompositionLearner:
+    """Networks, optimiser and the TD update of VDN / QMIX / IDQN."""
+
+    def __init__(self, cfg: LearnerConfig, spec: EnvSpec, seed: int) -> None:
+        self.cfg = cfg
+        self.spec = spec
+        with torch.random.fork_rng(devices=[]):
+            torch.manual_seed(seed)
+            self.agent = build_agent(cfg, spec)
+            self.mixer = make_mixer(
+                cfg.method, spec.n_agents, spec.state_dim, cfg.mixer_embed, cfg.hypernet_hidden
+            )
+        self.target_agent = copy.deepcopy(self.agent)
+        self.target_mixer = copy.deepcopy(self.mixer)
+        for p in self._target_params():
+            p.requires_grad_(False)
+        params = self._online_params()
+        if cfg.optimizer == "adam":
+            self.optimizer: torch.optim.Optimizer = torch.optim.Adam(params, lr=cfg.lr)
+        else:
+            self.optimizer = torch.optim.RMSprop(params, lr=cfg.lr, alpha=0.99, eps=1e-5)
+        self.updates = 0
+
+    def _online_params(self) -> list[nn.Parameter]:
+        mix = list(self.mixer.parameters()) if self.mixer is not None else []
+        return list(self.agent.parameters()) + mix
+
+    def _target_params(self) -> list[nn.Parameter]:
+        mix = list(self.target_mixer.parameters()) if self.target_mixer is not None else []
+        return list(self.target_agent.parameters()) + mix
+
+    # ----------------------------------------------------------------- acting
+    def initial_hidden(self, batch: int) -> torch.Tensor:
+        """Zero recurrent state for ``batch`` episode copies."""
+        return self.agent.initial_hidden(batch)
+
+    @torch.no_grad()
+    def act(
+        self,
+        obs: np.ndarray,
+        last_action: np.ndarray,
+        hidden: torch.Tensor,
+        epsilon: float,
+        rng: np.random.Generator,
+    ) -> tuple[np.ndarray, torch.Tensor]:
+        """ε-greedy actions (B, N) from observations (B, N, D); returns the next hidden state.
+
+        The random draws do not depend on the Q-values, so the Generator advances the same
+        way whatever the network says.
+        """
+        q, h_next = self.agent(
+            torch.from_numpy(np.asarray(obs, np.float32)),
+            torch.from_numpy(np.asarray(last_action, np.int64)),
+            hidden,
+        )
+        greedy = q.argmax(dim=-1).numpy()
+        explore = rng.random(greedy.shape) < epsilon
+        random_actions = rng.integers(0, self.spec.n_actions, size=greedy.shape)
+        actions = np.where(explore, random_actions, greedy).astype(np.int64)
+        return actions, (h_next if h_next is not None else hidden)
+
+    # ----------------------------------------------------------------- learning
+    def set_lr(self, lr: float) -> None:
+        """Set the optimiser's learning rate."""
+        for group in self.optimizer.param_groups:
+            group["lr"] = lr
+
+    def td_loss(self, batch: Batch) -> torch.Tensor:
+        """Masked mean TD loss over a (B, T) batch (T = 1 for single transitions)."""
+        cfg = self.cfg
+        t_len = batch.actions.shape[1]
+        alive = batch.alive.to(torch.float32)
+        q_all = self.agent.sequence(batch.obs, batch.last_action)  # (B, T+1, N, A)
+        chosen = q_all[:, :t_len].gather(-1, batch.actions.unsqueeze(-1)).squeeze(-1)
+        with torch.no_grad():
+            q_next_target = self.target_agent.sequence(batch.obs, batch.last_action)[:, 1:]
+            if cfg.double_q:
+                best = q_all[:, 1:].detach().argmax(dim=-1, keepdim=True)
+                next_v = q_next_target.gather(-1, best).squeeze(-1)
+            else:
+                next_v = q_next_target.max(dim=-1).values
+            next_v = next_v * alive[:, 1:]
+        chosen = chosen * alive[:, :t_len]
+        not_done = 1.0 - batch.terminated.to(torch.float32)
+        mask = batch.mask.to(torch.float32)
+        reward = batch.reward
+        if self.mixer is not None:
+            q_tot = self.mixer(chosen, batch.state[:, :t_len])
+            with torch.no_grad():
+                next_tot = self.target_mixer(next_v, batch.state[:, 1:])
+                target = reward + cfg.gamma * not_done * next_tot
+            err = q_tot - target
+            weight = mask
+        else:
+            target = reward.unsqueeze(-1) + cfg.gamma * not_done.unsqueeze(-1) * next_v
+            err = chosen - target
+            weight = mask.unsqueeze(-1) * alive[:, :t_len]
+        if cfg.loss == "huber":
+            per = nn.functional.huber_loss(err, torch.zeros_like(err), reduction="none")
+        else:
+            per = err.pow(2)
+        return (per * weight).sum() / weight.sum().clamp(min=1.0)
+
+    def update(self, batch: Batch) -> float:
+        """One gradient step on ``batch`` then a soft target update; returns the loss."""
+        loss = self.td_loss(batch)
+        self.optimizer.zero_grad(set_to_none=True)
+        loss.backward()
+        nn.utils.clip_grad_norm_(self._online_params(), self.cfg.grad_clip)
+        self.optimizer.step()
+        self.soft_update()
+        self.updates += 1
+        return float(loss.detach())
+
+    @torch.no_grad()
+    def soft_update(self) -> None:
+        """θ' ← τ·θ + (1 − τ)·θ' (paper Eq. 21)."""
+        tau = self.cfg.tau
+        for p_t, p in zip(self._target_params(), self._online_params(), strict=True):
+            p_t.mul_(1.0 - tau).add_(p, alpha=tau)
+
+    # ----------------------------------------------------------------- persistence
+    def state_dict(self) -> dict[str, object]:
+        """Every tensor the learner needs to continue (plain nested dicts)."""
+        out: dict[str, object] = {
+            "agent": self.agent.state_dict(),
+            "target_agent": self.target_agent.state_dict(),
+            "optimizer": self.optimizer.state_dict(),
+            "updates": self.updates,
+        }
+        if self.mixer is not None:
+            out["mixer"] = self.mixer.state_dict()
+            out["target_mixer"] = self.target_mixer.state_dict()
+        return out
+
+    def load_state_dict(self, data: dict[str, object]) -> None:
+        """Restore from :meth:`state_dict` (raises on missing keys or shape mismatch)."""
+        self.agent.load_state_dict(data["agent"])
+        self.target_agent.load_state_dict(data["target_agent"])
+        if self.mixer is not None:
+            self.mixer.load_state_dict(data["mixer"])
+            self.target_mixer.load_state_dict(data["target_mixer"])
+        self.optimizer.load_state_dict(data["optimizer"])
+        self.updates = int(data["updates"])

@@ -1,0 +1,103 @@
+"""The shared agent Q-network: own observation (+ agent id, + previous action) → Q_i(·).
+
+One set of weights serves every agent (parameter sharing); the agent-id one-hot lets the
+agents still behave differently. ``mlp`` sees the current observation and the previous
+action (the paper's h_i = (o_i, a_{t-1})); ``gru`` carries a recurrent summary of the
+whole history.
+"""
+
+from __future__ import annotations
+
+import torch
+from torch import nn
+
+
+class AgentNetwork(nn.Module):
+    """Q-values for every agent from its own inputs; weights shared between agents."""
+
+    def __init__(
+        self,
+        obs_dim: int,
+        n_agents: int,
+        n_actions: int,
+        hidden: int,
+        kind: str = "mlp",
+        agent_id_input: bool = True,
+        last_action_input: bool = True,
+    ) -> None:
+        super().__init__()
+        self.obs_dim = obs_dim
+        self.n_agents = n_agents
+        self.n_actions = n_actions
+        self.hidden = hidden
+        self.kind = kind
+        self.agent_id_input = agent_id_input
+        self.last_action_input = last_action_input
+        in_dim = obs_dim + (n_agents if agent_id_input else 0)
+        in_dim += n_actions if last_action_input else 0
+        self.encoder = nn.Sequential(nn.Linear(in_dim, hidden), nn.ReLU())
+        if kind == "gru":
+            self.core: nn.Module = nn.GRUCell(hidden, hidden)
+        elif kind == "mlp":
+            self.core = nn.Sequential(nn.Linear(hidden, hidden), nn.ReLU())
+        else:
+            raise ValueError(f"unknown network kind {kind!r}")
+        self.head = nn.Linear(hidden, n_actions)
+
+    @property
+    def recurrent(self) -> bool:
+        """Whether the network carries a hidden state between steps."""
+        return self.kind == "gru"
+
+    def inputs(self, obs: torch.Tensor, last_action: torch.Tensor) -> torch.Tensor:
+        """Concatenate observation, agent-id one-hot and previous-action one-hot.
+
+        ``obs`` is (..., N, D); ``last_action`` (..., N) int64 with -1 for "none yet".
+        """
+        parts = [obs]
+        lead = obs.shape[:-1]
+        if self.agent_id_input:
+            eye = torch.eye(self.n_agents, dtype=obs.dtype, device=obs.device)
+            parts.append(eye.expand(*lead[:-1], self.n_agents, self.n_agents))
+        if self.last_action_input:
+            idx = last_action.clamp(min=0)
+            onehot = nn.functional.one_hot(idx, self.n_actions).to(obs.dtype)
+            parts.append(onehot * (last_action >= 0).unsqueeze(-1).to(obs.dtype))
+        return torch.cat(parts, dim=-1)
+
+    def initial_hidden(self, batch: int) -> torch.Tensor:
+        """Zero hidden state (batch, N, hidden); an empty tensor for the MLP."""
+        width = self.hidden if self.recurrent else 0
+        return torch.zeros(batch, self.n_agents, width)
+
+    def forward(
+        self, obs: torch.Tensor, last_action: torch.Tensor, hidden: torch.Tensor | None = None
+    ) -> tuple[torch.Tensor, torch.Tensor | None]:
+        """One step: Q (..., N, A) and the next hidden state (GRU) or None (MLP).
+
+        For the GRU, ``obs`` is (B, N, D) and ``hidden`` (B, N, H).
+        """
+        x = self.encoder(self.inputs(obs, last_action))
+        if self.recurrent:
+            b, n, h = x.shape
+            h_prev = hidden.reshape(b * n, h) if hidden is not None else None
+            h_next = self.core(x.reshape(b * n, h), h_prev).reshape(b, n, h)
+            return self.head(h_next), h_next
+        return self.head(self.core(x)), None
+
+    def sequence(self, obs: torch.Tensor, last_action: torch.Tensor) -> torch.Tensor:
+        """Q over whole episodes: ``obs`` (B, T, N, D), ``last_action`` (B, T, N) → (B, T, N, A).
+
+        The GRU starts from zeros at t = 0; padded steps after an episode's end are
+        computed but must be masked by the caller.
+        """
+        if not self.recurrent:
+            return self.forward(obs, last_action)[0]
+        b, t_len = obs.shape[:2]
+        x = self.encoder(self.inputs(obs, last_action))
+        h = x.new_zeros(b * self.n_agents, self.hidden)
+        outs = []
+        for t in range(t_len):
+            h = self.core(x[:, t].reshape(b * self.n_agents, self.hidden), h)
+            outs.append(h.view(b, self.n_agents, self.hidden))
+        return self.head(torch.stack(outs, dim=1))

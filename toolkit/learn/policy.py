@@ -1,0 +1,97 @@
+"""A trained policy as a :class:`toolkit.controller.Controller` (decentralised, greedy).
+
+``LearnedPolicy(checkpoint=path)`` loads a ``policy.pt`` or a training ``checkpoint.pt``.
+At every decision step each UAV's own observation is built with recon_v0's observation
+builder (paper Eq. 22: own state, teammates' shared state, task flag, ranges, reports,
+local coverage window), the shared agent network picks the greedy action from it (and, as
+in training, from the UAV's previous action and its own recurrent state), and the action
+maps to a velocity-and-altitude command with recon_v0's action table. No UAV sees another
+UAV's Q-values, and no mixer runs at execution.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+import numpy as np
+import torch
+
+from toolkit.errors import CheckpointError
+from toolkit.learn.checkpoint import load_checkpoint
+from toolkit.learn.config import LearnerConfig
+from toolkit.learn.learner import EnvSpec, build_agent
+
+if TYPE_CHECKING:
+    from toolkit.controller import Observation
+    from toolkit.sim.control import Commands
+    from toolkit.sim.simulation import Simulation
+
+
+class LearnedPolicy:
+    """Greedy decentralised execution of a trained agent network."""
+
+    def __init__(self, checkpoint: str | Path) -> None:
+        self.path = Path(checkpoint)
+        data = load_checkpoint(self.path)
+        try:
+            self.cfg = LearnerConfig.from_dict(json.loads(data["config"]), str(self.path))
+            self.spec = EnvSpec.from_dict(json.loads(data["spec"]))
+            self.agent = build_agent(self.cfg, self.spec)
+            self.agent.load_state_dict(data["agent"])
+        except (ValueError, KeyError, RuntimeError, TypeError) as exc:
+            raise CheckpointError(
+                str(self.path), "agent", f"cannot rebuild the network: {exc}"
+            ) from None
+        self.agent.eval()
+        self.name = self.cfg.method
+        self._builder = None
+        self._sim: Simulation | None = None
+        self._hidden = self.agent.initial_hidden(1)
+        self._last = np.full((1, self.spec.n_agents), -1, np.int64)
+
+    def reset(self, sim: Simulation, seed: int) -> None:
+        """Build the observation builder for ``sim``'s scenario; clear the history."""
+        from toolkit.envs.observation import ObservationBuilder
+
+        builder = ObservationBuilder(sim.scenario)
+        if builder.obs_dim != self.spec.obs_dim or sim.n_uavs != self.spec.n_agents:
+            raise CheckpointError(
+                str(self.path), "spec",
+                f"trained for {self.spec.n_agents} UAVs with {self.spec.obs_dim} observation "
+                f"values; scenario {sim.scenario.name!r} has {sim.n_uavs} UAVs with "
+                f"{builder.obs_dim}",
+            )
+        self._builder = builder
+        self._sim = sim
+        self._hidden = self.agent.initial_hidden(1)
+        self._last = np.full((1, self.spec.n_agents), -1, np.int64)
+
+    @torch.no_grad()
+    def greedy_actions(self, obs: np.ndarray, alive: np.ndarray) -> np.ndarray:
+        """Greedy actions (N,) from per-UAV observations (N, D); lost UAVs hold."""
+        from toolkit.envs.actions import HOLD
+
+        q, hidden = self.agent(
+            torch.from_numpy(obs[None].astype(np.float32)), torch.from_numpy(self._last),
+            self._hidden,
+        )
+        if hidden is not None:
+            self._hidden = hidden
+        actions = np.where(alive, q[0].argmax(dim=-1).numpy(), HOLD).astype(np.int64)
+        self._last = actions[None].copy()
+        return actions
+
+    def act(self, obs: Observation) -> Commands:
+        """One velocity-and-altitude command per UAV for the next decision period."""
+        from toolkit.envs.actions import action_commands
+
+        if self._builder is None:
+            raise RuntimeError("reset() must be called before act()")
+        sim = obs.sim
+        batch = getattr(sim, "batch", sim)
+        own = self._builder.observe(batch)[0]
+        actions = self.greedy_actions(own, np.asarray(batch.alive[0]))
+        uavs = sim.scenario.uavs
+        return action_commands(actions, uavs.cruise_speed, uavs.cruise_altitude)

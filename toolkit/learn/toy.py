@@ -1,0 +1,115 @@
+"""Small cooperative PettingZoo games with known answers, to check the learners.
+
+``MatrixGame``: one state, one step; every agent picks an action, the team receives
+``payoff[a_1, …, a_N]`` (split equally between the agents, so the summed team reward is
+the payoff). Factories ``matrix_game`` and ``additive_game`` serve ``recon train --env``.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from gymnasium import spaces
+from pettingzoo import ParallelEnv
+
+from toolkit.learn.adapters import StepResult
+from toolkit.learn.learner import EnvSpec
+
+#: A non-additive 3 × 3 cooperative payoff (the optimum (0, 0) is hard for additive fits).
+NON_ADDITIVE = np.array([[8.0, -12.0, -12.0], [-12.0, 0.0, 0.0], [-12.0, 0.0, 7.0]])
+#: An additive payoff u(a_1) + v(a_2) with a unique optimum (2, 0).
+ADDITIVE = np.array([1.0, 0.0, 3.0])[:, None] + np.array([2.0, -1.0, 0.5])[None, :]
+
+
+class MatrixGame(ParallelEnv):
+    """One-shot cooperative matrix game as a PettingZoo ParallelEnv."""
+
+    metadata = {"name": "matrix_game_v0", "render_modes": []}
+
+    def __init__(self, payoff: np.ndarray) -> None:
+        self.payoff = np.asarray(payoff, np.float64)
+        n = self.payoff.ndim
+        self.possible_agents = [f"agent_{i}" for i in range(n)]
+        self.agents: list[str] = []
+        self._obs_space = spaces.Box(0.0, 1.0, shape=(1,), dtype=np.float32)
+        self._act_spaces = {a: spaces.Discrete(self.payoff.shape[i])
+                            for i, a in enumerate(self.possible_agents)}
+
+    def observation_space(self, agent: str) -> spaces.Space:
+        """Constant one-element observation."""
+        return self._obs_space
+
+    def action_space(self, agent: str) -> spaces.Space:
+        """Discrete actions: the agent's axis of the payoff matrix."""
+        return self._act_spaces[agent]
+
+    def state(self) -> np.ndarray:
+        """The single global state."""
+        return np.ones(1, np.float32)
+
+    def reset(
+        self, seed: int | None = None, options: dict[str, Any] | None = None
+    ) -> tuple[dict[str, np.ndarray], dict[str, dict]]:
+        """Start the one-step episode."""
+        self.agents = list(self.possible_agents)
+        obs = {a: np.ones(1, np.float32) for a in self.agents}
+        return obs, {a: {} for a in self.agents}
+
+    def step(self, actions: dict[str, int]) -> tuple[dict, dict, dict, dict, dict]:
+        """Pay the team and end the episode."""
+        idx = tuple(int(actions[a]) for a in self.possible_agents)
+        share = float(self.payoff[idx]) / len(self.possible_agents)
+        agents = self.agents
+        obs = {a: np.ones(1, np.float32) for a in agents}
+        rewards = {a: share for a in agents}
+        terms = {a: True for a in agents}
+        truncs = {a: False for a in agents}
+        infos: dict[str, dict] = {a: {} for a in agents}
+        self.agents = []
+        return obs, rewards, terms, truncs, infos
+
+
+class MatrixGameBatch:
+    """``num_envs`` copies of a matrix game as a :class:`toolkit.learn.adapters.BatchEnv`."""
+
+    def __init__(self, payoff: np.ndarray, num_envs: int) -> None:
+        self.payoff = np.asarray(payoff, np.float64)
+        self.num_envs = num_envs
+        n = self.payoff.ndim
+        if len(set(self.payoff.shape)) != 1:
+            raise ValueError("every agent needs the same number of actions")
+        self.spec = EnvSpec(n_agents=n, obs_dim=1, state_dim=1,
+                            n_actions=self.payoff.shape[0], max_steps=1)
+
+    def reset(self, seed: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Constant observation and state; every agent alive."""
+        b, n = self.num_envs, self.spec.n_agents
+        return np.ones((b, n, 1), np.float32), np.ones((b, 1), np.float32), np.ones((b, n), bool)
+
+    def step(self, actions: np.ndarray) -> StepResult:
+        """Pay ``payoff[a]`` split equally between the agents; every episode ends."""
+        b, n = self.num_envs, self.spec.n_agents
+        pay = self.payoff[tuple(actions[:, i] for i in range(n))]
+        rewards = np.repeat((pay / n)[:, None], n, axis=1).astype(np.float32)
+        return StepResult(
+            obs=np.ones((b, n, 1), np.float32), state=np.ones((b, 1), np.float32),
+            alive=np.zeros((b, n), bool), rewards=rewards,
+            terminated=np.ones(b, bool), truncated=np.zeros(b, bool),
+        )
+
+
+def matrix_game() -> MatrixGame:
+    """The non-additive 3 × 3 game :data:`NON_ADDITIVE`."""
+    return MatrixGame(NON_ADDITIVE)
+
+
+def additive_game() -> MatrixGame:
+    """The additive 3 × 3 game :data:`ADDITIVE`."""
+    return MatrixGame(ADDITIVE)
+
+
+def additive_fit(payoff: np.ndarray) -> np.ndarray:
+    """Least-squares fit of ``payoff`` (2-D) by u(a_1) + v(a_2) under uniform weights."""
+    p = np.asarray(payoff, np.float64)
+    return p.mean(axis=1, keepdims=True) + p.mean(axis=0, keepdims=True) - p.mean()

@@ -1,0 +1,319 @@
+"""The training loop: B synchronous episodes per round, replay, learning phases, checkpoints.
+
+Schedule (all counted in environment steps = decision steps of one episode copy):
+ε = max(ε_min, ε_max − ε_decay·steps); one learning phase of ``updates_per_train`` gradient
+steps every ``train_every`` steps once ``learning_starts`` steps exist; lr decays once per
+finished episode. Finished episodes enter the replay when their round ends, so a learning
+phase samples only from earlier rounds. Both ε and lr are pure functions of the counters,
+and all other randomness comes from one numpy Generator saved in every checkpoint, so a
+resumed run repeats the uninterrupted one exactly.
+
+Files in the run folder: ``config.json`` (resolved config, environment and its hash),
+``curve.csv`` (one row per episode, appended as rounds end), ``curve.png``,
+``checkpoint.pt`` (everything needed to resume) and ``policy.pt`` (the final greedy policy).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+
+from toolkit.errors import CheckpointError, ConfigError
+from toolkit.learn.adapters import BatchEnv
+from toolkit.learn.buffer import EpisodeReplay
+from toolkit.learn.checkpoint import KIND_POLICY, KIND_TRAINING, load_checkpoint, save_atomic
+from toolkit.learn.config import LearnerConfig
+from toolkit.learn.curve import CurveWriter, curve_columns, plot_curve
+from toolkit.learn.learner import EnvSpec, ValueDecompositionLearner
+
+CONFIG_FILE = "config.json"
+CURVE_CSV = "curve.csv"
+CURVE_PNG = "curve.png"
+CHECKPOINT_FILE = "checkpoint.pt"
+POLICY_FILE = "policy.pt"
+
+
+def episode_seed(seed: int, episode: int) -> int:
+    """Environment seed of the round starting at episode ``episode`` (0-based) of a run
+    seeded ``seed``; the env derives each copy's episode from it."""
+    return int(np.random.SeedSequence([seed, episode]).generate_state(1)[0] >> 1)
+
+
+def epsilon_at(cfg: LearnerConfig, env_steps: int) -> float:
+    """ε after ``env_steps`` environment steps (linear decay, floored)."""
+    return max(cfg.epsilon_min, cfg.epsilon_max - cfg.epsilon_decay * env_steps)
+
+
+def lr_at(cfg: LearnerConfig, episodes: int) -> float:
+    """Learning rate after ``episodes`` finished episodes (per-episode decay, floored)."""
+    return max(cfg.lr_min, cfg.lr * cfg.lr_decay**episodes)
+
+
+@dataclass
+class TrainResult:
+    """What a training call leaves behind."""
+
+    out_dir: Path
+    episodes: int
+    env_steps: int
+    updates: int
+    returns: list[float] = field(default_factory=list)
+
+
+class Trainer:
+    """Trains one learner on one BatchEnv into ``out_dir``."""
+
+    def __init__(
+        self,
+        cfg: LearnerConfig,
+        env: BatchEnv,
+        out_dir: Path,
+        seed: int,
+        run_info: dict[str, Any] | None = None,
+    ) -> None:
+        self.cfg = cfg
+        self.env = env
+        self.spec: EnvSpec = env.spec
+        if cfg.max_steps != self.spec.max_steps:
+            self.cfg = cfg = cfg.replace(max_steps=self.spec.max_steps)
+        self.out_dir = Path(out_dir)
+        self.seed = int(seed)
+        self.run_info = dict(run_info or {})
+        seeds = np.random.SeedSequence(self.seed).spawn(2)
+        self.rng = np.random.default_rng(seeds[0])
+        torch_seed = int(seeds[1].generate_state(1)[0])
+        self.learner = ValueDecompositionLearner(cfg, self.spec, torch_seed)
+        self.replay = EpisodeReplay(
+            cfg.capacity_episodes, self.spec.max_steps, self.spec.n_agents,
+            self.spec.obs_dim, self.spec.state_dim, self.rng,
+        )
+        self.episodes = 0
+        self.env_steps = 0
+        self.next_train = cfg.train_every
+        self.columns = curve_columns(self.spec.reward_terms)
+        b = env.num_envs
+        self.checkpoint_every = b * math.ceil(cfg.checkpoint_every / b)
+
+    # ----------------------------------------------------------------- one round
+    def run_round(self) -> list[dict[str, float]]:
+        """Play ``num_envs`` episodes together, learning on schedule; return curve rows."""
+        cfg, spec, env = self.cfg, self.spec, self.env
+        b, n, t_max = env.num_envs, spec.n_agents, spec.max_steps
+        self.learner.set_lr(lr_at(cfg, self.episodes))
+        obs, state, alive = env.reset(episode_seed(self.seed, self.episodes))
+        ep_obs = np.zeros((b, t_max + 1, n, spec.obs_dim), np.float32)
+        ep_state = np.zeros((b, t_max + 1, spec.state_dim), np.float32)
+        ep_alive = np.zeros((b, t_max + 1, n), np.bool_)
+        ep_act = np.zeros((b, t_max, n), np.int64)
+        ep_rew = np.zeros((b, t_max), np.float32)
+        ep_term = np.zeros((b, t_max), np.bool_)
+        ep_obs[:, 0], ep_state[:, 0], ep_alive[:, 0] = obs, state, alive
+        lengths = np.full(b, t_max, np.int64)
+        active = np.ones(b, np.bool_)
+        terms = {name: np.zeros(b) for name in spec.reward_terms}
+        coverage = np.full(b, math.nan)
+        detected = np.full(b, math.nan)
+        last_action = np.full((b, n), -1, np.int64)
+        hidden = self.learner.initial_hidden(b)
+        losses: list[float] = []
+        for t in range(t_max):
+            eps = epsilon_at(cfg, self.env_steps)
+            actions, hidden = self.learner.act(obs, last_action, hidden, eps, self.rng)
+            res = env.step(actions)
+            team = res.rewards.sum(axis=1) if cfg.team_reward == "sum" else res.rewards.mean(1)
+            a = active
+            ep_act[a, t], ep_rew[a, t], ep_term[a, t] = actions[a], team[a], res.terminated[a]
+            ep_obs[a, t + 1], ep_state[a, t + 1], ep_alive[a, t + 1] = (
+                res.obs[a], res.state[a], res.alive[a])
+            for name in spec.reward_terms:
+                terms[name][a] += res.terms[name][a]
+            if res.coverage is not None:
+                coverage[a] = res.coverage[a]
+            if res.targets_detected is not None:
+                detected[a] = res.targets_detected[a]
+            done = (res.terminated | res.truncated) & a
+            lengths[done] = t + 1
+            self.env_steps += int(a.sum())
+            active = a & ~done
+            obs, last_action = res.obs, actions
+            losses.extend(self._maybe_learn())
+            if not active.any():
+                break
+        rows = []
+        lr = lr_at(cfg, self.episodes)
+        loss = float(np.mean(losses)) if losses else math.nan
+        self.replay.add(ep_obs, ep_state, ep_alive, ep_act, ep_rew, ep_term, lengths)
+        for i in range(b):
+            row = {"episode": self.episodes + i + 1,
+                   "team_return": float(ep_rew[i, : lengths[i]].sum()),
+                   "coverage": coverage[i], "targets_detected": detected[i],
+                   "epsilon": epsilon_at(cfg, self.env_steps), "lr": lr, "loss": loss}
+            row.update({name: float(terms[name][i]) for name in spec.reward_terms})
+            rows.append(row)
+        self.episodes += b
+        return rows
+
+    def _maybe_learn(self) -> list[float]:
+        """Run every learning phase that is due; return the losses."""
+        cfg = self.cfg
+        losses: list[float] = []
+        while self.env_steps >= self.next_train:
+            self.next_train += cfg.train_every
+            if self.replay.size == 0 or self.env_steps < cfg.learning_starts:
+                continue
+            for _ in range(cfg.updates_per_train):
+                if self.learner.agent.recurrent:
+                    batch = self.replay.sample_episodes(cfg.batch_episodes)
+                else:
+                    batch = self.replay.sample_transitions(cfg.batch_size)
+                losses.append(self.learner.update(batch))
+        return losses
+
+    # ----------------------------------------------------------------- persistence
+    def _payload_common(self) -> dict[str, Any]:
+        return {
+            "config": json.dumps(self.cfg.to_dict(), sort_keys=True),
+            "spec": json.dumps(self.spec.to_dict(), sort_keys=True),
+            "agent": self.learner.agent.state_dict(),
+        }
+
+    def save_checkpoint(self) -> Path:
+        """Write the resumable checkpoint atomically."""
+        path = self.out_dir / CHECKPOINT_FILE
+        save_atomic({
+            "kind": KIND_TRAINING, **self._payload_common(),
+            "learner": self.learner.state_dict(),
+            "replay": self.replay.state_dict(),
+            "progress": {"episodes": self.episodes, "env_steps": self.env_steps,
+                         "next_train": self.next_train, "seed": self.seed},
+            "rng": json.dumps(self.rng.bit_generator.state),
+        }, path)
+        return path
+
+    def save_policy(self) -> Path:
+        """Write the small greedy-policy file (agent network, config, spec)."""
+        path = self.out_dir / POLICY_FILE
+        payload = {"kind": KIND_POLICY, **self._payload_common(),
+                   "env": json.dumps(self.run_info.get("env", {}), sort_keys=True),
+                   "episodes": self.episodes}
+        save_atomic(payload, path)
+        return path
+
+    def load_checkpoint(self, path: Path) -> None:
+        """Restore learner, replay, counters and RNG from a training checkpoint."""
+        data = load_checkpoint(path, kinds=(KIND_TRAINING,))
+        if json.loads(data["spec"]) != self.spec.to_dict():
+            raise CheckpointError(str(path), "spec", "checkpoint was made on another environment")
+        if json.loads(data["config"]) != self.cfg.to_dict():
+            raise CheckpointError(str(path), "config", "checkpoint was made with another config")
+        try:
+            self.learner.load_state_dict(data["learner"])
+            self.replay.load_state_dict(data["replay"])
+            progress = data["progress"]
+            self.episodes = int(progress["episodes"])
+            self.env_steps = int(progress["env_steps"])
+            self.next_train = int(progress["next_train"])
+            self.rng.bit_generator.state = json.loads(data["rng"])
+        except (KeyError, ValueError, RuntimeError, TypeError) as exc:
+            raise CheckpointError(str(path), "contents", f"does not fit this run: {exc}") from None
+
+    # ----------------------------------------------------------------- driver
+    def run(
+        self,
+        episodes: int,
+        resume: bool = False,
+        stop_after: int | None = None,
+        progress: bool = True,
+    ) -> TrainResult:
+        """Train until ``episodes`` episodes are done (rounded up to a multiple of num_envs).
+
+        ``resume`` continues from ``out_dir/checkpoint.pt``; ``stop_after`` ends early after
+        that many episodes without a final checkpoint (it simulates a killed run).
+        """
+        self.out_dir.mkdir(parents=True, exist_ok=True)
+        if resume:
+            self.load_checkpoint(self.out_dir / CHECKPOINT_FILE)
+            writer = CurveWriter(self.out_dir / CURVE_CSV, self.columns, keep_rows=self.episodes)
+        else:
+            self.write_config(episodes)
+            writer = CurveWriter(self.out_dir / CURVE_CSV, self.columns)
+        returns: list[float] = []
+        threads = torch.get_num_threads()
+        torch.set_num_threads(self.cfg.torch_threads)
+        bar = _progress_bar(episodes, self.episodes, progress)
+        try:
+            while self.episodes < episodes:
+                rows = self.run_round()
+                writer.append(rows)
+                returns.extend(r["team_return"] for r in rows)
+                _update_bar(bar, rows)
+                if stop_after is not None and self.episodes >= stop_after:
+                    return self._result(returns)
+                if self.episodes % self.checkpoint_every == 0 or self.episodes >= episodes:
+                    self.save_checkpoint()
+        finally:
+            torch.set_num_threads(threads)
+            if bar is not None:
+                bar.close()
+        self.save_policy()
+        plot_curve(self.out_dir / CURVE_CSV, self.out_dir / CURVE_PNG, self.cfg.smoothing,
+                   title=f"{self.cfg.method} · seed {self.seed}")
+        return self._result(returns)
+
+    def _result(self, returns: list[float]) -> TrainResult:
+        return TrainResult(self.out_dir, self.episodes, self.env_steps,
+                           self.learner.updates, returns)
+
+    def write_config(self, episodes: int) -> None:
+        """Write ``config.json``: learner options, seed, episodes, environment, spec."""
+        data = {"learner": self.cfg.to_dict(), "seed": self.seed, "episodes": episodes,
+                "spec": self.spec.to_dict(), "torch": torch.__version__, **self.run_info}
+        (self.out_dir / CONFIG_FILE).write_text(json.dumps(data, indent=2, sort_keys=True))
+
+
+def read_run_config(out_dir: Path) -> dict[str, Any]:
+    """Read ``config.json`` of a run folder (ConfigError if missing or broken)."""
+    path = Path(out_dir) / CONFIG_FILE
+    try:
+        return json.loads(path.read_text())
+    except FileNotFoundError:
+        raise ConfigError(str(path), "file", "no config.json: not a training run folder") from None
+    except json.JSONDecodeError as exc:
+        raise ConfigError(str(path), "file", f"not valid JSON ({exc})") from None
+
+
+def _progress_bar(total: int, initial: int, enabled: bool) -> Any:
+    if not enabled:
+        return None
+    from tqdm import tqdm
+
+    return tqdm(total=total, initial=initial, unit="ep", dynamic_ncols=True)
+
+
+def _update_bar(bar: Any, rows: list[dict[str, float]]) -> None:
+    if bar is None:
+        return
+    last = rows[-1]
+    bar.update(len(rows))
+    bar.set_postfix(ret=f"{np.mean([r['team_return'] for r in rows]):.1f}",
+                    eps=f"{last['epsilon']:.3f}", loss=f"{last['loss']:.3g}")
+
+
+def train_for_bench(
+    algorithm: str,
+    scenario: str | Path,
+    out_dir: Path,
+    episodes: int,
+    seed: int,
+    options: dict[str, Any] | None = None,
+) -> Path:
+    """Train one learned method for a benchmark suite (see :mod:`toolkit.learn.run`)."""
+    from toolkit.learn.run import train_for_bench as _train_for_bench
+
+    return _train_for_bench(algorithm, scenario, out_dir, episodes, seed, options)

@@ -114,7 +114,8 @@ def test_lost_agent_gets_its_final_observation(hover_env):
     obs, _, term, _, _ = env.step({a: HOLD for a in env.agents})
     assert term["uav_1"]
     own = obs["uav_1"][env.builder.layout["own_pos"]]
-    np.testing.assert_allclose(own, (env.sim.pos[0, 1] - 20.0) / (20.0, 20.0, 5.0), atol=1e-6)
+    centre, half = np.array([20.0, 20.0, 5.0]), np.array([20.0, 20.0, 5.0])
+    np.testing.assert_allclose(own, (env.sim.pos[0, 1] - centre) / half, atol=1e-6)
     assert own[1] > 1.0  # beyond the north wall
 
 

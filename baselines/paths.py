@@ -146,6 +146,13 @@ class PlanningSpace:
                 return False
         return not _sphere_collides(self.world, p)
 
+    def obstacle_free(self, p: np.ndarray) -> bool:
+        """Whether the point is outside inflated obstacles and keep-outs (bounds ignored)."""
+        for cx, cy, r in self.keepouts:
+            if (p[0] - cx) ** 2 + (p[1] - cy) ** 2 <= r * r:
+                return False
+        return not _sphere_collides(self.world, p)
+
     def segment_valid(self, a: np.ndarray, b: np.ndarray) -> bool:
         """Whether the straight segment a → b stays in free space (bounds are convex)."""
         if len(self.keepouts):
@@ -342,8 +349,3 @@ def plan_path(
         f"{np.round(goal, 2).tolist()} in {1 + cfg.retries} attempts of {cfg.check_budget} "
         f"checks ({cfg.planner})"
     )
-
-
-def horizontal_distance(a: np.ndarray, b: np.ndarray) -> float:
-    """Horizontal distance between two points, m."""
-    return math.hypot(float(b[0] - a[0]), float(b[1] - a[1]))

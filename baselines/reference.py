@@ -132,13 +132,14 @@ def _geometry(
         sharp = len(arc) == 1 and 0 < k < len(points) - 1 and units[k - 1] @ units[k] < 1 - 1e-9
         seg_end = arc[0]
         seg_len = float(np.linalg.norm(seg_end - cursor))
-        n = max(1, int(math.ceil(seg_len / ds)))
-        line = cursor + np.linspace(0.0, 1.0, n + 1)[1:, None] * (seg_end - cursor)
-        out.append(line)
-        kappa.append(np.zeros(len(line)))
+        if seg_len > 1e-9:
+            n = max(1, int(math.ceil(seg_len / ds)))
+            line = cursor + np.linspace(0.0, 1.0, n + 1)[1:, None] * (seg_end - cursor)
+            out.append(line)
+            kappa.append(np.zeros(len(line)))
+            count += len(line)
         if sharp:  # an unrounded corner: infinite curvature, so the speed profile stops there
             kappa[-1][-1] = np.inf
-        count += len(line)
         if len(arc) > 1:
             out.append(arc[1:])
             kappa.append(np.full(len(arc) - 1, 1.0 / radii[k]))

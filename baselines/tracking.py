@@ -248,8 +248,12 @@ class MPCTracker:
         self.solves[uav] += 1
         if not (np.all(np.isfinite(p)) and np.all(np.isfinite(warm))):
             return self._fallback(uav, pos, vel, ref_pos, yaw)
+        lbx = self.lbx
+        if pos[2] < self.cfg.min_altitude + 0.05:  # taking off: the floor starts below the UAV
+            lbx = lbx.copy()
+            lbx[NX + 2 : self._nx : NX] = min(self.cfg.min_altitude, float(pos[2]) - 0.05)
         try:
-            res = self.solver(x0=warm, p=p, lbx=self.lbx, ubx=self.ubx, lbg=self.lbg, ubg=self.ubg)
+            res = self.solver(x0=warm, p=p, lbx=lbx, ubx=self.ubx, lbg=self.lbg, ubg=self.ubg)
             w = np.asarray(res["x"]).ravel()
             ok = bool(self.solver.stats().get("success", False)) or self._acceptable(w)
         except RuntimeError:

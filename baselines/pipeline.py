@@ -1,0 +1,374 @@
+"""ClassicalPipeline: gains and costs → exact assignment → OMPL paths → NMPC tracking.
+
+What it knows: the scenario's map (arena, obstacles, threat radii), the targets' values and
+reports, its own UAVs' states, and what its cameras have detected (``sim.detected``). A
+target's estimated position is its report shifted by the scenario's motion model (the
+report gives where the track starts; a static target's estimate is the report).
+
+Per episode (`reset`): every UAV gets an altitude layer (cruise altitude minus
+``layer_step`` times its index modulo ``layers``), so UAVs that share a route are
+separated vertically; the gain and cost matrices (`baselines.gains`) are built from OMPL
+routes at those altitudes and the allocation (`baselines.assignment`) is solved exactly.
+Each UAV then runs through phases, each a time-parameterised reference flown by the MPC:
+
+1. ``transit``: climb and fly the planned route to its target's estimate;
+2. ``search``: an expanding square around the estimate (k-th UAV of a target turned by
+   k·360°/n), out to ``search_sigmas`` report sigmas;
+3. ``sweep``: a boustrophedon over its strip of the arena.
+
+A UAV whose target is detected (by anyone) joins the search of the nearest undetected
+target, or sweeps when none is left. Re-planning: when a target's estimate moves more than
+`PipelineConfig.replan_distance` from the goal a transit aims at, that route is planned
+again; when a UAV is lost, the assignment is solved again for the UAVs still flying (if
+the high-value quora cannot be met any more, they become soft: the most value is covered).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from baselines.assignment import AssignmentProblem, solve_assignment
+from baselines.coverage import (
+    SearchConfig,
+    expanding_square,
+    lane_spacing,
+    search_radius,
+    sweep_lanes,
+)
+from baselines.gains import GainCost, GainInputs, compute_gains
+from baselines.paths import PlannerConfig, PlanningSpace, plan_path
+from baselines.reference import Reference, ReferenceConfig, build_reference
+from baselines.tracking import MPCConfig, MPCTracker
+from toolkit.controller import Observation
+from toolkit.errors import PlanningError
+from toolkit.sim.control import CommandLevel, Commands
+from toolkit.sim.sensors import footprint_width
+from toolkit.sim.simulation import Simulation
+
+
+@dataclass(frozen=True)
+class PipelineConfig:
+    """Settings of the classical pipeline (the scenario supplies speeds and altitudes)."""
+
+    planner: PlannerConfig = PlannerConfig()
+    """OMPL query settings."""
+    transit: ReferenceConfig = ReferenceConfig()
+    """Reference shaping for transit and sweep legs."""
+    searching: ReferenceConfig = ReferenceConfig(corner_radius=0.5, max_lateral_accel=1.0)
+    """Reference shaping for the local search (gentle turns keep the body camera level)."""
+    mpc: MPCConfig = MPCConfig()
+    """Tracker settings."""
+    search: SearchConfig = SearchConfig()
+    """Search-pattern settings."""
+    search_speed: float = 2.5
+    """Speed of the local search, m/s."""
+    layers: int = 3
+    """Number of altitude layers UAVs are spread over."""
+    layer_step: float = 1.2
+    """Vertical distance between layers, m (below the cruise altitude)."""
+    min_layer_altitude: float = 1.5
+    """Lowest layer altitude, m."""
+    replan_distance: float = 1.0
+    """Estimate shift that triggers re-planning a transit, m."""
+
+
+@dataclass
+class _Task:
+    """What one UAV is doing: phase, target, reference and when it started."""
+
+    phase: str = "idle"
+    target: int = -1
+    ref: Reference | None = None
+    t0: float = 0.0
+    goal: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    rank: int = 0
+    team: int = 1
+
+
+class ClassicalPipeline:
+    """A Controller: plans with OMPL and cvxpy, flies with CasADi MPC at ATTITUDE level."""
+
+    name = "classical"
+
+    def __init__(self, config: PipelineConfig | None = None, **overrides: object) -> None:
+        base = config if config is not None else PipelineConfig()
+        self.cfg = PipelineConfig(**{**base.__dict__, **overrides})  # type: ignore[arg-type]
+        self.sim: Simulation | None = None
+        self.gains: GainCost | None = None
+
+    # ------------------------------------------------------------------ episode set-up
+    def reset(self, sim: Simulation, seed: int) -> None:
+        """Compute gains/costs, solve the assignment, plan the routes for a new episode."""
+        self.sim = sim
+        self.seed = int(seed)
+        sc = sim.scenario
+        cfg = self.cfg
+        n, m = sim.n_uavs, sim.n_targets
+        self.speed = float(sc.uavs.cruise_speed)
+        self.view = math.radians(sc.uavs.camera.view_angle_deg)
+        cruise = float(sc.uavs.cruise_altitude)
+        layer = np.arange(n) % max(1, cfg.layers)
+        self.altitudes = np.maximum(cruise - cfg.layer_step * layer, cfg.min_layer_altitude)
+        self.footprints = np.array([footprint_width(a, self.view) for a in self.altitudes])
+        self.yaws = np.array(sim.euler[:, 2], dtype=float)
+        self.radius = float(sim.params.collision_radius)
+        self.duration = float(sc.timing.max_steps * sc.timing.decision_dt)
+        self._t_initial = np.array(sim.targets.positions_at(0.0))
+        self._spaces: dict[tuple[int, int], PlanningSpace] = {}
+        self.tracker = MPCTracker(sim.params, sim.gains, sim.decision_dt, cfg.mpc, n_uavs=n)
+        self.tasks = [_Task() for _ in range(n)]
+        self.replans = 0
+        self.assign_failures = 0
+        self._alive = np.array(sim.alive, dtype=bool)
+        self._detected = np.zeros(m, dtype=bool)
+        self._assign(np.flatnonzero(self._alive))
+
+    def _space(self, alt: float, target: int) -> PlanningSpace:
+        """Planning space at altitude ``alt`` towards ``target`` (-1: no destination)."""
+        key = (round(alt * 1000), target)
+        if key not in self._spaces:
+            sim = self.sim
+            assert sim is not None
+            est = self.estimates(sim.time)
+            discs = np.column_stack([est[:, :2], np.asarray(sim.threat_radius, float)])
+            if target >= 0:
+                discs = np.delete(discs, target, axis=0)
+            self._spaces[key] = PlanningSpace.build(
+                sim.world, self.radius, alt, self.cfg.planner, discs
+            )
+        return self._spaces[key]
+
+    def estimates(self, t: float) -> np.ndarray:
+        """Estimated target positions (M, 3): reports moved by the scenario's motion model."""
+        sim = self.sim
+        assert sim is not None
+        moved = np.array(sim.targets.positions_at(t)) - self._t_initial
+        return np.asarray(sim.reports, dtype=float) + moved
+
+    def _assign(self, uavs: np.ndarray) -> None:
+        """Solve the allocation for ``uavs`` over undetected targets and start their tasks."""
+        sim = self.sim
+        assert sim is not None
+        sc = sim.scenario
+        open_targets = np.flatnonzero(~self._detected)
+        if len(uavs) == 0:
+            return
+        if len(open_targets) == 0:
+            for i in uavs:
+                self._start_sweep(int(i))
+            return
+        est = self.estimates(sim.time)[open_targets]
+        inputs = GainInputs(
+            starts=np.array(sim.pos)[uavs],
+            reports=est,
+            sigmas=np.asarray(sim.report_sigma, float)[open_targets],
+            threat_radii=np.asarray(sim.threat_radius, float)[open_targets],
+            altitudes=self.altitudes[uavs],
+            cruise_speed=self.speed,
+            search_speed=self.cfg.search_speed,
+            footprints=self.footprints[uavs],
+            time_left=max(0.0, self.duration - float(sim.time)),
+            grid=sim.grid,
+            covered=np.asarray(sim.coverage_bits) != 0,
+        )
+        self.gains = compute_gains(
+            inputs,
+            lambda i, j: self._space(float(self.altitudes[uavs[i]]), int(open_targets[j])),
+            sim.params,
+            self.cfg.planner,
+            self.cfg.search,
+            self.seed,
+        )
+        values = np.asarray(sim.target_value, float)[open_targets]
+        required = np.array([sc.targets[j].required_uavs for j in open_targets])
+        high = np.asarray(sim.target_high, bool)[open_targets]
+        problem = AssignmentProblem(
+            self.gains.gain, self.gains.cost(sc.assignment.cost), values, required, high
+        )
+        try:
+            result = solve_assignment(problem, sc.assignment.objective, sc.assignment.cost_weight)
+        except PlanningError:
+            self.assign_failures += 1
+            soft = AssignmentProblem(
+                problem.gain, problem.cost, values, required, np.zeros(len(values), bool)
+            )
+            result = solve_assignment(soft, sc.assignment.objective, sc.assignment.cost_weight)
+        for k, i in enumerate(uavs):
+            j_local = int(result.target_of[k])
+            if j_local < 0:
+                self._start_sweep(int(i))
+                continue
+            team = np.flatnonzero(result.target_of == j_local)
+            rank = int(np.flatnonzero(team == k)[0])
+            path = self.gains.paths[(k, j_local)]
+            self._start_transit(int(i), int(open_targets[j_local]), path.points, rank, len(team))
+
+    # ------------------------------------------------------------------ phases
+    def _set(
+        self,
+        i: int,
+        phase: str,
+        target: int,
+        points: np.ndarray,
+        speed: float,
+        shape: ReferenceConfig,
+        space: PlanningSpace,
+    ) -> None:
+        sim = self.sim
+        assert sim is not None
+        pos = np.array(sim.pos[i], dtype=float)
+        pts = np.vstack([pos[None], points])
+        v0 = float(np.linalg.norm(sim.vel[i]))
+        ref = build_reference(pts, speed, shape, valid=space.obstacle_free, start_speed=v0)
+        task = self.tasks[i]
+        task.phase, task.target, task.ref, task.t0 = phase, target, ref, float(sim.time)
+        task.goal = np.asarray(points[-1], dtype=float)
+
+    def _start_transit(self, i: int, target: int, route: np.ndarray, rank: int, team: int) -> None:
+        task = self.tasks[i]
+        task.rank, task.team = rank, team
+        space = self._space(float(self.altitudes[i]), target)
+        self._set(i, "transit", target, route, self.speed, self.cfg.transit, space)
+
+    def _route(self, i: int, target: int, goal: np.ndarray) -> np.ndarray:
+        """Planned polyline from UAV i (at its altitude) to ``goal``; straight if planning fails."""
+        sim = self.sim
+        assert sim is not None
+        alt = float(self.altitudes[i])
+        start = np.array([*np.asarray(sim.pos[i])[:2], alt])
+        try:
+            path = plan_path(self._space(alt, target), start, goal, self.cfg.planner, self.seed + i)
+            return path.points
+        except PlanningError:
+            return np.array([start, goal])
+
+    def _start_search(self, i: int) -> None:
+        sim = self.sim
+        assert sim is not None
+        task = self.tasks[i]
+        j = task.target
+        alt = float(self.altitudes[i])
+        centre = np.array([*self.estimates(sim.time)[j, :2], alt])
+        spacing = lane_spacing(float(self.footprints[i]), self.cfg.search)
+        radius = search_radius(float(sim.report_sigma[j]), self.cfg.search)
+        turn = 2.0 * math.pi * task.rank / max(1, task.team)
+        pattern = expanding_square(centre, spacing, radius, turn)
+        space = self._space(alt, j)
+        pts = self._chain(space, pattern, i)
+        self._set(i, "search", j, pts, self.cfg.search_speed, self.cfg.searching, space)
+
+    def _start_sweep(self, i: int) -> None:
+        sim = self.sim
+        assert sim is not None
+        alt = float(self.altitudes[i])
+        space = self._space(alt, -1)
+        spacing = lane_spacing(float(self.footprints[i]), self.cfg.search)
+        lanes = sweep_lanes(space, spacing, sim.n_uavs, i, self.cfg.search)
+        budget = self.speed * max(0.0, self.duration - float(sim.time)) + 10.0
+        lanes = _truncate(lanes, budget)
+        if len(lanes) == 0:
+            lanes = np.array([[*np.asarray(sim.pos[i])[:2], alt]])
+        first = self._route(i, -1, lanes[0])
+        pts = self._chain(space, np.vstack([first, lanes]), i)
+        self._set(i, "sweep", -1, pts, self.speed, self.cfg.transit, space)
+
+    def _chain(self, space: PlanningSpace, points: np.ndarray, i: int) -> np.ndarray:
+        """Drop invalid waypoints and join the rest, straight or through the planner."""
+        keep = [p for p in points if space.point_valid(p)]
+        if not keep:
+            return points[:1]
+        out = [keep[0]]
+        for p in keep[1:]:
+            if space.segment_valid(out[-1], p):
+                out.append(p)
+                continue
+            try:
+                path = plan_path(space, out[-1], p, self.cfg.planner, self.seed + 31 * i)
+            except PlanningError:
+                continue
+            out.extend(path.points[1:])
+        return np.array(out)
+
+    # ------------------------------------------------------------------ decisions
+    def _update_tasks(self) -> None:
+        sim = self.sim
+        assert sim is not None
+        alive = np.array(sim.alive, dtype=bool)
+        lost = self._alive & ~alive
+        self._alive = alive
+        self._detected |= np.asarray(sim.detected, dtype=bool)
+        if lost.any():
+            self.replans += 1
+            redo = [i for i in np.flatnonzero(alive) if self.tasks[i].phase != "sweep"]
+            self._assign(np.array(redo, dtype=int))
+        est = self.estimates(sim.time)
+        for i in np.flatnonzero(alive):
+            task = self.tasks[i]
+            if task.target >= 0 and self._detected[task.target]:
+                self._next_target(i)
+                continue
+            if task.ref is None:
+                continue
+            done = sim.time - task.t0 >= task.ref.duration
+            if task.phase == "transit":
+                goal = np.array([*est[task.target, :2], task.goal[2]])
+                if np.linalg.norm(goal[:2] - task.goal[:2]) > self.cfg.replan_distance:
+                    self.replans += 1
+                    route = self._route(i, task.target, goal)
+                    space = self._space(float(self.altitudes[i]), task.target)
+                    self._set(i, "transit", task.target, route, self.speed, self.cfg.transit, space)
+                elif done:
+                    self._start_search(i)
+            elif task.phase == "search" and done:
+                self._start_sweep(i)
+
+    def _next_target(self, i: int) -> None:
+        """Send UAV i to the nearest undetected target's search, or to its sweep."""
+        sim = self.sim
+        assert sim is not None
+        open_targets = np.flatnonzero(~self._detected)
+        if len(open_targets) == 0:
+            if self.tasks[i].phase != "sweep":
+                self._start_sweep(i)
+            return
+        est = self.estimates(sim.time)[open_targets]
+        j = int(open_targets[np.argmin(np.linalg.norm(est[:, :2] - sim.pos[i, :2], axis=1))])
+        task = self.tasks[i]
+        task.rank = int(sum(t.target == j for t in self.tasks))
+        task.team = task.rank + 1
+        goal = np.array([*self.estimates(sim.time)[j, :2], self.altitudes[i]])
+        self._start_transit(i, j, self._route(i, j, goal), task.rank, task.team)
+
+    def act(self, obs: Observation) -> Commands:
+        """One ATTITUDE command (roll, pitch, yaw, thrust) per UAV from the MPC."""
+        sim = obs.sim
+        self._update_tasks()
+        n = sim.n_uavs
+        values = np.zeros((n, 4))
+        level = np.full(n, int(CommandLevel.ATTITUDE), dtype=np.int64)
+        hover = self.tracker.hover_input()
+        horizon = self.tracker.cfg.horizon
+        times = sim.decision_dt * np.arange(horizon + 1)
+        for i in range(n):
+            task = self.tasks[i]
+            if not sim.alive[i] or task.ref is None:
+                values[i] = [0.0, 0.0, self.yaws[i], hover[2]]
+                continue
+            p, v, a = task.ref.sample(sim.time - task.t0 + times)
+            u, _ = self.tracker.solve(
+                i, sim.pos[i], sim.vel[i], sim.euler[i, :2], float(self.yaws[i]), p, v, a
+            )
+            values[i] = [u[0], u[1], self.yaws[i], u[2]]
+        return Commands(level, values)
+
+
+def _truncate(points: np.ndarray, length: float) -> np.ndarray:
+    """The leading part of a polyline whose length stays within ``length``."""
+    if len(points) < 2:
+        return points
+    seg = np.linalg.norm(np.diff(points, axis=0), axis=1)
+    keep = int(np.searchsorted(np.cumsum(seg), length)) + 2
+    return points[: min(len(points), keep)]

@@ -1,0 +1,100 @@
+"""Render the scenario schema as a markdown field reference (docs/scenario-reference.md).
+
+Run ``python -m toolkit.scenario_reference > docs/scenario-reference.md``; a test checks the
+committed page equals this output, so the reference cannot drift from the models.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from pydantic import BaseModel
+
+from toolkit.scenario import Scenario
+
+_HEADER = """# Scenario file reference
+
+Generated from the models in `toolkit/scenario.py` by
+`python -m toolkit.scenario_reference`; do not edit by hand. Frame: ENU, metres, z up, ground
+at z = 0; angles in degrees where a field name ends in `_deg`, seconds for times.
+`scenarios/paper.yaml` is an annotated example. Unknown keys, wrong types, NaN/inf, and
+impossible worlds (objects outside the arena, starts or targets inside obstacles, UAVs closer
+than their safety distance, duplicate ids) are rejected with the file, the field and the
+reason.
+"""
+
+
+def _type_name(prop: dict[str, Any]) -> str:
+    """A short readable type for one JSON-schema property."""
+    if "$ref" in prop:
+        return prop["$ref"].rsplit("/", 1)[-1]
+    if "enum" in prop:
+        return " \\| ".join(repr(v) for v in prop["enum"])
+    if "const" in prop:
+        return repr(prop["const"])
+    if "anyOf" in prop:
+        return " or ".join(_type_name(p) for p in prop["anyOf"])
+    if "oneOf" in prop:
+        return " or ".join(_type_name(p) for p in prop["oneOf"])
+    kind = prop.get("type", "any")
+    if kind == "array":
+        if "prefixItems" in prop:
+            inner = ", ".join(_type_name(p) for p in prop["prefixItems"])
+            return f"[{inner}]"
+        return f"list of {_type_name(prop.get('items', {}))}"
+    if kind == "object" and "additionalProperties" in prop:
+        return f"map of {_type_name(prop['additionalProperties'])}"
+    return str(kind)
+
+
+def _limits(prop: dict[str, Any]) -> str:
+    """Bounds stated by the schema, e.g. ``> 0``."""
+    parts = []
+    for key, sign in (("exclusiveMinimum", ">"), ("minimum", "≥"),
+                      ("exclusiveMaximum", "<"), ("maximum", "≤")):
+        if key in prop:
+            parts.append(f"{sign} {prop[key]}")
+    if "minItems" in prop:
+        parts.append(f"≥ {prop['minItems']} items")
+    return ", ".join(parts)
+
+
+def _default(prop: dict[str, Any], required: bool) -> str:
+    """The default shown in the table."""
+    if required:
+        return "required"
+    if "default" not in prop:
+        return ""
+    value = prop["default"]
+    text = repr(value) if not isinstance(value, dict | list) else str(value)
+    return text if len(text) <= 40 else text[:37] + "..."
+
+
+def render(model: type[BaseModel] = Scenario) -> str:
+    """Markdown reference of every section and field of ``model`` and its sub-models."""
+    schema = model.model_json_schema()
+    defs = schema.get("$defs", {})
+    sections = [("Scenario (top level)", schema)] + sorted(defs.items())
+    lines = [_HEADER]
+    for name, sub in sections:
+        lines.append(f"## {name}\n")
+        if sub.get("description"):
+            lines.append(" ".join(sub["description"].split()) + "\n")
+        props = sub.get("properties", {})
+        if not props:
+            continue
+        lines.append("| field | type | default | limits | meaning |")
+        lines.append("|---|---|---|---|---|")
+        required = set(sub.get("required", []))
+        for field, prop in props.items():
+            meaning = " ".join(prop.get("description", "").split()).replace("|", "\\|")
+            lines.append(
+                f"| `{field}` | {_type_name(prop)} | {_default(prop, field in required)} | "
+                f"{_limits(prop)} | {meaning} |"
+            )
+        lines.append("")
+    return "\n".join(lines).rstrip() + "\n"
+
+
+if __name__ == "__main__":
+    print(render(), end="")

@@ -1,0 +1,131 @@
+"""Networks, mixers, replay and the PettingZoo adapter, checked against direct computation."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import numpy as np
+import pandas as pd
+import pytest
+import torch
+
+from tests.learn.conftest import ROOT
+from toolkit.errors import ConfigError
+from toolkit.learn.adapters import PettingZooAdapter, load_factory
+from toolkit.learn.buffer import EpisodeReplay
+from toolkit.learn.mixers import QMixer, VDNMixer
+from toolkit.learn.networks import AgentNetwork
+from toolkit.learn.toy import ADDITIVE, MatrixGame
+
+
+def test_gru_sequence_equals_stepwise_forward() -> None:
+    torch.manual_seed(0)
+    net = AgentNetwork(obs_dim=5, n_agents=3, n_actions=4, hidden=8, kind="gru")
+    obs = torch.randn(2, 6, 3, 5)
+    last = torch.randint(-1, 4, (2, 6, 3))
+    seq = net.sequence(obs, last)
+    h = net.initial_hidden(2)
+    for t in range(6):
+        q, h = net(obs[:, t], last[:, t], h)
+        torch.testing.assert_close(seq[:, t], q)
+
+
+def test_inputs_carry_agent_id_and_previous_action() -> None:
+    net = AgentNetwork(obs_dim=2, n_agents=3, n_actions=4, hidden=8)
+    x = net.inputs(torch.zeros(1, 3, 2), torch.tensor([[-1, 0, 3]]))
+    np.testing.assert_array_equal(x[0, :, 2:5].numpy(), np.eye(3))
+    np.testing.assert_array_equal(
+        x[0, :, 5:].numpy(), [[0, 0, 0, 0], [1, 0, 0, 0], [0, 0, 0, 1]])
+
+
+def test_vdn_mixer_sums_and_qmix_is_monotonic() -> None:
+    q = torch.randn(7, 3)
+    torch.testing.assert_close(VDNMixer()(q, torch.zeros(7, 2)), q.sum(-1))
+    torch.manual_seed(1)
+    mixer = QMixer(n_agents=3, state_dim=4, embed=8, hyper_hidden=16)
+    q = torch.randn(50, 3, requires_grad=True)
+    state = torch.randn(50, 4)
+    (grad,) = torch.autograd.grad(mixer(q, state).sum(), q)
+    assert (grad >= 0).all() and (grad > 0).any()
+
+
+def fill(replay: EpisodeReplay, lengths: list[int]) -> None:
+    e, t = len(lengths), replay.max_steps
+    n, d = replay.obs.shape[2], replay.obs.shape[3]
+    base = np.arange(e, dtype=np.float32)[:, None, None, None] * 1000
+    steps = np.arange(t + 1, dtype=np.float32)[None, :, None, None]
+    obs = np.broadcast_to(base + steps, (e, t + 1, n, d)).copy()
+    acts = np.broadcast_to(np.arange(t)[None, :, None] % 3, (e, t, n)).copy()
+    replay.add(obs, np.zeros((e, t + 1, 1)), np.ones((e, t + 1, n), bool), acts,
+               np.ones((e, t)), np.zeros((e, t), bool), np.array(lengths))
+
+
+def test_replay_transitions_are_uniform_over_stored_steps() -> None:
+    replay = EpisodeReplay(4, 5, 2, 1, 1, np.random.default_rng(0))
+    fill(replay, [1, 5, 2, 4])
+    assert replay.transitions == 12
+    batch = replay.sample_transitions(60_000)
+    ep = (batch.obs[:, 0, 0, 0] // 1000).long().numpy()
+    t = (batch.obs[:, 0, 0, 0] % 1000).long().numpy()
+    counts = np.bincount(ep, minlength=4) / 60_000
+    np.testing.assert_allclose(counts, np.array([1, 5, 2, 4]) / 12, atol=0.01)
+    assert np.all(t < np.array([1, 5, 2, 4])[ep])  # never a padded step
+    np.testing.assert_array_equal(batch.obs[:, 1, 0, 0].numpy() % 1000, t + 1)  # next obs
+    prev = batch.last_action[:, 0, 0].numpy()
+    np.testing.assert_array_equal(prev, np.where(t == 0, -1, (t - 1) % 3))
+
+
+def test_replay_episodes_are_padded_and_masked_and_fifo() -> None:
+    replay = EpisodeReplay(3, 5, 2, 1, 1, np.random.default_rng(0))
+    fill(replay, [2, 5, 3])
+    fill(replay, [4])  # overwrites the oldest episode (length 2)
+    assert replay.size == 3 and sorted(replay.length.tolist()) == [3, 4, 5]
+    batch = replay.sample_episodes(3)
+    lengths = batch.mask.sum(dim=1).numpy()
+    assert sorted(lengths.tolist()) == [3, 4, 5]
+    for row, n in enumerate(lengths):
+        assert np.all(batch.obs[row, n + 1:].numpy() == 0)  # zero padding beyond the end
+
+
+def test_replay_state_round_trip() -> None:
+    a = EpisodeReplay(3, 4, 2, 1, 1, np.random.default_rng(0))
+    fill(a, [2, 4])
+    b = EpisodeReplay(3, 4, 2, 1, 1, np.random.default_rng(0))
+    b.load_state_dict(a.state_dict())
+    np.testing.assert_array_equal(a.obs, b.obs)
+    assert (a.ptr, a.size) == (b.ptr, b.size)
+    with pytest.raises(ValueError):
+        EpisodeReplay(3, 6, 2, 1, 1, np.random.default_rng(0)).load_state_dict(a.state_dict())
+
+
+def test_pettingzoo_adapter_reads_state_and_rewards() -> None:
+    env = PettingZooAdapter(MatrixGame(ADDITIVE), max_steps=3)
+    assert (env.spec.n_agents, env.spec.n_actions, env.spec.state_dim) == (2, 3, 1)
+    env.reset(0)
+    res = env.step(np.array([[2, 1]]))
+    np.testing.assert_allclose(res.rewards.sum(), ADDITIVE[2, 1])
+    assert res.terminated[0] and not res.truncated[0] and not res.alive.any()
+
+
+def test_load_factory_errors() -> None:
+    with pytest.raises(ConfigError, match="module:factory"):
+        load_factory("nonsense")
+    with pytest.raises(ConfigError, match="cannot import"):
+        load_factory("no_such_module_xyz:f")
+    with pytest.raises(ConfigError, match="no callable"):
+        load_factory("toolkit.learn.toy:nothing_here")
+
+
+def test_cli_trains_any_pettingzoo_factory(tmp_path) -> None:
+    out = tmp_path / "pz"
+    res = subprocess.run(
+        [sys.executable, "-m", "toolkit.cli.app", "train", "--method", "qmix", "--env",
+         "toolkit.learn.toy:additive_game", "--episodes", "40", "--out", str(out),
+         "--no-progress", "--set", "max_steps=1", "--set", "learning_starts=8",
+         "--set", "batch_size=8", "--set", "train_every=4"],
+        cwd=ROOT, capture_output=True, text=True, timeout=120)
+    assert res.returncode == 0, res.stderr
+    curve = pd.read_csv(out / "curve.csv")
+    assert len(curve) == 40 and curve["coverage"].isna().all()
+    assert set(curve["team_return"].round(6)) <= set(ADDITIVE.reshape(-1).round(6))

@@ -14,7 +14,10 @@ Lane spacing is the camera footprint width at cruise altitude (paper Eq. 9,
   with a body-mounted camera: on straight legs the footprint only shifts along the track
   (forward tilt against drag), it does not swing sideways as on a spiral's continuous turn.
   The k-th UAV of a team searching the same report flies the pattern turned by k·360°/n, so
-  the team sweeps different sides first.
+  the team sweeps different sides first. Parallel legs are one spacing apart; the worst
+  point (between a ring's corner and the next ring) lies 1/(1+√2)·√2 ≈ 0.586 spacings from
+  a leg, so an overlap of at least 0.15 leaves no gap between footprints (the default 0.2
+  does not).
 """
 
 from __future__ import annotations
@@ -68,13 +71,11 @@ def expanding_square(
     c, s = math.cos(rotation), math.sin(rotation)
     dirs = [np.array([c, s]), np.array([-s, c]), np.array([-c, -s]), np.array([s, -c])]
     pts = [np.asarray(centre, dtype=float)[:2]]
-    k = 0
-    while True:
-        n = k // 2 + 1
-        if (n - 1) * spacing / 2 > radius:
-            break
-        pts.append(pts[-1] + dirs[k % 4] * n * spacing)
-        k += 1
+    # after 4·c legs (lengths 1, 1, 2, 2, …, 2c spacings) the legs tile the square of
+    # half-width c·spacing with lanes one spacing apart; one more leg closes its last side
+    rings = int(math.ceil(radius / spacing + 0.5))
+    for k in range(4 * rings + 1):
+        pts.append(pts[-1] + dirs[k % 4] * (k // 2 + 1) * spacing)
     out = np.zeros((len(pts), 3))
     out[:, :2] = pts
     out[:, 2] = centre[2]

@@ -54,6 +54,10 @@ class _Bar:
         rate = (done - (self.first or 0)) / elapsed if elapsed > 0 else 0.0
         self.progress.update(self.task, completed=done, rate=f"{rate:.2f} ep/s")
 
+    def say(self, text: str) -> None:
+        """Print a note above the bar."""
+        self.progress.console.print(text)
+
     def __enter__(self) -> _Bar:
         self.progress.start()
         return self
@@ -71,7 +75,7 @@ def _run(suite: Any, out: Path, workers: int, backend: str, address: str | None,
     start = time.perf_counter()
     with _Bar() as bar:
         run = run_benchmark(suite, out, workers=workers, backend=backend, address=address,
-                            resume=resume, progress=bar)
+                            resume=resume, progress=bar, say=bar.say)
     wall = time.perf_counter() - start
     path = write_report(out, figures=figures)
     typer.echo(

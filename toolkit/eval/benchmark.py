@@ -16,7 +16,7 @@ from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
 from importlib import metadata
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 import yaml
 
@@ -31,6 +31,8 @@ VERSIONED = ("numpy", "numba", "torch", "ompl", "casadi", "cvxpy", "python-fcl",
 ROOT = Path(__file__).resolve().parents[2]
 
 Row = dict[str, Any]
+T = TypeVar("T")
+R = TypeVar("R")
 
 #: Where episodes can run.
 BACKENDS = ("local", "ray")
@@ -109,8 +111,8 @@ def make_tasks(
     return tasks
 
 
-def _run_local(fn: Callable[[Task], Row], tasks: Sequence[Task], workers: int) -> Iterator[Row]:
-    """Run tasks on a spawn-started process pool, yielding rows as episodes end."""
+def run_local(fn: Callable[[T], R], tasks: Sequence[T], workers: int) -> Iterator[R]:
+    """Run ``fn`` over tasks on a spawn-started process pool, yielding results as they end."""
     import multiprocessing
     from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 
@@ -172,7 +174,7 @@ def run_tasks(
     if not tasks:
         return iter(())
     if backend == "local":
-        return _run_local(fn, tasks, workers)
+        return run_local(fn, tasks, workers)
     return _run_ray(fn, tasks, workers, address)
 
 
@@ -233,11 +235,14 @@ def run_benchmark(
     fn: Callable[[Task], Row] = run_task,
     progress: Callable[[int, int], None] | None = None,
     limit: int | None = None,
+    say: Callable[[str], None] | None = None,
 ) -> BenchmarkRun:
     """Run ``suite`` into ``out_dir`` (see module doc).
 
     ``progress(done, total)`` is called as episodes end; ``limit`` stops after that many
-    new episodes (what a killed run leaves behind, for tests and tools).
+    new episodes (what a killed run leaves behind, for tests and tools); ``say`` receives
+    one-line notes (training runs). Training always runs on local processes (its run
+    folders are local); episodes run on ``backend``.
     """
     from toolkit.eval.training import train_methods
 
@@ -245,7 +250,7 @@ def run_benchmark(
     out = Path(out_dir)
     prepare_out_dir(out, suite, resume)
     names = scenario_names(suite)
-    specs = train_methods(suite, out, names)
+    specs = train_methods(suite, out, names, workers=workers, say=say)
     if fn is run_task:
         check_methods(specs)
     tasks = make_tasks(suite, out, specs, names)

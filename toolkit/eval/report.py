@@ -148,6 +148,14 @@ def _best_flags(summary: pd.DataFrame) -> np.ndarray:
     return best
 
 
+def in_suite_order(df: pd.DataFrame, suite: dict) -> pd.DataFrame:
+    """Rows reordered (stably) so methods come in the suite's order; others after them."""
+    labels = [m.get("label") or m["name"] for m in suite.get("methods", [])]
+    rank = {label: i for i, label in enumerate(labels)}
+    key = df["method"].map(lambda m: rank.get(m, len(rank)))
+    return df.iloc[np.argsort(key.to_numpy(), kind="stable")].reset_index(drop=True)
+
+
 def method_order(df: pd.DataFrame) -> list[str]:
     """Methods in the order they first appear in the results."""
     return list(dict.fromkeys(df["method"].tolist()))
@@ -263,11 +271,12 @@ def write_report(
     if not run.is_dir():
         raise ConfigError(str(run), "DIR", "no such benchmark directory")
     df = load_frame(run / "results.csv")
+    suite_path = run / "suite.resolved.yaml"
+    suite = yaml.safe_load(suite_path.read_text()) if suite_path.is_file() else {}
+    df = in_suite_order(df, suite)
     cfg = cfg or ReportConfig()
     summary = summarize(df, cfg)
     summary.to_csv(run / "summary.csv", index=False, float_format="%.6g")
-    suite_path = run / "suite.resolved.yaml"
-    suite = yaml.safe_load(suite_path.read_text()) if suite_path.is_file() else {}
     figs: dict[str, dict[str, list[str]]] = {}
     if figures:
         from toolkit.eval.figures import draw_all

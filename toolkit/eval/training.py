@@ -2,11 +2,14 @@
 
 A method entry with ``train: {episodes: E, seed: S, options: {...}}`` is trained once per
 scenario of the suite, into ``DIR/train/LABEL/SCENARIO/`` (checkpoint and learning curve);
-an existing checkpoint there is reused, so a resumed benchmark does not train again.
+an existing run there is resumed to its budget (a finished one is reused as it is), so a
+resumed benchmark neither trains again nor loses a killed training run.
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from dataclasses import dataclass
 from pathlib import Path
 
 from toolkit.eval.suite import MethodEntry, Suite
@@ -22,7 +25,7 @@ def train_dir(out_dir: Path, label: str, scenario: str) -> Path:
 
 def train_one(entry: MethodEntry, scenario_path: str, run_dir: Path) -> Path:
     """Train ``entry`` on one scenario into ``run_dir``; return the checkpoint path."""
-    from toolkit.learn.train import train_for_bench
+    from toolkit.learn.run import train_for_bench
 
     assert entry.train is not None
     return Path(
@@ -37,18 +40,51 @@ def train_one(entry: MethodEntry, scenario_path: str, run_dir: Path) -> Path:
     )
 
 
-def train_methods(suite: Suite, out_dir: Path, names: dict[str, str]) -> dict[tuple[str, str], str]:
-    """Return the method spec for every (label, scenario path), training where asked."""
+@dataclass(frozen=True)
+class TrainJob:
+    """One training run: a suite entry on one scenario, into one folder."""
+
+    entry: MethodEntry
+    scenario_path: str
+    run_dir: str
+
+
+def run_train_job(job: TrainJob) -> tuple[str, str]:
+    """Run (or finish, or reuse) one training job in a worker; return (run dir, checkpoint)."""
+    return job.run_dir, str(train_one(job.entry, job.scenario_path, Path(job.run_dir)))
+
+
+def train_methods(
+    suite: Suite,
+    out_dir: Path,
+    names: dict[str, str],
+    *,
+    workers: int = 1,
+    say: Callable[[str], None] | None = None,
+) -> dict[tuple[str, str], str]:
+    """Return the method spec for every (label, scenario path), training where asked.
+
+    Training runs go to a spawn-started process pool of ``workers`` processes.
+    """
+    from toolkit.eval.benchmark import run_local
+
     specs: dict[tuple[str, str], str] = {}
+    jobs: dict[str, tuple[str, str]] = {}
+    todo: list[TrainJob] = []
     for entry in suite.methods:
         for path in suite.scenarios:
             if entry.train is None:
                 specs[(entry.column, path)] = entry.spec()
                 continue
-            run_dir = train_dir(out_dir, entry.column, names[path])
-            found = sorted(run_dir.glob("checkpoint*")) if run_dir.is_dir() else []
-            ckpt = found[0] if found else None
-            if ckpt is None:
-                ckpt = train_one(entry, path, run_dir)
-            specs[(entry.column, path)] = entry.spec(checkpoint=str(ckpt))
+            run_dir = str(train_dir(out_dir, entry.column, names[path]))
+            jobs[run_dir] = (entry.column, path)
+            todo.append(TrainJob(entry, path, run_dir))
+    if todo and say:
+        say(f"training {len(todo)} runs on {min(workers, len(todo))} processes")
+    by_dir = {job.run_dir: job for job in todo}
+    for run_dir, ckpt in run_local(run_train_job, todo, min(workers, max(1, len(todo)))):
+        label, path = jobs[run_dir]
+        specs[(label, path)] = by_dir[run_dir].entry.spec(checkpoint=ckpt)
+        if say:
+            say(f"trained {label} on {names[path]}: {ckpt}")
     return specs

@@ -154,3 +154,18 @@ def test_corrupted_log_gives_a_clear_error(tmp_path: Path) -> None:
     bad.write_bytes(b"not a zip at all")
     with pytest.raises(LogError, match="bad.npz: -: not an episode log"):
         EpisodeLog.load(bad)
+
+
+def test_without_lose_on_collision_a_contact_counts_once_and_the_uav_flies_on() -> None:
+    sim = Simulation(_scenario(env={"lose_on_collision": False}), 0)
+    box = sim.world.boxes[0]
+    sim.place_uav(0, (box[0] - box[3] - 2.0, box[1], 5.0))
+    values = np.zeros((3, 4))
+    values[:, 2] = 5.0
+    values[0, 0] = 2.0  # slowly into the box and on through it
+    cmd = Commands(np.full(3, int(CommandLevel.VELOCITY_ALTITUDE)), values)
+    for _ in range(30):
+        sim.step(cmd)
+    assert sim.alive[0] and sim.collided[0]
+    assert [e["kind"] for e in sim.events] == ["collision"]
+    assert sim.min_obstacle_distance[0] < 0.0, "it passed inside the box"

@@ -7,7 +7,9 @@ One decision period (``timing.decision_dt``) is split into sensor periods
   inputs and the rigid body advances (``toolkit.sim.control.control_and_step``);
 - every sensor period: targets move, the camera marks coverage and detections, and
   collisions (obstacles, teammates), arena bounds, threat exposure and separations are
-  checked; a UAV that collides or leaves the arena is lost (it stops and stays put);
+  checked; a UAV that leaves the arena is lost (it stops and stays put), and so is one
+  that collides unless the scenario's ``env.lose_on_collision`` is false (then the
+  collision is counted once per contact and the UAV flies on);
 - end of the decision period: the range sensors are read.
 
 Collision and distance checks in this hot loop use the exact analytic kernels of
@@ -26,7 +28,8 @@ from toolkit.scenario import Scenario
 from toolkit.sim.control import CTRL_MEM, Commands, ControllerGains, control_and_step
 from toolkit.sim.log import EpisodeLog
 from toolkit.sim.quadrotor import QuadrotorParams, QuadState, for_preset, quat_to_euler
-from toolkit.sim.sensors import GridSpec, beams_to_world, range_beam_dirs, update_camera
+from toolkit.sim.safety import HIT_OBSTACLE, LEFT_ARENA, safety_check, yaw_ring_dirs
+from toolkit.sim.sensors import GridSpec, range_beam_dirs, update_camera
 from toolkit.sim.targets import TargetSet
 from toolkit.sim.world import World, obstacle_distance, ray_cast
 
@@ -76,6 +79,8 @@ class BatchSimulation:
         self.target_high = self.targets.high
         self.threat_radius = self.targets.threat_radius
         self.report_sigma = self.targets.report_sigma
+        self.lose_on_collision = bool(scenario.env.lose_on_collision)
+        self._targets_static = all(t.motion.type == "static" for t in scenario.targets)
         self._log_enabled = log
         self.reset(seeds)
 
@@ -107,6 +112,16 @@ class BatchSimulation:
         self._power_flat = np.zeros(P)
         self._energy_flat = np.zeros(P)
         self._path_flat = np.zeros(P)
+        shape = (B, N)
+        q = self._quad
+        # Views of the flat kernel arrays with the copy axis split off (no copies).
+        self._views = {
+            "pos": q.pos.reshape(*shape, 3), "vel": q.vel.reshape(*shape, 3),
+            "quat": q.quat.reshape(*shape, 4), "omega": q.omega.reshape(*shape, 3),
+            "motor": q.motor.reshape(*shape, 4), "alive": self._alive_flat.reshape(shape),
+            "power": self._power_flat.reshape(shape), "energy": self._energy_flat.reshape(shape),
+            "path_length": self._path_flat.reshape(shape),
+        }
         self.time = 0.0
         self.step_count = 0
         self.reports = reports
@@ -121,6 +136,8 @@ class BatchSimulation:
         self.collided = np.zeros((B, N), dtype=np.bool_)
         self.out_of_bounds = np.zeros((B, N), dtype=np.bool_)
         self.lost_time = np.full((B, N), np.nan)
+        self._in_contact = np.zeros((B, N), dtype=np.bool_)
+        self._new_event = np.zeros((B, N), dtype=np.int64)
         self.threat_exposure = np.zeros((B, N))
         self.min_separation = np.full(B, np.inf)
         self.min_obstacle_distance = np.full((B, N), np.inf)
@@ -137,27 +154,27 @@ class BatchSimulation:
     @property
     def pos(self) -> np.ndarray:
         """UAV positions (B,N,3), m, ENU."""
-        return self._quad.pos.reshape(self.n_copies, self.n_uavs, 3)
+        return self._views["pos"]
 
     @property
     def vel(self) -> np.ndarray:
         """UAV velocities (B,N,3), m/s, world frame."""
-        return self._quad.vel.reshape(self.n_copies, self.n_uavs, 3)
+        return self._views["vel"]
 
     @property
     def quat(self) -> np.ndarray:
         """UAV attitudes (B,N,4), quaternion [w,x,y,z] body → world."""
-        return self._quad.quat.reshape(self.n_copies, self.n_uavs, 4)
+        return self._views["quat"]
 
     @property
     def omega(self) -> np.ndarray:
         """Body rates (B,N,3), rad/s."""
-        return self._quad.omega.reshape(self.n_copies, self.n_uavs, 3)
+        return self._views["omega"]
 
     @property
     def motor(self) -> np.ndarray:
         """Rotor inputs after the motor lag (B,N,4), in [0, 1]."""
-        return self._quad.motor.reshape(self.n_copies, self.n_uavs, 4)
+        return self._views["motor"]
 
     @property
     def euler(self) -> np.ndarray:
@@ -167,22 +184,22 @@ class BatchSimulation:
     @property
     def alive(self) -> np.ndarray:
         """Whether each UAV still flies (B,N)."""
-        return self._alive_flat.reshape(self.n_copies, self.n_uavs)
+        return self._views["alive"]
 
     @property
     def power(self) -> np.ndarray:
         """Mechanical rotor power at the last physics step (B,N), W."""
-        return self._power_flat.reshape(self.n_copies, self.n_uavs)
+        return self._views["power"]
 
     @property
     def energy(self) -> np.ndarray:
         """Rotor energy spent so far (B,N), J."""
-        return self._energy_flat.reshape(self.n_copies, self.n_uavs)
+        return self._views["energy"]
 
     @property
     def path_length(self) -> np.ndarray:
         """Distance flown so far (B,N), m."""
-        return self._path_flat.reshape(self.n_copies, self.n_uavs)
+        return self._views["path_length"]
 
     # ------------------------------------------------------------------ stepping
     def step(self, commands: Commands) -> None:
@@ -219,7 +236,8 @@ class BatchSimulation:
         """Sensor period: targets, camera, collisions, bounds, threats, separations."""
         B, N = self.n_copies, self.n_uavs
         t = self.time
-        self.target_pos[:] = self.targets.positions_at(t)[None]
+        if not self._targets_static:
+            self.target_pos[:] = self.targets.positions_at(t)[None]
         update_camera(
             self.pos,
             self.quat,
@@ -237,56 +255,38 @@ class BatchSimulation:
             self.detect_time,
             self.detected_by,
         )
-        alive = self.alive
-        pos = self.pos
-        flat = self._quad.pos
-        dist = obstacle_distance(flat, self.world.boxes, self.world.cylinders).reshape(B, N)
-        np.minimum(self.min_obstacle_distance, np.where(alive, dist, np.inf),
-                   out=self.min_obstacle_distance)
-        hit_obstacle = alive & (dist < self.radius)
-        if N > 1:
-            diff = pos[:, :, None, :] - pos[:, None, :, :]
-            sep = np.sqrt(np.einsum("bijk,bijk->bij", diff, diff))
-            both = alive[:, :, None] & alive[:, None, :]
-            sep = np.where(both, sep, np.inf)
-            idx = np.arange(N)
-            sep[:, idx, idx] = np.inf
-            np.minimum(self.min_separation, sep.min(axis=(1, 2)), out=self.min_separation)
-            hit_teammate = (sep < 2.0 * self.radius).any(axis=2)
-        else:
-            hit_teammate = np.zeros((B, N), dtype=np.bool_)
-        lo, hi = self.bounds[:, 0], self.bounds[:, 1]
-        outside = alive & ((pos < lo) | (pos > hi)).any(axis=2)
-        if self.n_targets:
-            d_xy = pos[:, :, None, :2] - self.target_pos[:, None, :, :2]
-            inside = (np.einsum("bnmk,bnmk->bnm", d_xy, d_xy)
-                      < self.threat_radius[None, None, :] ** 2)
-            self.threat_exposure += np.where(alive, inside.any(axis=2), False) * self.sensor_dt
-        crashed = hit_obstacle | (alive & hit_teammate)
-        lost = crashed | outside
-        if lost.any():
-            self._lose(crashed, outside, dist, t)
+        dist = obstacle_distance(self._quad.pos, self.world.boxes, self.world.cylinders)
+        if safety_check(
+            self.pos, self.alive, dist.reshape(B, N), self.radius, self.bounds,
+            self.target_pos, self.threat_radius, self.sensor_dt, self.min_obstacle_distance,
+            self.min_separation, self.threat_exposure, self._in_contact, self._new_event,
+        ):
+            self._record_events(t)
 
-    def _lose(self, crashed: np.ndarray, outside: np.ndarray, dist: np.ndarray,
-              t: float) -> None:
-        """Mark crashed / out-of-bounds UAVs as lost and record the events."""
-        for b, i in zip(*np.nonzero(crashed | outside), strict=True):
-            kind = "collision" if crashed[b, i] else "out_of_bounds"
-            detail = "obstacle" if dist[b, i] < self.radius else "teammate"
-            self.events[b].append(
-                {"t": t, "kind": kind, "uav": int(i), "detail": detail if crashed[b, i] else ""}
-            )
-        self.collided |= crashed
-        self.out_of_bounds |= outside
-        lost = crashed | outside
-        self.lost_time[lost & np.isnan(self.lost_time)] = t
-        self.alive[lost] = False
-        self.vel[lost] = 0.0
-        self.omega[lost] = 0.0
+    def _record_events(self, t: float) -> None:
+        """Log new contacts and exits; remove the UAVs that they cost."""
+        for b, i in zip(*np.nonzero(self._new_event), strict=True):
+            code = self._new_event[b, i]
+            if code == LEFT_ARENA:
+                self.events[b].append({"t": t, "kind": "out_of_bounds", "uav": int(i),
+                                       "detail": ""})
+                self.out_of_bounds[b, i] = True
+                lost = True
+            else:
+                detail = "obstacle" if code == HIT_OBSTACLE else "teammate"
+                self.events[b].append({"t": t, "kind": "collision", "uav": int(i),
+                                       "detail": detail})
+                self.collided[b, i] = True
+                lost = self.lose_on_collision
+            if lost:
+                self.lost_time[b, i] = t
+                self.alive[b, i] = False
+                self.vel[b, i] = 0.0
+                self.omega[b, i] = 0.0
 
     def _read_ranges(self) -> None:
         """Read the ring of range beams, rotated by each UAV's yaw, against the obstacles."""
-        dirs = beams_to_world(self._quad.quat, self.beam_dirs, yaw_only=True)
+        dirs = yaw_ring_dirs(self._quad.quat, self.beam_dirs)
         r = ray_cast(self._quad.pos, dirs, self.max_range, self.world.boxes,
                      self.world.cylinders)
         r = r.reshape(self.n_copies, self.n_uavs, -1)

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import json
 import pickle
-import subprocess
 import sys
 from pathlib import Path
 
@@ -134,19 +133,24 @@ def test_table1_defaults() -> None:
     assert (cfg.epsilon_decay, cfg.lr, cfg.lr_min) == (0.00001, 0.01, 0.0005)
 
 
-def recon(*args: str) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "toolkit.cli.app", *args], cwd=ROOT,
-                          capture_output=True, text=True, timeout=120)
+def recon(monkeypatch, capsys, *args: str) -> tuple[int, str]:
+    """Run the CLI entry point in-process; return (exit code, stderr)."""
+    from toolkit.cli.app import main
+
+    monkeypatch.setattr(sys, "argv", ["recon", *args])
+    monkeypatch.chdir(ROOT)
+    with pytest.raises(SystemExit) as exc:
+        main()
+    return int(exc.value.code), capsys.readouterr().err
 
 
-def test_cli_errors_are_one_line_exit_2(tmp_path, run_dir) -> None:
-    res = recon("train", "--scenario", "scenarios/tiny.yaml", "--out", str(tmp_path / "x"),
-                "--set", "no_such_option=1")
-    assert res.returncode == 2 and res.stderr.count("\n") == 1
-    assert "no_such_option" in res.stderr and "Traceback" not in res.stderr
+def test_cli_errors_are_one_line_exit_2(tmp_path, run_dir, monkeypatch, capsys) -> None:
+    code, err = recon(monkeypatch, capsys, "train", "--scenario", "scenarios/tiny.yaml",
+                      "--out", str(tmp_path / "x"), "--set", "no_such_option=1")
+    assert code == 2 and err.count("\n") == 1 and "no_such_option" in err
     bad = tmp_path / "bad"
     bad.mkdir()
     (bad / "config.json").write_text((run_dir / "config.json").read_text())
     (bad / CHECKPOINT_FILE).write_bytes(b"\x00" * 100)
-    res = recon("train", "--resume", str(bad), "--no-progress")
-    assert res.returncode == 2 and "checkpoint.pt" in res.stderr and "Traceback" not in res.stderr
+    code, err = recon(monkeypatch, capsys, "train", "--resume", str(bad), "--no-progress")
+    assert code == 2 and err.count("\n") == 1 and str(bad / CHECKPOINT_FILE) in err

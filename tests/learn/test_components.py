@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import subprocess
 import sys
 
 import numpy as np
@@ -117,15 +116,16 @@ def test_load_factory_errors() -> None:
         load_factory("toolkit.learn.toy:nothing_here")
 
 
-def test_cli_trains_any_pettingzoo_factory(tmp_path) -> None:
+def test_cli_trains_any_pettingzoo_factory(tmp_path, monkeypatch) -> None:
+    from toolkit.cli.app import main
+
     out = tmp_path / "pz"
-    res = subprocess.run(
-        [sys.executable, "-m", "toolkit.cli.app", "train", "--method", "qmix", "--env",
-         "toolkit.learn.toy:additive_game", "--episodes", "40", "--out", str(out),
-         "--no-progress", "--set", "max_steps=1", "--set", "learning_starts=8",
-         "--set", "batch_size=8", "--set", "train_every=4"],
-        cwd=ROOT, capture_output=True, text=True, timeout=120)
-    assert res.returncode == 0, res.stderr
+    monkeypatch.chdir(ROOT)
+    monkeypatch.setattr(sys, "argv", [
+        "recon", "train", "--method", "qmix", "--env", "toolkit.learn.toy:additive_game",
+        "--episodes", "40", "--out", str(out), "--no-progress", "--set", "max_steps=1",
+        "--set", "learning_starts=8", "--set", "batch_size=8", "--set", "train_every=4"])
+    main()
     curve = pd.read_csv(out / "curve.csv")
     assert len(curve) == 40 and curve["coverage"].isna().all()
     assert set(curve["team_return"].round(6)) <= set(ADDITIVE.reshape(-1).round(6))

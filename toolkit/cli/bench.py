@@ -46,8 +46,9 @@ class _Bar:
 
     def __call__(self, done: int, total: int) -> None:
         """Update the bar (called by the runner as episodes end)."""
-        if self.task is None:
+        if self.task is None:  # the first call comes once training is done
             self.first = done
+            self.start = time.perf_counter()
             self.task = self.progress.add_task("bench", total=total, completed=done, rate="")
             return
         elapsed = time.perf_counter() - self.start

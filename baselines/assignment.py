@@ -14,30 +14,34 @@ marks high-value targets; λ = ``cost_weight`` (scenario ``assignment.cost_weigh
 Variables
 ---------
 ``x[i, j] ∈ {0, 1}``: UAV i is sent to target j. ``y[j] ∈ {0, 1}``: target j is *covered*
-(receives at least k_j UAVs). ``z[i, j] ∈ [0, 1]``: linearisation of ``x[i, j]·y[j]`` (gain
-counts only on covered targets). ``t``: the worst per-target value coverage (max-min only).
+(receives at least k_j UAVs). ``t``: the worst per-target value coverage (max-min only).
 
 Constraints (every stage)
 -------------------------
 1. ``Σ_j x[i, j] ≤ 1``: each UAV serves at most one target (an unassigned UAV sweeps).
 2. ``x[i, j] = 0`` where ``cost[i, j]`` is not finite.
 3. ``Σ_i x[i, j] ≥ k_j · y[j]``: a covered target has its quorum.
-4. ``y[j] = 1`` for every high-value target (hard). If this cannot hold (too few UAVs, or
+4. ``x[i, j] ≤ y[j]``: UAVs are sent to covered targets only (a UAV at a target that
+   misses its quorum adds no gain and only cost, so this loses no optimum).
+5. ``y[j] = 1`` for every high-value target (hard). If this cannot hold (too few UAVs, or
    too few UAVs with a path to it) :class:`toolkit.errors.PlanningError` is raised naming
    the reason.
 
 Stage 0: which targets to cover (lexicographic first objective)
 ----------------------------------------------------------------
-``V* = max Σ_j v_j y[j]`` under 1-4. When the UAVs suffice (every target can get its
+``V* = max Σ_j v_j y[j]`` under 1-5. When the UAVs suffice (every target can get its
 quorum) V* = Σ_j v_j and every low-value target is covered. When they do not, the set of
 covered targets maximises the covered *value* (a knapsack over quora), so higher-value
 targets are preferred; ties between equal-value sets are broken by the stage-1 objective.
-Every later stage adds ``Σ_j v_j y[j] ≥ V* − ε`` (ε below half the smallest value, so the
-covered set keeps the optimal value exactly and ``y`` equals the true coverage indicator).
+Every later stage adds ``Σ_j v_j y[j] ≥ V* − ε`` (``ε = rel_tol·max(1, V*)``, a solver
+tolerance far below any target value), so the covered set keeps the optimal value and
+``y`` equals the true coverage indicator (a covered target with ``y = 0`` would lose its
+value).
 
 Stage 1, objective ``weighted``
 -------------------------------
-``max Σ_ij v_j Ê[i, j] z[i, j] − λ Σ_ij L̂[i, j] x[i, j]`` with ``z ≤ x``, ``z ≤ y``.
+``max Σ_ij (v_j Ê[i, j] − λ L̂[i, j]) x[i, j]`` (by constraint 4 the gain counts on covered
+targets only: the paper's value-weighted gain minus λ times the cost).
 
 Stage 1-2, objective ``maxmin``
 -------------------------------
@@ -45,6 +49,13 @@ Per-target value coverage ``c_j = v_j Σ_i Ê[i, j] x[i, j]``. Stage 1:
 ``t* = max t`` with ``t ≤ c_j + B (1 − y[j])`` (``B = 1 + max_j v_j Σ_i |Ê[i, j]|`` bounds
 every c_j, so the constraint binds on covered targets only). Stage 2: with ``t ≥ t* − tol`` added
 (``tol = rel_tol·max(1, |t*|)``), ``min Σ_ij L̂[i, j] x[i, j]``.
+
+Integrality: for a fixed integral ``y`` the constraints on ``x`` form a bipartite
+transportation polytope, whose vertices are integral, and the stage-0 and weighted
+objectives are linear in ``x``. So those two stages declare only ``y`` boolean and ``x``
+continuous in [0, 1] (a vertex optimum is integral; if the solver returns a fractional
+``x`` anyway the weighted stage is re-solved with boolean ``x``). The max-min stages are not
+integral in ``x`` and keep it boolean.
 
 Each stage is a cvxpy problem built once per shape (N, M) with Parameters and re-solved,
 so repeated calls skip most of the canonicalisation.
@@ -148,9 +159,10 @@ class _Stages:
     """The cvxpy problems for one shape (N, M), built once, re-solved with new parameters."""
 
     def __init__(self, n: int, m: int) -> None:
+        self.n, self.m = n, m
         self.x = cp.Variable((n, m), boolean=True)
+        self.xr = cp.Variable((n, m), nonneg=True)
         self.y = cp.Variable(m, boolean=True)
-        self.z = cp.Variable((n, m))
         self.t = cp.Variable()
         self.allowed = cp.Parameter((n, m), nonneg=True)
         self.required = cp.Parameter(m, nonneg=True)
@@ -162,28 +174,39 @@ class _Stages:
         self.penalty = cp.Parameter((n, m), nonneg=True)
         self.bigm = cp.Parameter(m, nonneg=True)
         self.tstar = cp.Parameter()
-        x, y, z, t = self.x, self.y, self.z, self.t
-        base = [
+        y, t = self.y, self.t
+        keep_value = [self.value @ y >= self.vstar]
+        self.stage0 = cp.Problem(cp.Maximize(self.value @ y), self._base(self.xr))
+        self.weighted = self._weighted(self.xr)
+        self._weighted_int: cp.Problem | None = None
+        x = self.x
+        coverage = cp.sum(cp.multiply(self.weighted_gain, x), axis=0)
+        cons = self._base(x) + keep_value + [t <= coverage + cp.multiply(self.bigm, 1 - y)]
+        self.maxmin1 = cp.Problem(cp.Maximize(t), cons)
+        self.maxmin2 = cp.Problem(
+            cp.Minimize(cp.sum(cp.multiply(self.cost, x))), cons + [t >= self.tstar]
+        )
+
+    def _base(self, x: cp.Variable) -> list[cp.Constraint]:
+        """Constraints 1-5 of the module docstring on ``x``."""
+        y = self.y
+        return [
             cp.sum(x, axis=1) <= 1,
             x <= self.allowed,
+            x <= cp.reshape(y, (1, self.m), order="C"),
             cp.sum(x, axis=0) >= cp.multiply(self.required, y),
             y >= self.high,
         ]
-        keep_value = [self.value @ y >= self.vstar]
-        self.stage0 = cp.Problem(cp.Maximize(self.value @ y), base)
-        self.weighted = cp.Problem(
-            cp.Maximize(
-                cp.sum(cp.multiply(self.weighted_gain, z)) - cp.sum(cp.multiply(self.penalty, x))
-            ),
-            base + keep_value + [z >= 0, z <= x, z <= cp.reshape(y, (1, m), order="C")],
-        )
-        coverage = cp.sum(cp.multiply(self.weighted_gain, x), axis=0)
-        maxmin_cons = [t <= coverage + cp.multiply(self.bigm, 1 - y)]
-        self.maxmin1 = cp.Problem(cp.Maximize(t), base + keep_value + maxmin_cons)
-        self.maxmin2 = cp.Problem(
-            cp.Minimize(cp.sum(cp.multiply(self.cost, x))),
-            base + keep_value + maxmin_cons + [t >= self.tstar],
-        )
+
+    def _weighted(self, x: cp.Variable) -> cp.Problem:
+        score = cp.sum(cp.multiply(self.weighted_gain - self.penalty, x))
+        return cp.Problem(cp.Maximize(score), self._base(x) + [self.value @ self.y >= self.vstar])
+
+    def weighted_int(self) -> cp.Problem:
+        """The weighted stage with boolean x (used when the relaxed x comes out fractional)."""
+        if self._weighted_int is None:
+            self._weighted_int = self._weighted(self.x)
+        return self._weighted_int
 
 
 @lru_cache(maxsize=1)
@@ -210,7 +233,10 @@ def _stages(n: int, m: int) -> _Stages:
 
 
 def _solve(problem: cp.Problem, what: str) -> float:
-    problem.solve(solver=cp.HIGHS, output_flag=False, log_to_console=False)
+    # HiGHS's primal heuristics only find incumbents early; the branch and bound stays exact
+    problem.solve(
+        solver=cp.HIGHS, output_flag=False, log_to_console=False, mip_heuristic_effort=0.0
+    )
     if problem.status not in (cp.OPTIMAL, cp.OPTIMAL_INACCURATE):
         raise PlanningError(f"assignment {what}: solver status {problem.status}")
     return float(problem.value)
@@ -246,14 +272,19 @@ def solve_assignment(
     if vstar <= 0.0:  # no target can get its quorum: every UAV sweeps
         none = np.zeros((n, m), dtype=int)
         return AssignmentResult(none, np.full(n, -1), np.zeros(m, bool), 0.0, 0.0, 0.0)
-    s.vstar.value = vstar - 0.5 * float(value.min())
+    s.vstar.value = vstar - STAGE_REL_TOL * max(1.0, vstar)
     if objective == "weighted":
         obj = _solve(s.weighted, "weighted stage")
+        xv = np.asarray(s.xr.value)
+        if np.max(np.abs(xv - np.rint(xv))) > 1e-6:
+            obj = _solve(s.weighted_int(), "weighted stage")
+            xv = np.asarray(s.x.value)
     else:
         obj = _solve(s.maxmin1, "max-min stage")
         s.tstar.value = obj - STAGE_REL_TOL * max(1.0, abs(obj))
         _solve(s.maxmin2, "max-min cost stage")
-    x = np.rint(s.x.value).astype(int) * allowed
+        xv = np.asarray(s.x.value)
+    x = np.rint(xv).astype(int) * allowed
     counts = x.sum(axis=0)
     covered = counts >= np.asarray(problem.required)
     target_of = np.where(x.sum(axis=1) > 0, x.argmax(axis=1), -1)
@@ -316,7 +347,7 @@ def brute_force(
         raise PlanningError("assignment infeasible: no map meets the high-value quora")
     arr = np.array(rows)
     vstar = arr[:, 0].max()
-    arr = arr[arr[:, 0] >= vstar - 0.5 * float(np.min(problem.value))]
+    arr = arr[arr[:, 0] >= vstar - STAGE_REL_TOL * max(1.0, vstar)]
     if objective == "weighted":
         best = arr[:, 1].max()
         return float(vstar), float(best), float(arr[arr[:, 1].argmax(), 3])

@@ -108,3 +108,19 @@ def test_scarce_uavs_cover_the_most_value() -> None:
     for objective in ("weighted", "maxmin"):
         res = solve_assignment(p, objective, 0.01)
         assert list(res.covered) == [True, False, True]
+
+
+def test_covered_value_is_exact_for_close_values() -> None:
+    # one UAV, two low targets of nearly equal value: the more valuable one must win even
+    # though the other is far cheaper and has more gain
+    p = AssignmentProblem(
+        gain=np.array([[0.1, 1.0]]),
+        cost=np.array([[90.0, 1.0]]),
+        value=np.array([3.001, 3.0]),
+        required=np.array([1, 1]),
+        high=np.array([False, False]),
+    )
+    for objective in ("weighted", "maxmin"):
+        res = solve_assignment(p, objective, 0.01)
+        assert list(res.target_of) == [0]
+        assert brute_force(p, objective, 0.01)[0] == pytest.approx(3.001)

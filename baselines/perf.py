@@ -1,0 +1,193 @@
+"""``recon perf`` provider for the classical baselines: planning, tracking, assignment, pipeline.
+
+Figures (targets from the baselines' issue in brackets):
+
+* ``plan_ms_median`` [≤ 50 ms]: one OMPL query (default planner, simplification and
+  shortcutting included) from the paper scenario's first start, at cruise altitude, to each
+  target's report, over `PLAN_SEEDS` seeds; ``plan_length_ratio_max`` is the worst ratio of
+  the path length to the visibility-graph optimum of the same inflated map [≤ 1.05].
+* ``track_ms_median`` [≤ 5 ms]: one MPC solve for one UAV while it flies a 30 m straight
+  line at 5 m/s in the shared simulation (obstacle-free copy of the paper scenario);
+  ``track_rms_m`` [≤ 0.3 m] the position error there, ``track_turn_rms_m`` on a right-angle
+  turn.
+* ``assign_ms_median`` [≤ 100 ms]: exact allocation for N = 10, M = 20 (4 high-value
+  targets needing 2 UAVs), `ASSIGN_INSTANCES` random instances, ``weighted`` objective
+  (``assign_maxmin_ms_median`` for the two-stage max-min objective).
+* ``pipeline_success_10_seeds`` [1.0]: fraction of 10 seeds on which the pipeline detects
+  every target of ``scenarios/paper.yaml`` with no UAV lost, over full episodes.
+"""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from baselines.assignment import AssignmentProblem, solve_assignment
+from baselines.paths import PlannerConfig, PlanningSpace, plan_path
+from baselines.pipeline import ClassicalPipeline
+from baselines.reference import build_reference
+from baselines.tracking import MPCTracker
+from baselines.visgraph import band_is_prismatic, shortest_path_2d, world_polygons
+from toolkit.controller import Observation
+from toolkit.perf import Figure
+from toolkit.scenario import Scenario, load_scenario, scenario_from_dict
+from toolkit.sim.control import CommandLevel, Commands
+from toolkit.sim.quadrotor import for_preset
+from toolkit.sim.simulation import Simulation
+from toolkit.sim.world import World
+
+PAPER = Path(__file__).resolve().parents[1] / "scenarios" / "paper.yaml"
+#: Seeds per planning query.
+PLAN_SEEDS = 10
+#: Random assignment instances timed.
+ASSIGN_INSTANCES = 20
+#: Seeds of the pipeline success figure.
+PIPELINE_SEEDS = 10
+
+
+def _plan_figures(scenario: Scenario) -> list[Figure]:
+    world = World(scenario)
+    cfg = PlannerConfig()
+    radius = for_preset(scenario.uavs.airframe).collision_radius
+    alt = scenario.uavs.cruise_altitude
+    reports = np.array([t.report.position or t.position for t in scenario.targets], float)
+    start = np.array([*scenario.start_positions[0, :2], alt])
+    times, ratios = [], []
+    for j in range(len(reports)):
+        others = np.array(
+            [[*reports[k, :2], t.threat_radius] for k, t in enumerate(scenario.targets) if k != j]
+        )
+        space = PlanningSpace.build(world, radius, alt, cfg, others)
+        goal = np.array([*reports[j, :2], alt])
+        w = space.world
+        lo, hi = space.bounds[2]
+        optimum = np.nan
+        if band_is_prismatic(w.boxes, w.cylinders, lo, hi):
+            polys = world_polygons(w.boxes, w.cylinders, lo, hi, space.keepouts)
+            optimum, _ = shortest_path_2d(start, goal, polys)
+        for seed in range(1, PLAN_SEEDS + 1):
+            path = plan_path(space, start, goal, cfg, seed)
+            times.append(path.solve_s)
+            ratios.append(path.length / optimum)
+    how = (
+        f"OMPL {cfg.planner}, {cfg.check_budget} validity checks + PathSimplifier + shortcut, "
+        f"paper.yaml start 0 → each report at {alt} m, {PLAN_SEEDS} seeds each"
+    )
+    return [
+        Figure("plan_ms_median", 1000.0 * float(np.median(times)), "ms", how),
+        Figure(
+            "plan_length_ratio_max",
+            float(np.nanmax(ratios)),
+            "-",
+            how + "; length / visibility-graph optimum (32-gon cylinders, threat discs)",
+        ),
+    ]
+
+
+def _open_scenario() -> Scenario:
+    data = yaml.safe_load(PAPER.read_text())
+    data["obstacles"] = []
+    return scenario_from_dict(data, PAPER)
+
+
+def _track(scenario: Scenario, points: np.ndarray) -> tuple[list[float], float]:
+    sim = Simulation(scenario, seed=0, log=False)
+    sim.place_uav(0, points[0], yaw=0.0)
+    tracker = MPCTracker(sim.params, sim.gains, sim.decision_dt, n_uavs=sim.n_uavs)
+    ref = build_reference(points, scenario.uavs.cruise_speed)
+    hold = sim.pos.copy()
+    n, dt = tracker.cfg.horizon, sim.decision_dt
+    times, errors = [], []
+    for k in range(int(ref.duration / dt) + 5):
+        p, v, a = ref.sample(k * dt + dt * np.arange(n + 1))
+        t0 = time.perf_counter()
+        u, _ = tracker.solve(0, sim.pos[0], sim.vel[0], sim.euler[0, :2], 0.0, p, v, a)
+        times.append(time.perf_counter() - t0)
+        values = np.zeros((sim.n_uavs, 4))
+        values[0] = [u[0], u[1], 0.0, u[2]]
+        values[1:, :3] = hold[1:]
+        values[1:, 3] = np.nan
+        level = np.full(sim.n_uavs, int(CommandLevel.POSITION))
+        level[0] = int(CommandLevel.ATTITUDE)
+        sim.step(Commands(level, values))
+        errors.append(float(np.linalg.norm(sim.pos[0] - ref.sample((k + 1) * dt)[0])))
+    return times, float(np.sqrt(np.mean(np.square(errors))))
+
+
+def _track_figures() -> list[Figure]:
+    scenario = _open_scenario()
+    line = np.array([[5.0, 20.0, 5.0], [35.0, 20.0, 5.0]])
+    turn = np.array([[5.0, 10.0, 5.0], [22.0, 10.0, 5.0], [22.0, 32.0, 5.0]])
+    times, rms = _track(scenario, line)
+    _, rms_turn = _track(scenario, turn)
+    how = (
+        "CasADi sqpmethod/qrqp NMPC, 15 steps x 0.1 s, ATTITUDE commands into the shared "
+        "Simulation (paper.yaml without obstacles), 30 m line from hover, 5 m/s cruise"
+    )
+    return [
+        Figure("track_ms_median", 1000.0 * float(np.median(times)), "ms", how),
+        Figure("track_rms_m", rms, "m", how + "; RMS position error vs the reference"),
+        Figure(
+            "track_turn_rms_m", rms_turn, "m", how.replace("30 m line", "17 m + 22 m right turn")
+        ),
+    ]
+
+
+def _assign_figures() -> list[Figure]:
+    rng = np.random.default_rng(0)
+    n, m = 10, 20
+    out = []
+    for objective in ("weighted", "maxmin"):
+        times = []
+        for _ in range(ASSIGN_INSTANCES):
+            high = np.zeros(m, bool)
+            high[:4] = True
+            problem = AssignmentProblem(
+                gain=rng.uniform(0.0, 1.0, (n, m)),
+                cost=rng.uniform(20.0, 120.0, (n, m)),
+                value=np.where(high, 10.0, rng.integers(1, 6, m).astype(float)),
+                required=np.where(high, 2, 1),
+                high=high,
+            )
+            t0 = time.perf_counter()
+            solve_assignment(problem, objective, 0.01)  # type: ignore[arg-type]
+            times.append(time.perf_counter() - t0)
+        name = "assign_ms_median" if objective == "weighted" else "assign_maxmin_ms_median"
+        how = (
+            f"cvxpy + HiGHS MILP, N={n} UAVs, M={m} targets (4 high needing 2 UAVs), "
+            f"{objective} objective, {ASSIGN_INSTANCES} random instances, problem built once "
+            "with Parameters and re-solved (first solve includes the build)"
+        )
+        out.append(Figure(name, 1000.0 * float(np.median(times)), "ms", how))
+    return out
+
+
+def _pipeline_figure(scenario: Scenario) -> list[Figure]:
+    ok = 0
+    failures = 0
+    for seed in range(PIPELINE_SEEDS):
+        sim = Simulation(scenario, seed=seed, log=False)
+        pipe = ClassicalPipeline()
+        pipe.reset(sim, seed)
+        for k in range(scenario.timing.max_steps):
+            sim.step(pipe.act(Observation(sim=sim, step=k, time=float(sim.time))))
+        ok += int(bool(sim.detected.all() and sim.alive.all()))
+        failures += int(pipe.tracker.failures.sum())
+    how = (
+        f"ClassicalPipeline on scenarios/paper.yaml, seeds 0-{PIPELINE_SEEDS - 1}, full "
+        f"{scenario.timing.max_steps}-step episodes; success = every target detected and no "
+        f"UAV lost (collision or bounds); MPC fallbacks over all runs: {failures}. The "
+        "paper scenario fixes its reports and has no start jitter, so seeds vary OMPL only"
+    )
+    return [Figure("pipeline_success_10_seeds", ok / PIPELINE_SEEDS, "fraction", how)]
+
+
+def measure() -> list[Figure]:
+    """Run every baselines figure (about a minute on one core)."""
+    scenario = load_scenario(PAPER)
+    return (
+        _plan_figures(scenario) + _track_figures() + _assign_figures() + _pipeline_figure(scenario)
+    )

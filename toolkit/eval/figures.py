@@ -91,6 +91,8 @@ def draw_3d(ax: Any, log: EpisodeLog, title: str = "") -> None:
         xs, ys = row[0] + row[2] * np.cos(theta), row[1] + row[2] * np.sin(theta)
         for z in (row[3], row[4]):
             ax.plot(xs, ys, np.full_like(xs, z), color="0.4", lw=0.7)
+        for k in range(0, len(theta) - 1, 10):
+            ax.plot([xs[k]] * 2, [ys[k]] * 2, [row[3], row[4]], color="0.4", lw=0.7)
     tp = log.target_pos[-1]
     ax.scatter(tp[:, 0], tp[:, 1], tp[:, 2], c=["red" if h else "orange" for h in log.target_high],
                marker="*", s=60)
@@ -125,8 +127,8 @@ def draw_rates(axes: Any, log: EpisodeLog, title: str = "") -> None:
         axes[0].legend(fontsize=7, loc="upper right")
 
 
-def draw_coverage(ax: Any, log: EpisodeLog, title: str = "") -> None:
-    """Coverage map: how many distinct UAVs saw each cell (0 = never)."""
+def draw_coverage(ax: Any, log: EpisodeLog, title: str = "", colorbar: bool = True) -> Any:
+    """Coverage map: how many distinct UAVs saw each cell (0 = never), obstacles outlined."""
     counts = popcount(log.coverage_bits)
     ox, oy = log.grid_origin
     gx, gy = log.grid_shape
@@ -136,9 +138,15 @@ def draw_coverage(ax: Any, log: EpisodeLog, title: str = "") -> None:
         counts.T, origin="lower", extent=(ox, ox + gx * cell, oy, oy + gy * cell),
         cmap="viridis", vmin=0, vmax=vmax, interpolation="nearest",
     )
+    for row in np.asarray(log.boxes).reshape(-1, 8):
+        ax.add_patch(Polygon(_box_corners(row), closed=True, fill=False, ec="white", lw=0.8))
+    for row in np.asarray(log.cylinders).reshape(-1, 5):
+        ax.add_patch(Circle((row[0], row[1]), row[2], fill=False, ec="white", lw=0.8))
     ax.set_aspect("equal")
     ax.set_title(title, fontsize=9)
-    plt.colorbar(im, ax=ax, fraction=0.046, label="UAVs that saw the cell")
+    if colorbar:
+        plt.colorbar(im, ax=ax, fraction=0.046, label="UAVs that saw the cell")
+    return im
 
 
 def _save(fig: Any, run: Path, name: str) -> str:
@@ -184,7 +192,8 @@ def episode_figures(run: Path, scenario: str, logs: dict[str, EpisodeLog]) -> di
 
     fig, axes = _grid(len(methods))
     for ax, m in zip(axes, methods, strict=True):
-        draw_coverage(ax, logs[m], titles[m])
+        im = draw_coverage(ax, logs[m], titles[m], colorbar=False)
+    fig.colorbar(im, ax=list(axes), fraction=0.02, label="UAVs that saw the cell")
     out["Coverage maps"] = [_save(fig, run, f"{scenario}_coverage.png")]
     return out
 

@@ -135,35 +135,35 @@ class PlanningSpace:
             keep &= d > self.keepouts[:, 2]
         return PlanningSpace(self.world, self.bounds, self.keepouts[keep])
 
+    def __post_init__(self) -> None:
+        # plain-float copies: these checks run thousands of times per query
+        self._lo = [float(v) for v in self.bounds[:, 0] - 1e-9]
+        self._hi = [float(v) for v in self.bounds[:, 1] + 1e-9]
+        self._discs = [(float(cx), float(cy), float(r)) for cx, cy, r in self.keepouts]
+
     def point_valid(self, p: np.ndarray) -> bool:
         """Whether the point lies in bounds, outside inflated obstacles and keep-outs."""
-        b = self.bounds
-        for k in range(3):
-            if p[k] < b[k, 0] - 1e-9 or p[k] > b[k, 1] + 1e-9:
-                return False
-        for cx, cy, r in self.keepouts:
-            if (p[0] - cx) ** 2 + (p[1] - cy) ** 2 <= r * r:
-                return False
-        return not _sphere_collides(self.world, p)
+        lo, hi = self._lo, self._hi
+        if not (lo[0] <= p[0] <= hi[0] and lo[1] <= p[1] <= hi[1] and lo[2] <= p[2] <= hi[2]):
+            return False
+        return self.obstacle_free(p)
 
     def obstacle_free(self, p: np.ndarray) -> bool:
         """Whether the point is outside inflated obstacles and keep-outs (bounds ignored)."""
-        for cx, cy, r in self.keepouts:
+        for cx, cy, r in self._discs:
             if (p[0] - cx) ** 2 + (p[1] - cy) ** 2 <= r * r:
                 return False
         return not _sphere_collides(self.world, p)
 
     def segment_valid(self, a: np.ndarray, b: np.ndarray) -> bool:
         """Whether the straight segment a → b stays in free space (bounds are convex)."""
-        if len(self.keepouts):
-            a = np.asarray(a, dtype=float)
-            b = np.asarray(b, dtype=float)
-            ab = (b - a)[:2]
-            denom = float(ab @ ab)
-            c = self.keepouts[:, :2]
-            t = np.zeros(len(c)) if denom < 1e-18 else np.clip((c - a[:2]) @ ab / denom, 0, 1)
-            closest = a[:2] + t[:, None] * ab
-            if np.any(np.linalg.norm(closest - c, axis=1) <= self.keepouts[:, 2]):
+        ax, ay = float(a[0]), float(a[1])
+        abx, aby = float(b[0]) - ax, float(b[1]) - ay
+        denom = abx * abx + aby * aby
+        for cx, cy, r in self._discs:
+            t = 0.0 if denom < 1e-18 else ((cx - ax) * abx + (cy - ay) * aby) / denom
+            t = min(1.0, max(0.0, t))
+            if (ax + t * abx - cx) ** 2 + (ay + t * aby - cy) ** 2 <= r * r:
                 return False
         return not _capsule_collides(self.world, a, b)
 
@@ -179,7 +179,8 @@ def _sphere_collides(world: World, p: np.ndarray) -> bool:
     """fcl check of a tiny sphere at p against the world's broad-phase manager."""
     if not world.fcl_objects:
         return False
-    obj = fcl.CollisionObject(fcl.Sphere(_SEGMENT_RADIUS), fcl.Transform(np.asarray(p, float)))
+    centre = np.array([p[0], p[1], p[2]], dtype=float)
+    obj = fcl.CollisionObject(fcl.Sphere(_SEGMENT_RADIUS), fcl.Transform(centre))
     data = fcl.CollisionData(fcl.CollisionRequest())
     world.manager.collide(obj, data, fcl.defaultCollisionCallback)
     return bool(data.result.is_collision)
@@ -250,8 +251,8 @@ def _polyline_length(points: np.ndarray) -> float:
     return float(np.linalg.norm(np.diff(points, axis=0), axis=1).sum())
 
 
-def _to_array(state: object) -> np.ndarray:
-    return np.array([state[0], state[1], state[2]])  # type: ignore[index]
+def _to_array(state: object) -> tuple[float, float, float]:
+    return (state[0], state[1], state[2])  # type: ignore[index]
 
 
 def _solve_once(

@@ -76,3 +76,12 @@ def test_refuses_a_non_empty_out_dir_without_resume(tmp_path):
     assert proc.returncode == 2
     assert "not empty" in proc.stderr and "Traceback" not in proc.stderr
     assert (tmp_path / "old.txt").read_text() == "keep me"
+
+
+def test_compare_labels_a_method_given_twice(monkeypatch, capsys, tmp_path):
+    out = tmp_path / "twice"
+    code, _, _ = _recon(monkeypatch, capsys, "compare", "--scenario", str(TINY), "--methods",
+                        "sweep,sweep", "--seeds", "1", "--out", str(out), "--no-figures")
+    assert code == 0
+    assert sorted(r["method"] for r in read_results(out / "results.csv")) == ["sweep-1",
+                                                                             "sweep-2"]

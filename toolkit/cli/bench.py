@@ -100,6 +100,22 @@ def bench(
     _run(load_suite(suite), out, workers, backend, address, resume, figures)
 
 
+def _labelled(specs: list[str]) -> list[dict[str, str]]:
+    """Suite method entries for specs; a name given twice is labelled NAME-1, NAME-2, ..."""
+    names = [s.partition("=")[0].strip() for s in specs]
+    seen: dict[str, int] = {}
+    out = []
+    for spec, name in zip(specs, names, strict=True):
+        entry = {"name": name}
+        if "=" in spec:
+            entry["arg"] = spec.partition("=")[2].strip()
+        if names.count(name) > 1:
+            seen[name] = seen.get(name, 0) + 1
+            entry["label"] = f"{name}-{seen[name]}"
+        out.append(entry)
+    return out
+
+
 def compare(
     scenario: Path = typer.Option(..., "--scenario", help="Scenario file."),
     methods: str = typer.Option(..., "--methods", help="Comma-separated specs: vdn=CKPT,sweep"),
@@ -111,10 +127,11 @@ def compare(
     resume: bool = _RESUME,
     figures: bool = _FIGURES,
 ) -> None:
-    """Compare methods on one scenario (a one-scenario bench)."""
+    """Compare methods on one scenario (a one-scenario bench); a method named twice (two
+    checkpoints) is labelled NAME-1, NAME-2 in order."""
     from toolkit.eval.suite import suite_from_dict
 
-    specs = [m.strip() for m in methods.split(",") if m.strip()]
+    specs = _labelled([m.strip() for m in methods.split(",") if m.strip()])
     data = {
         "name": f"compare-{scenario.stem}",
         "scenarios": [str(scenario)],

@@ -9,6 +9,8 @@ end-to-end figure).
 
 from __future__ import annotations
 
+import math
+import os
 import time
 from pathlib import Path
 
@@ -16,27 +18,43 @@ from toolkit.perf import Figure
 
 PAPER = Path(__file__).resolve().parents[2] / "scenarios" / "paper.yaml"
 
-#: Episodes per measurement (each ~0.5 s of work on one core).
-EPISODES = 12
+#: Episodes per measurement (each ~0.2 s of work on one core).
+EPISODES = 40
 
 #: Method of the fixed suite.
 METHOD = "sweep"
 
 
+def _timed_task(task: object) -> int:
+    """Run one episode; return the worker's process id."""
+    from toolkit.eval.benchmark import run_task
+
+    run_task(task)  # type: ignore[arg-type]
+    return os.getpid()
+
+
 def _time_run(workers: int, episodes: int) -> tuple[float, float]:
-    """Run the fixed suite; return (steady episodes/s, end-to-end episodes/s)."""
-    from toolkit.eval.benchmark import Task, run_tasks
+    """Run the fixed suite; return (steady episodes/s, end-to-end episodes/s).
+
+    Steady: the episodes that end after every worker has finished its first one (which
+    carries the process start and the first-call costs), over the time they took.
+    """
+    from toolkit.eval.benchmark import Task, run_local
     from toolkit.scenario import load_scenario
 
     name = load_scenario(PAPER).name
     tasks = [Task(str(PAPER), name, METHOD, METHOD, seed) for seed in range(episodes)]
     start = time.perf_counter()
-    ends = []
-    for _ in run_tasks(tasks, workers=workers, backend="local"):
-        ends.append(time.perf_counter())
-    total = ends[-1] - start
-    steady = (len(ends) - workers) / (ends[-1] - ends[workers - 1])
-    return steady, len(ends) / total
+    ends: list[tuple[float, int]] = []
+    for pid in run_local(_timed_task, tasks, workers):
+        ends.append((time.perf_counter(), pid))
+    first: dict[int, float] = {}
+    for t, pid in ends:
+        first.setdefault(pid, t)
+    warm = max(first.values())
+    after = [t for t, _ in ends if t > warm]
+    steady = len(after) / (after[-1] - warm) if after else math.nan
+    return steady, len(ends) / (ends[-1][0] - start)
 
 
 def measure() -> list[Figure]:
@@ -46,8 +64,8 @@ def measure() -> list[Figure]:
     two, two_e2e = _time_run(2, EPISODES)
     how = (
         f"recon bench runner, local spawn pool, {EPISODES} episodes of paper.yaml x {METHOD}; "
-        "steady rate = episodes ended after each worker's first / time from the last "
-        "worker's first episode end to the last end"
+        "steady rate = episodes that end after every worker has ended its first one, over "
+        "the time from that moment to the last end"
     )
     e2e = "end-to-end, pool start included"
     return [

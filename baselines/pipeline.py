@@ -221,7 +221,12 @@ class ClassicalPipeline:
         assert sim is not None
         pos = np.array(sim.pos[i], dtype=float)
         pts = np.vstack([pos[None], points])
-        v0 = float(np.linalg.norm(sim.vel[i]))
+        # start at the speed the UAV already has along the new reference's first leg
+        legs = np.diff(pts, axis=0)
+        lengths = np.linalg.norm(legs, axis=1)
+        first = legs[int(np.argmax(lengths > 1e-6))] / max(float(lengths.max()), 1e-9)
+        first = first / max(float(np.linalg.norm(first)), 1e-9)
+        v0 = max(0.0, float(np.asarray(sim.vel[i]) @ first))
         ref = build_reference(pts, speed, shape, valid=space.obstacle_free, start_speed=v0)
         task = self.tasks[i]
         task.phase, task.target, task.ref, task.t0 = phase, target, ref, float(sim.time)

@@ -26,8 +26,10 @@ acceleration), and input changes.
 
 Solver: CasADi ``sqpmethod`` with the ``qrqp`` active-set QP solver, a fixed small number of
 SQP iterations (a real-time-iteration flavour), warm-started from the previous solution
-shifted by one step. A failed or non-finite solve falls back to a braking command (level
-attitude scaled by a velocity damping law, thrust holding altitude) and is counted in
+shifted by one step. When that solve fails (the iterate leaves the bounds or is not finite), a
+second solve with more iterations starts from the reference (counted in
+`MPCTracker.rescues`); when that fails too, the command falls back to braking (tilt
+against the velocity by a damping law, thrust holding altitude), counted in
 `MPCTracker.failures`.
 """
 
@@ -70,6 +72,8 @@ class MPCConfig:
     """Lowest altitude the prediction may use, m."""
     sqp_iterations: int = 2
     """SQP iterations per solve (warm-started)."""
+    rescue_iterations: int = 20
+    """SQP iterations of the second, cold-started solve when the warm-started one fails."""
     brake_gain: float = 1.0
     """Velocity damping of the fallback command, 1/s."""
 
@@ -102,6 +106,7 @@ class MPCTracker:
         self._build()
         self.failures = np.zeros(n_uavs, dtype=np.int64)
         self.solves = np.zeros(n_uavs, dtype=np.int64)
+        self.rescues = np.zeros(n_uavs, dtype=np.int64)
         self._warm: list[np.ndarray | None] = [None] * n_uavs
         self._last_u: list[np.ndarray] = [self.hover_input() for _ in range(n_uavs)]
 
@@ -169,6 +174,8 @@ class MPCTracker:
             "qpsol_options": {**quiet, "error_on_fail": False},
         }
         self.solver = ca.nlpsol("mpc", "sqpmethod", nlp, opts)
+        rescue_opts = {**opts, "max_iter": cfg.rescue_iterations}
+        self.rescue = ca.nlpsol("mpc_rescue", "sqpmethod", nlp, rescue_opts)
         nxv = NX * (n + 1)
         self._nx = nxv
         xl = np.full((n + 1, NX), -np.inf)
@@ -240,25 +247,26 @@ class MPCTracker:
         ff = self.feedforward(ref_vel[:n], ref_acc[:n], yaw)
         ref = np.hstack([ref_pos, ref_vel]).T
         p = np.r_[x0, ref.ravel(order="F"), ff.ravel(), yaw, self._last_u[uav]]
-        warm = self._warm[uav]
-        if warm is None:
-            xs = np.hstack([ref_pos, ref_vel, np.zeros((n + 1, 2))])
-            xs[0] = x0
-            warm = np.r_[xs.ravel(), ff.ravel()]
+        xs = np.hstack([ref_pos, ref_vel, np.zeros((n + 1, 2))])
+        xs[0] = x0
+        cold = np.r_[xs.ravel(), ff.ravel()]
         self.solves[uav] += 1
-        if not (np.all(np.isfinite(p)) and np.all(np.isfinite(warm))):
+        if not (np.all(np.isfinite(p)) and np.all(np.isfinite(cold))):
             return self._fallback(uav, pos, vel, ref_pos, yaw)
         lbx = self.lbx
         if pos[2] < self.cfg.min_altitude + 0.05:  # taking off: the floor starts below the UAV
             lbx = lbx.copy()
             lbx[NX + 2 : self._nx : NX] = min(self.cfg.min_altitude, float(pos[2]) - 0.05)
-        try:
-            res = self.solver(x0=warm, p=p, lbx=lbx, ubx=self.ubx, lbg=self.lbg, ubg=self.ubg)
-            w = np.asarray(res["x"]).ravel()
-            ok = bool(self.solver.stats().get("success", False)) or self._acceptable(w)
-        except RuntimeError:
-            ok, w = False, np.full(self._nx + NU * n, np.nan)
-        if not ok or not np.all(np.isfinite(w)):
+        # warm-started fast solve first; if it fails, a longer solve from the reference
+        attempts = [(self.solver, self._warm[uav])] if self._warm[uav] is not None else []
+        attempts.append((self.rescue, cold))
+        w = None
+        for k, (solver, guess) in enumerate(attempts):
+            w = self._attempt(solver, guess, p, lbx)
+            if w is not None:
+                self.rescues[uav] += int(solver is self.rescue and k > 0)
+                break
+        if w is None:
             return self._fallback(uav, pos, vel, ref_pos, yaw)
         xs = w[: self._nx].reshape(n + 1, NX)
         us = w[self._nx :].reshape(n, NU)
@@ -268,6 +276,18 @@ class MPCTracker:
         u = np.clip(us[0], [-self.tilt, -self.tilt, self.t_min], [self.tilt, self.tilt, self.t_max])
         self._last_u[uav] = u
         return u, True
+
+    def _attempt(
+        self, solver: ca.Function, guess: np.ndarray, p: np.ndarray, lbx: np.ndarray
+    ) -> np.ndarray | None:
+        """One solver call; the primal solution, or None when it failed."""
+        try:
+            res = solver(x0=guess, p=p, lbx=lbx, ubx=self.ubx, lbg=self.lbg, ubg=self.ubg)
+        except RuntimeError:
+            return None
+        w = np.asarray(res["x"]).ravel()
+        ok = bool(solver.stats().get("success", False)) or self._acceptable(w)
+        return w if ok and np.all(np.isfinite(w)) else None
 
     def _fallback(
         self, uav: int, pos: np.ndarray, vel: np.ndarray, ref_pos: np.ndarray, yaw: float

@@ -13,7 +13,7 @@ from toolkit.eval.metrics import COLUMNS, coverage_fractions, episode_metrics, p
 
 def _score(log, **kw):
     args = dict(scenario="hand", method="m", seed=3, steps=log.steps, team_return=12.5,
-                decision_ms_mean=0.25)
+                decision_ms_mean=0.25, setup_ms=3.0)
     args.update(kw)
     return episode_metrics(log, **args)
 
@@ -41,6 +41,7 @@ def test_one_straight_flight_over_a_strip(make_log):
     assert math.isnan(row["min_separation_m"])  # one UAV: no pair
     assert row["success"] == 0  # not every target found
     assert row["team_return"] == 12.5 and row["decision_ms_mean"] == 0.25
+    assert row["setup_ms"] == 3.0
     assert (row["scenario"], row["method"], row["seed"]) == ("hand", "m", 3)
 
 

@@ -94,7 +94,9 @@ def run_episode(
     else:
         name, controller = method.name, method
     sim = Simulation(scen, seed, log=True)
+    start = time.perf_counter()
     controller.reset(sim, seed)
+    setup_s = time.perf_counter() - start
     team = TeamReturn(sim)
     decision_s = 0.0
     steps = 0
@@ -114,5 +116,6 @@ def run_episode(
         steps=steps,
         team_return=team.total,
         decision_ms_mean=1000.0 * decision_s / steps if steps else 0.0,
+        setup_ms=1000.0 * setup_s,
     )
     return EpisodeResult(row=row, log=log)

@@ -27,6 +27,8 @@ Definitions (one row of ``results.csv`` per episode):
 - ``team_return``: undiscounted sum over decision steps and UAVs of the shared reward
   (``toolkit.envs.reward.compute_rewards``), the same scale for learned and classical methods.
 - ``decision_ms_mean``: mean wall time of one ``Controller.act`` call (ms), all UAVs at once.
+- ``setup_ms``: wall time of ``Controller.reset`` (ms): a planner's allocation and path
+  planning before take-off (building the method, e.g. loading a network, is not counted).
 - ``success``: 1 when every target was detected **and** no UAV collided, left the bounds or
   was lost (not alive at the end of the episode); else 0.
 """
@@ -64,6 +66,7 @@ COLUMNS: tuple[str, ...] = (
     "threat_exposure_s",
     "team_return",
     "decision_ms_mean",
+    "setup_ms",
     "success",
 )
 
@@ -71,7 +74,7 @@ COLUMNS: tuple[str, ...] = (
 KEY_COLUMNS: tuple[str, ...] = ("scenario", "method", "seed")
 
 #: Columns that depend on wall-clock time and so differ between otherwise identical runs.
-TIMING_COLUMNS: tuple[str, ...] = ("decision_ms_mean",)
+TIMING_COLUMNS: tuple[str, ...] = ("decision_ms_mean", "setup_ms")
 
 Direction = Literal["higher", "lower", "none"]
 
@@ -98,6 +101,7 @@ DIRECTIONS: dict[str, Direction] = {
     "threat_exposure_s": "lower",
     "team_return": "higher",
     "decision_ms_mean": "lower",
+    "setup_ms": "lower",
     "success": "higher",
 }
 
@@ -166,11 +170,12 @@ def episode_metrics(
     steps: int,
     team_return: float,
     decision_ms_mean: float,
+    setup_ms: float = math.nan,
 ) -> dict[str, Any]:
     """Score one episode: a dict with exactly :data:`COLUMNS` as keys (module doc defines each).
 
-    ``steps``, ``team_return`` and ``decision_ms_mean`` come from the harness; all else is
-    read from ``log``. Missing values (no detection, one UAV) are NaN.
+    ``steps``, ``team_return``, ``decision_ms_mean`` and ``setup_ms`` come from the harness;
+    all else is read from ``log``. Missing values (no detection, one UAV) are NaN.
     """
     detect_time = np.asarray(log.detect_time, dtype=np.float64)
     detected = np.isfinite(detect_time)
@@ -219,5 +224,6 @@ def episode_metrics(
         "threat_exposure_s": float(np.sum(log.threat_exposure)),
         "team_return": float(team_return),
         "decision_ms_mean": float(decision_ms_mean),
+        "setup_ms": float(setup_ms),
         "success": int(success),
     }

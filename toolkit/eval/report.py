@@ -60,6 +60,7 @@ OVERALL: tuple[str, ...] = (
     "threat_exposure_s",
     "team_return",
     "decision_ms_mean",
+    "setup_ms",
 )
 
 _ARROW = {"higher": "↑", "lower": "↓", "none": ""}
@@ -97,7 +98,10 @@ def summarize(df: pd.DataFrame, cfg: ReportConfig | None = None) -> pd.DataFrame
         for method in methods:
             rows = part[part["method"] == method]
             for metric in METRICS:
-                raw = rows[metric].to_numpy(dtype=np.float64)
+                if metric not in rows:  # a results file from before the column existed
+                    raw = np.full(len(rows), np.nan)
+                else:
+                    raw = rows[metric].to_numpy(dtype=np.float64)
                 vals = raw[~np.isnan(raw)]
                 mean = lo = hi = math.nan
                 if vals.size:

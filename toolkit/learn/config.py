@@ -250,10 +250,11 @@ def _coerce(source: str, name: str, f: dataclasses.Field, value: Any) -> Any:
 #: Named presets: option changes on top of the Table 1 defaults.
 PRESETS: dict[str, dict[str, Any]] = {
     "paper": {},
-    # Same maths as "paper" (schedule, ε, lr, τ, replay), smaller and more frequent updates:
-    # the same number of transitions sampled per environment step (12 × 3200 / 1000 = 38.4)
-    # would cost the same, so this preset trades sample reuse for time: 4 updates of 1024
-    # transitions every 250 steps = 16.4 sampled transitions per environment step.
+    # Quick runs (smoke checks, quick benchmark suites): the paper's schedule for ε, lr, τ
+    # and replay, with under half the sampling work per environment step (4 updates of 1024
+    # transitions every 250 steps = 16.4 sampled transitions per step, against Table 1's
+    # 12 × 3200 / 1000 = 38.4). The paper-scenario results use "paper", which fits 2000
+    # episodes in well under 30 minutes on one core.
     "fast": {"batch_size": 1024, "train_every": 250, "updates_per_train": 4},
 }
 

@@ -103,3 +103,19 @@ def test_resume_refuses_changed_scenario(tmp_path, tiny_scenario) -> None:
     scenario.write_text(tiny_scenario.read_text() + "\n# edited\n")
     with pytest.raises(ConfigError, match="scenario file changed"):
         resume_training(tmp_path / "run", progress=False)
+
+
+def test_train_for_bench_trains_once_and_reuses(tmp_path, tiny_scenario) -> None:
+    from toolkit.learn.train import train_for_bench
+
+    options = dict(item.split("=") for item in TINY_OPTIONS)
+    options = {k: int(v) for k, v in options.items()} | {"preset": "fast"}
+    out = tmp_path / "bench"
+    path = train_for_bench("idqn", str(tiny_scenario), out, episodes=2, seed=1, options=options)
+    assert path == out / CHECKPOINT_FILE
+    config = json.loads((out / "config.json").read_text())
+    assert config["preset"] == "fast" and config["learner"]["method"] == "idqn"
+    assert config["learner"]["batch_size"] == 64  # the option wins over the preset
+    before = (out / CURVE_CSV).read_text()
+    assert train_for_bench("idqn", str(tiny_scenario), out, 2, 1, options) == path
+    assert (out / CURVE_CSV).read_text() == before

@@ -98,16 +98,21 @@ def scenario_names(suite: Suite) -> dict[str, str]:
 def make_tasks(
     suite: Suite, out_dir: Path, specs: dict[tuple[str, str], str], names: dict[str, str]
 ) -> list[Task]:
-    """Expand the suite into tasks; ``specs[(label, scenario_path)]`` is the method spec."""
+    """Expand the suite into tasks; ``specs[(label, scenario_path)]`` is the method spec.
+
+    Paths in tasks are absolute: a Ray worker need not share the driver's directory.
+    """
     tasks = []
+    logs = out_dir.resolve() / "logs"
     for path in suite.scenarios:
         for method in suite.methods:
             for k, seed in enumerate(suite.seeds):
                 keep = k < suite.keep_logs
                 name = names[path]
-                log = str(out_dir / "logs" / log_name(name, method.column, seed)) if keep else None
+                log = str(logs / log_name(name, method.column, seed)) if keep else None
                 spec = specs[(method.column, path)]
-                tasks.append(Task(path, name, method.column, spec, seed, log))
+                full = str(Path(path).resolve())
+                tasks.append(Task(full, name, method.column, spec, seed, log))
     return tasks
 
 

@@ -51,7 +51,8 @@ class TrainJob:
 
 def run_train_job(job: TrainJob) -> tuple[str, str]:
     """Run (or finish, or reuse) one training job in a worker; return (run dir, checkpoint)."""
-    return job.run_dir, str(train_one(job.entry, job.scenario_path, Path(job.run_dir)))
+    ckpt = train_one(job.entry, job.scenario_path, Path(job.run_dir))
+    return job.run_dir, str(ckpt.resolve())
 
 
 def train_methods(

@@ -99,6 +99,50 @@ class MatrixGameBatch:
         )
 
 
+class CueGameBatch:
+    """A two-step memory game, ``num_envs`` copies, 2 agents, 2 actions.
+
+    Step 0 shows every agent a random cue bit c (observation ``[c, 1]``) and pays nothing;
+    step 1 shows ``[0, 0]`` and pays each agent 0.5 when its action equals c. Without memory
+    (no recurrent state, no previous-action input) the best expected team return is 0.5;
+    with memory it is 1.
+    """
+
+    def __init__(self, num_envs: int) -> None:
+        self.num_envs = num_envs
+        self.spec = EnvSpec(n_agents=2, obs_dim=2, state_dim=2, n_actions=2, max_steps=2)
+        self._rng = np.random.default_rng(0)
+        self._cue = np.zeros(num_envs, np.int64)
+        self._t = 0
+
+    def _obs(self) -> tuple[np.ndarray, np.ndarray]:
+        obs = np.zeros((self.num_envs, 2, 2), np.float32)
+        if self._t == 0:
+            obs[:, :, 0] = self._cue[:, None]
+            obs[:, :, 1] = 1.0
+        return obs, obs[:, 0].copy()
+
+    def reset(self, seed: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Draw the cues from ``seed``."""
+        self._rng = np.random.default_rng(seed)
+        self._cue = self._rng.integers(0, 2, self.num_envs)
+        self._t = 0
+        obs, state = self._obs()
+        return obs, state, np.ones((self.num_envs, 2), bool)
+
+    def step(self, actions: np.ndarray) -> StepResult:
+        """Advance one step; the second one pays and ends every episode."""
+        b = self.num_envs
+        rewards = np.zeros((b, 2), np.float32)
+        if self._t == 1:
+            rewards = 0.5 * (actions == self._cue[:, None]).astype(np.float32)
+        self._t += 1
+        obs, state = self._obs()
+        done = np.full(b, self._t >= 2)
+        return StepResult(obs=obs, state=state, alive=np.ones((b, 2), bool), rewards=rewards,
+                          terminated=done, truncated=np.zeros(b, bool))
+
+
 def matrix_game() -> MatrixGame:
     """The non-additive 3 × 3 game :data:`NON_ADDITIVE`."""
     return MatrixGame(NON_ADDITIVE)

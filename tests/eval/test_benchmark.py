@@ -104,3 +104,16 @@ def test_versions_and_resolved_suite_are_written(tmp_path):
     resolved = yaml.safe_load((tmp_path / "suite.resolved.yaml").read_text())
     assert resolved["seeds"] == [0]
     assert [m["name"] for m in resolved["methods"]] == ["sweep", "sweep"]
+
+
+def test_real_episodes_resume_to_the_uninterrupted_rows(tmp_path):
+    tiny = PAPER.parent / "tiny.yaml"
+    suite = suite_from_dict(
+        {"name": "t", "scenarios": [str(tiny)], "methods": ["sweep"], "seeds": 3}, "t.yaml"
+    )
+    full = run_benchmark(suite, tmp_path / "full", workers=2)
+    run_benchmark(suite, tmp_path / "part", workers=1, limit=1)
+    rest = run_benchmark(suite, tmp_path / "part", workers=2, resume=True)
+    assert rest.ran == 2
+    _same(read_results(tmp_path / "part" / "results.csv"), full.rows)
+    assert (tmp_path / "part" / "logs" / "tiny__sweep__seed0.npz").is_file()

@@ -117,3 +117,12 @@ def test_real_episodes_resume_to_the_uninterrupted_rows(tmp_path):
     assert rest.ran == 2
     _same(read_results(tmp_path / "part" / "results.csv"), full.rows)
     assert (tmp_path / "part" / "logs" / "tiny__sweep__seed0.npz").is_file()
+
+
+def test_resume_refuses_a_results_file_with_other_columns(tmp_path):
+    run_benchmark(_suite(1), tmp_path, workers=1, fn=fake_episode)
+    path = tmp_path / "results.csv"
+    lines = path.read_text().splitlines()
+    path.write_text("\n".join([lines[0].replace(",setup_ms", "")] + lines[1:]) + "\n")
+    with pytest.raises(ConfigError, match="columns differ"):
+        run_benchmark(_suite(1), tmp_path, workers=1, fn=fake_episode, resume=True)

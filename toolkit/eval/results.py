@@ -94,6 +94,14 @@ class ResultsWriter:
                 with open(self.path, "r+") as fh:
                     fh.truncate(len(whole.encode()))
         new = not self.path.is_file() or self.path.stat().st_size == 0
+        if not new:
+            with open(self.path, newline="") as fh:
+                header = next(csv.reader(fh), [])
+            if tuple(header) != tuple(columns):
+                raise ConfigError(
+                    str(self.path), "header", "columns differ from this version's; "
+                    "use a new --out directory"
+                )
         self._fh = open(self.path, "a", newline="")
         if new:
             self._write(",".join(columns) + "\n")

@@ -11,6 +11,7 @@ how many ``(k/n)``; for "best", a value in more episodes beats a better mean ove
 
 from __future__ import annotations
 
+import json
 import math
 import os
 import zlib
@@ -211,6 +212,38 @@ def _figure_block(title: str, paths: list[str]) -> list[str]:
     return lines + [""]
 
 
+def _method_line(entry: dict) -> str:
+    """One method of the suite, as run."""
+    label = entry.get("label") or entry["name"]
+    what = f"`{entry['name']}`"
+    if entry.get("train"):
+        t = entry["train"]
+        opts = ", ".join(f"{k}={v}" for k, v in sorted(t.get("options", {}).items()))
+        what += f", trained per scenario: {t['episodes']} episodes, seed {t.get('seed', 0)}"
+        what += f" ({opts})" if opts else ""
+    elif entry.get("checkpoint") or entry.get("arg"):
+        what += f" with `{entry.get('checkpoint') or entry.get('arg')}`"
+    return f"- {label}: {what}"
+
+
+def _setup_lines(suite: dict, versions: dict[str, str]) -> list[str]:
+    """The setup section: scenario files, methods as run, software versions."""
+    if not suite:
+        return []
+    out = ["## Setup", ""]
+    out += ["Scenarios: " + ", ".join(f"`{p}`" for p in suite.get("scenarios", [])) + ".", ""]
+    out += ["Methods:", "", *[_method_line(m) for m in suite.get("methods", [])], ""]
+    if versions:
+        out += ["Software: " + ", ".join(f"{k} {v}" for k, v in versions.items()) + ".", ""]
+    out += [
+        "Timing columns (`decision_ms_mean`, `setup_ms`) are wall-clock times on the machine "
+        "that ran the suite (platform above), every worker busy; all other columns are the same "
+        "on any machine for the same seeds.",
+        "",
+    ]
+    return out
+
+
 def render_markdown(
     df: pd.DataFrame,
     summary: pd.DataFrame,
@@ -218,6 +251,7 @@ def render_markdown(
     suite: dict | None = None,
     figures: dict[str, dict[str, list[str]]] | None = None,
     cfg: ReportConfig | None = None,
+    versions: dict[str, str] | None = None,
 ) -> str:
     """The whole ``report.md`` text; ``figures[scenario or ALL][title]`` lists figure paths."""
     cfg = cfg or ReportConfig()
@@ -242,6 +276,7 @@ def render_markdown(
         "all detected); a value in more episodes beats a better mean over fewer. Metric "
         "definitions: `toolkit/eval/metrics.py`.",
         "",
+        *_setup_lines(suite, versions or {}),
         "## Overall (all scenarios pooled)",
         "",
         metric_table(summary, ALL, OVERALL),
@@ -286,7 +321,9 @@ def write_report(
         from toolkit.eval.figures import draw_all
 
         figs = draw_all(run, df, summary)
-    text = render_markdown(df, summary, suite=suite, figures=figs, cfg=cfg)
+    versions_path = run / "versions.json"
+    versions = json.loads(versions_path.read_text()) if versions_path.is_file() else {}
+    text = render_markdown(df, summary, suite=suite, figures=figs, cfg=cfg, versions=versions)
     path = run / "report.md"
     path.write_text(text)
     return path

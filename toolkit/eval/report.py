@@ -237,8 +237,8 @@ def _setup_lines(suite: dict, versions: dict[str, str]) -> list[str]:
         out += ["Software: " + ", ".join(f"{k} {v}" for k, v in versions.items()) + ".", ""]
     out += [
         "Timing columns (`decision_ms_mean`, `setup_ms`) are wall-clock times on the machine "
-        "that ran the suite (platform above), every worker busy; all other columns are the same "
-        "on any machine for the same seeds.",
+        "that ran the suite (platform above), every worker busy; every other column is fixed "
+        "by the seeds (identical across processes and backends on one machine).",
         "",
     ]
     return out

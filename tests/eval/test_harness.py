@@ -115,3 +115,26 @@ def test_team_return_and_episode_end_are_the_envs():
     row = run_episode(path, FixedActions(actions), 7).row
     assert row["steps"] == steps
     assert row["team_return"] == pytest.approx(total, rel=1e-9, abs=1e-9)
+
+
+def _tiny(**env):
+    data = yaml.safe_load((ROOT / "scenarios" / "tiny.yaml").read_text())
+    data.setdefault("env", {}).update(env)
+    return scenario_from_dict(data, "tiny")
+
+
+def test_episode_ends_by_the_env_rules_on_losses():
+    west, hold = 5, 0
+    # both UAVs fly out of the arena to the west: the episode ends when the last is lost
+    both = run_episode(_tiny(), FixedActions(np.full((60, 2), west)), 0)
+    assert both.row["out_of_bounds"] == 2 and both.row["success"] == 0
+    assert both.row["steps"] < 60
+    assert not both.log.alive[-1].any()
+    # one leaves, one hovers: without end_on_loss the other flies on to max_steps ...
+    one = np.tile([west, hold], (60, 1))
+    on = run_episode(_tiny(end_on_loss=False), FixedActions(one), 0).row
+    assert on["steps"] == 60 and on["out_of_bounds"] == 1
+    # ... with it, the episode stops on the step the first UAV is lost
+    stop = run_episode(_tiny(end_on_loss=True), FixedActions(one), 0)
+    lost_at = stop.log.lost_time[0]
+    assert stop.row["steps"] == math.ceil(lost_at / 0.1 - 1e-9) < 60

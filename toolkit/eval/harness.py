@@ -115,7 +115,7 @@ def run_episode(
         seed=seed,
         steps=steps,
         team_return=team.total,
-        decision_ms_mean=1000.0 * decision_s / steps if steps else 0.0,
+        decision_ms_mean=1000.0 * decision_s / steps if steps else float("nan"),
         setup_ms=1000.0 * setup_s,
     )
     return EpisodeResult(row=row, log=log)

@@ -40,7 +40,12 @@ from baselines.coverage import (
 )
 from baselines.gains import GainCost, GainInputs, compute_gains
 from baselines.paths import PlannerConfig, PlanningSpace, plan_path
-from baselines.reference import Reference, ReferenceConfig, build_reference
+from baselines.reference import (
+    Reference,
+    ReferenceConfig,
+    build_reference,
+    camera_compensated,
+)
 from baselines.tracking import MPCConfig, MPCTracker
 from toolkit.controller import Observation
 from toolkit.errors import PlanningError
@@ -57,14 +62,16 @@ class PipelineConfig:
     """OMPL query settings."""
     transit: ReferenceConfig = ReferenceConfig()
     """Reference shaping for transit and sweep legs."""
-    searching: ReferenceConfig = ReferenceConfig(corner_radius=0.5, max_lateral_accel=1.0)
+    searching: ReferenceConfig = ReferenceConfig(corner_radius=0.5, max_lateral_accel=1.5)
     """Reference shaping for the local search (gentle turns keep the body camera level)."""
     mpc: MPCConfig = MPCConfig()
     """Tracker settings."""
     search: SearchConfig = SearchConfig()
     """Search-pattern settings."""
-    search_speed: float = 2.5
+    search_speed: float = 3.5
     """Speed of the local search, m/s."""
+    camera_compensation: bool = True
+    """Shift search references so the body-fixed camera, not the UAV, follows the pattern."""
     layers: int = 3
     """Number of altitude layers UAVs are spread over."""
     layer_step: float = 1.2
@@ -228,6 +235,9 @@ class ClassicalPipeline:
         first = first / max(float(np.linalg.norm(first)), 1e-9)
         v0 = max(0.0, float(np.asarray(sim.vel[i]) @ first))
         ref = build_reference(pts, speed, shape, valid=space.obstacle_free, start_speed=v0)
+        if phase == "search" and self.cfg.camera_compensation:
+            prm = sim.params
+            ref = camera_compensated(ref, prm.mass, prm.linear_drag, prm.gravity)
         task = self.tasks[i]
         task.phase, task.target, task.ref, task.t0 = phase, target, ref, float(sim.time)
         task.goal = np.asarray(points[-1], dtype=float)
@@ -347,6 +357,28 @@ class ClassicalPipeline:
         goal = np.array([*self.estimates(sim.time)[j, :2], self.altitudes[i]])
         self._start_transit(i, j, self._route(i, j, goal), task.rank, task.team)
 
+    def _predictions(self) -> dict[int, np.ndarray]:
+        """Each flying UAV's predicted positions over the horizon (last MPC solution)."""
+        sim = self.sim
+        assert sim is not None
+        n = self.tracker.cfg.horizon
+        out = {}
+        for i in np.flatnonzero(sim.alive):
+            pred = self.tracker.predicted_positions(int(i))
+            out[int(i)] = pred if pred is not None else np.repeat(sim.pos[i][None], n + 1, axis=0)
+        return out
+
+    def _neighbours(self, i: int, predictions: dict[int, np.ndarray]) -> np.ndarray:
+        """Predictions of the nearest flying teammates of UAV i, nearest first."""
+        sim = self.sim
+        assert sim is not None
+        ids = [j for j in predictions if j != i]
+        if not ids:
+            return np.zeros((0, self.tracker.cfg.horizon + 1, 3))
+        d = np.linalg.norm(np.asarray(sim.pos)[ids] - sim.pos[i], axis=1)
+        near = [ids[k] for k in np.argsort(d)[: self.tracker.cfg.neighbours]]
+        return np.stack([predictions[j] for j in near])
+
     def act(self, obs: Observation) -> Commands:
         """One ATTITUDE command (roll, pitch, yaw, thrust) per UAV from the MPC."""
         sim = obs.sim
@@ -357,14 +389,24 @@ class ClassicalPipeline:
         hover = self.tracker.hover_input()
         horizon = self.tracker.cfg.horizon
         times = sim.decision_dt * np.arange(horizon + 1)
+        predictions = self._predictions()
         for i in range(n):
             task = self.tasks[i]
             if not sim.alive[i] or task.ref is None:
                 values[i] = [0.0, 0.0, self.yaws[i], hover[2]]
                 continue
             p, v, a = task.ref.sample(sim.time - task.t0 + times)
+            others = self._neighbours(i, predictions)
             u, _ = self.tracker.solve(
-                i, sim.pos[i], sim.vel[i], sim.euler[i, :2], float(self.yaws[i]), p, v, a
+                i,
+                sim.pos[i],
+                sim.vel[i],
+                sim.euler[i, :2],
+                float(self.yaws[i]),
+                p,
+                v,
+                a,
+                others,
             )
             values[i] = [u[0], u[1], self.yaws[i], u[2]]
         return Commands(level, values)

@@ -207,7 +207,10 @@ def build_reference(
         for k in bad:
             radii[k] = 0.0
         dense, kappa, arcs = _geometry(pts, radii, cfg.sample_ds)
-    s = np.r_[0.0, np.cumsum(np.linalg.norm(np.diff(dense, axis=0), axis=1))]
+    step = np.linalg.norm(np.diff(dense, axis=0), axis=1)
+    keep = np.r_[True, step > 1e-9]  # repeated samples would stall the time stamps
+    dense, kappa = dense[keep], kappa[keep]
+    s = np.r_[0.0, np.cumsum(step[step > 1e-9])]
     v = _speed_profile(s, kappa, speed, cfg, start_speed, end_speed)
     ds = np.diff(s)
     dt = 2.0 * ds / np.maximum(v[:-1] + v[1:], 1e-9)
@@ -215,3 +218,21 @@ def build_reference(
     tangent = np.gradient(dense, s, axis=0) if len(s) > 2 else np.diff(dense, axis=0)[[0, 0]]
     tangent /= np.maximum(np.linalg.norm(tangent, axis=1, keepdims=True), 1e-12)
     return Reference(s, dense, tangent * v[:, None], t)
+
+
+def camera_compensated(ref: Reference, mass: float, drag: float, gravity: float) -> Reference:
+    """A reference whose body-fixed downward camera, not the UAV, follows ``ref`` in cruise.
+
+    In steady flight a quadrotor tilts against its linear drag, so its thrust axis (and a
+    strap-down camera's optical axis, its opposite) leans by ``(c/m)·v/g`` and from height
+    z the camera centre trails the UAV by ``z·(c/m)·v_xy/g``. Each sample is moved forward
+    by that offset and the velocities are re-derived from the moved samples. Only the
+    drag part is compensated: it is continuous along the path, whereas compensating the
+    acceleration part would follow the speed profile's jumps and make the UAV wobble.
+    """
+    shift = np.zeros_like(ref.pos)
+    shift[:, :2] = ref.pos[:, 2:3] * (drag / mass) * ref.vel[:, :2] / gravity
+    pos = ref.pos + shift
+    vel = np.gradient(pos, ref.t, axis=0) if len(ref.t) > 2 else ref.vel.copy()
+    vel[0], vel[-1] = ref.vel[0], ref.vel[-1]
+    return Reference(ref.s, pos, vel, ref.t)

@@ -22,7 +22,11 @@ steps, RK4 with `MPCConfig.substeps` per step. Constraints: thrust between
 ``max_tilt`` (commands and states); attitude rate |φ_cmd − φ|/τ ≤ ``max_rate_rp``;
 altitude ≥ `MPCConfig.min_altitude`. Cost: weighted position and velocity errors, input
 deviation from the reference's feed-forward (thrust and tilt that produce the reference
-acceleration), and input changes.
+acceleration), input changes, and a separation term
+``w·max(0, d − n_k·(p_k − o_k))²`` against the predicted positions ``o_k`` of the nearest
+teammates (their previous solutions, shifted one step), ``n_k`` the unit vector from
+``o_k`` to this UAV's own previous prediction: a convex linearisation of
+``|p_k − o_k| ≥ d`` that keeps every QP convex, so UAVs steer round each other.
 
 Solver: CasADi ``sqpmethod`` with the ``qrqp`` active-set QP solver, a fixed small number of
 SQP iterations (a real-time-iteration flavour), warm-started from the previous solution
@@ -46,6 +50,8 @@ from toolkit.sim.quadrotor import QuadrotorParams
 
 NX = 8
 NU = 3
+#: Coordinate used for absent neighbours, m (far outside any arena).
+FAR = 1.0e4
 
 
 @dataclass(frozen=True)
@@ -72,6 +78,12 @@ class MPCConfig:
     """Lowest altitude the prediction may use, m."""
     sqp_iterations: int = 2
     """SQP iterations per solve (warm-started)."""
+    neighbours: int = 3
+    """Nearest teammates whose predicted paths the cost keeps clear of."""
+    separation_distance: float = 1.5
+    """Distance to a teammate's predicted position below which the cost penalises, m."""
+    separation_weight: float = 200.0
+    """Weight of the squared separation shortfall (1/m²)."""
     rescue_iterations: int = 20
     """SQP iterations of the second, cold-started solve when the warm-started one fails."""
     brake_gain: float = 1.0
@@ -142,6 +154,9 @@ class MPCTracker:
         uref = ca.SX.sym("uref", NU, n)
         yaw = ca.SX.sym("yaw")
         uprev = ca.SX.sym("uprev", NU)
+        kn = cfg.neighbours
+        others = ca.SX.sym("others", 3 * kn, n + 1)
+        normals = ca.SX.sym("normals", 3 * kn, n + 1)
         sq = np.sqrt
         qp, qv = sq(np.array(cfg.q_pos)), sq(np.array(cfg.q_vel))
         ru, rd = sq(np.array(cfg.r_input)), sq(np.array(cfg.r_change))
@@ -153,11 +168,17 @@ class MPCTracker:
             cost += ca.sumsqr(ru * (U[:, k] - uref[:, k]))
             prev = uprev if k == 0 else U[:, k - 1]
             cost += ca.sumsqr(rd * (U[:, k] - prev))
+            for q in range(kn):
+                gap = X[:3, k + 1] - others[3 * q : 3 * q + 3, k + 1]
+                along = ca.dot(normals[3 * q : 3 * q + 3, k + 1], gap)
+                cost += cfg.separation_weight * ca.fmax(0.0, cfg.separation_distance - along) ** 2
             cons.append(X[:, k + 1] - self.step_fn(X[:, k], U[:, k], yaw))
             cons.append((U[0:2, k] - X[6:8, k]) / self.tau)
         nlp = {
             "x": ca.vertcat(ca.vec(X), ca.vec(U)),
-            "p": ca.vertcat(x0, ca.vec(ref), ca.vec(uref), yaw, uprev),
+            "p": ca.vertcat(
+                x0, ca.vec(ref), ca.vec(uref), yaw, uprev, ca.vec(others), ca.vec(normals)
+            ),
             "f": cost,
             "g": ca.vertcat(*cons),
         }
@@ -236,6 +257,7 @@ class MPCTracker:
         ref_pos: np.ndarray,
         ref_vel: np.ndarray,
         ref_acc: np.ndarray,
+        others: np.ndarray | None = None,
     ) -> tuple[np.ndarray, bool]:
         """One MPC solve; returns ``(roll, pitch, thrust)`` and whether the solve succeeded.
 
@@ -246,7 +268,17 @@ class MPCTracker:
         x0 = np.r_[pos, vel, roll_pitch]
         ff = self.feedforward(ref_vel[:n], ref_acc[:n], yaw)
         ref = np.hstack([ref_pos, ref_vel]).T
-        p = np.r_[x0, ref.ravel(order="F"), ff.ravel(), yaw, self._last_u[uav]]
+        guess = self.predicted_positions(uav)
+        if guess is None:
+            guess = np.repeat(np.asarray(pos, dtype=float)[None], n + 1, axis=0)
+        p = np.r_[
+            x0,
+            ref.ravel(order="F"),
+            ff.ravel(),
+            yaw,
+            self._last_u[uav],
+            self._others(others, guess),
+        ]
         xs = np.hstack([ref_pos, ref_vel, np.zeros((n + 1, 2))])
         xs[0] = x0
         cold = np.r_[xs.ravel(), ff.ravel()]
@@ -276,6 +308,34 @@ class MPCTracker:
         u = np.clip(us[0], [-self.tilt, -self.tilt, self.t_min], [self.tilt, self.tilt, self.t_max])
         self._last_u[uav] = u
         return u, True
+
+    def _others(self, others: np.ndarray | None, guess: np.ndarray) -> np.ndarray:
+        """Neighbour predictions and separating normals, packed for the solver.
+
+        ``others`` (K, horizon + 1, 3); absent neighbours sit far away. The normal at each
+        step points from the neighbour to this UAV's own guess (its previous prediction), so
+        the separation term is a convex half-space penalty (a buffered-Voronoi style
+        linearisation of ``|p − o| ≥ d``).
+        """
+        n, kn = self.cfg.horizon, self.cfg.neighbours
+        packed = np.full((kn, n + 1, 3), FAR)
+        if others is not None and len(others):
+            k = min(kn, len(others))
+            packed[:k] = np.asarray(others, dtype=float)[:k]
+        diff = guess[None] - packed
+        norm = np.linalg.norm(diff, axis=2, keepdims=True)
+        normals = np.where(norm > 1e-6, diff / np.maximum(norm, 1e-6), [1.0, 0.0, 0.0])
+        # column-major (3·K, n+1): column k stacks the neighbours' vectors at step k
+        pack = packed.transpose(1, 0, 2).reshape(n + 1, 3 * kn).ravel()
+        nrm = normals.transpose(1, 0, 2).reshape(n + 1, 3 * kn).ravel()
+        return np.r_[pack, nrm]
+
+    def predicted_positions(self, uav: int) -> np.ndarray | None:
+        """The last solve's predicted positions (horizon + 1, 3) shifted one step, or None."""
+        warm = self._warm[uav]
+        if warm is None:
+            return None
+        return warm[: self._nx].reshape(self.cfg.horizon + 1, NX)[:, :3].copy()
 
     def _attempt(
         self, solver: ca.Function, guess: np.ndarray, p: np.ndarray, lbx: np.ndarray

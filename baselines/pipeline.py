@@ -45,6 +45,8 @@ from baselines.reference import (
     ReferenceConfig,
     build_reference,
     camera_compensated,
+    moving_frame,
+    truncated,
 )
 from baselines.tracking import MPCConfig, MPCTracker
 from toolkit.controller import Observation
@@ -124,6 +126,7 @@ class ClassicalPipeline:
         self.radius = float(sim.params.collision_radius)
         self.duration = float(sc.timing.max_steps * sc.timing.decision_dt)
         self._t_initial = np.array(sim.targets.positions_at(0.0))
+        self._moving = any(t.motion.type != "static" for t in sc.targets)
         self._spaces: dict[tuple[int, int], PlanningSpace] = {}
         self.tracker = MPCTracker(sim.params, sim.gains, sim.decision_dt, cfg.mpc, n_uavs=n)
         self.tasks = [_Task() for _ in range(n)]
@@ -134,11 +137,14 @@ class ClassicalPipeline:
         self._assign(np.flatnonzero(self._alive))
 
     def _space(self, alt: float, target: int) -> PlanningSpace:
-        """Planning space at altitude ``alt`` towards ``target`` (-1: no destination)."""
-        key = (round(alt * 1000), target)
+        """Planning space at altitude ``alt`` towards ``target`` (-1: no destination).
+
+        Cached; with moving targets the cache is per second, so keep-outs follow them.
+        """
+        sim = self.sim
+        assert sim is not None
+        key = (round(alt * 1000), target, int(sim.time) if self._moving else 0)
         if key not in self._spaces:
-            sim = self.sim
-            assert sim is not None
             est = self.estimates(sim.time)
             discs = np.column_stack([est[:, :2], np.asarray(sim.threat_radius, float)])
             if target >= 0:
@@ -210,8 +216,12 @@ class ClassicalPipeline:
                 continue
             team = np.flatnonzero(result.target_of == j_local)
             rank = int(np.flatnonzero(team == k)[0])
-            path = self.gains.paths[(k, j_local)]
-            self._start_transit(int(i), int(open_targets[j_local]), path.points, rank, len(team))
+            j = int(open_targets[j_local])
+            route = self.gains.paths[(k, j_local)].points
+            goal = self._intercept(int(i), j)
+            if np.linalg.norm(goal[:2] - route[-1, :2]) > self.cfg.replan_distance:
+                route = self._route(int(i), j, goal)  # a moving target: meet it ahead
+            self._start_transit(int(i), j, route, rank, len(team))
 
     # ------------------------------------------------------------------ phases
     def _set(
@@ -248,6 +258,24 @@ class ClassicalPipeline:
         space = self._space(float(self.altitudes[i]), target)
         self._set(i, "transit", target, route, self.speed, self.cfg.transit, space)
 
+    def _intercept(self, i: int, target: int) -> np.ndarray:
+        """Where to meet ``target``: its estimate when UAV i could get there (3,), at its altitude.
+
+        Two fixed-point steps on the arrival time (straight distance plus climb at cruise
+        speed, plus the time to accelerate); for a static target this is its estimate.
+        """
+        sim = self.sim
+        assert sim is not None
+        pos = np.asarray(sim.pos[i], dtype=float)
+        alt = float(self.altitudes[i])
+        t_now = float(sim.time)
+        goal = self.estimates(t_now)[target]
+        for _ in range(2):
+            dist = float(np.linalg.norm(goal[:2] - pos[:2])) + abs(alt - pos[2])
+            arrive = t_now + dist / self.speed + self.speed / self.cfg.transit.max_accel
+            goal = self.estimates(arrive)[target]
+        return np.array([goal[0], goal[1], alt])
+
     def _route(self, i: int, target: int, goal: np.ndarray) -> np.ndarray:
         """Planned polyline from UAV i (at its altitude) to ``goal``; straight if planning fails."""
         sim = self.sim
@@ -274,6 +302,14 @@ class ClassicalPipeline:
         space = self._space(alt, j)
         pts = self._chain(space, pattern, i)
         self._set(i, "search", j, pts, self.cfg.search_speed, self.cfg.searching, space)
+        if self._moving and task.ref is not None:
+            # fly the pattern in the target's frame, so it stays centred on the target
+            t0 = float(sim.time)
+            ts = np.arange(0.0, task.ref.duration + 0.2, 0.1)
+            est0 = self.estimates(t0)[j]
+            disp = np.array([self.estimates(t0 + t)[j] - est0 for t in ts])
+            disp[:, 2] = 0.0
+            task.ref = truncated(moving_frame(task.ref, ts, disp), space.obstacle_free)
 
     def _start_sweep(self, i: int) -> None:
         sim = self.sim
@@ -319,7 +355,6 @@ class ClassicalPipeline:
             self.replans += 1
             redo = [i for i in np.flatnonzero(alive) if self.tasks[i].phase != "sweep"]
             self._assign(np.array(redo, dtype=int))
-        est = self.estimates(sim.time)
         for i in np.flatnonzero(alive):
             task = self.tasks[i]
             if task.target >= 0 and self._detected[task.target]:
@@ -329,8 +364,10 @@ class ClassicalPipeline:
                 continue
             done = sim.time - task.t0 >= task.ref.duration
             if task.phase == "transit":
-                goal = np.array([*est[task.target, :2], task.goal[2]])
-                if np.linalg.norm(goal[:2] - task.goal[:2]) > self.cfg.replan_distance:
+                arrival = task.t0 + task.ref.duration
+                est = self.estimates(max(arrival, float(sim.time)))[task.target]
+                if np.linalg.norm(est[:2] - task.goal[:2]) > self.cfg.replan_distance:
+                    goal = self._intercept(int(i), task.target)
                     self.replans += 1
                     route = self._route(i, task.target, goal)
                     space = self._space(float(self.altitudes[i]), task.target)
@@ -354,7 +391,7 @@ class ClassicalPipeline:
         task = self.tasks[i]
         task.rank = int(sum(t.target == j for t in self.tasks))
         task.team = task.rank + 1
-        goal = np.array([*self.estimates(sim.time)[j, :2], self.altitudes[i]])
+        goal = self._intercept(i, j)
         self._start_transit(i, j, self._route(i, j, goal), task.rank, task.team)
 
     def _predictions(self) -> dict[int, np.ndarray]:

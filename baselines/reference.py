@@ -236,3 +236,27 @@ def camera_compensated(ref: Reference, mass: float, drag: float, gravity: float)
     vel = np.gradient(pos, ref.t, axis=0) if len(ref.t) > 2 else ref.vel.copy()
     vel[0], vel[-1] = ref.vel[0], ref.vel[-1]
     return Reference(ref.s, pos, vel, ref.t)
+
+
+def moving_frame(ref: Reference, times: np.ndarray, displacement: np.ndarray) -> Reference:
+    """``ref`` carried along by a moving frame whose displacement is sampled at ``times``.
+
+    ``displacement`` (T, 3) is the frame's offset from its position at time 0 (linearly
+    interpolated between samples); velocities gain the frame's velocity. Used to fly a
+    search pattern around a target that drives on.
+    """
+    t = np.asarray(times, dtype=float)
+    d = np.asarray(displacement, dtype=float)
+    shift = np.column_stack([np.interp(ref.t, t, d[:, k]) for k in range(3)])
+    rate = np.gradient(d, t, axis=0) if len(t) > 1 else np.zeros_like(d)
+    frame_vel = np.column_stack([np.interp(ref.t, t, rate[:, k]) for k in range(3)])
+    return Reference(ref.s, ref.pos + shift, ref.vel + frame_vel, ref.t)
+
+
+def truncated(ref: Reference, valid: Callable[[np.ndarray], bool], stride: int = 5) -> Reference:
+    """``ref`` cut before its first sample (checked every ``stride``) that is not valid."""
+    for k in range(0, len(ref.t), stride):
+        if not valid(ref.pos[k]):
+            end = max(2, k - stride)
+            return Reference(ref.s[:end], ref.pos[:end], ref.vel[:end], ref.t[:end])
+    return ref

@@ -5,7 +5,6 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
-import pytest
 import yaml
 
 from baselines.pipeline import ClassicalPipeline
@@ -56,7 +55,7 @@ def test_lost_uav_triggers_reassignment() -> None:
     assert survivors == [0, 0]
 
 
-def test_moving_target_triggers_replanning() -> None:
+def test_moving_target_is_met_ahead_and_replanned_on_drift() -> None:
     data = yaml.safe_load(PAPER.read_text())
     data["targets"][1]["motion"] = {"type": "constant_velocity", "velocity": [0.0, 1.0, 0.0]}
     scenario = scenario_from_dict(data)
@@ -64,10 +63,20 @@ def test_moving_target_triggers_replanning() -> None:
     pipe = ClassicalPipeline()
     pipe.reset(sim, seed=0)
     lone = next(i for i, t in enumerate(pipe.tasks) if t.target == 1)
-    first_goal = pipe.tasks[lone].goal.copy()
-    run(sim, pipe, 15)  # 1.5 s at 1 m/s: the estimate has moved past the 1 m threshold
-    assert pipe.replans >= 1
-    goal = pipe.tasks[lone].goal
-    est = pipe.estimates(sim.time)[1]
-    assert goal[1] - first_goal[1] == pytest.approx(1.1, abs=0.15)
-    assert np.linalg.norm(goal[:2] - est[:2]) <= pipe.cfg.replan_distance
+    task = pipe.tasks[lone]
+    # the route aims where the car will be on arrival, not at its report
+    arrival = task.ref.duration
+    ahead = pipe.estimates(arrival)[1]
+    assert np.linalg.norm(task.goal[:2] - ahead[:2]) <= pipe.cfg.replan_distance
+    assert task.goal[1] - sim.reports[1, 1] > 3.0
+    run(sim, pipe, 5)
+    assert pipe.replans == 0  # the prediction holds: no re-planning
+    # a goal that has drifted from the prediction by more than the threshold is re-planned
+    task.goal = task.goal + np.array([3.0, 0.0, 0.0])
+    run(sim, pipe, 1)
+    assert pipe.replans == 1
+    arrival = task.t0 + task.ref.duration
+    assert np.linalg.norm(task.goal[:2] - pipe.estimates(arrival)[1, :2]) <= 1.0
+    # the search around a moving target follows it
+    run(sim, pipe, 200)
+    assert sim.detected[1]

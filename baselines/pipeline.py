@@ -72,6 +72,15 @@ class PipelineConfig:
     """Search-pattern settings."""
     search_speed: float = 3.5
     """Speed of the local search, m/s."""
+    wide_search_sigma: float = 2.0
+    """Report sigma (m) from which the search uses the faster ``wide`` profile: it covers
+    more ground per second but sees the pattern's centre less reliably."""
+    wide_searching: ReferenceConfig = ReferenceConfig(
+        corner_radius=0.5, max_lateral_accel=1.5, max_accel=4.0
+    )
+    """Reference shaping for wide searches (uncertain reports)."""
+    wide_search_speed: float = 5.0
+    """Speed of a wide search, m/s."""
     camera_compensation: bool = True
     """Shift search references so the body-fixed camera, not the UAV, follows the pattern."""
     layers: int = 3
@@ -301,7 +310,10 @@ class ClassicalPipeline:
         pattern = expanding_square(centre, spacing, radius, turn)
         space = self._space(alt, j)
         pts = self._chain(space, pattern, i)
-        self._set(i, "search", j, pts, self.cfg.search_speed, self.cfg.searching, space)
+        wide = float(sim.report_sigma[j]) >= self.cfg.wide_search_sigma
+        speed = self.cfg.wide_search_speed if wide else self.cfg.search_speed
+        shape = self.cfg.wide_searching if wide else self.cfg.searching
+        self._set(i, "search", j, pts, speed, shape, space)
         if self._moving and task.ref is not None:
             # fly the pattern in the target's frame, so it stays centred on the target
             t0 = float(sim.time)

@@ -12,6 +12,7 @@ from __future__ import annotations
 import math
 import os
 import time
+from dataclasses import dataclass
 from pathlib import Path
 
 from toolkit.perf import Figure
@@ -25,16 +26,26 @@ EPISODES = 40
 METHOD = "sweep"
 
 
-def _timed_task(task: object) -> int:
-    """Run one episode; return the worker's process id."""
+def _timed_task(task: object) -> tuple[int, float]:
+    """Run one episode; return the worker's process id and the CPU seconds it used."""
     from toolkit.eval.benchmark import run_task
 
+    cpu = time.process_time()
     run_task(task)  # type: ignore[arg-type]
-    return os.getpid()
+    return os.getpid(), time.process_time() - cpu
 
 
-def _time_run(workers: int, episodes: int) -> tuple[float, float]:
-    """Run the fixed suite; return (steady episodes/s, end-to-end episodes/s).
+@dataclass(frozen=True)
+class _Run:
+    """One timed run of the fixed suite."""
+
+    steady: float  #: episodes/s after every worker's first episode
+    end_to_end: float  #: episodes/s from the pool's start
+    cores: float  #: CPU seconds of the steady episodes / steady wall time
+
+
+def _time_run(workers: int, episodes: int) -> _Run:
+    """Run the fixed suite with ``workers`` processes.
 
     Steady: the episodes that end after every worker has finished its first one (which
     carries the process start and the first-call costs), over the time they took.
@@ -45,33 +56,51 @@ def _time_run(workers: int, episodes: int) -> tuple[float, float]:
     name = load_scenario(PAPER).name
     tasks = [Task(str(PAPER), name, METHOD, METHOD, seed) for seed in range(episodes)]
     start = time.perf_counter()
-    ends: list[tuple[float, int]] = []
-    for pid in run_local(_timed_task, tasks, workers):
-        ends.append((time.perf_counter(), pid))
+    ends: list[tuple[float, int, float]] = []
+    for pid, cpu in run_local(_timed_task, tasks, workers):
+        ends.append((time.perf_counter(), pid, cpu))
     first: dict[int, float] = {}
-    for t, pid in ends:
+    for t, pid, _ in ends:
         first.setdefault(pid, t)
     warm = max(first.values())
-    after = [t for t, _ in ends if t > warm]
-    steady = len(after) / (after[-1] - warm) if after else math.nan
-    return steady, len(ends) / (ends[-1][0] - start)
+    after = [(t, cpu) for t, _, cpu in ends if t > warm]
+    if not after:
+        return _Run(math.nan, len(ends) / (ends[-1][0] - start), math.nan)
+    span = after[-1][0] - warm
+    return _Run(
+        steady=len(after) / span,
+        end_to_end=len(ends) / (ends[-1][0] - start),
+        cores=sum(cpu for _, cpu in after) / span,
+    )
 
 
 def measure() -> list[Figure]:
     """``bench_episodes_per_s_workers1``, ``_workers2`` and their ratio (target >= 1.7)."""
     _time_run(1, 2)  # warm the numba cache so neither measurement pays for compiling
-    one, one_e2e = _time_run(1, EPISODES)
-    two, two_e2e = _time_run(2, EPISODES)
+    one = _time_run(1, EPISODES)
+    two = _time_run(2, EPISODES)
     how = (
         f"recon bench runner, local spawn pool, {EPISODES} episodes of paper.yaml x {METHOD}; "
         "steady rate = episodes that end after every worker has ended its first one, over "
         "the time from that moment to the last end"
     )
     e2e = "end-to-end, pool start included"
+    cores = (
+        "CPU seconds the workers spent on the steady episodes / steady wall time: below the "
+        "worker count when other processes (or sessions: Linux autogroup shares CPU per "
+        "session) compete for the cores"
+    )
     return [
-        Figure("bench_episodes_per_s_workers1", one, "episodes/s", how + ", --workers 1"),
-        Figure("bench_episodes_per_s_workers2", two, "episodes/s", how + ", --workers 2"),
-        Figure("bench_speedup_workers2", two / one, "x", "workers2 / workers1 steady rates"),
-        Figure("bench_episodes_per_s_workers1_e2e", one_e2e, "episodes/s", f"{e2e}, -j 1"),
-        Figure("bench_episodes_per_s_workers2_e2e", two_e2e, "episodes/s", f"{e2e}, -j 2"),
+        Figure("bench_episodes_per_s_workers1", one.steady, "episodes/s", how + ", --workers 1"),
+        Figure("bench_episodes_per_s_workers2", two.steady, "episodes/s", how + ", --workers 2"),
+        Figure("bench_speedup_workers2", two.steady / one.steady, "x",
+               "workers2 / workers1 steady rates (target >= 1.7 on an idle 2-core machine)"),
+        Figure("bench_episodes_per_s_workers1_e2e", one.end_to_end, "episodes/s", f"{e2e}, -j 1"),
+        Figure("bench_episodes_per_s_workers2_e2e", two.end_to_end, "episodes/s", f"{e2e}, -j 2"),
+        Figure("bench_cores_used_workers1", one.cores, "cores", cores),
+        Figure("bench_cores_used_workers2", two.cores, "cores", cores),
+        Figure("bench_per_core_efficiency_workers2",
+               (two.steady / two.cores) / (one.steady / one.cores), "x",
+               "episodes per CPU second with 2 workers / with 1: 1.0 = no runner overhead "
+               "from parallelism; speedup on an idle machine ≈ 2 × this"),
     ]

@@ -9,18 +9,25 @@ Per episode (`reset`): every UAV gets an altitude layer (cruise altitude minus
 ``layer_step`` times its index modulo ``layers``), so UAVs that share a route are
 separated vertically; the gain and cost matrices (`baselines.gains`) are built from OMPL
 routes at those altitudes and the allocation (`baselines.assignment`) is solved exactly.
-Each UAV then runs through phases, each a time-parameterised reference flown by the MPC:
+Each UAV then runs through phases, each a time-parameterised reference flown by the MPC
+(`baselines.tracking`, ATTITUDE commands, with a separation term against teammates'
+predicted paths):
 
-1. ``transit``: climb and fly the planned route to its target's estimate;
+1. ``transit``: climb and fly the planned route to where its target will be on arrival
+   (the estimate at the predicted arrival time; for a static target, its report);
 2. ``search``: an expanding square around the estimate (k-th UAV of a target turned by
-   k·360°/n), out to ``search_sigmas`` report sigmas;
+   k·360°/n), out to ``search_sigmas`` report sigmas, carried along with a moving target,
+   shifted so the body-fixed camera (not the UAV) follows the pattern in steady flight;
+   reports with sigma ≥ ``wide_search_sigma`` use a faster profile;
 3. ``sweep``: a boustrophedon over its strip of the arena.
 
 A UAV whose target is detected (by anyone) joins the search of the nearest undetected
-target, or sweeps when none is left. Re-planning: when a target's estimate moves more than
-`PipelineConfig.replan_distance` from the goal a transit aims at, that route is planned
-again; when a UAV is lost, the assignment is solved again for the UAVs still flying (if
-the high-value quora cannot be met any more, they become soft: the most value is covered).
+target, or sweeps when none is left. Re-planning: when a target's predicted position at
+the transit's arrival time drifts more than `PipelineConfig.replan_distance` from the
+route's goal, the route is planned again; when a UAV is lost, the assignment is solved
+again for the UAVs not yet sweeping (if the high-value quora cannot be met any more, they
+become soft: the most value is covered). `ClassicalPipeline.stats` reports the counters
+(MPC solves, rescues, braking fallbacks, re-plans).
 """
 
 from __future__ import annotations
@@ -405,6 +412,17 @@ class ClassicalPipeline:
         task.team = task.rank + 1
         goal = self._intercept(i, j)
         self._start_transit(i, j, self._route(i, j, goal), task.rank, task.team)
+
+    def stats(self) -> dict[str, float]:
+        """Counters of the episode so far: MPC solves, rescues, fallbacks, re-plans."""
+        tr = self.tracker
+        return {
+            "mpc_solves": float(tr.solves.sum()),
+            "mpc_rescues": float(tr.rescues.sum()),
+            "mpc_fallbacks": float(tr.failures.sum()),
+            "replans": float(self.replans),
+            "assignment_relaxed": float(self.assign_failures),
+        }
 
     def _predictions(self) -> dict[int, np.ndarray]:
         """Each flying UAV's predicted positions over the horizon (last MPC solution)."""

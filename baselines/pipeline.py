@@ -32,6 +32,7 @@ become soft: the most value is covered). `ClassicalPipeline.stats` reports the c
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass, field
 
@@ -57,7 +58,7 @@ from baselines.reference import (
 )
 from baselines.tracking import MPCConfig, MPCTracker
 from toolkit.controller import Observation
-from toolkit.errors import PlanningError
+from toolkit.errors import ConfigError, PlanningError
 from toolkit.sim.control import CommandLevel, Commands
 from toolkit.sim.sensors import footprint_width
 from toolkit.sim.simulation import Simulation
@@ -119,8 +120,22 @@ class ClassicalPipeline:
     name = "classical"
 
     def __init__(self, config: PipelineConfig | None = None, **overrides: object) -> None:
+        """Build with the default settings, a `PipelineConfig`, and/or field overrides.
+
+        Raises ConfigError for an argument that is not a config or an unknown field.
+        """
+        if config is not None and not isinstance(config, PipelineConfig):
+            raise ConfigError(
+                "<method>", "classical", f"takes no argument (got {config!r}); use 'classical'"
+            )
         base = config if config is not None else PipelineConfig()
-        self.cfg = PipelineConfig(**{**base.__dict__, **overrides})  # type: ignore[arg-type]
+        known = set(PipelineConfig.__dataclass_fields__)
+        for key in overrides:
+            if key not in known:
+                raise ConfigError(
+                    "<method>", f"classical.{key}", f"unknown option; known: {sorted(known)}"
+                )
+        self.cfg = dataclasses.replace(base, **overrides)  # type: ignore[arg-type]
         self.sim: Simulation | None = None
         self.gains: GainCost | None = None
 

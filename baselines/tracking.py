@@ -82,8 +82,10 @@ class MPCConfig:
     """Nearest teammates whose predicted paths the cost keeps clear of."""
     separation_distance: float = 1.5
     """Distance to a teammate's predicted position below which the cost penalises, m."""
-    separation_weight: float = 200.0
+    separation_weight: float = 1000.0
     """Weight of the squared separation shortfall (1/m²)."""
+    right_hand_bias: float = 0.3
+    """Sideways share added to each separating normal (right-hand rule against deadlock)."""
     rescue_iterations: int = 20
     """SQP iterations of the second, cold-started solve when the warm-started one fails."""
     brake_gain: float = 1.0
@@ -325,6 +327,11 @@ class MPCTracker:
         diff = guess[None] - packed
         norm = np.linalg.norm(diff, axis=2, keepdims=True)
         normals = np.where(norm > 1e-6, diff / np.maximum(norm, 1e-6), [1.0, 0.0, 0.0])
+        # right-hand rule: tilt each normal towards this UAV's right as seen when facing the
+        # neighbour, so two UAVs meeting head-on both give way to their right, not stall
+        right = np.stack([-normals[..., 1], normals[..., 0], np.zeros(normals.shape[:2])], -1)
+        normals = normals + self.cfg.right_hand_bias * right
+        normals /= np.maximum(np.linalg.norm(normals, axis=2, keepdims=True), 1e-9)
         # column-major (3·K, n+1): column k stacks the neighbours' vectors at step k
         pack = packed.transpose(1, 0, 2).reshape(n + 1, 3 * kn).ravel()
         nrm = normals.transpose(1, 0, 2).reshape(n + 1, 3 * kn).ravel()

@@ -80,3 +80,18 @@ def test_moving_target_is_met_ahead_and_replanned_on_drift() -> None:
     # the search around a moving target follows it
     run(sim, pipe, 200)
     assert sim.detected[1]
+
+
+def test_registry_builds_it_and_rejects_bad_options() -> None:
+    from toolkit.errors import ConfigError
+    from toolkit.methods import make_method
+
+    assert isinstance(make_method("classical"), ClassicalPipeline)
+    assert ClassicalPipeline(search_speed=2.0).cfg.search_speed == 2.0
+    for bad in (lambda: make_method("classical=fast"), lambda: ClassicalPipeline(speed=3)):
+        try:
+            bad()
+        except ConfigError as exc:
+            assert "classical" in str(exc)
+        else:
+            raise AssertionError("no ConfigError")

@@ -78,3 +78,48 @@ def test_failed_solve_falls_back_to_braking(open_scenario) -> None:  # noqa: ANN
     # braking while flying +x: pitch back (negative), no roll, thrust near the weight
     assert u[1] < -0.05 and abs(u[0]) < 1e-9
     assert u[2] == pytest.approx(sim.params.mass * sim.params.gravity, rel=0.1)
+
+
+def head_on(scenario, weight: float) -> tuple[float, bool]:  # noqa: ANN001
+    """Two UAVs swap places along one line at one altitude; return min distance, collided."""
+    from baselines.tracking import MPCConfig
+
+    sim = Simulation(scenario, seed=0, log=False)
+    a, b = np.array([8.0, 20.0, 5.0]), np.array([32.0, 20.0, 5.0])
+    sim.place_uav(0, a, yaw=0.0)
+    sim.place_uav(1, b, yaw=0.0)
+    cfg = MPCConfig(separation_weight=weight)
+    tracker = MPCTracker(sim.params, sim.gains, sim.decision_dt, cfg, n_uavs=sim.n_uavs)
+    refs = [build_reference(np.array([a, b]), 5.0), build_reference(np.array([b, a]), 5.0)]
+    n, dt = cfg.horizon, sim.decision_dt
+    hold = sim.pos[2].copy()
+    closest = np.inf
+    for k in range(int(refs[0].duration / dt) + 5):
+        preds = [tracker.predicted_positions(i) for i in range(2)]
+        preds = [
+            p if p is not None else np.repeat(sim.pos[i][None], n + 1, 0)
+            for i, p in enumerate(preds)
+        ]
+        values = np.zeros((3, 4))
+        for i in range(2):
+            p, v, acc = refs[i].sample(k * dt + dt * np.arange(n + 1))
+            u, _ = tracker.solve(
+                i, sim.pos[i], sim.vel[i], sim.euler[i, :2], 0.0, p, v, acc, preds[1 - i][None]
+            )
+            values[i] = [u[0], u[1], 0.0, u[2]]
+        values[2] = [*hold, np.nan]
+        level = np.array([int(CommandLevel.ATTITUDE)] * 2 + [int(CommandLevel.POSITION)])
+        sim.step(Commands(level, values))
+        if not sim.alive[:2].all():
+            break
+        closest = min(closest, float(np.linalg.norm(sim.pos[0] - sim.pos[1])))
+    return closest, bool(sim.collided[:2].any())
+
+
+def test_separation_term_steers_round_a_teammate(open_scenario) -> None:  # noqa: ANN001
+    closest, collided = head_on(open_scenario, weight=1000.0)
+    assert not collided
+    assert closest >= open_scenario.uavs.safety_distance
+    # without the term the same references run the UAVs into each other
+    closest0, collided0 = head_on(open_scenario, weight=0.0)
+    assert collided0 or closest0 < 0.5

@@ -124,3 +124,12 @@ def sweep_lanes(
         for p, q in _free_intervals(space, a, c, cfg.sample_ds):
             pts.extend([p, q])
     return np.array(pts).reshape(-1, 3)
+
+
+def truncate_polyline(points: np.ndarray, length: float) -> np.ndarray:
+    """The leading part of a polyline (K, 3) that stops soon after ``length`` metres."""
+    if len(points) < 2:
+        return points
+    seg = np.linalg.norm(np.diff(points, axis=0), axis=1)
+    keep = int(np.searchsorted(np.cumsum(seg), length)) + 2
+    return points[: min(len(points), keep)]

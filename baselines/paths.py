@@ -350,3 +350,26 @@ def plan_path(
         f"{np.round(goal, 2).tolist()} in {1 + cfg.retries} attempts of {cfg.check_budget} "
         f"checks ({cfg.planner})"
     )
+
+
+def connect_waypoints(
+    space: PlanningSpace, points: np.ndarray, cfg: PlannerConfig, seed: int
+) -> np.ndarray:
+    """Drop invalid waypoints and join the rest, straight where free, else through OMPL.
+
+    A waypoint that cannot be reached is skipped; the result (K, 3) is collision-free.
+    """
+    keep = [p for p in np.asarray(points, dtype=float) if space.point_valid(p)]
+    if not keep:
+        return np.asarray(points, dtype=float)[:1]
+    out = [keep[0]]
+    for p in keep[1:]:
+        if space.segment_valid(out[-1], p):
+            out.append(p)
+            continue
+        try:
+            path = plan_path(space, out[-1], p, cfg, seed)
+        except PlanningError:
+            continue
+        out.extend(path.points[1:])
+    return np.array(out)

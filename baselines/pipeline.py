@@ -45,9 +45,10 @@ from baselines.coverage import (
     lane_spacing,
     search_radius,
     sweep_lanes,
+    truncate_polyline,
 )
 from baselines.gains import GainCost, GainInputs, compute_gains
-from baselines.paths import PlannerConfig, PlanningSpace, plan_path
+from baselines.paths import PlannerConfig, PlanningSpace, connect_waypoints, plan_path
 from baselines.reference import (
     Reference,
     ReferenceConfig,
@@ -331,7 +332,7 @@ class ClassicalPipeline:
         turn = 2.0 * math.pi * task.rank / max(1, task.team)
         pattern = expanding_square(centre, spacing, radius, turn)
         space = self._space(alt, j)
-        pts = self._chain(space, pattern, i)
+        pts = connect_waypoints(space, pattern, self.cfg.planner, self.seed + 31 * i)
         wide = float(sim.report_sigma[j]) >= self.cfg.wide_search_sigma
         speed = self.cfg.wide_search_speed if wide else self.cfg.search_speed
         shape = self.cfg.wide_searching if wide else self.cfg.searching
@@ -353,29 +354,14 @@ class ClassicalPipeline:
         spacing = lane_spacing(float(self.footprints[i]), self.cfg.search)
         lanes = sweep_lanes(space, spacing, sim.n_uavs, i, self.cfg.search)
         budget = self.speed * max(0.0, self.duration - float(sim.time)) + 10.0
-        lanes = _truncate(lanes, budget)
+        lanes = truncate_polyline(lanes, budget)
         if len(lanes) == 0:
             lanes = np.array([[*np.asarray(sim.pos[i])[:2], alt]])
         first = self._route(i, -1, lanes[0])
-        pts = self._chain(space, np.vstack([first, lanes]), i)
+        pts = connect_waypoints(
+            space, np.vstack([first, lanes]), self.cfg.planner, self.seed + 31 * i
+        )
         self._set(i, "sweep", -1, pts, self.speed, self.cfg.transit, space)
-
-    def _chain(self, space: PlanningSpace, points: np.ndarray, i: int) -> np.ndarray:
-        """Drop invalid waypoints and join the rest, straight or through the planner."""
-        keep = [p for p in points if space.point_valid(p)]
-        if not keep:
-            return points[:1]
-        out = [keep[0]]
-        for p in keep[1:]:
-            if space.segment_valid(out[-1], p):
-                out.append(p)
-                continue
-            try:
-                path = plan_path(space, out[-1], p, self.cfg.planner, self.seed + 31 * i)
-            except PlanningError:
-                continue
-            out.extend(path.points[1:])
-        return np.array(out)
 
     # ------------------------------------------------------------------ decisions
     def _update_tasks(self) -> None:
@@ -492,12 +478,3 @@ class ClassicalPipeline:
             )
             values[i] = [u[0], u[1], self.yaws[i], u[2]]
         return Commands(level, values)
-
-
-def _truncate(points: np.ndarray, length: float) -> np.ndarray:
-    """The leading part of a polyline whose length stays within ``length``."""
-    if len(points) < 2:
-        return points
-    seg = np.linalg.norm(np.diff(points, axis=0), axis=1)
-    keep = int(np.searchsorted(np.cumsum(seg), length)) + 2
-    return points[: min(len(points), keep)]

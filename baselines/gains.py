@@ -49,8 +49,6 @@ class GainInputs:
     """(M, 3) reported target positions, m."""
     sigmas: np.ndarray
     """(M,) report standard deviations, m."""
-    threat_radii: np.ndarray
-    """(M,) threat-zone radii, m."""
     altitudes: np.ndarray
     """(N,) flight altitude of each UAV (its layer), m."""
     cruise_speed: float

@@ -210,7 +210,6 @@ class ClassicalPipeline:
             starts=np.array(sim.pos)[uavs],
             reports=est,
             sigmas=np.asarray(sim.report_sigma, float)[open_targets],
-            threat_radii=np.asarray(sim.threat_radius, float)[open_targets],
             altitudes=self.altitudes[uavs],
             cruise_speed=self.speed,
             search_speed=self.cfg.search_speed,

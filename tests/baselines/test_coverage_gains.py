@@ -124,7 +124,6 @@ def test_gain_and_cost_matrices() -> None:
         starts=np.array([[2.0, 4.0, 0.0], [2.0, 6.0, 0.0]]),
         reports=np.array([[18.0, 4.0, 0.0], [17.0, 17.0, 0.0]]),
         sigmas=np.array([1.0, 0.0]),
-        threat_radii=np.zeros(2),
         altitudes=np.array([5.0, 5.0]),
         cruise_speed=5.0,
         search_speed=2.5,

@@ -16,8 +16,16 @@ Threat zones are **keep-out cylinders**: the pipeline passes the threat discs of
 target other than the one being flown to (the destination's own zone must be entered to
 see it). A zone that contains the start or goal is dropped for that query.
 
-After the planner, OMPL's `PathSimplifier` shortens the path (vertex reduction and
-shortcutting); `baselines.reference` turns it into a time-parameterised reference.
+A query first tries the straight segment. Otherwise the selected planner (RRT*,
+informed RRT*, BIT* or RRT-Connect) runs with an optimisation objective of path length
+until it has spent `PlannerConfig.check_budget` validity checks: a work budget instead of a
+time budget, so that `ompl.util.RNG.setSeed(seed)` fixes the path on any machine (a
+wall-clock cap stays as a safety net). OMPL's `PathSimplifier` then shortens the path
+(vertex reduction and partial shortcutting) and a greedy visibility pass jumps from each
+kept vertex to the furthest one it sees. A start or goal in collision raises
+`PlanningError` at once; no exact path after ``1 + retries`` attempts raises it too, so a
+query always ends. `baselines.reference` turns the polyline into a time-parameterised
+reference.
 
 OMPL objects are created and freed inside `plan_path`, so nanobind never finds live
 instances at interpreter exit (it would print "leaked" warnings), and OMPL's own log is

@@ -168,6 +168,7 @@ def _assign_figures() -> list[Figure]:
 def _pipeline_figure(scenario: Scenario) -> list[Figure]:
     ok = 0
     failures = 0
+    rescues = 0
     for seed in range(PIPELINE_SEEDS):
         sim = Simulation(scenario, seed=seed, log=False)
         pipe = ClassicalPipeline()
@@ -176,10 +177,12 @@ def _pipeline_figure(scenario: Scenario) -> list[Figure]:
             sim.step(pipe.act(Observation(sim=sim, step=k, time=float(sim.time))))
         ok += int(bool(sim.detected.all() and sim.alive.all()))
         failures += int(pipe.tracker.failures.sum())
+        rescues += int(pipe.tracker.rescues.sum())
     how = (
         f"ClassicalPipeline on scenarios/paper.yaml, seeds 0-{PIPELINE_SEEDS - 1}, full "
         f"{scenario.timing.max_steps}-step episodes; success = every target detected and no "
-        f"UAV lost (collision or bounds); MPC fallbacks over all runs: {failures}. The "
+        f"UAV lost (collision or bounds); over all runs {rescues} MPC rescue solves and "
+        f"{failures} braking fallbacks. The "
         "paper scenario fixes its reports and has no start jitter, so seeds vary OMPL only"
     )
     return [Figure("pipeline_success_10_seeds", ok / PIPELINE_SEEDS, "fraction", how)]

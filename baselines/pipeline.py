@@ -91,7 +91,8 @@ class PipelineConfig:
     wide_search_speed: float = 5.0
     """Speed of a wide search, m/s."""
     camera_compensation: bool = True
-    """Shift search references so the body-fixed camera, not the UAV, follows the pattern."""
+    """Shift search references so a body-fixed camera, not the UAV, follows the pattern
+    (only with ``camera.mount: body``; a gimbal camera already looks straight down)."""
     layers: int = 3
     """Number of altitude layers UAVs are spread over."""
     layer_step: float = 1.2
@@ -276,7 +277,8 @@ class ClassicalPipeline:
         first = first / max(float(np.linalg.norm(first)), 1e-9)
         v0 = max(0.0, float(np.asarray(sim.vel[i]) @ first))
         ref = build_reference(pts, speed, shape, valid=space.obstacle_free, start_speed=v0)
-        if phase == "search" and self.cfg.camera_compensation:
+        body_camera = sim.scenario.uavs.camera.mount == "body"
+        if phase == "search" and self.cfg.camera_compensation and body_camera:
             prm = sim.params
             ref = camera_compensated(ref, prm.mass, prm.linear_drag, prm.gravity)
         task = self.tasks[i]

@@ -19,7 +19,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
-from matplotlib.patches import Circle, Polygon, Rectangle  # noqa: E402
+from matplotlib.patches import Circle, Patch, Polygon, Rectangle  # noqa: E402
 
 from toolkit.eval.metrics import DIRECTIONS, popcount  # noqa: E402
 from toolkit.sim.log import EpisodeLog  # noqa: E402
@@ -216,7 +216,11 @@ def learning_curve_figure(run: Path, label: str, scenario: str, curve: Path) -> 
 
 
 def metric_figure(run: Path, summary: pd.DataFrame, metric: str) -> str:
-    """Grouped bars, one group per scenario, one bar per method, with the 95 % intervals."""
+    """Grouped bars, one group per scenario, one bar per method, with the 95 % intervals.
+
+    A method with no value in a scenario gets no bar but an "n/a" mark; a bar averaged over
+    only some episodes is labelled ``k/n``.
+    """
     part = summary[(summary["metric"] == metric) & (summary["scenario"] != "ALL")]
     scenarios = list(dict.fromkeys(part["scenario"]))
     methods = list(dict.fromkeys(part["method"]))
@@ -227,15 +231,22 @@ def metric_figure(run: Path, summary: pd.DataFrame, metric: str) -> str:
         rows = part[part["method"] == m].set_index("scenario").reindex(scenarios)
         mean = rows["mean"].to_numpy(dtype=float)
         lo, hi = rows["ci_low"].to_numpy(float), rows["ci_high"].to_numpy(float)
-        err = np.clip(np.vstack([mean - lo, hi - mean]), 0.0, None)
-        ax.bar(x + (k - (len(methods) - 1) / 2) * width, np.nan_to_num(mean), width,
-               yerr=np.nan_to_num(err), capsize=2, label=m, color=_COLOURS[k % len(_COLOURS)])
+        pos = x + (k - (len(methods) - 1) / 2) * width
+        ok = np.isfinite(mean)
+        err = np.clip(np.vstack([mean - lo, hi - mean]), 0.0, None)[:, ok]
+        ax.bar(pos[ok], mean[ok], width, yerr=err, capsize=2, color=_COLOURS[k % len(_COLOURS)])
+        for j in np.flatnonzero(~ok):
+            ax.text(pos[j], 0, "n/a", rotation=90, ha="center", va="bottom", fontsize=6)
+        for j in np.flatnonzero(ok & (rows["k"].to_numpy() < rows["n"].to_numpy())):
+            ax.text(pos[j], hi[j], f"{rows['k'].iloc[j]}/{rows['n'].iloc[j]}", ha="center",
+                    va="bottom", fontsize=6)
     ax.set_xticks(x, scenarios, rotation=20, ha="right", fontsize=8)
     better = {"higher": " (higher is better)", "lower": " (lower is better)"}.get(
         DIRECTIONS[metric], ""
     )
     ax.set_title(metric + better, fontsize=9)
-    ax.legend(fontsize=7, ncols=min(len(methods), 4))
+    handles = [Patch(color=_COLOURS[k % len(_COLOURS)], label=m) for k, m in enumerate(methods)]
+    ax.legend(handles=handles, fontsize=7, loc="center left", bbox_to_anchor=(1.0, 0.5))
     return _save(fig, run, f"metric_{metric}.png")
 
 

@@ -95,3 +95,15 @@ def test_registry_builds_it_and_rejects_bad_options() -> None:
             assert "classical" in str(exc)
         else:
             raise AssertionError("no ConfigError")
+
+
+def test_same_seed_same_flight() -> None:
+    scenario = load_scenario(PAPER)
+    finals = []
+    for _ in range(2):
+        sim = Simulation(scenario, seed=4, log=False)
+        pipe = ClassicalPipeline()
+        pipe.reset(sim, seed=4)
+        run(sim, pipe, 60)
+        finals.append(np.array(sim.pos))
+    np.testing.assert_array_equal(finals[0], finals[1])

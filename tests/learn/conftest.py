@@ -1,19 +1,11 @@
-"""Shared tiny training runs for the learner tests."""
+"""Shared fixtures for the learner tests."""
 
 from __future__ import annotations
 
 from pathlib import Path
 
 import pytest
-
-ROOT = Path(__file__).resolve().parents[2]
-TINY = ROOT / "scenarios" / "tiny.yaml"
-
-#: Small-budget options: 2 copies, learning from the second round, checkpoints every round.
-TINY_OPTIONS = (
-    "num_envs=2", "checkpoint_every=2", "learning_starts=60", "train_every=40",
-    "batch_size=64", "updates_per_train=2", "hidden=32",
-)
+from learn_helpers import TINY
 
 
 @pytest.fixture(scope="session")

@@ -9,8 +9,8 @@ from pathlib import Path
 
 import pytest
 import torch
+from learn_helpers import ROOT, TINY_OPTIONS
 
-from tests.learn.conftest import ROOT, TINY_OPTIONS
 from toolkit.errors import CheckpointError, ConfigError
 from toolkit.learn.checkpoint import load_checkpoint, save_atomic
 from toolkit.learn.config import PRESETS, LearnerConfig, preset

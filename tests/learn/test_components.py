@@ -8,8 +8,8 @@ import numpy as np
 import pandas as pd
 import pytest
 import torch
+from learn_helpers import ROOT
 
-from tests.learn.conftest import ROOT
 from toolkit.errors import ConfigError
 from toolkit.learn.adapters import PettingZooAdapter, load_factory
 from toolkit.learn.buffer import EpisodeReplay

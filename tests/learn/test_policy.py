@@ -7,8 +7,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 import torch
+from learn_helpers import TINY_OPTIONS
 
-from tests.learn.conftest import TINY_OPTIONS
 from toolkit.controller import Controller, Observation
 from toolkit.errors import CheckpointError
 from toolkit.learn.policy import LearnedPolicy

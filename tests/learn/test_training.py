@@ -9,8 +9,8 @@ import numpy as np
 import pandas as pd
 import pytest
 import torch
+from learn_helpers import TINY_OPTIONS
 
-from tests.learn.conftest import TINY_OPTIONS
 from toolkit.errors import ConfigError
 from toolkit.learn.checkpoint import load_checkpoint
 from toolkit.learn.run import resume_training, start_training

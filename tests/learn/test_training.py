@@ -61,7 +61,7 @@ def test_checkpoint_loads_with_weights_only(tmp_path, tiny_scenario) -> None:
 def test_same_seed_same_curve_other_seed_other_curve(tmp_path, tiny_scenario) -> None:
     for name, seed in (("a", 3), ("b", 3), ("c", 4)):
         tiny_run(tmp_path / name, tiny_scenario, seed=seed, episodes=6)
-    a, b, c = ((tmp_path / n / CURVE_CSV).read_text() for n in "abc")
+    a, b, c = ((tmp_path / n / CURVE_CSV).read_bytes() for n in "abc")
     assert a == b
     assert a != c
     wa = load_checkpoint(tmp_path / "a" / POLICY_FILE)["agent"]
@@ -79,7 +79,7 @@ def test_resume_after_interruption_equals_uninterrupted(tmp_path, tiny_scenario,
     assert len(pd.read_csv(cut / CURVE_CSV)) == 6
     assert load_checkpoint(cut / CHECKPOINT_FILE)["progress"]["episodes"] == 4
     resume_training(cut, progress=False)
-    assert (cut / CURVE_CSV).read_text() == (full / CURVE_CSV).read_text()
+    assert (cut / CURVE_CSV).read_bytes() == (full / CURVE_CSV).read_bytes()
     wf = load_checkpoint(full / CHECKPOINT_FILE)
     wc = load_checkpoint(cut / CHECKPOINT_FILE)
     assert wf["progress"] == wc["progress"] and wf["rng"] == wc["rng"]

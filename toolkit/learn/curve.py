@@ -30,7 +30,7 @@ class CurveWriter:
         self.columns = list(columns)
         if keep_rows is None or not self.path.is_file():
             with open(self.path, "w", newline="") as fh:
-                csv.writer(fh).writerow(self.columns)
+                csv.writer(fh, lineterminator="\n").writerow(self.columns)
         else:
             with open(self.path, newline="") as fh:
                 lines = fh.read().splitlines()
@@ -40,7 +40,7 @@ class CurveWriter:
     def append(self, rows: Sequence[dict[str, float]]) -> None:
         """Write ``rows`` (dicts keyed by column) and flush."""
         with open(self.path, "a", newline="") as fh:
-            writer = csv.writer(fh)
+            writer = csv.writer(fh, lineterminator="\n")
             for row in rows:
                 writer.writerow([_fmt(row.get(c, math.nan)) for c in self.columns])
 

@@ -16,7 +16,7 @@ from toolkit.perf import Figure
 
 PAPER = Path(__file__).resolve().parents[2] / "scenarios" / "paper.yaml"
 """The scenario the figure runs on."""
-TIMED_ROUNDS = 2
+TIMED_ROUNDS = 4
 """Rounds of ``num_envs`` episodes timed after the warm-up round."""
 
 

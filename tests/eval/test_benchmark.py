@@ -126,3 +126,15 @@ def test_resume_refuses_a_results_file_with_other_columns(tmp_path):
     path.write_text("\n".join([lines[0].replace(",setup_ms", "")] + lines[1:]) + "\n")
     with pytest.raises(ConfigError, match="columns differ"):
         run_benchmark(_suite(1), tmp_path, workers=1, fn=fake_episode, resume=True)
+
+
+def test_a_method_limited_to_a_scenario_runs_only_there(tmp_path):
+    tiny = PAPER.parent / "tiny.yaml"
+    suite = suite_from_dict({"name": "t", "scenarios": [str(PAPER), str(tiny)], "seeds": 2,
+                             "keep_logs": 0,
+                             "methods": ["sweep", {"name": "sweep", "label": "only",
+                                                   "scenarios": [str(tiny)]}]}, "t.yaml")
+    run = run_benchmark(suite, tmp_path, workers=1, fn=fake_episode)
+    keys = {(r["scenario"], r["method"]) for r in run.rows}
+    assert keys == {("paper", "sweep"), ("tiny", "sweep"), ("tiny", "only")}
+    assert run.ran == 6

@@ -87,3 +87,33 @@ def test_missing_name_unreadable_and_non_mapping_files(tmp_path):
     bad.write_text(yaml.safe_dump({"scenarios": ["tiny"], "methods": ["sweep"], "seeds": 1}))
     with pytest.raises(SuiteError, match="name: Field required"):
         load_suite(bad)
+
+
+def test_a_method_can_be_limited_to_some_scenarios(tmp_path):
+    path = tmp_path / "s.yaml"
+    path.write_text(yaml.safe_dump({
+        "name": "s", "scenarios": ["tiny", "paper"], "seeds": 1,
+        "methods": ["sweep", {"name": "vdn", "checkpoint": "p.pt", "scenarios": ["paper"]}],
+    }))
+    suite = load_suite(path)
+    tiny, paper = suite.scenarios
+    assert suite.runs_on(suite.methods[0], tiny) and suite.runs_on(suite.methods[0], paper)
+    assert suite.runs_on(suite.methods[1], paper) and not suite.runs_on(suite.methods[1], tiny)
+    path.write_text(yaml.safe_dump({
+        "name": "s", "scenarios": ["tiny"], "seeds": 1,
+        "methods": [{"name": "sweep", "scenarios": ["paper"]}],
+    }))
+    with pytest.raises(SuiteError) as info:
+        load_suite(path)
+    assert info.value.field == "methods.0.scenarios.0"
+    assert "not one of the suite's scenarios" in info.value.reason
+
+
+def test_checkpoints_resolve_from_the_suite_folder(tmp_path, monkeypatch):
+    (tmp_path / "ck.pt").write_bytes(b"x")
+    path = tmp_path / "s.yaml"
+    path.write_text(yaml.safe_dump({"name": "s", "scenarios": ["tiny"], "seeds": 1,
+                                    "methods": [{"name": "vdn", "checkpoint": "ck.pt"}]}))
+    monkeypatch.chdir(tmp_path.parent)
+    suite = load_suite(path)
+    assert Path(suite.methods[0].checkpoint).resolve() == (tmp_path / "ck.pt").resolve()

@@ -106,6 +106,8 @@ def make_tasks(
     logs = out_dir.resolve() / "logs"
     for path in suite.scenarios:
         for method in suite.methods:
+            if not suite.runs_on(method, path):
+                continue
             for k, seed in enumerate(suite.seeds):
                 keep = k < suite.keep_logs
                 name = names[path]

@@ -98,6 +98,8 @@ def summarize(df: pd.DataFrame, cfg: ReportConfig | None = None) -> pd.DataFrame
     for scenario, part in groups:
         for method in methods:
             rows = part[part["method"] == method]
+            if rows.empty:  # the method does not run on this scenario
+                continue
             for metric in METRICS:
                 if metric not in rows:  # a results file from before the column existed
                     raw = np.full(len(rows), np.nan)
@@ -223,6 +225,8 @@ def _method_line(entry: dict) -> str:
         what += f" ({opts})" if opts else ""
     elif entry.get("checkpoint") or entry.get("arg"):
         what += f" with `{entry.get('checkpoint') or entry.get('arg')}`"
+    if entry.get("scenarios"):
+        what += "; only on " + ", ".join(f"`{p}`" for p in entry["scenarios"])
     return f"- {label}: {what}"
 
 
@@ -279,6 +283,8 @@ def render_markdown(
         *_setup_lines(suite, versions or {}),
         "## Overall (all scenarios pooled)",
         "",
+        *(["A method run on some scenarios only is pooled over those.", ""]
+          if any(m.get("scenarios") for m in suite.get("methods", [])) else []),
         metric_table(summary, ALL, OVERALL),
         "",
     ]

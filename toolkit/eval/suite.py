@@ -12,6 +12,8 @@ A suite file (``scenarios/suites/*.yaml``)::
       - vdn=runs/vdn/checkpoint.pt  # name=ARG, ARG passed to the method
       - {name: vdn, label: vdn-50, train: {episodes: 50}}   # train first, per scenario
       - {name: qmix, checkpoint: runs/qmix/checkpoint.pt}
+      - {name: vdn, label: vdn-paper, checkpoint: ck.pt, scenarios: [paper]}  # only there
+                                    # (checkpoint: from here, the suite's folder or the repo)
     seeds: 5                        # int n (seeds 0..n-1) or an explicit list [0, 7, 9]
     keep_logs: 1                    # episode logs kept per (scenario, method) for figures [1]
 
@@ -57,6 +59,10 @@ class MethodEntry(BaseModel):
     arg: str | None = Field(default=None, description="Argument after '=' in name=ARG.")
     checkpoint: str | None = Field(default=None, description="Checkpoint path (learned).")
     train: TrainSpec | None = Field(default=None, description="Train first at this budget.")
+    scenarios: tuple[str, ...] | None = Field(
+        default=None, min_length=1,
+        description="Run only on these of the suite's scenarios (names or paths) [all].",
+    )
 
     @property
     def column(self) -> str:
@@ -108,6 +114,10 @@ class Suite(BaseModel):
             raise ValueError("must be a list of method names or mappings")
         return tuple(_method_item(v) for v in value)
 
+    def runs_on(self, method: MethodEntry, scenario_path: str) -> bool:
+        """Whether ``method`` runs on the suite scenario at ``scenario_path``."""
+        return method.scenarios is None or scenario_path in method.scenarios
+
     def labels(self) -> list[str]:
         """The method labels, in suite order."""
         return [m.column for m in self.methods]
@@ -138,6 +148,18 @@ def _resolve_scenario(entry: str, suite_dir: Path) -> Path | None:
         if path.is_file():
             return path.resolve()
     return None
+
+
+def _find_file(entry: str, suite_dir: Path) -> str:
+    """A checkpoint path as given if it exists from here, else from the suite's folder or the
+    repository root where it exists there (unchanged when found nowhere: the method says)."""
+    raw = Path(entry)
+    if raw.is_absolute() or raw.exists():
+        return entry
+    for base in (suite_dir, SCENARIO_DIR.parent):
+        if (base / raw).exists():
+            return _relative(base / raw)
+    return entry
 
 
 def _relative(path: Path) -> str:
@@ -192,7 +214,24 @@ def suite_from_dict(data: Any, file: str | Path = "<suite>") -> Suite:
             raise SuiteError(
                 file, f"methods.{i}", f"give at most one of arg, checkpoint, train (got {given})"
             )
-    return suite.model_copy(update={"scenarios": tuple(resolved)})
+    methods = []
+    for i, method in enumerate(suite.methods):
+        if method.checkpoint is not None:
+            method = method.model_copy(
+                update={"checkpoint": _find_file(method.checkpoint, suite_dir)}
+            )
+        if method.scenarios is not None:
+            only = []
+            for j, entry in enumerate(method.scenarios):
+                path = _resolve_scenario(entry, suite_dir)
+                rel = _relative(path) if path is not None else None
+                if rel not in resolved:
+                    raise SuiteError(file, f"methods.{i}.scenarios.{j}",
+                                     f"{entry!r} is not one of the suite's scenarios")
+                only.append(rel)
+            method = method.model_copy(update={"scenarios": tuple(only)})
+        methods.append(method)
+    return suite.model_copy(update={"scenarios": tuple(resolved), "methods": tuple(methods)})
 
 
 def load_suite(path: str | Path) -> Suite:

@@ -40,6 +40,14 @@ def train_one(entry: MethodEntry, scenario_path: str, run_dir: Path) -> Path:
     )
 
 
+def absolute_arg(spec: str) -> str:
+    """``name=ARG`` with ARG made absolute when it names an existing file (for Ray workers)."""
+    name, sep, arg = spec.partition("=")
+    if sep and Path(arg).exists():
+        return f"{name}={Path(arg).resolve()}"
+    return spec
+
+
 @dataclass(frozen=True)
 class TrainJob:
     """One training run: a suite entry on one scenario, into one folder."""
@@ -74,8 +82,10 @@ def train_methods(
     todo: list[TrainJob] = []
     for entry in suite.methods:
         for path in suite.scenarios:
+            if not suite.runs_on(entry, path):
+                continue
             if entry.train is None:
-                specs[(entry.column, path)] = entry.spec()
+                specs[(entry.column, path)] = absolute_arg(entry.spec())
                 continue
             run_dir = str(train_dir(out_dir, entry.column, names[path]))
             jobs[run_dir] = (entry.column, path)

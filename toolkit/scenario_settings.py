@@ -51,7 +51,9 @@ class RewardConfig(ScenarioModel):
     guide_distance_scale: Positive = 10.0
     """The 10 in r_guide = max(0, M − Σ_j |P_i − P̂_j| / (10·M))."""
     finish_reward: Real = 10.0
-    """r_finish per target first detected, times its share of the total target value."""
+    """r_finish paid once per target first detected (scaled as ``finish_split`` says)."""
+    finish_split: Literal["value_share", "flat"] = "value_share"
+    """r_finish per target: finish_reward × value / Σ value, or finish_reward for every target."""
     priority_gain: Real = 1.0
     """Scale of r_priority (approach to the UAV's value group's targets)."""
     backward_speed_threshold: NonNegative = 0.1

@@ -199,3 +199,15 @@ def test_single_simulation_drops_the_copy_axis(paper):
     total, terms = compute_rewards(sim, prev)
     assert total.shape == (3,) and terms["guide"].shape == (3,)
     assert np.all(terms["safe"] == 0.0)
+
+
+def test_flat_finish_pays_every_target_the_same(hover_env, paper):
+    reward = paper.reward.model_copy(update={"finish_split": "flat", "finish_reward": 200.0})
+    flat = paper.model_copy(update={"reward": reward})
+    env = hover_env({0: (*DEPOT, 5.0), 2: (30.0, 12.0, 5.0)}, scenario=flat)
+    _, _, term, _, info = env.step(HOLD_ALL)
+    assert all(term.values())
+    # the low-value vehicle (1/11 of the value) pays as much as the depot
+    assert info["uav_0"]["r_finish"] == pytest.approx(200.0)
+    assert info["uav_2"]["r_finish"] == pytest.approx(200.0)
+    assert info["uav_1"]["r_finish"] == 0.0

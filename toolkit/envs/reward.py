@@ -43,9 +43,10 @@ for a UAV ``i`` that was alive at the start of the decision step (a UAV lost ear
 
 ``r_finish`` (the paper gives no value)
     On the decision step a target is first detected by the team, ``finish_reward ·
-    value_j / Σ value`` is paid once, split equally between the UAVs that saw it for the
-    first time during that step. The team collects ``finish_reward`` in total when every
-    target is detected.
+    value_j / Σ value`` (``finish_split: value_share``, the team collects ``finish_reward``
+    in total when every target is detected) or ``finish_reward`` (``finish_split: flat``,
+    every target pays the same) is paid once, split equally between the UAVs that saw it
+    for the first time during that step.
 
 This module imports only numpy, numba and the simulation's kernels (no gymnasium or
 pettingzoo) so the evaluation harness can score every method with it.
@@ -101,6 +102,7 @@ class RewardContext:
     task: np.ndarray  #: (N,) bool, Eq. 23 flag (True = high-value group)
     group: np.ndarray  #: (N, M) bool, targets of each UAV's task group
     value_share: np.ndarray  #: (M,) value / total value
+    finish_share: np.ndarray  #: (M,) multiplier of finish_reward per target (finish_split)
     value_rel: np.ndarray  #: (M,) value / max value
     teammate_distance: float  #: m, teammate_distance_factor · safety_distance
     step_distance: float  #: m, cruise_speed · decision_dt
@@ -128,6 +130,8 @@ class RewardContext:
             task=task,
             group=group,
             value_share=value / value.sum(),
+            finish_share=value / value.sum() if cfg.finish_split == "value_share"
+            else np.ones_like(value),
             value_rel=value / value.max(),
             teammate_distance=cfg.teammate_distance_factor * scenario.uavs.safety_distance,
             step_distance=scenario.uavs.cruise_speed * scenario.timing.decision_dt,
@@ -193,7 +197,7 @@ def _reward_kernel(
     collided: np.ndarray, prev_oob: np.ndarray, oob: np.ndarray, h_obs: np.ndarray,
     target_pos: np.ndarray, reports: np.ndarray, prev_detected: np.ndarray,
     detected: np.ndarray, prev_detby: np.ndarray, detby: np.ndarray, group: np.ndarray,
-    value_share: np.ndarray, value_rel: np.ndarray, threat_radius: np.ndarray,
+    finish_share: np.ndarray, value_rel: np.ndarray, threat_radius: np.ndarray,
     bounds: np.ndarray, c: np.ndarray, out: np.ndarray,
 ) -> None:
     """Fill ``out`` (9, B, N) with the terms in :data:`TERMS` order, then the total."""
@@ -267,7 +271,7 @@ def _reward_kernel(
             finish = 0.0
             for j in range(M):
                 if finders[j] > 0.0 and detby[b, i, j] and not prev_detby[b, i, j]:
-                    finish += c[10] * value_share[j] / finders[j]
+                    finish += c[10] * finish_share[j] / finders[j]
             out[0, b, i] = safe
             out[1, b, i] = collision
             out[2, b, i] = out_pen
@@ -306,7 +310,7 @@ def compute_rewards(
     _reward_kernel(
         pos, b.vel, prev.pos, prev.alive, b.alive, prev.collided, b.collided,
         prev.out_of_bounds, b.out_of_bounds, h_obs, b.target_pos, b.reports, prev.detected,
-        b.detected, prev.detected_by, b.detected_by, ctx.group, ctx.value_share,
+        b.detected, prev.detected_by, b.detected_by, ctx.group, ctx.finish_share,
         ctx.value_rel, ctx.threat_radius, ctx.bounds, ctx.constants, out,
     )
     if squeeze:

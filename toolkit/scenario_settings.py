@@ -56,6 +56,8 @@ class RewardConfig(ScenarioModel):
     """r_finish per target: finish_reward × value / Σ value, or finish_reward for every target."""
     priority_gain: Real = 1.0
     """Scale of r_priority (approach to the UAV's value group's targets)."""
+    priority_split: Literal["value", "flat"] = "value"
+    """r_priority per target: priority_gain × value / max value, or priority_gain (flat)."""
     backward_speed_threshold: NonNegative = 0.1
     """r_speed's backward test: both v_x and v_y below −threshold, m/s (ignores hover jitter)."""
 

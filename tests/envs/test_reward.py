@@ -211,3 +211,15 @@ def test_flat_finish_pays_every_target_the_same(hover_env, paper):
     assert info["uav_0"]["r_finish"] == pytest.approx(200.0)
     assert info["uav_2"]["r_finish"] == pytest.approx(200.0)
     assert info["uav_1"]["r_finish"] == 0.0
+
+
+def test_flat_priority_pulls_every_group_alike(hover_env, paper):
+    reward = paper.reward.model_copy(update={"priority_split": "flat", "priority_gain": 3.0})
+    env = hover_env({2: (20.0, 5.0, 5.0)}, scenario=paper.model_copy(update={"reward": reward}))
+    prev = snapshot(env.sim)
+    d = np.subtract(VEHICLE_REPORT, (20.0, 5.0))
+    x, y = np.array([20.0, 5.0]) + 0.25 * d / np.linalg.norm(d)
+    env.sim.place_uav(0, 2, (x, y, 5.0))
+    _, terms = compute_rewards(env.sim, prev, ctx=env.reward_ctx)
+    # the low-value group's pull is no longer scaled by its 1/10 value share
+    assert terms["priority"][0, 2] == pytest.approx(3.0 * 0.25 / (5.0 * 0.1))

@@ -38,7 +38,8 @@ for a UAV ``i`` that was alive at the start of the decision step (a UAV lost ear
     step. ``r_priority = priority_gain · (value_j / max value) · (d_before − d_after) /
     (cruise_speed · decision_dt)``: +priority_gain·share for a full decision period flown
     straight at a top-value report, negative for flying away, 0 when the group's targets
-    are all detected. It is a potential-difference term, so it shapes without changing
+    are all detected (``priority_split: flat`` drops the ``value_j / max value`` factor).
+    It is a potential-difference term, so it shapes without changing
     which policies are optimal for the other terms.
 
 ``r_finish`` (the paper gives no value)
@@ -104,6 +105,7 @@ class RewardContext:
     value_share: np.ndarray  #: (M,) value / total value
     finish_share: np.ndarray  #: (M,) multiplier of finish_reward per target (finish_split)
     value_rel: np.ndarray  #: (M,) value / max value
+    priority_share: np.ndarray  #: (M,) multiplier of priority_gain per target (priority_split)
     teammate_distance: float  #: m, teammate_distance_factor · safety_distance
     step_distance: float  #: m, cruise_speed · decision_dt
     bounds: np.ndarray  #: (3, 2) arena bounds
@@ -133,6 +135,8 @@ class RewardContext:
             finish_share=value / value.sum() if cfg.finish_split == "value_share"
             else np.ones_like(value),
             value_rel=value / value.max(),
+            priority_share=value / value.max() if cfg.priority_split == "value"
+            else np.ones_like(value),
             teammate_distance=cfg.teammate_distance_factor * scenario.uavs.safety_distance,
             step_distance=scenario.uavs.cruise_speed * scenario.timing.decision_dt,
             bounds=scenario.bounds,
@@ -197,7 +201,7 @@ def _reward_kernel(
     collided: np.ndarray, prev_oob: np.ndarray, oob: np.ndarray, h_obs: np.ndarray,
     target_pos: np.ndarray, reports: np.ndarray, prev_detected: np.ndarray,
     detected: np.ndarray, prev_detby: np.ndarray, detby: np.ndarray, group: np.ndarray,
-    finish_share: np.ndarray, value_rel: np.ndarray, threat_radius: np.ndarray,
+    finish_share: np.ndarray, priority_share: np.ndarray, threat_radius: np.ndarray,
     bounds: np.ndarray, c: np.ndarray, out: np.ndarray,
 ) -> None:
     """Fill ``out`` (9, B, N) with the terms in :data:`TERMS` order, then the total."""
@@ -266,7 +270,7 @@ def _reward_kernel(
             if best_j >= 0:
                 rx, ry = reports[b, best_j, 0], reports[b, best_j, 1]
                 d_now = math.sqrt((px - rx) ** 2 + (py - ry) ** 2)
-                priority = c[11] * value_rel[best_j] * (best_prev - d_now) / c[12]
+                priority = c[11] * priority_share[best_j] * (best_prev - d_now) / c[12]
             # r_finish: first detections, split between this step's finders
             finish = 0.0
             for j in range(M):
@@ -311,7 +315,7 @@ def compute_rewards(
         pos, b.vel, prev.pos, prev.alive, b.alive, prev.collided, b.collided,
         prev.out_of_bounds, b.out_of_bounds, h_obs, b.target_pos, b.reports, prev.detected,
         b.detected, prev.detected_by, b.detected_by, ctx.group, ctx.finish_share,
-        ctx.value_rel, ctx.threat_radius, ctx.bounds, ctx.constants, out,
+        ctx.priority_share, ctx.threat_radius, ctx.bounds, ctx.constants, out,
     )
     if squeeze:
         out = out[:, 0]

@@ -112,3 +112,16 @@ def test_missing_or_empty_results_are_user_errors(tmp_path):
     (tmp_path / "results.csv").write_text("scenario,method,seed\n")
     with pytest.raises(ConfigError, match="no results"):
         write_report(tmp_path)
+
+
+def test_a_method_on_fewer_scenarios_competes_by_share_not_count(run_dir):
+    df = pd.DataFrame.from_records(read_results(run_dir / "results.csv"))
+    solo = df[(df["scenario"] == "alpha") & (df["method"] == "sweep")].copy()
+    solo["method"] = "solo"
+    solo["coverage"] = 0.9
+    s = summarize(pd.concat([df, solo], ignore_index=True)).set_index(
+        ["scenario", "method", "metric"])
+    assert s.loc[(ALL, "solo", "coverage"), "n"] == 3
+    assert s.loc[(ALL, "solo", "coverage"), "best"]
+    assert not s.loc[(ALL, "sweep", "coverage"), "best"]
+    assert ("beta", "solo", "coverage") not in s.index  # no rows where it did not run

@@ -6,7 +6,7 @@ report is reproducible); the best method per metric is in bold, by the metric's 
 (:data:`toolkit.eval.metrics.DIRECTIONS`). The overall table pools all episodes of a
 method (every scenario has the same seeds, so each counts alike). A metric defined only for
 some episodes (e.g. ``time_to_all_detected_s``) is averaged over those, and its cell says
-how many ``(k/n)``; for "best", a value in more episodes beats a better mean over fewer.
+how many ``(k/n)``; for "best", a value in a larger share of episodes beats a better mean.
 """
 
 from __future__ import annotations
@@ -132,21 +132,21 @@ def summarize(df: pd.DataFrame, cfg: ReportConfig | None = None) -> pd.DataFrame
 def _best_flags(summary: pd.DataFrame) -> np.ndarray:
     """True where a method is best for its (scenario, metric), among two or more methods.
 
-    Best means: the metric exists for the most episodes (``k``; a method that never
-    detects every target has no time to all detected, which is worse than any time), then
-    the best mean in the metric's direction. Nothing is marked when every method ties.
+    Best means: the metric exists in the largest share of episodes (``k/n``; a method that
+    never detects every target has no time to all detected, which is worse than any time),
+    then the best mean in the metric's direction. Nothing is marked when every method ties.
     """
     best = np.zeros(len(summary), dtype=bool)
     for (_, metric), part in summary.groupby(["scenario", "metric"], sort=False):
         direction = DIRECTIONS[metric]
         if direction == "none" or len(part) < 2:
             continue
-        k = part["k"].to_numpy()
+        share = part["k"].to_numpy() / np.maximum(part["n"].to_numpy(), 1)
         sign = 1.0 if direction == "higher" else -1.0
         score = sign * part["mean"].to_numpy(dtype=np.float64)
-        if k.max() == 0:
+        if share.max() == 0:
             continue
-        cand = k == k.max()
+        cand = np.isclose(share, share.max())
         top = np.max(score[cand])
         hit = cand & np.isclose(score, top, rtol=1e-12, atol=0.0)
         if hit.all():
@@ -277,7 +277,7 @@ def render_markdown(
         f"mean, {cfg.n_boot} resamples, seed {cfg.seed}]. **Bold**: the best method for that "
         "metric (↑ higher is better, ↓ lower is better; rows without an arrow are "
         "descriptive). `(k/n)`: the metric exists for k of n episodes only (e.g. time to "
-        "all detected); a value in more episodes beats a better mean over fewer. Metric "
+        "all detected); a value in a larger share of episodes beats a better mean. Metric "
         "definitions: `toolkit/eval/metrics.py`.",
         "",
         *_setup_lines(suite, versions or {}),

@@ -1,8 +1,11 @@
-# Reward-tuned variant of paper.yaml for the learners (same world, arena, UAVs, targets and
-# obstacles). The paper leaves e1..e5, r_finish, r_priority and the report accuracy open; with
-# paper.yaml's choices no trained policy detects both targets (docs/learning.md). Every number
-# changed from paper.yaml is marked "tuned:" with the reason. r_guide, r_speed and r_safe keep
-# the paper's structure; only their weights change.
+# Reward-tuned variant of paper.yaml for the learners (same arena, UAVs, target positions and
+# obstacles). The paper leaves e1..e5, r_finish, r_priority, threat radii and the report
+# accuracy open; with paper.yaml's choices no trained policy detects both targets
+# (docs/learning.md). Every number changed from paper.yaml is marked "tuned:" with the reason.
+# r_guide, r_speed and r_safe keep the paper's structure and numbers; only e1..e5 change.
+# Measured: `recon train --method vdn --scenario scenarios/paper_tuned.yaml --episodes 2000
+# --seed 0` → greedy evaluation (seeds 1000-1009) detects both targets without a collision in
+# 8/10 episodes.
 # The paper's experiment (Sec. 4.1): 3 UAVs take off together from one start area, find and
 # observe 2 targets of different value (the high-value one needs 2 UAVs, the low-value one 1)
 # in an arena with 3 obstacles, within 400 decision steps. Cruise 5 m/s at 5 m, camera 8°.
@@ -13,7 +16,7 @@
 name: paper_tuned
 description: >-
   Reward-tuned paper experiment (small guide/speed weights, flat r_finish 200 and flat
-  r_priority 3, reports drawn with sigma 0.2 m, 0.3 m start jitter) in the paper's world:
+  r_priority 5, threat radii 1.5 m / 1 m, reports drawn with sigma 0.2 m, 0.3 m start jitter) in the paper's world:
   3 UAVs from the south-west corner, a high-value depot (2 UAVs), a low-value vehicle (1 UAV).
 
 arena:
@@ -66,8 +69,10 @@ targets:
     required_uavs: 2
     position: [27.0, 28.0, 0.0]       # 35 m from the start area, behind obstacles b1 and b2.
     motion: {type: static}            # the paper's targets do not move in the experiment.
-    threat_radius: 3.0                # counter-reconnaissance zone; covers only the last 3 m
-                                      # of the approach, so it shapes but does not block it.
+    # tuned: 1.5 m (paper.yaml 3 m; the paper gives no radius). Leaving a 3 m zone takes up to
+    # 6 steps at −1, more than the −5 of a crash, so a UAV that had found the depot learnt to
+    # crash rather than fly out; 1.5 m takes ≤ 3 steps to leave.
+    threat_radius: 1.5
     # Ground report before take-off: a fixed estimate 0.7 m off the true centre, with a
     # 1 m standard deviation (the paper says the centre is "estimated", not how well).
     # tuned: the report is drawn per seed around the true centre (sigma 0.2 m per axis), so
@@ -81,7 +86,7 @@ targets:
     required_uavs: 1
     position: [30.0, 12.0, 0.0]       # 27 m from the start area, behind the cylinder c1.
     motion: {type: static}
-    threat_radius: 2.0                # a single vehicle: a smaller zone than the depot's.
+    threat_radius: 1.0                # tuned: half of paper.yaml's 2 m, as the depot's.
     report: {position: null, sigma: 0.2}   # tuned: as the depot's report.
 
 obstacles:
@@ -110,10 +115,11 @@ reward:
   # 1/11 of the total, too little to be worth the detour; 200 dwarfs the per-step terms.
   finish_reward: 200.0
   finish_split: flat
-  # tuned: 3 and flat (not scaled by value / max value), so that inside a threat zone (−1 per
-  # step) flying at the report still pays (+3 − 1 per step) for both groups; at gain 1 the
-  # pull and the penalty cancel for the depot, and the vehicle's 1/10-scaled pull (0.1) lost.
-  priority_gain: 3.0
+  # tuned: 5 and flat (not scaled by value / max value), so that inside a threat zone (−1 per
+  # step) flying at the report still pays (+5 − 1 per step) for both groups; at gain 1 the
+  # pull and the penalty cancel for the depot, and the vehicle's 1/10-scaled pull (0.1) lost
+  # (gain 3 flat: the low-value UAV parked 4 m short of the vehicle).
+  priority_gain: 5.0
   priority_split: flat
 
 env:

@@ -16,6 +16,10 @@ class LocatedError(ReconError):
         self.reason = reason
         super().__init__(f"{self.file}: {field}: {reason}")
 
+    def __reduce__(self) -> tuple[type, tuple[str, str, str]]:
+        """Pickle by the three parts, so the error crosses process boundaries intact."""
+        return (type(self), (self.file, self.field, self.reason))
+
 
 class ScenarioError(LocatedError):
     """A scenario file that cannot be loaded or describes an impossible world."""

@@ -422,6 +422,7 @@ class ClassicalPipeline:
             "mpc_solves": float(tr.solves.sum()),
             "mpc_rescues": float(tr.rescues.sum()),
             "mpc_fallbacks": float(tr.failures.sum()),
+            "fallbacks": float(tr.failures.sum()),
             "replans": float(self.replans),
             "assignment_relaxed": float(self.assign_failures),
         }

@@ -36,3 +36,8 @@ class Controller(Protocol):
     def act(self, obs: Observation) -> Commands:
         """Return one command per UAV for the next decision period."""
         ...
+
+
+# A controller may also offer ``stats() -> dict[str, float]``: counters of the episode so far.
+# The harness records its ``"fallbacks"`` entry (decisions on which the method fell back to a
+# safe command because its own computation failed) in the ``fallbacks`` metric.

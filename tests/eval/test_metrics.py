@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -90,3 +91,27 @@ def test_coverage_of_an_empty_grid_and_popcount_of_high_bits():
     assert coverage_fractions(np.zeros((4, 4), dtype=np.int64)) == (0.0, 0.0)
     bits = np.array([[0, 1 << 9, (1 << 9) | 1, -1]], dtype=np.int64)
     assert popcount(bits).tolist() == [[0, 1, 2, 64]]
+
+
+def test_fallbacks_come_from_the_controllers_stats() -> None:
+    from toolkit.eval.harness import run_episode
+    from toolkit.scripted import ScriptedSweep
+
+    class Stumbling(ScriptedSweep):
+        """A sweep that reports one fallback per decision it makes."""
+
+        def reset(self, sim, seed):
+            super().reset(sim, seed)
+            self.count = 0
+
+        def act(self, obs):
+            self.count += 1
+            return super().act(obs)
+
+        def stats(self):
+            return {"fallbacks": float(self.count)}
+
+    tiny = Path(__file__).resolve().parents[2] / "scenarios" / "tiny.yaml"
+    result = run_episode(tiny, Stumbling(), 0)
+    assert result.row["fallbacks"] == result.row["steps"] > 0
+    assert run_episode(tiny, "sweep", 0).row["fallbacks"] == 0

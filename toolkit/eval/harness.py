@@ -108,6 +108,8 @@ def run_episode(
         steps += 1
         team.update(sim)
     log = sim.log
+    stats = getattr(controller, "stats", None)
+    fallbacks = int(stats().get("fallbacks", 0)) if callable(stats) else 0
     row = episode_metrics(
         log,
         scenario=scen.name,
@@ -117,5 +119,6 @@ def run_episode(
         team_return=team.total,
         decision_ms_mean=1000.0 * decision_s / steps if steps else float("nan"),
         setup_ms=1000.0 * setup_s,
+        fallbacks=fallbacks,
     )
     return EpisodeResult(row=row, log=log)

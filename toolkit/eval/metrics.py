@@ -29,6 +29,9 @@ Definitions (one row of ``results.csv`` per episode):
 - ``decision_ms_mean``: mean wall time of one ``Controller.act`` call (ms), all UAVs at once.
 - ``setup_ms``: wall time of ``Controller.reset`` (ms): a planner's allocation and path
   planning before take-off (building the method, e.g. loading a network, is not counted).
+- ``fallbacks``: decisions on which the method fell back to a safe command because its own
+  computation failed (the classical pipeline's MPC braking fallback), from the controller's
+  optional ``stats()["fallbacks"]``; 0 for methods that have none.
 - ``success``: 1 when every target was detected **and** no UAV collided, left the bounds or
   was lost (not alive at the end of the episode); else 0.
 """
@@ -67,6 +70,7 @@ COLUMNS: tuple[str, ...] = (
     "team_return",
     "decision_ms_mean",
     "setup_ms",
+    "fallbacks",
     "success",
 )
 
@@ -102,6 +106,7 @@ DIRECTIONS: dict[str, Direction] = {
     "team_return": "higher",
     "decision_ms_mean": "lower",
     "setup_ms": "lower",
+    "fallbacks": "lower",
     "success": "higher",
 }
 
@@ -118,6 +123,7 @@ INTEGER_COLUMNS: frozenset[str] = frozenset(
         "low_total",
         "collisions",
         "out_of_bounds",
+        "fallbacks",
         "success",
     }
 )
@@ -171,10 +177,12 @@ def episode_metrics(
     team_return: float,
     decision_ms_mean: float,
     setup_ms: float = math.nan,
+    fallbacks: int = 0,
 ) -> dict[str, Any]:
     """Score one episode: a dict with exactly :data:`COLUMNS` as keys (module doc defines each).
 
-    ``steps``, ``team_return``, ``decision_ms_mean`` and ``setup_ms`` come from the harness;
+    ``steps``, ``team_return``, ``decision_ms_mean``, ``setup_ms`` and ``fallbacks`` come
+    from the harness;
     all else is read from ``log``. Missing values (no detection, one UAV) are NaN.
     """
     detect_time = np.asarray(log.detect_time, dtype=np.float64)
@@ -225,5 +233,6 @@ def episode_metrics(
         "team_return": float(team_return),
         "decision_ms_mean": float(decision_ms_mean),
         "setup_ms": float(setup_ms),
+        "fallbacks": int(fallbacks),
         "success": int(success),
     }

@@ -62,6 +62,7 @@ OVERALL: tuple[str, ...] = (
     "team_return",
     "decision_ms_mean",
     "setup_ms",
+    "fallbacks",
 )
 
 _ARROW = {"higher": "↑", "lower": "↓", "none": ""}

@@ -28,13 +28,11 @@ import yaml
 from baselines.assignment import AssignmentProblem, solve_assignment
 from baselines.paths import PlannerConfig, PlanningSpace, plan_path
 from baselines.pipeline import ClassicalPipeline
-from baselines.reference import build_reference
-from baselines.tracking import MPCTracker
+from baselines.tracking_run import fly_reference
 from baselines.visgraph import band_is_prismatic, shortest_path_2d, world_polygons
 from toolkit.controller import Observation
 from toolkit.perf import Figure
 from toolkit.scenario import Scenario, load_scenario, scenario_from_dict
-from toolkit.sim.control import CommandLevel, Commands
 from toolkit.sim.quadrotor import for_preset
 from toolkit.sim.simulation import Simulation
 from toolkit.sim.world import World
@@ -93,36 +91,13 @@ def _open_scenario() -> Scenario:
     return scenario_from_dict(data, PAPER)
 
 
-def _track(scenario: Scenario, points: np.ndarray) -> tuple[list[float], float]:
-    sim = Simulation(scenario, seed=0, log=False)
-    sim.place_uav(0, points[0], yaw=0.0)
-    tracker = MPCTracker(sim.params, sim.gains, sim.decision_dt, n_uavs=sim.n_uavs)
-    ref = build_reference(points, scenario.uavs.cruise_speed)
-    hold = sim.pos.copy()
-    n, dt = tracker.cfg.horizon, sim.decision_dt
-    times, errors = [], []
-    for k in range(int(ref.duration / dt) + 5):
-        p, v, a = ref.sample(k * dt + dt * np.arange(n + 1))
-        t0 = time.perf_counter()
-        u, _ = tracker.solve(0, sim.pos[0], sim.vel[0], sim.euler[0, :2], 0.0, p, v, a)
-        times.append(time.perf_counter() - t0)
-        values = np.zeros((sim.n_uavs, 4))
-        values[0] = [u[0], u[1], 0.0, u[2]]
-        values[1:, :3] = hold[1:]
-        values[1:, 3] = np.nan
-        level = np.full(sim.n_uavs, int(CommandLevel.POSITION))
-        level[0] = int(CommandLevel.ATTITUDE)
-        sim.step(Commands(level, values))
-        errors.append(float(np.linalg.norm(sim.pos[0] - ref.sample((k + 1) * dt)[0])))
-    return times, float(np.sqrt(np.mean(np.square(errors))))
-
-
 def _track_figures() -> list[Figure]:
     scenario = _open_scenario()
     line = np.array([[5.0, 20.0, 5.0], [35.0, 20.0, 5.0]])
     turn = np.array([[5.0, 10.0, 5.0], [22.0, 10.0, 5.0], [22.0, 32.0, 5.0]])
-    times, rms = _track(scenario, line)
-    _, rms_turn = _track(scenario, turn)
+    straight = fly_reference(scenario, line)
+    times, rms = straight.solve_s, straight.rms
+    rms_turn = fly_reference(scenario, turn).rms
     how = (
         "CasADi sqpmethod/qrqp NMPC, 15 steps x 0.1 s, ATTITUDE commands into the shared "
         "Simulation (paper.yaml without obstacles), 30 m line from hover, 5 m/s cruise"

@@ -10,6 +10,7 @@ import yaml
 
 from baselines.reference import build_reference
 from baselines.tracking import MPCTracker
+from baselines.tracking_run import fly_reference
 from toolkit.scenario import scenario_from_dict
 from toolkit.sim.control import CommandLevel, Commands
 from toolkit.sim.simulation import Simulation
@@ -25,28 +26,9 @@ def open_scenario():  # noqa: ANN201
 
 
 def fly(scenario, points: np.ndarray) -> tuple[np.ndarray, np.ndarray, MPCTracker]:  # noqa: ANN001
-    sim = Simulation(scenario, seed=0, log=False)
-    sim.place_uav(0, points[0], yaw=0.0)
-    tracker = MPCTracker(sim.params, sim.gains, sim.decision_dt, n_uavs=sim.n_uavs)
-    ref = build_reference(points, scenario.uavs.cruise_speed)
-    hold = sim.pos.copy()
-    n, dt = tracker.cfg.horizon, sim.decision_dt
-    errors, speeds = [], []
-    for k in range(int(ref.duration / dt) + 5):
-        t = k * dt
-        p, v, a = ref.sample(t + dt * np.arange(n + 1))
-        u, _ = tracker.solve(0, sim.pos[0], sim.vel[0], sim.euler[0, :2], 0.0, p, v, a)
-        values = np.zeros((sim.n_uavs, 4))
-        values[0] = [u[0], u[1], 0.0, u[2]]
-        values[1:, :3] = hold[1:]
-        values[1:, 3] = np.nan
-        level = np.full(sim.n_uavs, int(CommandLevel.POSITION))
-        level[0] = int(CommandLevel.ATTITUDE)
-        sim.step(Commands(level, values))
-        errors.append(np.linalg.norm(sim.pos[0] - ref.sample(t + dt)[0]))
-        speeds.append(np.linalg.norm(sim.vel[0, :2]))
-    assert sim.alive.all()
-    return np.array(errors), np.array(speeds), tracker
+    run = fly_reference(scenario, points)
+    assert run.all_alive
+    return run.errors, run.speeds, run.tracker
 
 
 def test_straight_line_at_cruise_speed(open_scenario) -> None:  # noqa: ANN001

@@ -58,6 +58,9 @@ class RewardConfig(ScenarioModel):
     """Scale of r_priority (approach to the UAV's value group's targets)."""
     priority_split: Literal["value", "flat"] = "value"
     """r_priority per target: priority_gain × value / max value, or priority_gain (flat)."""
+    priority_distance: Literal["straight", "geodesic"] = "straight"
+    """r_priority's distance to a report: the horizontal straight line, or the shortest
+    horizontal path at cruise altitude keeping ``obstacle_distance`` from obstacles."""
     backward_speed_threshold: NonNegative = 0.1
     """r_speed's backward test: both v_x and v_y below −threshold, m/s (ignores hover jitter)."""
 

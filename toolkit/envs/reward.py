@@ -40,7 +40,10 @@ for a UAV ``i`` that was alive at the start of the decision step (a UAV lost ear
     straight at a top-value report, negative for flying away, 0 when the group's targets
     are all detected (``priority_split: flat`` drops the ``value_j / max value`` factor).
     It is a potential-difference term, so it shapes without changing
-    which policies are optimal for the other terms.
+    which policies are optimal for the other terms. ``priority_distance: geodesic``
+    measures ``d`` along the shortest path that keeps ``obstacle_distance`` from every
+    obstacle (:mod:`toolkit.envs.geodesic`) instead of the straight line, so flying around
+    an obstacle is progress rather than a loss.
 
 ``r_finish`` (the paper gives no value)
     On the decision step a target is first detected by the team, ``finish_reward ·
@@ -62,6 +65,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numba import njit
 
+from toolkit.envs.geodesic import GeodesicField, straight_distances
 from toolkit.sim.world import horizontal_obstacle_distance
 
 if TYPE_CHECKING:
@@ -110,6 +114,7 @@ class RewardContext:
     step_distance: float  #: m, cruise_speed · decision_dt
     bounds: np.ndarray  #: (3, 2) arena bounds
     threat_radius: np.ndarray  #: (M,) m
+    geodesic: GeodesicField | None = None  #: r_priority's path lengths (priority_distance)
     constants: np.ndarray = field(default_factory=lambda: np.zeros(0))  #: packed numbers
 
     def __post_init__(self) -> None:
@@ -141,7 +146,17 @@ class RewardContext:
             step_distance=scenario.uavs.cruise_speed * scenario.timing.decision_dt,
             bounds=scenario.bounds,
             threat_radius=np.array([t.threat_radius for t in scenario.targets]),
+            geodesic=GeodesicField(scenario, cfg.obstacle_distance)
+            if cfg.priority_distance == "geodesic" else None,
         )
+
+    def report_distances(self, pos: np.ndarray, reports: np.ndarray) -> np.ndarray:
+        """r_priority's distances (B, N, M) from positions (B, N, 3) to reports (B, M, 3)."""
+        if self.geodesic is not None:
+            return self.geodesic.distances(pos, reports)
+        out = np.empty(pos.shape[:2] + reports.shape[1:2])
+        straight_distances(pos, reports, out)
+        return out
 
 
 @dataclass(frozen=True)
@@ -196,15 +211,19 @@ def _constants(ctx: RewardContext) -> np.ndarray:
 
 @njit(cache=True)
 def _reward_kernel(
-    pos: np.ndarray, vel: np.ndarray, prev_pos: np.ndarray,
+    pos: np.ndarray, vel: np.ndarray,
     prev_alive: np.ndarray, alive: np.ndarray, prev_collided: np.ndarray,
     collided: np.ndarray, prev_oob: np.ndarray, oob: np.ndarray, h_obs: np.ndarray,
     target_pos: np.ndarray, reports: np.ndarray, prev_detected: np.ndarray,
     detected: np.ndarray, prev_detby: np.ndarray, detby: np.ndarray, group: np.ndarray,
     finish_share: np.ndarray, priority_share: np.ndarray, threat_radius: np.ndarray,
-    bounds: np.ndarray, c: np.ndarray, out: np.ndarray,
+    bounds: np.ndarray, dist_prev: np.ndarray, dist_now: np.ndarray, c: np.ndarray,
+    out: np.ndarray,
 ) -> None:
-    """Fill ``out`` (9, B, N) with the terms in :data:`TERMS` order, then the total."""
+    """Fill ``out`` (9, B, N) with the terms in :data:`TERMS` order, then the total.
+
+    ``dist_prev`` / ``dist_now`` (B, N, M): r_priority's distances to the reports at the
+    start and the end of the step."""
     B, N = alive.shape
     M = target_pos.shape[1]
     out[:] = 0.0
@@ -260,17 +279,14 @@ def _reward_kernel(
             for j in range(M):
                 rx, ry = reports[b, j, 0], reports[b, j, 1]
                 total_d += math.sqrt((px - rx) ** 2 + (py - ry) ** 2)
-                if group[i, j] and not prev_detected[b, j]:
-                    dp = math.sqrt((prev_pos[b, i, 0] - rx) ** 2 + (prev_pos[b, i, 1] - ry) ** 2)
-                    if dp < best_prev:
-                        best_prev = dp
-                        best_j = j
+                if group[i, j] and not prev_detected[b, j] and dist_prev[b, i, j] < best_prev:
+                    best_prev = dist_prev[b, i, j]
+                    best_j = j
             guide = max(0.0, M - total_d / (c[9] * M))
             priority = 0.0
             if best_j >= 0:
-                rx, ry = reports[b, best_j, 0], reports[b, best_j, 1]
-                d_now = math.sqrt((px - rx) ** 2 + (py - ry) ** 2)
-                priority = c[11] * priority_share[best_j] * (best_prev - d_now) / c[12]
+                priority = (c[11] * priority_share[best_j]
+                            * (best_prev - dist_now[b, i, best_j]) / c[12])
             # r_finish: first detections, split between this step's finders
             finish = 0.0
             for j in range(M):
@@ -312,10 +328,12 @@ def compute_rewards(
         pos.reshape(B * N, 3), b.world.boxes, b.world.cylinders).reshape(B, N)
     out = np.empty((len(TERMS) + 1, B, N))
     _reward_kernel(
-        pos, b.vel, prev.pos, prev.alive, b.alive, prev.collided, b.collided,
+        pos, b.vel, prev.alive, b.alive, prev.collided, b.collided,
         prev.out_of_bounds, b.out_of_bounds, h_obs, b.target_pos, b.reports, prev.detected,
         b.detected, prev.detected_by, b.detected_by, ctx.group, ctx.finish_share,
-        ctx.priority_share, ctx.threat_radius, ctx.bounds, ctx.constants, out,
+        ctx.priority_share, ctx.threat_radius, ctx.bounds,
+        ctx.report_distances(prev.pos, b.reports), ctx.report_distances(pos, b.reports),
+        ctx.constants, out,
     )
     if squeeze:
         out = out[:, 0]

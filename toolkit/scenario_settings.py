@@ -58,6 +58,11 @@ class RewardConfig(ScenarioModel):
     """Scale of r_priority (approach to the UAV's value group's targets)."""
     priority_split: Literal["value", "flat"] = "value"
     """r_priority per target: priority_gain × value / max value, or priority_gain (flat)."""
+    priority_when_done: Literal["stop", "others"] = "stop"
+    """Once the UAV's value group has detected its targets: r_priority stops (0), or pulls
+    towards the nearest target still undetected by the team (``others``)."""
+    loss_penalty: Real = 0.0
+    """Paid once when a UAV is lost (crash or leaving the arena), on top of Eqs. 31-32."""
     priority_distance: Literal["straight", "geodesic"] = "straight"
     """r_priority's distance to a report: the horizontal straight line, or the shortest
     horizontal path at cruise altitude keeping ``obstacle_distance`` from obstacles."""

@@ -223,3 +223,37 @@ def test_flat_priority_pulls_every_group_alike(hover_env, paper):
     _, terms = compute_rewards(env.sim, prev, ctx=env.reward_ctx)
     # the low-value group's pull is no longer scaled by its 1/10 value share
     assert terms["priority"][0, 2] == pytest.approx(3.0 * 0.25 / (5.0 * 0.1))
+
+
+@pytest.mark.parametrize("where, term, base", [
+    ((-0.3, 20.0, 5.0), "r_out", -10.0),                    # leaves the arena
+    ((C1[0] + C1_R - 0.1, C1[1], 5.0), "r_collision", -5.0),  # inside the cylinder c1
+])
+def test_loss_penalty_is_paid_once_on_the_step_a_uav_is_lost(hover_env, make_variant, where,
+                                                              term, base):
+    sc = make_variant("paper.yaml", {"reward": {"loss_penalty": -100.0}})
+    env = hover_env({0: where}, scenario=sc)
+    _, _, done, _, info = env.step(HOLD_ALL)
+    assert done["uav_0"]
+    assert info["uav_0"][term] == pytest.approx(base - 100.0)
+    assert info["uav_1"]["r_safe"] == 0.0
+    prev = snapshot(env.sim)
+    env.step({"uav_1": HOLD, "uav_2": HOLD})
+    _, terms = compute_rewards(env.sim, prev, ctx=env.reward_ctx)
+    assert terms["safe"][0, 0] == 0.0  # not again
+
+
+@pytest.mark.parametrize("when_done, pulled", [("stop", False), ("others", True)])
+def test_priority_after_the_group_is_done(hover_env, make_variant, when_done, pulled):
+    sc = make_variant("paper.yaml", {"reward": {
+        "priority_split": "flat", "priority_gain": 1.0, "priority_when_done": when_done}})
+    env = hover_env({0: (*DEPOT, 5.0), 1: (20.0, 5.0, 5.0)}, scenario=sc)
+    _, _, done, _, _ = env.step(HOLD_ALL)  # uav_0 sees the depot: the high group is done
+    assert env.sim.detected[0].tolist() == [True, False] and not any(done.values())
+    prev = snapshot(env.sim)
+    d = np.subtract(VEHICLE_REPORT, (20.0, 5.0))
+    x, y = np.array([20.0, 5.0]) + 0.25 * d / np.linalg.norm(d)
+    env.sim.place_uav(0, 1, (x, y, 5.0))  # uav_1 (high group) steps towards the vehicle
+    _, terms = compute_rewards(env.sim, prev, ctx=env.reward_ctx)
+    expected = 0.25 / (5.0 * 0.1) if pulled else 0.0
+    assert terms["priority"][0, 1] == pytest.approx(expected)

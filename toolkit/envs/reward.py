@@ -16,6 +16,9 @@ for a UAV ``i`` that was alive at the start of the decision step (a UAV lost ear
       horizontal test would punish every detection.
     * ``r_out = out_of_bounds_penalty`` when the UAV is outside the arena box (or the
       simulation flagged it out of bounds during the step).
+    * ``loss_penalty`` is added once, on the step the UAV is lost: to ``r_collision`` for
+      a crash, to ``r_out`` for leaving the arena (0 by default; the paper's episodes end
+      at a collision, so a loss there also forfeits everything still to come).
     * ``r_proximity = target_proximity_penalty`` when the UAV is horizontally inside some
       target's threat radius (counter-reconnaissance), once however many zones it is in.
 
@@ -38,7 +41,8 @@ for a UAV ``i`` that was alive at the start of the decision step (a UAV lost ear
     step. ``r_priority = priority_gain · (value_j / max value) · (d_before − d_after) /
     (cruise_speed · decision_dt)``: +priority_gain·share for a full decision period flown
     straight at a top-value report, negative for flying away, 0 when the group's targets
-    are all detected (``priority_split: flat`` drops the ``value_j / max value`` factor).
+    are all detected (``priority_split: flat`` drops the ``value_j / max value`` factor;
+    ``priority_when_done: others`` then takes the nearest undetected target of any group).
     It is a potential-difference term, so it shapes without changing
     which policies are optimal for the other terms. ``priority_distance: geodesic``
     measures ``d`` along the shortest path that keeps ``obstacle_distance`` from every
@@ -196,6 +200,7 @@ _C_NAMES = (
     "obstacle_distance", "teammate_distance", "target_distance", "speed_gain",
     "backward_penalty", "backward_speed_threshold", "guide_distance_scale", "finish_reward",
     "priority_gain", "step_distance", "w_safe", "w_priority", "w_speed", "w_guide", "w_finish",
+    "loss_penalty", "priority_others",
 )
 
 
@@ -204,7 +209,8 @@ def _constants(ctx: RewardContext) -> np.ndarray:
     c, w = ctx.cfg, ctx.cfg.weights
     extra = {"teammate_distance": ctx.teammate_distance, "step_distance": ctx.step_distance,
              "w_safe": w.safe, "w_priority": w.priority, "w_speed": w.speed,
-             "w_guide": w.guide, "w_finish": w.finish}
+             "w_guide": w.guide, "w_finish": w.finish,
+             "priority_others": 1.0 if c.priority_when_done == "others" else 0.0}
     return np.array([extra[k] if k in extra else getattr(c, k) for k in _C_NAMES],
                     dtype=np.float64)
 
@@ -264,6 +270,11 @@ def _reward_kernel(
                 or py > bounds[1, 1] or pz < bounds[2, 0] or pz > bounds[2, 1])
             collision = c[0] if near else 0.0
             out_pen = c[1] if outside else 0.0
+            if not alive[b, i]:  # lost during this step: the crash or the exit pays the loss
+                if collided[b, i]:
+                    collision += c[18]
+                else:
+                    out_pen += c[18]
             proximity = c[2] if in_zone else 0.0
             safe = collision + out_pen + proximity
             # r_speed
@@ -282,6 +293,11 @@ def _reward_kernel(
                 if group[i, j] and not prev_detected[b, j] and dist_prev[b, i, j] < best_prev:
                     best_prev = dist_prev[b, i, j]
                     best_j = j
+            if best_j < 0 and c[19] > 0.0:  # the group's work is done: help with the rest
+                for j in range(M):
+                    if not prev_detected[b, j] and dist_prev[b, i, j] < best_prev:
+                        best_prev = dist_prev[b, i, j]
+                        best_j = j
             guide = max(0.0, M - total_d / (c[9] * M))
             priority = 0.0
             if best_j >= 0:

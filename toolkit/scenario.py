@@ -199,7 +199,7 @@ class CameraConfig(ScenarioModel):
 
 
 class RangeSensorConfig(ScenarioModel):
-    """A horizontal ring of range beams (distance sensors) measuring obstacles."""
+    """A horizontal ring of range beams (distance sensors) measuring obstacles and UAVs."""
 
     count: NonNegativeInt = 8
     """Number of beams, evenly spaced in the body's horizontal plane; 0 disables them."""
@@ -207,6 +207,8 @@ class RangeSensorConfig(ScenarioModel):
     """Reach of every beam, m; a beam that hits nothing reads max_range."""
     noise_std: NonNegative = 0.0
     """Standard deviation of additive Gaussian range noise, m."""
+    sees_uavs: StrictBool = True
+    """Beams also meet the other UAVs (their enclosing spheres), not only obstacles."""
 
 
 class UavConfig(ScenarioModel):

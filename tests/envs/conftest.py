@@ -16,8 +16,34 @@ PAPER = ROOT / "scenarios" / "paper.yaml"
 TINY = ROOT / "scenarios" / "tiny.yaml"
 
 
+PAPER_FIXED: dict[str, Any] = {
+    "uavs": {"start_jitter": 0.0},
+    "targets": [
+        {"id": "depot", "value_class": "high", "value": 10.0, "required_uavs": 2,
+         "position": [27.0, 28.0, 0.0], "motion": {"type": "static"}, "threat_radius": 3.0,
+         "report": {"position": [27.5, 28.5, 0.0], "sigma": 1.0}},
+        {"id": "vehicle", "value_class": "low", "value": 1.0, "required_uavs": 1,
+         "position": [30.0, 12.0, 0.0], "motion": {"type": "static"}, "threat_radius": 2.0,
+         "report": {"position": [29.5, 12.6, 0.0], "sigma": 1.0}},
+    ],
+    "reward": {
+        "weights": {"safe": 1.0, "priority": 1.0, "speed": 1.0, "guide": 1.0, "finish": 1.0},
+        "collision_penalty": -5.0, "out_of_bounds_penalty": -10.0,
+        "target_proximity_penalty": -1.0, "obstacle_distance": 1.0,
+        "teammate_distance_factor": 0.1, "target_distance": 1.0, "speed_gain": 0.03,
+        "backward_penalty": -0.1, "guide_distance_scale": 10.0, "finish_reward": 10.0,
+        "finish_split": "value_share", "priority_gain": 1.0, "priority_split": "value",
+        "priority_when_done": "stop", "priority_distance": "straight", "loss_penalty": 0.0,
+    },
+}
+"""What the env tests fix in paper.yaml's world, whatever numbers the file chooses: fixed
+reports, no start jitter, threat radii 3 m / 2 m and every reward number at the paper's
+equation value (weights 1), so each test checks the reward's mechanics with known inputs."""
+
+
 def variant(path: Path, changes: dict[str, Any]) -> Scenario:
-    """A scenario read from ``path`` with nested ``changes`` merged into its mapping."""
+    """A scenario read from ``path`` with nested ``changes`` merged into its mapping
+    (``paper.yaml`` gets :data:`PAPER_FIXED` first)."""
     data = yaml.safe_load(path.read_text())
 
     def merge(dst: dict[str, Any], src: dict[str, Any]) -> None:
@@ -27,6 +53,8 @@ def variant(path: Path, changes: dict[str, Any]) -> Scenario:
             else:
                 dst[k] = copy.deepcopy(v)
 
+    if path.name == PAPER.name:
+        merge(data, PAPER_FIXED)
     merge(data, changes)
     return scenario_from_dict(data, f"{path.name} (test variant)")
 
@@ -39,7 +67,8 @@ def make_variant():
 
 @pytest.fixture(scope="session")
 def paper() -> Scenario:
-    return load_scenario(PAPER)
+    """paper.yaml's world with the test numbers of :data:`PAPER_FIXED`."""
+    return variant(PAPER, {})
 
 
 @pytest.fixture(scope="session")

@@ -129,3 +129,22 @@ def test_state_layout_names_the_slices(hover_env):
     uavs = s[lay["uavs"]].reshape(3, 14)
     assert uavs[:, 12].tolist() == [1.0, 1.0, 1.0] and uavs[:, 13].tolist() == [1.0, 1.0, 0.0]
     assert s[lay["elapsed_fraction"]][0] == pytest.approx(1 / 400)
+
+
+@pytest.mark.parametrize("sees_uavs", [True, False])
+def test_range_beams_see_teammates(hover_env, make_variant, sees_uavs):
+    # uav_1 hovers 3 m straight ahead (+x) of uav_0, which faces +x: beam 0 meets its
+    # enclosing sphere 3 m − radius away when the sensors see UAVs; the opposite beam not.
+    sc = make_variant("paper.yaml", {"uavs": {"range_sensors": {"sees_uavs": sees_uavs}}})
+    env = hover_env({0: (8.0, 35.0, 5.0), 1: (11.0, 35.0, 5.0), 2: (5.0, 30.0, 5.0)},
+                    scenario=sc)
+    env.step({a: HOLD for a in env.agents})
+    sim = env.sim
+    gap = float(np.linalg.norm(sim.pos[0, 1] - sim.pos[0, 0]))
+    ranges = sim.ranges[0, 0]
+    if sees_uavs:
+        assert ranges[0] == pytest.approx(gap - sim.radius, abs=0.05)
+        assert sim.ranges[0, 1, 4] == pytest.approx(gap - sim.radius, abs=0.05)
+    else:
+        assert ranges[0] == sim.max_range
+    assert ranges[4] == sim.max_range

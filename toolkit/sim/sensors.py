@@ -273,3 +273,43 @@ def beams_to_world(quat: np.ndarray, beams: np.ndarray, yaw_only: bool = True) -
         rot[:, 0, 0], rot[:, 0, 1], rot[:, 1, 0], rot[:, 1, 1] = c, -s, s, c
         rot[:, 2, 2] = 1.0
     return np.einsum("pij,kj->pki", rot, np.asarray(beams, dtype=np.float64))
+
+
+@njit(cache=True)
+def teammate_ranges(pos: np.ndarray, alive: np.ndarray, dirs: np.ndarray, radius: float,
+                    ranges: np.ndarray) -> None:
+    """Shorten range readings where a beam meets another alive UAV, in place.
+
+    ``pos`` (B, N, 3), ``alive`` (B, N), ``dirs`` (B·N, K, 3) beam directions in the world
+    frame (not necessarily unit), ``ranges`` (B, N, K). Each other UAV of the same copy is
+    its enclosing sphere of ``radius``: a beam reads the distance to the sphere's surface
+    (0 when the beam starts inside it) if that is shorter than what it read already.
+    """
+    B, N, K = ranges.shape
+    for b in range(B):
+        for i in range(N):
+            if not alive[b, i]:
+                continue
+            p = b * N + i
+            for j in range(N):
+                if j == i or not alive[b, j]:
+                    continue
+                cx = pos[b, j, 0] - pos[b, i, 0]
+                cy = pos[b, j, 1] - pos[b, i, 1]
+                cz = pos[b, j, 2] - pos[b, i, 2]
+                c2 = cx * cx + cy * cy + cz * cz
+                for k in range(K):
+                    dx, dy, dz = dirs[p, k, 0], dirs[p, k, 1], dirs[p, k, 2]
+                    norm = math.sqrt(dx * dx + dy * dy + dz * dz)
+                    if norm == 0.0:
+                        continue
+                    along = (cx * dx + cy * dy + cz * dz) / norm
+                    disc = along * along - c2 + radius * radius
+                    if c2 <= radius * radius:
+                        hit = 0.0
+                    elif along <= 0.0 or disc < 0.0:
+                        continue
+                    else:
+                        hit = along - math.sqrt(disc)
+                    if hit < ranges[b, i, k]:
+                        ranges[b, i, k] = hit

@@ -29,7 +29,7 @@ from toolkit.sim.control import CTRL_MEM, Commands, ControllerGains, control_and
 from toolkit.sim.log import EpisodeLog
 from toolkit.sim.quadrotor import QuadrotorParams, QuadState, for_preset, quat_to_euler
 from toolkit.sim.safety import HIT_OBSTACLE, LEFT_ARENA, safety_check, yaw_ring_dirs
-from toolkit.sim.sensors import GridSpec, range_beam_dirs, update_camera
+from toolkit.sim.sensors import GridSpec, range_beam_dirs, teammate_ranges, update_camera
 from toolkit.sim.targets import TargetSet
 from toolkit.sim.world import World, obstacle_distance, ray_cast
 
@@ -70,6 +70,7 @@ class BatchSimulation:
         self.beam_dirs = range_beam_dirs(scenario.uavs.range_sensors.count)
         self.max_range = float(scenario.uavs.range_sensors.max_range)
         self.range_noise = float(scenario.uavs.range_sensors.noise_std)
+        self.ranges_see_uavs = bool(scenario.uavs.range_sensors.sees_uavs)
         camera = scenario.uavs.camera
         self._tan_half = float(np.tan(np.radians(camera.view_angle_deg) / 2.0))
         self._gimbal = camera.mount == "gimbal"
@@ -285,11 +286,14 @@ class BatchSimulation:
                 self.omega[b, i] = 0.0
 
     def _read_ranges(self) -> None:
-        """Read the ring of range beams, rotated by each UAV's yaw, against the obstacles."""
+        """Read the ring of range beams, rotated by each UAV's yaw, against the obstacles
+        (and the other UAVs' enclosing spheres when ``range_sensors.sees_uavs``)."""
         dirs = yaw_ring_dirs(self._quad.quat, self.beam_dirs)
         r = ray_cast(self._quad.pos, dirs, self.max_range, self.world.boxes,
                      self.world.cylinders)
         r = r.reshape(self.n_copies, self.n_uavs, -1)
+        if self.ranges_see_uavs:
+            teammate_ranges(self.pos, self.alive, dirs, self.radius, r)
         if self.range_noise > 0.0:
             for b, rng in enumerate(self.rngs):
                 r[b] += rng.normal(0.0, self.range_noise, size=r[b].shape)

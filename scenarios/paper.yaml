@@ -5,6 +5,11 @@
 # The paper gives no arena size, layout, coordinates, threat radii, reward weights, decision
 # period or physics step (PAPER.md §12). Every such number below is this file's choice and is
 # explained next to it. Frame: ENU, metres, z up, ground at z = 0.
+#
+# The reward's open numbers (e1..e5, r_priority, r_finish, threat radii, report accuracy) are
+# chosen so that the paper's learner can learn the paper's task here (docs/learning.md has the
+# measurements): with equal weights, r_finish 10 and 3 m threat zones, no trained policy
+# detected both targets (0/10 for VDN and IDQN over 3 seeds each).
 name: paper
 description: >-
   Paper experiment: 3 UAVs from one start area near the south-west corner, a high-value depot
@@ -38,7 +43,8 @@ uavs:
     - {position: [3.0, 3.0, 0.0], yaw_deg: 45.0}
     - {position: [5.0, 3.0, 0.0], yaw_deg: 45.0}
     - {position: [3.0, 5.0, 0.0], yaw_deg: 45.0}
-  start_jitter: 0.0          # the paper's take-off is repeatable; no jitter.
+  start_jitter: 0.3          # ±0.3 m per axis and seed (the 2 m spacing allows it), so that
+                             # evaluation episodes differ and a policy cannot memorise one.
   cruise_altitude: 5.0       # Table 2: cruise altitude 0-5 m; the top of the range.
   cruise_speed: 5.0          # Table 2.
   safety_distance: 1.0       # d_safe is not given: 1 m ≈ three airframe radii.
@@ -48,6 +54,7 @@ uavs:
   range_sensors:
     count: 8                 # the paper's "set of distance sensors": one every 45°.
     max_range: 10.0          # reach, m: 2 s of cruise, enough to steer around an obstacle.
+    sees_uavs: true          # distance sensors see the other UAVs too (their enclosing spheres).
     noise_std: 0.0           # the paper models no sensor noise.
 
 targets:
@@ -59,11 +66,14 @@ targets:
     required_uavs: 2
     position: [27.0, 28.0, 0.0]       # 35 m from the start area, behind obstacles b1 and b2.
     motion: {type: static}            # the paper's targets do not move in the experiment.
-    threat_radius: 3.0                # counter-reconnaissance zone; covers only the last 3 m
-                                      # of the approach, so it shapes but does not block it.
-    # Ground report before take-off: a fixed estimate 0.7 m off the true centre, with a
-    # 1 m standard deviation (the paper says the centre is "estimated", not how well).
-    report: {position: [27.5, 28.5, 0.0], sigma: 1.0}
+    # Counter-reconnaissance zone (−1 per step inside): 1.5 m, so a UAV that has seen the
+    # target leaves it within 3 steps. With 3 m, leaving took up to 6 steps, more than the
+    # −5 of a crash, and trained UAVs crashed on purpose after a detection.
+    threat_radius: 1.5
+    # Ground report before take-off: drawn per seed around the true centre, 0.2 m standard
+    # deviation per axis (the paper says the centre is "estimated", not how well), so a pass
+    # straight over the report usually brings the target into the 0.70 m footprint.
+    report: {position: null, sigma: 0.2}
   # Low value (single vehicle): 1 UAV (Sec. 4.1.2: UAV1 goes to the low-value target).
   - id: vehicle
     value_class: low
@@ -71,8 +81,8 @@ targets:
     required_uavs: 1
     position: [30.0, 12.0, 0.0]       # 27 m from the start area, behind the cylinder c1.
     motion: {type: static}
-    threat_radius: 2.0                # a single vehicle: a smaller zone than the depot's.
-    report: {position: [29.5, 12.6, 0.0], sigma: 1.0}
+    threat_radius: 1.0                # a single vehicle: a smaller zone than the depot's.
+    report: {position: null, sigma: 0.2}   # as the depot's report.
 
 obstacles:
   # Three obstacles between the start area and the targets (Sec. 4.1.1), each on one of the
@@ -83,19 +93,37 @@ obstacles:
   - {id: c1, type: cylinder, center: [19.0, 9.0], radius: 1.5, height: 8.0}
 
 reward:
-  # e1..e5 are not given (Eq. 26): equal weights, so each term speaks at its own scale.
-  weights: {safe: 1.0, priority: 1.0, speed: 1.0, guide: 1.0, finish: 1.0}
+  # e1..e5 are not given (Eq. 26). guide 0.02: Eq. 28 is largest anywhere between the two
+  # reports, and at weight 1 hovering there (≈ 1 per UAV per step) paid more than detecting,
+  # which ends the episode; speed 0.1 for the same reason; safe, priority, finish 1.
+  weights: {safe: 1.0, priority: 1.0, speed: 0.1, guide: 0.02, finish: 1.0}
   collision_penalty: -5.0          # Eq. 31.
   out_of_bounds_penalty: -10.0     # Eq. 32.
   target_proximity_penalty: -1.0   # the text's −1 for coming too close to a target (threat zone).
   obstacle_distance: 1.0           # d_obstacle is not given: 1 m horizontal.
-  teammate_distance_factor: 0.1    # Eq. 31: a teammate within 0.1·d_safe.
+  # Eq. 31 says a teammate within 0.1·d_safe; with d_safe = 1 m that is 0.1 m, inside the
+  # 0.68 m at which two airframes touch, so it could only fire after the crash. 1.0·d_safe
+  # = 1 m warns a step before contact.
+  teammate_distance_factor: 1.0
   target_distance: 1.0             # Eq. 31: a target within 1 m.
   speed_gain: 0.03                 # Eq. 29.
   backward_penalty: -0.1           # Eq. 29.
   guide_distance_scale: 10.0       # Eq. 28: the 10 in 1/(10·M).
-  finish_reward: 10.0              # r_finish is not given: 10 per detected target × value share.
-  priority_gain: 1.0               # r_priority is not defined: unit scale.
+  # r_finish is not given: 200 per detected target, the same for both (flat). With a value
+  # share the low-value vehicle paid 1/11 of the total, too little to be worth the detour.
+  finish_reward: 200.0
+  finish_split: flat
+  # r_priority is not defined (reward.py): progress towards the own group's nearest undetected
+  # report, 5 per decision step flown straight at it, the same for both groups (flat), so
+  # that inside a threat zone (−1 per step) the approach still pays. Progress is measured
+  # along the shortest path that keeps obstacle_distance from the obstacles (geodesic): a
+  # straight-line pull paid for cutting the corners of b1, b2 and c1, and UAVs crashed there.
+  # Once a group's targets are detected it is pulled towards the others' (others), rather
+  # than left with nothing to do near an obstacle.
+  priority_gain: 5.0
+  priority_split: flat
+  priority_distance: geodesic
+  priority_when_done: others
 
 env:
   coverage_window: 9               # 9 × 9 cells = 4.5 m × 4.5 m of coverage history around a UAV.

@@ -89,7 +89,8 @@ def test_paper_scenario_matches_the_paper() -> None:
             for a in np.linspace(0.0, 1.0, 200)
         ]
         assert any(obstacle_signed_distance(p, o) <= 0 for p in line for o in s.obstacles)
-        assert t.report.sigma == 1.0
+        # reports drawn per seed, close enough that a pass over one can see the target
+        assert t.report.position is None and t.report.sigma < s.footprint_width / 2
 
 
 def test_paper_file_explains_its_choices() -> None:

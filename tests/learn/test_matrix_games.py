@@ -21,6 +21,7 @@ def uniform_config(method: str, **changes: object) -> LearnerConfig:
         method=method, max_steps=1, replay_size=EPISODES, batch_size=1024, train_every=COPIES,
         updates_per_train=4, learning_starts=1024, epsilon_max=1.0, epsilon_min=1.0,
         lr=0.01, lr_decay=0.99985, lr_min=0.0001, hidden=32, checkpoint_every=10**6,
+        loss="mse",  # the least-squares fits below are minimisers of the squared error
     )
     opts.update(changes)
     return LearnerConfig(**opts)

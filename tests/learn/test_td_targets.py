@@ -1,4 +1,5 @@
-"""The TD loss equals the paper's formula computed by hand (VDN, IDQN, double-Q, masks)."""
+"""The TD loss equals the paper's formula computed by hand (VDN, IDQN, double-Q, masks,
+squared and Huber errors)."""
 
 from __future__ import annotations
 
@@ -13,10 +14,12 @@ from toolkit.learn.learner import EnvSpec, ValueDecompositionLearner
 SPEC = EnvSpec(n_agents=2, obs_dim=3, state_dim=2, n_actions=4, max_steps=3)
 
 
-def batch_and_learner(method: str, double_q: bool, terminal: bool, dead_next: bool):
+def batch_and_learner(method: str, double_q: bool, terminal: bool, dead_next: bool,
+                      loss: str = "mse"):
     rng = np.random.default_rng(0)
     learner = ValueDecompositionLearner(
-        LearnerConfig(method=method, double_q=double_q, hidden=8, gamma=0.9), SPEC, seed=1)
+        LearnerConfig(method=method, double_q=double_q, hidden=8, gamma=0.9, loss=loss), SPEC,
+        seed=1)
     with torch.no_grad():  # make the target network differ from the online one
         for p in learner.target_agent.parameters():
             p.add_(0.3 * torch.randn(p.shape, generator=torch.Generator().manual_seed(2)))
@@ -40,8 +43,10 @@ def q_of(net, obs_t, last):
 @pytest.mark.parametrize("method", ["vdn", "idqn"])
 @pytest.mark.parametrize("double_q", [False, True])
 @pytest.mark.parametrize("terminal", [False, True])
-def test_td_loss_matches_hand_computation(method, double_q, terminal) -> None:
-    learner, batch, obs = batch_and_learner(method, double_q, terminal, dead_next=True)
+@pytest.mark.parametrize("loss_kind", ["mse", "huber"])
+def test_td_loss_matches_hand_computation(method, double_q, terminal, loss_kind) -> None:
+    learner, batch, obs = batch_and_learner(method, double_q, terminal, dead_next=True,
+                                            loss=loss_kind)
     loss = float(learner.td_loss(batch).detach())
     gamma, acts, rewards = 0.9, [[1, 2], [3, 0]], [0.5, 2.0]
     lasts = [[-1, -1], [1, 2], [3, 0]]
@@ -62,4 +67,6 @@ def test_td_loss_matches_hand_computation(method, double_q, terminal) -> None:
             errors.append(chosen.sum() - (rewards[t] + gamma * not_done * v.sum()))
         else:
             errors.extend(chosen - (rewards[t] + gamma * not_done * v))
-    assert loss == pytest.approx(float(np.mean(np.square(errors))), rel=1e-5)
+    e = np.abs(np.array(errors))
+    per = np.square(e) if loss_kind == "mse" else np.where(e <= 1.0, 0.5 * e * e, e - 0.5)
+    assert loss == pytest.approx(float(np.mean(per)), rel=1e-5)

@@ -72,11 +72,15 @@ class LearnerConfig:
     grad_clip: float = 10.0
     """Gradient-norm clipping (not in the paper; keeps lr = 0.01 stable)."""
 
-    loss: str = "mse"
-    """TD loss: ``mse`` (paper Eq. 19, squared error) or ``huber``."""
+    loss: str = "huber"
+    """TD loss: ``huber`` (δ = 1: Eq. 19's squared error for small TD errors, linear beyond)
+    or ``mse`` (paper Eq. 19 as written). Huber by default because r_finish pays 200 at
+    once: squared errors of 10⁴ then dominate every minibatch, and on the paper scenario
+    VDN with ``mse`` detected both targets in 4/10 greedy episodes against 10/10 (seed 0)."""
 
-    double_q: bool = False
-    """Double-Q targets (online argmax, target evaluation); the paper uses plain max."""
+    double_q: bool = True
+    """Double-Q targets (online argmax, target evaluation); the paper uses plain max
+    (``false``), which over-estimates with a noisy 200-scale reward."""
 
     tau: float = 0.01
     """Soft target update θ' ← τθ + (1−τ)θ' after every gradient step (Table 1)."""
@@ -249,13 +253,15 @@ def _coerce(source: str, name: str, f: dataclasses.Field, value: Any) -> Any:
 
 #: Named presets: option changes on top of the Table 1 defaults.
 PRESETS: dict[str, dict[str, Any]] = {
-    "paper": {},
+    "paper": {},  # Table 1, with the Huber loss and double-Q of the defaults
     # Quick runs (smoke checks, quick benchmark suites): the paper's schedule for ε, lr, τ
     # and replay, with under half the sampling work per environment step (4 updates of 1024
     # transitions every 250 steps = 16.4 sampled transitions per step, against Table 1's
     # 12 × 3200 / 1000 = 38.4). The paper-scenario results use "paper", which fits 2000
     # episodes in well under 30 minutes on one core.
     "fast": {"batch_size": 1024, "train_every": 250, "updates_per_train": 4},
+    # The paper's update exactly as written: squared TD error (Eq. 19) and plain max targets.
+    "literal": {"loss": "mse", "double_q": False},
 }
 
 

@@ -14,7 +14,13 @@ from learn_helpers import TINY_OPTIONS
 from toolkit.errors import ConfigError
 from toolkit.learn.checkpoint import load_checkpoint
 from toolkit.learn.run import resume_training, start_training
-from toolkit.learn.train import CHECKPOINT_FILE, CURVE_CSV, POLICY_FILE
+from toolkit.learn.train import (
+    BEST_POLICY_FILE,
+    CHECKPOINT_FILE,
+    CURVE_CSV,
+    EVAL_CSV,
+    POLICY_FILE,
+)
 from toolkit.scenario import load_scenario
 
 
@@ -49,6 +55,23 @@ def test_smoke_run_writes_config_curve_checkpoint_policy(tmp_path, tiny_scenario
     ckpt = load_checkpoint(out / CHECKPOINT_FILE)
     assert ckpt["kind"] == "training" and ckpt["progress"]["episodes"] == 4
     assert load_checkpoint(out / POLICY_FILE)["kind"] == "policy"
+    # greedy evaluations after rounds 1 and 2; the best one's network is kept
+    evals = pd.read_csv(out / EVAL_CSV)
+    assert list(evals["episode"]) == [2, 4]
+    best = load_checkpoint(out / BEST_POLICY_FILE)
+    assert best["kind"] == "policy"
+    assert best["eval_return"] == pytest.approx(evals["eval_return"].max())
+    assert evals["best"].iloc[0] == 1
+
+
+def test_greedy_evaluation_changes_nothing_in_training(tmp_path, tiny_scenario) -> None:
+    tiny_run(tmp_path / "with", tiny_scenario, episodes=6)
+    tiny_run(tmp_path / "without", tiny_scenario, episodes=6, extra=("eval_every=0",))
+    assert (tmp_path / "with" / CURVE_CSV).read_bytes() == (
+        tmp_path / "without" / CURVE_CSV).read_bytes()
+    assert len(pd.read_csv(tmp_path / "with" / EVAL_CSV)) == 3
+    assert len(pd.read_csv(tmp_path / "without" / EVAL_CSV)) == 0
+    assert not (tmp_path / "without" / BEST_POLICY_FILE).exists()
 
 
 def test_checkpoint_loads_with_weights_only(tmp_path, tiny_scenario) -> None:
@@ -80,6 +103,7 @@ def test_resume_after_interruption_equals_uninterrupted(tmp_path, tiny_scenario,
     assert load_checkpoint(cut / CHECKPOINT_FILE)["progress"]["episodes"] == 4
     resume_training(cut, progress=False)
     assert (cut / CURVE_CSV).read_bytes() == (full / CURVE_CSV).read_bytes()
+    assert (cut / EVAL_CSV).read_bytes() == (full / EVAL_CSV).read_bytes()
     wf = load_checkpoint(full / CHECKPOINT_FILE)
     wc = load_checkpoint(cut / CHECKPOINT_FILE)
     assert wf["progress"] == wc["progress"] and wf["rng"] == wc["rng"]
@@ -112,7 +136,7 @@ def test_train_for_bench_trains_once_and_reuses(tmp_path, tiny_scenario) -> None
     options = {k: int(v) for k, v in options.items()} | {"preset": "fast"}
     out = tmp_path / "bench"
     path = train_for_bench("idqn", str(tiny_scenario), out, episodes=2, seed=1, options=options)
-    assert path == out / CHECKPOINT_FILE
+    assert path == out / BEST_POLICY_FILE  # the best greedy evaluation's network
     config = json.loads((out / "config.json").read_text())
     assert config["preset"] == "fast" and config["learner"]["method"] == "idqn"
     assert config["learner"]["batch_size"] == 64  # the option wins over the preset

@@ -15,7 +15,8 @@ teammates  7·(N−1)             per other UAV in index order: relative positio
                                flag (1); a lost teammate's seven values are all 0
 task       1                   Eq. 23 flag: 1 = high-value group (fixed allocation of
                                :func:`toolkit.envs.reward.task_flags`)
-ranges     K                   range readings / max range (1 = nothing within reach)
+ranges     K                   range readings / max range (1 = nothing within reach;
+                               obstacles and, with ``sees_uavs``, the other UAVs)
 targets    4·M                 per target: (reported centre − position) / arena extent (3)
                                and its Eq. 25 detected flag (1)
 coverage   W·W                 Eq. 24 window of the coverage-history grid centred on the

@@ -124,6 +124,16 @@ class LearnerConfig:
     checkpoint_every: int = 50
     """Episodes between checkpoints (rounded up to a multiple of num_envs)."""
 
+    eval_every: int = 100
+    """Episodes between greedy evaluations (rounded up to a multiple of num_envs; 0: none).
+    Not in the paper: each evaluation plays ``eval_episodes`` episodes with ε = 0 on seeds
+    fixed for the run and apart from the training seeds, learns nothing from them, writes a
+    row of ``eval.csv`` and keeps the network with the best mean return as
+    ``policy_best.pt`` (the usual model selection of MARL benchmarks)."""
+
+    eval_episodes: int = 16
+    """Greedy episodes per evaluation."""
+
     torch_threads: int = 1
     """torch intra-op threads during training (1: this machine has 2 shared cores)."""
 
@@ -151,11 +161,12 @@ class LearnerConfig:
         positive_int = (
             "hidden", "mixer_embed", "hypernet_hidden", "replay_size", "batch_size",
             "train_every", "max_steps", "num_envs", "checkpoint_every", "torch_threads",
+            "eval_episodes",
         )
         for name in positive_int:
             if getattr(self, name) < 1:
                 raise ConfigError(source, name, "must be a positive integer")
-        for name in ("learning_starts", "updates_per_train"):
+        for name in ("learning_starts", "updates_per_train", "eval_every"):
             if getattr(self, name) < 0:
                 raise ConfigError(source, name, "must be >= 0")
         unit = ("gamma", "tau", "epsilon_max", "epsilon_min", "smoothing")

@@ -16,6 +16,7 @@ from toolkit.errors import ConfigError
 from toolkit.learn.adapters import BatchEnv, PettingZooAdapter, load_factory
 from toolkit.learn.config import METHODS, LearnerConfig, preset
 from toolkit.learn.train import (
+    BEST_POLICY_FILE,
     CHECKPOINT_FILE,
     CONFIG_FILE,
     Trainer,
@@ -132,8 +133,9 @@ def train_for_bench(
     seed: int,
     options: Mapping[str, Any] | None = None,
 ) -> Path:
-    """Train for a benchmark suite; ``options`` may name a ``preset``. Returns the
-    checkpoint path (resumes an unfinished run in ``out_dir``)."""
+    """Train for a benchmark suite; ``options`` may name a ``preset``. Returns the policy
+    the suite evaluates: ``policy_best.pt`` (best greedy evaluation) when the run made
+    one, else the final checkpoint (resumes an unfinished run in ``out_dir``)."""
     opts = dict(options or {})
     preset_name = str(opts.pop("preset", "paper"))
     out_dir = Path(out_dir)
@@ -142,4 +144,5 @@ def train_for_bench(
     else:
         start_training(algorithm, out_dir, scenario=scenario, episodes=episodes, seed=seed,
                        preset_name=preset_name, options=opts, progress=False)
-    return out_dir / CHECKPOINT_FILE
+    best = out_dir / BEST_POLICY_FILE
+    return best if best.exists() else out_dir / CHECKPOINT_FILE

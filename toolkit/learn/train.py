@@ -8,9 +8,15 @@ phase samples only from earlier rounds. Both ε and lr are pure functions of the
 and all other randomness comes from one numpy Generator saved in every checkpoint, so a
 resumed run repeats the uninterrupted one exactly.
 
+Every ``eval_every`` episodes the current network plays ``eval_episodes`` greedy episodes
+(ε = 0) on evaluation seeds fixed for the run; they touch neither the replay, the curve nor
+the training RNG, so they change nothing in training.
+
 Files in the run folder: ``config.json`` (resolved config, environment and its hash),
 ``curve.csv`` (one row per episode, appended as rounds end), ``curve.png``,
-``checkpoint.pt`` (everything needed to resume) and ``policy.pt`` (the final greedy policy).
+``eval.csv`` (one row per greedy evaluation), ``checkpoint.pt`` (everything needed to
+resume), ``policy.pt`` (the final greedy policy) and ``policy_best.pt`` (the network of the
+best greedy evaluation).
 """
 
 from __future__ import annotations
@@ -37,12 +43,21 @@ CURVE_CSV = "curve.csv"
 CURVE_PNG = "curve.png"
 CHECKPOINT_FILE = "checkpoint.pt"
 POLICY_FILE = "policy.pt"
+BEST_POLICY_FILE = "policy_best.pt"
+EVAL_CSV = "eval.csv"
+EVAL_COLUMNS = ("episode", "eval_return", "eval_targets_detected", "eval_coverage", "best")
 
 
 def episode_seed(seed: int, episode: int) -> int:
     """Environment seed of the round starting at episode ``episode`` (0-based) of a run
     seeded ``seed``; the env derives each copy's episode from it."""
     return int(np.random.SeedSequence([seed, episode]).generate_state(1)[0] >> 1)
+
+
+def eval_seed(seed: int, round_index: int) -> int:
+    """Environment seed of greedy-evaluation round ``round_index`` of a run seeded ``seed``
+    (the same rounds at every evaluation, none of them a training round's seed)."""
+    return int(np.random.SeedSequence([seed, 2**32 - 1, round_index]).generate_state(1)[0] >> 1)
 
 
 def epsilon_at(cfg: LearnerConfig, env_steps: int) -> float:
@@ -99,6 +114,8 @@ class Trainer:
         self.columns = curve_columns(self.spec.reward_terms)
         b = env.num_envs
         self.checkpoint_every = b * math.ceil(cfg.checkpoint_every / b)
+        self.eval_every = b * math.ceil(cfg.eval_every / b)
+        self.best_eval = -math.inf
 
     # ----------------------------------------------------------------- one round
     def run_round(self) -> list[dict[str, float]]:
@@ -159,6 +176,54 @@ class Trainer:
         self.episodes += b
         return rows
 
+    def evaluate(self) -> dict[str, float]:
+        """Mean team return, targets detected and coverage of ``eval_episodes`` greedy
+        episodes on the run's evaluation seeds (nothing is learned or stored)."""
+        cfg, spec, env = self.cfg, self.spec, self.env
+        b, n = env.num_envs, spec.n_agents
+        unused = np.random.default_rng(0)  # ε = 0: act() draws but never uses these numbers
+        returns: list[float] = []
+        detected: list[float] = []
+        coverage: list[float] = []
+        for k in range(math.ceil(cfg.eval_episodes / b)):
+            obs, _, _ = env.reset(eval_seed(self.seed, k))
+            ret, det, cov = np.zeros(b), np.full(b, math.nan), np.full(b, math.nan)
+            active = np.ones(b, np.bool_)
+            last_action = np.full((b, n), -1, np.int64)
+            hidden = self.learner.initial_hidden(b)
+            for _ in range(spec.max_steps):
+                actions, hidden = self.learner.act(obs, last_action, hidden, 0.0, unused)
+                res = env.step(actions)
+                team = (res.rewards.sum(axis=1) if cfg.team_reward == "sum"
+                        else res.rewards.mean(axis=1))
+                ret[active] += team[active]
+                if res.targets_detected is not None:
+                    det[active] = res.targets_detected[active]
+                if res.coverage is not None:
+                    cov[active] = res.coverage[active]
+                active &= ~(res.terminated | res.truncated)
+                obs, last_action = res.obs, actions
+                if not active.any():
+                    break
+            returns.extend(ret)
+            detected.extend(det)
+            coverage.extend(cov)
+        m = cfg.eval_episodes
+        return {"episode": self.episodes, "eval_return": float(np.mean(returns[:m])),
+                "eval_targets_detected": float(np.mean(detected[:m])),
+                "eval_coverage": float(np.mean(coverage[:m]))}
+
+    def _maybe_evaluate(self, writer: CurveWriter) -> None:
+        """Run a due greedy evaluation; keep the network as the best policy if it wins."""
+        if self.eval_every <= 0 or self.episodes % self.eval_every != 0:
+            return
+        row = self.evaluate()
+        row["best"] = int(row["eval_return"] > self.best_eval)
+        if row["best"]:
+            self.best_eval = row["eval_return"]
+            self.save_policy(BEST_POLICY_FILE, eval_return=row["eval_return"])
+        writer.append([row])
+
     def _maybe_learn(self) -> list[float]:
         """Run every learning phase that is due; return the losses."""
         cfg = self.cfg
@@ -191,17 +256,20 @@ class Trainer:
             "learner": self.learner.state_dict(),
             "replay": self.replay.state_dict(),
             "progress": {"episodes": self.episodes, "env_steps": self.env_steps,
-                         "next_train": self.next_train, "seed": self.seed},
+                         "next_train": self.next_train, "seed": self.seed,
+                         "best_eval": self.best_eval},
             "rng": json.dumps(self.rng.bit_generator.state),
         }, path)
         return path
 
-    def save_policy(self) -> Path:
-        """Write the small greedy-policy file (agent network, config, spec)."""
-        path = self.out_dir / POLICY_FILE
+    def save_policy(self, name: str = POLICY_FILE, eval_return: float | None = None) -> Path:
+        """Write a small greedy-policy file (agent network, config, spec) named ``name``."""
+        path = self.out_dir / name
         payload = {"kind": KIND_POLICY, **self._payload_common(),
                    "env": json.dumps(self.run_info.get("env", {}), sort_keys=True),
                    "episodes": self.episodes}
+        if eval_return is not None:
+            payload["eval_return"] = float(eval_return)
         save_atomic(payload, path)
         return path
 
@@ -219,6 +287,7 @@ class Trainer:
             self.episodes = int(progress["episodes"])
             self.env_steps = int(progress["env_steps"])
             self.next_train = int(progress["next_train"])
+            self.best_eval = float(progress.get("best_eval", -math.inf))
             self.rng.bit_generator.state = json.loads(data["rng"])
         except (KeyError, ValueError, RuntimeError, TypeError) as exc:
             raise CheckpointError(str(path), "contents", f"does not fit this run: {exc}") from None
@@ -240,9 +309,13 @@ class Trainer:
         if resume:
             self.load_checkpoint(self.out_dir / CHECKPOINT_FILE)
             writer = CurveWriter(self.out_dir / CURVE_CSV, self.columns, keep_rows=self.episodes)
+            evals = CurveWriter(self.out_dir / EVAL_CSV, EVAL_COLUMNS,
+                                keep_rows=self.episodes // self.eval_every if self.eval_every
+                                else 0)
         else:
             self.write_config(episodes)
             writer = CurveWriter(self.out_dir / CURVE_CSV, self.columns)
+            evals = CurveWriter(self.out_dir / EVAL_CSV, EVAL_COLUMNS)
         returns: list[float] = []
         threads = torch.get_num_threads()
         torch.set_num_threads(self.cfg.torch_threads)
@@ -253,6 +326,7 @@ class Trainer:
                 writer.append(rows)
                 returns.extend(r["team_return"] for r in rows)
                 _update_bar(bar, rows)
+                self._maybe_evaluate(evals)
                 if stop_after is not None and self.episodes >= stop_after:
                     return self._result(returns)
                 if self.episodes % self.checkpoint_every == 0 or self.episodes >= episodes:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 from typing import Annotated
 
@@ -41,7 +42,8 @@ def register(app: typer.Typer) -> None:
         ] = None,
         progress: Annotated[bool, typer.Option(help="Show the progress bar.")] = True,
     ) -> None:
-        """Train a learner; writes config.json, curve.csv/png, checkpoint.pt, policy.pt."""
+        """Train a learner; writes config.json, curve.csv/png, eval.csv, checkpoint.pt,
+        policy.pt and policy_best.pt."""
         from toolkit.learn.run import resume_training, start_training
 
         overrides = list(set_ or [])
@@ -64,3 +66,6 @@ def register(app: typer.Typer) -> None:
             )
         typer.echo(f"trained {result.episodes} episodes ({result.env_steps} env steps, "
                    f"{result.updates} updates) into {result.out_dir}")
+        if math.isfinite(result.best_eval):
+            typer.echo(f"best greedy evaluation: mean team return {result.best_eval:.1f} "
+                       f"({result.out_dir / 'policy_best.pt'})")

@@ -79,6 +79,8 @@ class TrainResult:
     env_steps: int
     updates: int
     returns: list[float] = field(default_factory=list)
+    best_eval: float = -math.inf
+    """Mean return of the best greedy evaluation (−inf when none ran)."""
 
 
 class Trainer:
@@ -342,7 +344,7 @@ class Trainer:
 
     def _result(self, returns: list[float]) -> TrainResult:
         return TrainResult(self.out_dir, self.episodes, self.env_steps,
-                           self.learner.updates, returns)
+                           self.learner.updates, returns, self.best_eval)
 
     def write_config(self, episodes: int) -> None:
         """Write ``config.json``: learner options, seed, episodes, environment, spec."""

@@ -85,6 +85,9 @@ class EnvConfig(ScenarioModel):
     """Value of coverage-window cells that lie outside the arena (scouted = 1, not = 0)."""
     obs_clip: Positive = 5.0
     """Every observation and state value is clipped to ±obs_clip (the spaces' bounds)."""
+    teammate_near_scale: NonNegative = 0.0
+    """0: teammates' relative positions Δ divided by the arena extent; s > 0 (m): Δ / (|Δ| + s),
+    fine near a teammate (slope 1/s) and saturating towards unit length far away."""
 
     @field_validator("coverage_window")
     @classmethod

@@ -37,6 +37,18 @@ def test_own_and_teammate_parts(hover_env):
     assert o[:, L["task"]].ravel().tolist() == [1.0, 1.0, 0.0]
 
 
+def test_near_scaled_teammate_positions(hover_env, make_variant):
+    sc = make_variant("paper.yaml", {"env": {"teammate_near_scale": 2.0}})
+    env = hover_env({0: (10.0, 20.0, 5.0), 1: (10.6, 20.8, 5.0), 2: (30.0, 20.0, 5.0)},
+                    scenario=sc)
+    o = _obs(env)
+    team = o[0, env.builder.layout["teammates"]].reshape(2, 7)
+    near = np.array([0.6, 0.8, 0.0])  # 1 m away: Δ / (1 + 2)
+    np.testing.assert_allclose(team[0, :3], near / 3.0, atol=1e-6)
+    far = np.array([20.0, 0.0, 0.0])  # 20 m away: 20 / 22, close to unit length
+    np.testing.assert_allclose(team[1, :3], far / 22.0, atol=1e-6)
+
+
 def test_lost_teammate_is_zeroed(hover_env):
     env = hover_env({1: (20.0, 40.4, 5.0)})
     env.step({a: HOLD for a in env.agents})

@@ -11,8 +11,10 @@ own_vel    3                   velocity / cruise speed
 own_att    3                   roll, pitch, yaw / π
 own_rate   3                   body rates / ``env.body_rate_scale``
 teammates  7·(N−1)             per other UAV in index order: relative position / arena
-                               extent (3), relative velocity / (2·cruise speed) (3), alive
-                               flag (1); a lost teammate's seven values are all 0
+                               extent (3; with ``env.teammate_near_scale`` s > 0 instead
+                               Δ / (|Δ| + s): fine near a teammate, saturating far away),
+                               relative velocity / (2·cruise speed) (3), alive flag (1);
+                               a lost teammate's seven values are all 0
 task       1                   Eq. 23 flag: 1 = high-value group (fixed allocation of
                                :func:`toolkit.envs.reward.task_flags`)
 ranges     K                   range readings / max range (1 = nothing within reach;
@@ -133,7 +135,7 @@ def _observe_kernel(
     alive: np.ndarray, rows: np.ndarray, ranges: np.ndarray, reports: np.ndarray,
     detected: np.ndarray, task: np.ndarray, centre: np.ndarray, half_extent: np.ndarray,
     extent: np.ndarray, speed: float, rate: float, max_range: float, clip: float,
-    offsets: np.ndarray, out: np.ndarray,
+    near: float, offsets: np.ndarray, out: np.ndarray,
 ) -> None:
     """Every part except the coverage window, clipped, for the UAVs with ``rows`` True.
 
@@ -154,8 +156,13 @@ def _observe_kernel(
                 if k == i:
                     continue
                 if alive[b, k]:
+                    dist = 0.0
                     for a in range(3):
-                        row[o + a] = (pos[b, k, a] - pos[b, i, a]) / extent[a]
+                        dist += (pos[b, k, a] - pos[b, i, a]) ** 2
+                    dist = math.sqrt(dist)
+                    for a in range(3):
+                        rel = pos[b, k, a] - pos[b, i, a]
+                        row[o + a] = rel / (dist + near) if near > 0.0 else rel / extent[a]
                         row[o + 3 + a] = (vel[b, k, a] - vel[b, i, a]) / (2.0 * speed)
                     row[o + 6] = 1.0
                 else:
@@ -234,6 +241,7 @@ class ObservationBuilder:
         self.max_range = uav.range_sensors.max_range
         self.outside = env.outside_cell_value
         self.clip = env.obs_clip
+        self.teammate_near = env.teammate_near_scale
         self.max_steps = scenario.timing.max_steps
         self.origin = scenario.arena.grid_origin
         self.cell = scenario.arena.cell_size
@@ -278,7 +286,7 @@ class ObservationBuilder:
         _observe_kernel(sim.pos, sim.vel, sim.quat, sim.omega, alive, rows, sim.ranges,
                         sim.reports, sim.detected, self.task, self.centre, self.half_extent,
                         self.extent, self.cruise_speed, self.rate_scale, self.max_range,
-                        self.clip, self._offsets, obs)
+                        self.clip, self.teammate_near, self._offsets, obs)
         cov = self.layout["coverage"]
         win = obs[:, :, cov.start:]
         coverage_window(sim.pos, rows, sim.coverage_bits, self.origin[0], self.origin[1],

@@ -72,6 +72,8 @@ class GeodesicField:
         self.blocked_cost = float(blocked_cost)
         self._rows, self._cols, self._weights = self._edges()
         self._cache: OrderedDict[bytes, np.ndarray] = OrderedDict()
+        self._stacked = np.zeros((0, 0, 0))
+        self._stacked_key = b""
 
     def _edges(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Both directions of every grid edge with its (blocked-scaled) length."""
@@ -125,8 +127,11 @@ class GeodesicField:
 
     def distances(self, pos: np.ndarray, reports: np.ndarray) -> np.ndarray:
         """Path lengths (B, N, M) from batched positions (B, N, 3) to reports (B, M, 3)."""
+        key = reports.tobytes()
+        if key != self._stacked_key:  # reports change only at resets: stack their maps once
+            self._stacked, self._stacked_key = self.maps(reports), key
         out = np.empty(pos.shape[:2] + reports.shape[1:2])
-        _lookup(pos, reports, self.maps(reports), self.x0, self.y0, self.hx, self.hy,
+        _lookup(pos, reports, self._stacked, self.x0, self.y0, self.hx, self.hy,
                 self.nx, self.ny, self.near, out)
         return out
 

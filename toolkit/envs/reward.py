@@ -110,9 +110,7 @@ class RewardContext:
     cfg: RewardConfig
     task: np.ndarray  #: (N,) bool, Eq. 23 flag (True = high-value group)
     group: np.ndarray  #: (N, M) bool, targets of each UAV's task group
-    value_share: np.ndarray  #: (M,) value / total value
     finish_share: np.ndarray  #: (M,) multiplier of finish_reward per target (finish_split)
-    value_rel: np.ndarray  #: (M,) value / max value
     priority_share: np.ndarray  #: (M,) multiplier of priority_gain per target (priority_split)
     teammate_distance: float  #: m, teammate_distance_factor · safety_distance
     step_distance: float  #: m, cruise_speed · decision_dt
@@ -140,10 +138,8 @@ class RewardContext:
             cfg=cfg,
             task=task,
             group=group,
-            value_share=value / value.sum(),
             finish_share=value / value.sum() if cfg.finish_split == "value_share"
             else np.ones_like(value),
-            value_rel=value / value.max(),
             priority_share=value / value.max() if cfg.priority_split == "value"
             else np.ones_like(value),
             teammate_distance=cfg.teammate_distance_factor * scenario.uavs.safety_distance,

@@ -145,7 +145,7 @@ class Trainer:
             eps = epsilon_at(cfg, self.env_steps)
             actions, hidden = self.learner.act(obs, last_action, hidden, eps, self.rng)
             res = env.step(actions)
-            team = res.rewards.sum(axis=1) if cfg.team_reward == "sum" else res.rewards.mean(1)
+            team = self._team_reward(res.rewards)
             a = active
             ep_act[a, t], ep_rew[a, t], ep_term[a, t] = actions[a], team[a], res.terminated[a]
             ep_obs[a, t + 1], ep_state[a, t + 1], ep_alive[a, t + 1] = (
@@ -178,6 +178,10 @@ class Trainer:
         self.episodes += b
         return rows
 
+    def _team_reward(self, rewards: np.ndarray) -> np.ndarray:
+        """Team reward (B,) from per-agent rewards (B, N), as ``team_reward`` says."""
+        return rewards.sum(axis=1) if self.cfg.team_reward == "sum" else rewards.mean(axis=1)
+
     def evaluate(self) -> dict[str, float]:
         """Mean team return, targets detected and coverage of ``eval_episodes`` greedy
         episodes on the run's evaluation seeds (nothing is learned or stored)."""
@@ -196,8 +200,7 @@ class Trainer:
             for _ in range(spec.max_steps):
                 actions, hidden = self.learner.act(obs, last_action, hidden, 0.0, unused)
                 res = env.step(actions)
-                team = (res.rewards.sum(axis=1) if cfg.team_reward == "sum"
-                        else res.rewards.mean(axis=1))
+                team = self._team_reward(res.rewards)
                 ret[active] += team[active]
                 if res.targets_detected is not None:
                     det[active] = res.targets_detected[active]

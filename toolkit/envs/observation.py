@@ -156,13 +156,14 @@ def _observe_kernel(
                 if k == i:
                     continue
                 if alive[b, k]:
-                    dist = 0.0
-                    for a in range(3):
-                        dist += (pos[b, k, a] - pos[b, i, a]) ** 2
-                    dist = math.sqrt(dist)
+                    scale = 0.0  # 0: per-axis arena extent; else |Δ| + near (one scale)
+                    if near > 0.0:
+                        for a in range(3):
+                            scale += (pos[b, k, a] - pos[b, i, a]) ** 2
+                        scale = math.sqrt(scale) + near
                     for a in range(3):
                         rel = pos[b, k, a] - pos[b, i, a]
-                        row[o + a] = rel / (dist + near) if near > 0.0 else rel / extent[a]
+                        row[o + a] = rel / scale if near > 0.0 else rel / extent[a]
                         row[o + 3 + a] = (vel[b, k, a] - vel[b, i, a]) / (2.0 * speed)
                     row[o + 6] = 1.0
                 else:

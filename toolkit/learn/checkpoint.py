@@ -52,6 +52,8 @@ def load_checkpoint(path: Path, kinds: tuple[str, ...] = (KIND_TRAINING, KIND_PO
             data = torch.load(path, map_location="cpu", weights_only=True)
     except Exception as exc:  # torch raises several types for damaged zip/pickle data
         reason = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+        if reason.startswith("Weights only load failed"):  # torch's text advises unsafe loading
+            reason = "it holds more than tensors and plain containers, or is not a torch file"
         raise CheckpointError(
             str(path), "file", f"corrupted, truncated or unsafe checkpoint ({reason[:200]})"
         ) from None

@@ -56,14 +56,18 @@ def test_compare_report_and_show_write_their_files(monkeypatch, capsys, tmp_path
         (["show", "--scenario", str(TINY), "--method", "vdn", "--out", "x.png"],
          "vdn needs a checkpoint"),
         (["report", "no/such/dir"], "no such benchmark directory"),
+        (["compare", "--scenario", str(TINY), "--methods", "vdn=junk.pt", "--out", "x"],
+         "junk.pt: file: corrupted, truncated or unsafe checkpoint"),
     ],
 )
 def test_bad_input_exits_2_with_one_line(monkeypatch, capsys, tmp_path, args, message):
     monkeypatch.chdir(tmp_path)
+    (tmp_path / "junk.pt").write_text("not a checkpoint")
     code, _, err = _recon(monkeypatch, capsys, *args)
     assert code == 2
     assert message in err
     assert len(err.strip().splitlines()) == 1 and "Traceback" not in err
+    assert not (tmp_path / "x").exists()  # nothing written before the input was refused
 
 
 def test_refuses_a_non_empty_out_dir_without_resume(tmp_path):

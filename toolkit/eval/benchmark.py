@@ -253,15 +253,18 @@ def run_benchmark(
     one-line notes (training runs). Training always runs on local processes (its run
     folders are local); episodes run on ``backend``.
     """
-    from toolkit.eval.training import train_methods
+    from toolkit.eval.training import given_specs, train_methods
 
     check_options(workers, backend)
+    given = given_specs(suite)
+    if fn is run_task:  # a bad name or checkpoint stops here, before anything is written
+        check_methods(given)
     out = Path(out_dir)
     prepare_out_dir(out, suite, resume)
     names = scenario_names(suite)
     specs = train_methods(suite, out, names, workers=workers, say=say)
     if fn is run_task:
-        check_methods(specs)
+        check_methods({key: spec for key, spec in specs.items() if key not in given})
     tasks = make_tasks(suite, out, specs, names)
     results_path = out / "results.csv"
     done_rows = [r for r in read_results(results_path)]

@@ -63,6 +63,15 @@ def run_train_job(job: TrainJob) -> tuple[str, str]:
     return job.run_dir, str(ckpt.resolve())
 
 
+def given_specs(suite: Suite) -> dict[tuple[str, str], str]:
+    """The method spec of every (label, scenario path) that needs no training."""
+    return {
+        (entry.column, path): absolute_arg(entry.spec())
+        for entry in suite.methods if entry.train is None
+        for path in suite.scenarios if suite.runs_on(entry, path)
+    }
+
+
 def train_methods(
     suite: Suite,
     out_dir: Path,
@@ -77,15 +86,12 @@ def train_methods(
     """
     from toolkit.eval.benchmark import run_local
 
-    specs: dict[tuple[str, str], str] = {}
+    specs = given_specs(suite)
     jobs: dict[str, tuple[str, str]] = {}
     todo: list[TrainJob] = []
     for entry in suite.methods:
         for path in suite.scenarios:
-            if not suite.runs_on(entry, path):
-                continue
-            if entry.train is None:
-                specs[(entry.column, path)] = absolute_arg(entry.spec())
+            if entry.train is None or not suite.runs_on(entry, path):
                 continue
             run_dir = str(train_dir(out_dir, entry.column, names[path]))
             jobs[run_dir] = (entry.column, path)

@@ -58,9 +58,14 @@ def test_smoke_run_writes_config_curve_checkpoint_policy(tmp_path, tiny_scenario
     # greedy evaluations after rounds 1 and 2; the best one's network is kept
     evals = pd.read_csv(out / EVAL_CSV)
     assert list(evals["episode"]) == [2, 4]
+    assert evals["eval_success"].between(0.0, 1.0).all()
+    assert evals["eval_agents_lost"].between(0.0, 2.0).all()  # tiny.yaml flies 2 UAVs
     best = load_checkpoint(out / BEST_POLICY_FILE)
     assert best["kind"] == "policy"
-    assert best["eval_return"] == pytest.approx(evals["eval_return"].max())
+    # the most successful evaluation, the highest return among those
+    top = evals[evals["eval_success"] == evals["eval_success"].max()]
+    assert best["eval_success"] == pytest.approx(top["eval_success"].iloc[0])
+    assert best["eval_return"] == pytest.approx(top["eval_return"].max())
     assert evals["best"].iloc[0] == 1
 
 

@@ -21,7 +21,9 @@ from toolkit.learn.learner import EnvSpec
 @dataclass
 class StepResult:
     """One vector step. ``rewards`` (B, N) per agent; ``terms`` name → (B,) summed over agents;
-    ``coverage`` / ``targets_detected`` (B,) or None when the env has no such notion."""
+    ``coverage`` / ``targets_detected`` (B,) or None when the env has no such notion;
+    ``success`` (B,) bool: the copy's state meets the task (recon: every target detected and
+    no UAV lost), None when the env defines no success."""
 
     obs: np.ndarray
     state: np.ndarray
@@ -32,6 +34,7 @@ class StepResult:
     terms: dict[str, np.ndarray] = field(default_factory=dict)
     coverage: np.ndarray | None = None
     targets_detected: np.ndarray | None = None
+    success: np.ndarray | None = None
 
 
 class BatchEnv(Protocol):

@@ -22,6 +22,7 @@ METHODS = ("vdn", "qmix", "idqn")
 NETWORKS = ("mlp", "gru")
 LOSSES = ("mse", "huber")
 TEAM_REWARDS = ("sum", "mean")
+SELECT_ON = ("success", "return")
 
 
 @dataclass
@@ -128,11 +129,16 @@ class LearnerConfig:
     """Episodes between greedy evaluations (rounded up to a multiple of num_envs; 0: none).
     Not in the paper: each evaluation plays ``eval_episodes`` episodes with ε = 0 on seeds
     fixed for the run and apart from the training seeds, learns nothing from them, writes a
-    row of ``eval.csv`` and keeps the network with the best mean return as
-    ``policy_best.pt`` (the usual model selection of MARL benchmarks)."""
+    row of ``eval.csv`` and keeps the best network as ``policy_best.pt`` (the usual model
+    selection of MARL benchmarks; ``select_on`` says what "best" means)."""
 
-    eval_episodes: int = 16
-    """Greedy episodes per evaluation."""
+    eval_episodes: int = 32
+    """Greedy episodes per evaluation (32: a success rate to about ±9 points, one s.d.)."""
+
+    select_on: str = "success"
+    """What makes an evaluation the best so far: ``success`` (the most successful episodes,
+    mean return breaking ties, as SMAC benchmarks select on win rate; an env without a
+    success notion falls back to the return) or ``return`` (the mean return alone)."""
 
     torch_threads: int = 1
     """torch intra-op threads during training (1: this machine has 2 shared cores)."""
@@ -154,6 +160,7 @@ class LearnerConfig:
             "loss": LOSSES,
             "team_reward": TEAM_REWARDS,
             "optimizer": ("adam", "rmsprop"),
+            "select_on": SELECT_ON,
         }
         for name, allowed in choices.items():
             if getattr(self, name) not in allowed:

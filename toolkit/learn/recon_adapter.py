@@ -2,7 +2,8 @@
 
 Transitions use the env's ``info["next_obs"/"next_state"/"next_alive"]`` (the observation
 each copy reached, before the env's automatic reset). The curve's reward terms are the
-env's unweighted ``r_<term>`` values summed over UAVs; coverage (covered fraction of the
+env's unweighted ``r_<term>`` values summed over UAVs; success is every target detected with
+no UAV lost; coverage (covered fraction of the
 grid) and targets detected are read from the global state, whose layout
 :class:`toolkit.envs.observation.ObservationBuilder` documents.
 """
@@ -46,11 +47,14 @@ class ReconAdapter:
         """One decision period in every copy."""
         _, _, rewards, terminated, truncated, info = self.env.step(actions)
         state = info["next_state"]
+        alive = info["next_alive"]
+        detected = (state[:, self._detected_idx] > 0.5).sum(axis=1)
         return StepResult(
-            obs=info["next_obs"], state=state, alive=info["next_alive"],
+            obs=info["next_obs"], state=state, alive=alive,
             rewards=np.asarray(rewards, np.float32), terminated=terminated,
             truncated=truncated,
             terms={f"r_{t}": info[f"r_{t}"].sum(axis=1) for t in self.terms},
             coverage=state[:, -2].astype(np.float64),
-            targets_detected=(state[:, self._detected_idx] > 0.5).sum(axis=1).astype(np.float64),
+            targets_detected=detected.astype(np.float64),
+            success=(detected == self._detected_idx.size) & alive.all(axis=1),
         )

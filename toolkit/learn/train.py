@@ -45,7 +45,8 @@ CHECKPOINT_FILE = "checkpoint.pt"
 POLICY_FILE = "policy.pt"
 BEST_POLICY_FILE = "policy_best.pt"
 EVAL_CSV = "eval.csv"
-EVAL_COLUMNS = ("episode", "eval_return", "eval_targets_detected", "eval_coverage", "best")
+EVAL_COLUMNS = ("episode", "eval_return", "eval_success", "eval_agents_lost",
+                "eval_targets_detected", "eval_coverage", "best")
 
 
 def episode_seed(seed: int, episode: int) -> int:
@@ -81,6 +82,8 @@ class TrainResult:
     returns: list[float] = field(default_factory=list)
     best_eval: float = -math.inf
     """Mean return of the best greedy evaluation (−inf when none ran)."""
+    best_success: float = math.nan
+    """Success rate of the best greedy evaluation (NaN when none ran or the env has none)."""
 
 
 class Trainer:
@@ -118,6 +121,7 @@ class Trainer:
         self.checkpoint_every = b * math.ceil(cfg.checkpoint_every / b)
         self.eval_every = b * math.ceil(cfg.eval_every / b)
         self.best_eval = -math.inf
+        self.best_success = math.nan
 
     # ----------------------------------------------------------------- one round
     def run_round(self) -> list[dict[str, float]]:
@@ -183,17 +187,21 @@ class Trainer:
         return rewards.sum(axis=1) if self.cfg.team_reward == "sum" else rewards.mean(axis=1)
 
     def evaluate(self) -> dict[str, float]:
-        """Mean team return, targets detected and coverage of ``eval_episodes`` greedy
-        episodes on the run's evaluation seeds (nothing is learned or stored)."""
+        """Mean team return, success rate, agents lost, targets detected and coverage of
+        ``eval_episodes`` greedy episodes on the run's evaluation seeds (nothing is learned
+        or stored; success and agents lost are NaN when the env defines no success)."""
         cfg, spec, env = self.cfg, self.spec, self.env
         b, n = env.num_envs, spec.n_agents
         unused = np.random.default_rng(0)  # ε = 0: act() draws but never uses these numbers
         returns: list[float] = []
         detected: list[float] = []
         coverage: list[float] = []
+        success: list[float] = []
+        lost: list[float] = []
         for k in range(math.ceil(cfg.eval_episodes / b)):
             obs, _, _ = env.reset(eval_seed(self.seed, k))
             ret, det, cov = np.zeros(b), np.full(b, math.nan), np.full(b, math.nan)
+            won, alive = np.full(b, math.nan), np.full(b, float(n))
             active = np.ones(b, np.bool_)
             last_action = np.full((b, n), -1, np.int64)
             hidden = self.learner.initial_hidden(b)
@@ -206,6 +214,11 @@ class Trainer:
                     det[active] = res.targets_detected[active]
                 if res.coverage is not None:
                     cov[active] = res.coverage[active]
+                if res.success is not None:  # such an env's alive flags mean "not lost"
+                    won[active] = res.success[active]
+                    alive[active] = res.alive[active].sum(axis=1)
+                else:  # a PettingZoo env drops agents that finish, too: no loss count
+                    alive[active] = math.nan
                 active &= ~(res.terminated | res.truncated)
                 obs, last_action = res.obs, actions
                 if not active.any():
@@ -213,20 +226,34 @@ class Trainer:
             returns.extend(ret)
             detected.extend(det)
             coverage.extend(cov)
+            success.extend(won)
+            lost.extend(n - alive)
         m = cfg.eval_episodes
         return {"episode": self.episodes, "eval_return": float(np.mean(returns[:m])),
+                "eval_success": float(np.mean(success[:m])),
+                "eval_agents_lost": float(np.mean(lost[:m])),
                 "eval_targets_detected": float(np.mean(detected[:m])),
                 "eval_coverage": float(np.mean(coverage[:m]))}
+
+    def _beats_best(self, row: dict[str, float]) -> bool:
+        """Whether evaluation ``row`` is better than the best so far under ``select_on``."""
+        ret, won = row["eval_return"], row["eval_success"]
+        if self.cfg.select_on == "success" and math.isfinite(won):
+            best = self.best_success if math.isfinite(self.best_success) else -math.inf
+            if won != best:
+                return won > best
+        return ret > self.best_eval
 
     def _maybe_evaluate(self, writer: CurveWriter) -> None:
         """Run a due greedy evaluation; keep the network as the best policy if it wins."""
         if self.eval_every <= 0 or self.episodes % self.eval_every != 0:
             return
         row = self.evaluate()
-        row["best"] = int(row["eval_return"] > self.best_eval)
+        row["best"] = int(self._beats_best(row))
         if row["best"]:
-            self.best_eval = row["eval_return"]
-            self.save_policy(BEST_POLICY_FILE, eval_return=row["eval_return"])
+            self.best_eval, self.best_success = row["eval_return"], row["eval_success"]
+            self.save_policy(BEST_POLICY_FILE, eval_return=row["eval_return"],
+                             eval_success=row["eval_success"])
         writer.append([row])
 
     def _maybe_learn(self) -> list[float]:
@@ -262,19 +289,25 @@ class Trainer:
             "replay": self.replay.state_dict(),
             "progress": {"episodes": self.episodes, "env_steps": self.env_steps,
                          "next_train": self.next_train, "seed": self.seed,
-                         "best_eval": self.best_eval},
+                         "best_eval": self.best_eval, "best_success": self.best_success},
             "rng": json.dumps(self.rng.bit_generator.state),
         }, path)
         return path
 
-    def save_policy(self, name: str = POLICY_FILE, eval_return: float | None = None) -> Path:
-        """Write a small greedy-policy file (agent network, config, spec) named ``name``."""
+    def save_policy(
+        self, name: str = POLICY_FILE, eval_return: float | None = None,
+        eval_success: float | None = None,
+    ) -> Path:
+        """Write a small greedy-policy file (agent network, config, spec) named ``name``,
+        with the greedy evaluation that chose it when given."""
         path = self.out_dir / name
         payload = {"kind": KIND_POLICY, **self._payload_common(),
                    "env": json.dumps(self.run_info.get("env", {}), sort_keys=True),
                    "episodes": self.episodes}
         if eval_return is not None:
             payload["eval_return"] = float(eval_return)
+        if eval_success is not None:
+            payload["eval_success"] = float(eval_success)
         save_atomic(payload, path)
         return path
 
@@ -293,6 +326,7 @@ class Trainer:
             self.env_steps = int(progress["env_steps"])
             self.next_train = int(progress["next_train"])
             self.best_eval = float(progress.get("best_eval", -math.inf))
+            self.best_success = float(progress.get("best_success", math.nan))
             self.rng.bit_generator.state = json.loads(data["rng"])
         except (KeyError, ValueError, RuntimeError, TypeError) as exc:
             raise CheckpointError(str(path), "contents", f"does not fit this run: {exc}") from None
@@ -347,7 +381,7 @@ class Trainer:
 
     def _result(self, returns: list[float]) -> TrainResult:
         return TrainResult(self.out_dir, self.episodes, self.env_steps,
-                           self.learner.updates, returns, self.best_eval)
+                           self.learner.updates, returns, self.best_eval, self.best_success)
 
     def write_config(self, episodes: int) -> None:
         """Write ``config.json``: learner options, seed, episodes, environment, spec."""

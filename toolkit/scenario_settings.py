@@ -63,6 +63,14 @@ class RewardConfig(ScenarioModel):
     towards the nearest target still undetected by the team (``others``)."""
     loss_penalty: Real = 0.0
     """Paid once when a UAV is lost (crash or leaving the arena), on top of Eqs. 31-32."""
+    separation_gain: NonNegative = 0.0
+    """Not in the paper (0: off). Potential-based teammate separation in r_safe: with
+    Φ_i = −gain · Σ_k max(0, 1 − d_ik / separation_distance) over the teammates alive at the
+    step's start (3-D distances), r_separation = Φ_i(end) − Φ_i(start): closing in on a
+    teammate costs as it happens, moving apart pays it back."""
+    separation_distance: Positive = 3.0
+    """Range of the separation potential, m (3 m: about the distance two UAVs closing at
+    cruise speed need to turn away)."""
     priority_distance: Literal["straight", "geodesic"] = "straight"
     """r_priority's distance to a report: the horizontal straight line, or the shortest
     horizontal path at cruise altitude keeping ``obstacle_distance`` from obstacles."""

@@ -257,3 +257,32 @@ def test_priority_after_the_group_is_done(hover_env, make_variant, when_done, pu
     _, terms = compute_rewards(env.sim, prev, ctx=env.reward_ctx)
     expected = 0.25 / (5.0 * 0.1) if pulled else 0.0
     assert terms["priority"][0, 1] == pytest.approx(expected)
+
+
+def test_separation_is_a_potential_difference(hover_env, make_variant):
+    sc = make_variant("paper.yaml", {"reward": {"separation_gain": 6.0,
+                                                "separation_distance": 3.0}})
+    env = hover_env({0: (10.0, 20.0, 5.0), 1: (12.5, 20.0, 5.0), 2: (30.0, 35.0, 5.0)},
+                    scenario=sc)
+
+    def move_uav_1(x):
+        prev = snapshot(env.sim)
+        env.sim.place_uav(0, 1, (x, 20.0, 5.0))
+        return compute_rewards(env.sim, prev, ctx=env.reward_ctx)[1]
+
+    closer = move_uav_1(11.5)  # 2.5 m → 1.5 m: Φ from −6·(1/6) to −6·(1/2)
+    assert closer["separation"][0, :2] == pytest.approx([-2.0, -2.0])
+    assert closer["separation"][0, 2] == 0.0  # uav_2 is far from both
+    assert closer["safe"][0, 0] == pytest.approx(closer["collision"][0, 0] - 2.0)
+    back = move_uav_1(12.5)  # the same way back pays the cost back
+    assert back["separation"][0, :2] == pytest.approx([2.0, 2.0])
+    assert move_uav_1(16.0)["separation"][0, 0] == pytest.approx(1.0)  # 2.5 m → 6 m: Φ −1 → 0
+    assert move_uav_1(17.0)["separation"][0, 0] == 0.0  # 6 m → 7 m: outside the range
+
+
+def test_separation_is_off_by_default(hover_env):
+    env = hover_env({0: (10.0, 20.0, 5.0), 1: (12.5, 20.0, 5.0)})
+    prev = snapshot(env.sim)
+    env.sim.place_uav(0, 1, (11.5, 20.0, 5.0))
+    _, terms = compute_rewards(env.sim, prev, ctx=env.reward_ctx)
+    assert terms["separation"][0].tolist() == [0.0, 0.0, 0.0]

@@ -67,5 +67,7 @@ def register(app: typer.Typer) -> None:
         typer.echo(f"trained {result.episodes} episodes ({result.env_steps} env steps, "
                    f"{result.updates} updates) into {result.out_dir}")
         if math.isfinite(result.best_eval):
-            typer.echo(f"best greedy evaluation: mean team return {result.best_eval:.1f} "
+            won = (f"success {result.best_success:.0%}, "
+                   if math.isfinite(result.best_success) else "")
+            typer.echo(f"best greedy evaluation: {won}mean team return {result.best_eval:.1f} "
                        f"({result.out_dir / 'policy_best.pt'})")

@@ -5,7 +5,7 @@ number taken from ``scenario.reward`` (:class:`toolkit.scenario.RewardConfig`). 
 for a UAV ``i`` that was alive at the start of the decision step (a UAV lost earlier gets
 0 for every term; a UAV lost during the step gets the terms of the state it was lost in):
 
-``r_safe = r_collision + r_out + r_proximity``
+``r_safe = r_collision + r_out + r_proximity + r_separation``
     * ``r_collision = collision_penalty`` (once, not per cause) when any of: the horizontal
       distance from the UAV's centre to an obstacle whose height range spans the UAV's
       altitude is ≤ ``obstacle_distance``; the 3-D distance to a teammate alive at the start
@@ -21,6 +21,13 @@ for a UAV ``i`` that was alive at the start of the decision step (a UAV lost ear
       at a collision, so a loss there also forfeits everything still to come).
     * ``r_proximity = target_proximity_penalty`` when the UAV is horizontally inside some
       target's threat radius (counter-reconnaissance), once however many zones it is in.
+    * ``r_separation = Φ_i(end) − Φ_i(start)`` with ``Φ_i = −separation_gain · Σ_k max(0,
+      1 − d_ik / separation_distance)`` over the teammates ``k`` alive at the start of the
+      step (not in the paper; ``separation_gain`` 0 turns it off). It is a potential
+      difference: approaching a teammate inside the range costs, leaving pays it back, so
+      it warns several steps before contact without changing which policies are optimal.
+      A teammate lost during the step is measured where it was lost, and the pair is gone
+      from the next step on, so a crash never repays the potential.
 
 ``r_speed`` (Eq. 29)
     ``backward_penalty`` when both ``v_x < −backward_speed_threshold`` and
@@ -77,7 +84,8 @@ if TYPE_CHECKING:
     from toolkit.sim.simulation import BatchSimulation, Simulation
 
 TERMS: tuple[str, ...] = (
-    "safe", "collision", "out", "proximity", "priority", "speed", "guide", "finish",
+    "safe", "collision", "out", "proximity", "separation", "priority", "speed", "guide",
+    "finish",
 )
 """Names of the unweighted terms returned by :func:`compute_rewards` (plus ``"total"``)."""
 
@@ -196,7 +204,7 @@ _C_NAMES = (
     "obstacle_distance", "teammate_distance", "target_distance", "speed_gain",
     "backward_penalty", "backward_speed_threshold", "guide_distance_scale", "finish_reward",
     "priority_gain", "step_distance", "w_safe", "w_priority", "w_speed", "w_guide", "w_finish",
-    "loss_penalty", "priority_others",
+    "loss_penalty", "priority_others", "separation_gain", "separation_distance",
 )
 
 
@@ -213,7 +221,7 @@ def _constants(ctx: RewardContext) -> np.ndarray:
 
 @njit(cache=True)
 def _reward_kernel(
-    pos: np.ndarray, vel: np.ndarray,
+    prev_pos: np.ndarray, pos: np.ndarray, vel: np.ndarray,
     prev_alive: np.ndarray, alive: np.ndarray, prev_collided: np.ndarray,
     collided: np.ndarray, prev_oob: np.ndarray, oob: np.ndarray, h_obs: np.ndarray,
     target_pos: np.ndarray, reports: np.ndarray, prev_detected: np.ndarray,
@@ -222,7 +230,7 @@ def _reward_kernel(
     bounds: np.ndarray, dist_prev: np.ndarray, dist_now: np.ndarray, c: np.ndarray,
     out: np.ndarray,
 ) -> None:
-    """Fill ``out`` (9, B, N) with the terms in :data:`TERMS` order, then the total.
+    """Fill ``out`` (10, B, N) with the terms in :data:`TERMS` order, then the total.
 
     ``dist_prev`` / ``dist_now`` (B, N, M): r_priority's distances to the reports at the
     start and the end of the step."""
@@ -243,13 +251,21 @@ def _reward_kernel(
             px, py, pz = pos[b, i, 0], pos[b, i, 1], pos[b, i, 2]
             # r_safe: collision (obstacle, teammate, target, crash), out of bounds, threat
             near = h_obs[b, i] <= c[3]
+            separation = 0.0
             for k in range(N):
                 if k != i and prev_alive[b, k]:
                     dx = pos[b, k, 0] - px
                     dy = pos[b, k, 1] - py
                     dz = pos[b, k, 2] - pz
-                    if math.sqrt(dx * dx + dy * dy + dz * dz) <= c[4]:
+                    d_now = math.sqrt(dx * dx + dy * dy + dz * dz)
+                    if d_now <= c[4]:
                         near = True
+                    if c[20] > 0.0:
+                        d_prev = math.sqrt((prev_pos[b, k, 0] - prev_pos[b, i, 0]) ** 2
+                                           + (prev_pos[b, k, 1] - prev_pos[b, i, 1]) ** 2
+                                           + (prev_pos[b, k, 2] - prev_pos[b, i, 2]) ** 2)
+                        separation += c[20] * (max(0.0, 1.0 - d_prev / c[21])
+                                               - max(0.0, 1.0 - d_now / c[21]))
             in_zone = False
             for j in range(M):
                 dx = target_pos[b, j, 0] - px
@@ -272,7 +288,7 @@ def _reward_kernel(
                 else:
                     out_pen += c[18]
             proximity = c[2] if in_zone else 0.0
-            safe = collision + out_pen + proximity
+            safe = collision + out_pen + proximity + separation
             # r_speed
             vx, vy = vel[b, i, 0], vel[b, i, 1]
             if vx < -c[8] and vy < -c[8]:
@@ -308,11 +324,12 @@ def _reward_kernel(
             out[1, b, i] = collision
             out[2, b, i] = out_pen
             out[3, b, i] = proximity
-            out[4, b, i] = priority
-            out[5, b, i] = speed
-            out[6, b, i] = guide
-            out[7, b, i] = finish
-            out[8, b, i] = (c[13] * safe + c[14] * priority + c[15] * speed + c[16] * guide
+            out[4, b, i] = separation
+            out[5, b, i] = priority
+            out[6, b, i] = speed
+            out[7, b, i] = guide
+            out[8, b, i] = finish
+            out[9, b, i] = (c[13] * safe + c[14] * priority + c[15] * speed + c[16] * guide
                             + c[17] * finish)
 
 
@@ -340,7 +357,7 @@ def compute_rewards(
         pos.reshape(B * N, 3), b.world.boxes, b.world.cylinders).reshape(B, N)
     out = np.empty((len(TERMS) + 1, B, N))
     _reward_kernel(
-        pos, b.vel, prev.alive, b.alive, prev.collided, b.collided,
+        prev.pos, pos, b.vel, prev.alive, b.alive, prev.collided, b.collided,
         prev.out_of_bounds, b.out_of_bounds, h_obs, b.target_pos, b.reports, prev.detected,
         b.detected, prev.detected_by, b.detected_by, ctx.group, ctx.finish_share,
         ctx.priority_share, ctx.threat_radius, ctx.bounds,

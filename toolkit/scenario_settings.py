@@ -93,6 +93,10 @@ class EnvConfig(ScenarioModel):
     """Value of coverage-window cells that lie outside the arena (scouted = 1, not = 0)."""
     obs_clip: Positive = 5.0
     """Every observation and state value is clipped to ±obs_clip (the spaces' bounds)."""
+    task_allocation: Literal["order", "nearest"] = "order"
+    """Which UAVs form the high-value group (Eq. 23 task flag, see
+    :func:`toolkit.envs.reward.task_flags`): the first ones in ``uavs.starts`` order, or the
+    split with the least total start-to-target distance (no crossing routes)."""
     teammate_near_scale: NonNegative = 0.0
     """0: teammates' relative positions Δ divided by the arena extent; s > 0 (m): Δ / (|Δ| + s),
     fine near a teammate (slope 1/s) and saturating towards unit length far away."""

@@ -35,10 +35,12 @@ PAPER_FIXED: dict[str, Any] = {
         "finish_split": "value_share", "priority_gain": 1.0, "priority_split": "value",
         "priority_when_done": "stop", "priority_distance": "straight", "loss_penalty": 0.0,
     },
+    "env": {"task_allocation": "order"},
 }
 """What the env tests fix in paper.yaml's world, whatever numbers the file chooses: fixed
-reports, no start jitter, threat radii 3 m / 2 m and every reward number at the paper's
-equation value (weights 1), so each test checks the reward's mechanics with known inputs."""
+reports, no start jitter, threat radii 3 m / 2 m, the groups in start order and every
+reward number at the paper's equation value (weights 1), so each test checks the reward's
+mechanics with known inputs."""
 
 
 def variant(path: Path, changes: dict[str, Any]) -> Scenario:

@@ -192,6 +192,36 @@ def test_task_flags_fixed_allocation(paper, tiny, make_variant):
     assert task_flags(make_variant("paper.yaml", one)).tolist() == [True]
 
 
+def test_nearest_task_allocation_has_the_least_total_distance(paper, make_variant):
+    # starts [3,3], [5,3], [3,5]; depot (high, 2 UAVs) [27,28], vehicle (low) [30,12]
+    nearest = make_variant("paper.yaml", {"env": {"task_allocation": "nearest"}})
+    flags = task_flags(nearest)
+    starts = nearest.start_positions[:, :2]
+    depot, vehicle = np.array([27.0, 28.0]), np.array([30.0, 12.0])
+
+    def total(low: int) -> float:
+        return sum(np.linalg.norm(starts[i] - (vehicle if i == low else depot))
+                   for i in range(3))
+
+    brute = min(range(3), key=total)  # which single UAV goes to the vehicle
+    assert brute == 1 and flags.tolist() == [True, False, True]
+    # the chosen routes do not cross, the start-order ones do
+    assert not _segments_cross(starts[0], depot, starts[1], vehicle)
+    assert _segments_cross(starts[2], vehicle, starts[0], depot)
+    # moving the vehicle's nearest start far away hands the vehicle to another UAV
+    moved = make_variant("paper.yaml", {"env": {"task_allocation": "nearest"}, "uavs": {
+        "starts": [{"position": [3.0, 3.0, 0.0]}, {"position": [3.0, 37.0, 0.0]},
+                   {"position": [3.0, 5.0, 0.0]}]}})
+    assert task_flags(moved).tolist() == [False, True, True]
+
+
+def _segments_cross(a, b, c, d) -> bool:
+    """Whether the open segments ab and cd intersect (2-D orientation test)."""
+    def side(p, q, r):
+        return np.sign((q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]))
+    return side(a, b, c) != side(a, b, d) and side(c, d, a) != side(c, d, b)
+
+
 def test_single_simulation_drops_the_copy_axis(paper):
     sim = Simulation(paper, seed=0, log=False)
     prev = snapshot(sim)

@@ -69,6 +69,7 @@ pettingzoo) so the evaluation harness can score every method with it.
 
 from __future__ import annotations
 
+import itertools
 import math
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
@@ -93,11 +94,16 @@ TERMS: tuple[str, ...] = (
 def task_flags(scenario: Scenario) -> np.ndarray:
     """The Eq. 23 task flag of every UAV (N,) bool: True = high-value group.
 
-    A fixed allocation computed from the scenario alone: the first ``n_high`` UAVs (in
-    scenario order) form the high-value group, where ``n_high`` is the sum of
-    ``required_uavs`` over the high-value targets, capped so that at least one UAV is left
-    for the low-value group when there are low-value targets, and at least one UAV joins
-    the high-value group when there are high-value targets.
+    A fixed allocation computed from the scenario alone. The high-value group has
+    ``n_high`` UAVs: the sum of ``required_uavs`` over the high-value targets, capped so
+    that at least one UAV is left for the low-value group when there are low-value
+    targets, and at least one UAV joins the high-value group when there are high-value
+    targets. Which UAVs, ``env.task_allocation`` says: ``order`` takes the first ``n_high``
+    in scenario order; ``nearest`` takes the group split with the least total horizontal
+    distance from each UAV's start to the nearest target of its group (first in
+    ``itertools.combinations`` order on a tie). A least-total-distance matching never has
+    two crossing start-to-target lines (uncrossing two shortens them by the triangle
+    inequality), so the groups do not fly through each other on the way out.
     """
     n = scenario.n_uavs
     req_high = sum(t.required_uavs for t in scenario.targets if t.value_class == "high")
@@ -106,8 +112,20 @@ def task_flags(scenario: Scenario) -> np.ndarray:
     n_high = min(req_high, n - (1 if any_low else 0))
     if any_high:
         n_high = max(n_high, 1)
+    n_high = max(0, min(n, n_high))
     flags = np.zeros(n, dtype=np.bool_)
-    flags[: max(0, min(n, n_high))] = True
+    if scenario.env.task_allocation == "order" or n_high in (0, n):
+        flags[:n_high] = True
+        return flags
+    starts = scenario.start_positions[:, :2]
+    targets = np.array([t.position[:2] for t in scenario.targets], dtype=np.float64)
+    high = np.array([t.value_class == "high" for t in scenario.targets])
+    dist = np.linalg.norm(starts[:, None, :] - targets[None, :, :], axis=2)
+    to_high = dist[:, high].min(axis=1) if high.any() else np.zeros(n)
+    to_low = dist[:, ~high].min(axis=1) if (~high).any() else np.zeros(n)
+    best = min(itertools.combinations(range(n), n_high),
+               key=lambda group: to_low.sum() + sum(to_high[i] - to_low[i] for i in group))
+    flags[list(best)] = True
     return flags
 
 

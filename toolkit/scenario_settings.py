@@ -73,7 +73,11 @@ class RewardConfig(ScenarioModel):
     cruise speed need to turn away)."""
     priority_distance: Literal["straight", "geodesic"] = "straight"
     """r_priority's distance to a report: the horizontal straight line, or the shortest
-    horizontal path at cruise altitude keeping ``obstacle_distance`` from obstacles."""
+    horizontal path at cruise altitude keeping ``priority_clearance`` from obstacles."""
+    priority_clearance: Positive | None = None
+    """Horizontal clearance from obstacles of the ``geodesic`` path, m (null:
+    ``obstacle_distance``). More than ``obstacle_distance`` leaves the pulled route some room
+    for the airframe's overshoot before r_collision's margin begins."""
     backward_speed_threshold: NonNegative = 0.1
     """r_speed's backward test: both v_x and v_y below −threshold, m/s (ignores hover jitter)."""
 

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from toolkit.envs.geodesic import GeodesicField
-from toolkit.envs.reward import compute_rewards, snapshot
+from toolkit.envs.reward import RewardContext, compute_rewards, snapshot
 
 CLEAR = 1.0
 
@@ -47,6 +47,23 @@ def test_path_around_a_cylinder_matches_the_tangent_path(make_variant):
     d = _dist(field, (centre[0] - a, centre[1]), (centre[0] + a, centre[1]))
     assert d == pytest.approx(tangent, rel=0.03)
     assert d > 2.0 * a + 0.5  # clearly longer than the blocked straight line
+
+
+@pytest.mark.parametrize("clearance", [None, 2.0])
+def test_priority_clearance_widens_the_path(make_variant, clearance):
+    # the reward's own field: priority_clearance (null: obstacle_distance, 1 m) sets the
+    # radius R = r + clearance of the tangent path
+    centre, r, a = (20.0, 20.0), 2.0, 8.0
+    sc = make_variant("paper.yaml", {
+        "obstacles": [{"id": "c", "type": "cylinder", "center": list(centre), "radius": r,
+                       "height": 8.0}],
+        "reward": {"priority_distance": "geodesic", "priority_clearance": clearance}})
+    field = RewardContext.from_scenario(sc).geodesic
+    big = r + (1.0 if clearance is None else clearance)
+    assert field.clearance == big - r
+    tangent = 2.0 * math.sqrt(a * a - big * big) + big * (math.pi - 2.0 * math.acos(big / a))
+    d = _dist(field, (centre[0] - a, centre[1]), (centre[0] + a, centre[1]))
+    assert d == pytest.approx(tangent, rel=0.03)
 
 
 def test_low_obstacles_do_not_block(make_variant):

@@ -68,6 +68,8 @@ class GeodesicField:
         pts = np.column_stack(
             [self.nodes, np.full(len(self.nodes), scenario.uavs.cruise_altitude)]
         )
+        self.clearance = float(clearance)
+        """Horizontal distance from an obstacle within which a node is blocked, m."""
         self.blocked = horizontal_obstacle_distance(pts, world.boxes, world.cylinders) <= clearance
         self.blocked_cost = float(blocked_cost)
         self._rows, self._cols, self._weights = self._edges()

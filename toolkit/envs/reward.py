@@ -52,9 +52,9 @@ for a UAV ``i`` that was alive at the start of the decision step (a UAV lost ear
     ``priority_when_done: others`` then takes the nearest undetected target of any group).
     It is a potential-difference term, so it shapes without changing
     which policies are optimal for the other terms. ``priority_distance: geodesic``
-    measures ``d`` along the shortest path that keeps ``obstacle_distance`` from every
-    obstacle (:mod:`toolkit.envs.geodesic`) instead of the straight line, so flying around
-    an obstacle is progress rather than a loss.
+    measures ``d`` along the shortest path that keeps ``priority_clearance`` (default
+    ``obstacle_distance``) from every obstacle (:mod:`toolkit.envs.geodesic`) instead of
+    the straight line, so flying around an obstacle is progress rather than a loss.
 
 ``r_finish`` (the paper gives no value)
     On the decision step a target is first detected by the team, ``finish_reward ·
@@ -172,7 +172,8 @@ class RewardContext:
             step_distance=scenario.uavs.cruise_speed * scenario.timing.decision_dt,
             bounds=scenario.bounds,
             threat_radius=np.array([t.threat_radius for t in scenario.targets]),
-            geodesic=GeodesicField(scenario, cfg.obstacle_distance)
+            geodesic=GeodesicField(scenario, cfg.obstacle_distance
+                                   if cfg.priority_clearance is None else cfg.priority_clearance)
             if cfg.priority_distance == "geodesic" else None,
         )
 

@@ -119,16 +119,24 @@ reward:
   # along the shortest path that keeps obstacle_distance from the obstacles (geodesic): a
   # straight-line pull paid for cutting the corners of b1, b2 and c1, and UAVs crashed there.
   # Once a group's targets are detected it is pulled towards the others' (others), rather
-  # than left with nothing to do near an obstacle.
+  # than left with nothing to do near an obstacle. The path keeps 2 m from the obstacles
+  # (priority_clearance): along a path at obstacle_distance (1 m, 0.66 m of air between
+  # airframe and wall) an overshoot at 5 m/s hit the corners of c1 and b2.
   priority_gain: 5.0
   priority_split: flat
   priority_distance: geodesic
+  priority_clearance: 2.0
   priority_when_done: others
 
 env:
   coverage_window: 9               # 9 × 9 cells = 4.5 m × 4.5 m of coverage history around a UAV.
   lose_on_collision: true          # a crashed UAV is out of the episode.
   end_on_loss: false               # the rest of the team carries on.
+  # Eq. 23's groups: the split with the least total start-to-target distance. The first two
+  # starts as the depot pair sent the UAV starting at [3, 5] to the vehicle straight across
+  # the path of the one starting at [3, 3]; trained teams lost both there, 3 s into most
+  # episodes. The least-distance split has no crossing routes: [5, 3] flies to the vehicle.
+  task_allocation: nearest
 
 assignment:
   cost: length                     # Eqs. 10-12: the cost is the out-and-back path length.

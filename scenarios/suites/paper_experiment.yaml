@@ -1,9 +1,9 @@
 # The paper's experiment (Sec. 4.1) as a benchmark: VDN and its comparison IDQN trained with
 # the paper's Table 1 settings (preset "paper", 2000 episodes) on three seeds each, QMIX on
 # one, against the classical pipeline and the scripted sweep, each scored on 10 seeds the
-# training never saw. Each learned entry is evaluated with the network of its best greedy
-# evaluation during training (policy_best.pt, docs/learning.md). About 40 minutes on a 2-core
-# machine with --workers 2, most of it training; the committed output is reports/paper/.
+# training never saw. Each learned entry is evaluated with the network of its most successful
+# greedy evaluation during training (policy_best.pt, docs/learning.md). About 30 minutes on a
+# 2-core machine with --workers 2, most of it training; the committed output is reports/paper/.
 name: paper_experiment
 description: >-
   The paper scenario: VDN and IDQN (seeds 0, 1, 2) and QMIX (seed 0), each trained for 2000

@@ -126,6 +126,10 @@ reward:
   priority_split: flat
   priority_distance: geodesic
   priority_clearance: 2.0
+  # Potential-based teammate separation (not in the paper): closing in on a teammate within
+  # 3 m costs 20 per unit of (1 − d/3) as it happens, moving apart pays it back.
+  separation_gain: 20.0
+  separation_distance: 3.0
   priority_when_done: others
 
 env:

@@ -34,6 +34,7 @@ PAPER_FIXED: dict[str, Any] = {
         "backward_penalty": -0.1, "guide_distance_scale": 10.0, "finish_reward": 10.0,
         "finish_split": "value_share", "priority_gain": 1.0, "priority_split": "value",
         "priority_when_done": "stop", "priority_distance": "straight", "loss_penalty": 0.0,
+        "separation_gain": 0.0,
     },
     "env": {"task_allocation": "order"},
 }

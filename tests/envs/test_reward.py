@@ -15,6 +15,7 @@ import pytest
 
 from toolkit.envs.actions import HOLD
 from toolkit.envs.reward import compute_rewards, snapshot, task_flags
+from toolkit.scenario import RewardConfig
 from toolkit.sim.simulation import Simulation
 
 HOLD_ALL = {"uav_0": HOLD, "uav_1": HOLD, "uav_2": HOLD}
@@ -311,7 +312,8 @@ def test_separation_is_a_potential_difference(hover_env, make_variant):
 
 
 def test_separation_is_off_by_default(hover_env):
-    env = hover_env({0: (10.0, 20.0, 5.0), 1: (12.5, 20.0, 5.0)})
+    assert RewardConfig().separation_gain == 0.0
+    env = hover_env({0: (10.0, 20.0, 5.0), 1: (12.5, 20.0, 5.0)})  # PAPER_FIXED: gain 0
     prev = snapshot(env.sim)
     env.sim.place_uav(0, 1, (11.5, 20.0, 5.0))
     _, terms = compute_rewards(env.sim, prev, ctx=env.reward_ctx)

@@ -3,9 +3,8 @@
 Transitions use the env's ``info["next_obs"/"next_state"/"next_alive"]`` (the observation
 each copy reached, before the env's automatic reset). The curve's reward terms are the
 env's unweighted ``r_<term>`` values summed over UAVs; success is every target detected with
-no UAV lost; coverage (covered fraction of the
-grid) and targets detected are read from the global state, whose layout
-:class:`toolkit.envs.observation.ObservationBuilder` documents.
+no UAV lost; coverage (covered fraction of the grid) and targets detected are read from the
+global state, whose layout :class:`toolkit.envs.observation.ObservationBuilder` documents.
 """
 
 from __future__ import annotations

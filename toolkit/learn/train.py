@@ -214,11 +214,9 @@ class Trainer:
                     det[active] = res.targets_detected[active]
                 if res.coverage is not None:
                     cov[active] = res.coverage[active]
-                if res.success is not None:  # such an env's alive flags mean "not lost"
+                if res.success is not None:
                     won[active] = res.success[active]
-                    alive[active] = res.alive[active].sum(axis=1)
-                else:  # a PettingZoo env drops agents that finish, too: no loss count
-                    alive[active] = math.nan
+                alive[active] = res.alive[active].sum(axis=1)
                 active &= ~(res.terminated | res.truncated)
                 obs, last_action = res.obs, actions
                 if not active.any():
@@ -227,7 +225,9 @@ class Trainer:
             detected.extend(det)
             coverage.extend(cov)
             success.extend(won)
-            lost.extend(n - alive)
+            # only an env that defines success keeps lost agents apart from finished ones
+            # (a PettingZoo env drops both), so only there is n − alive a loss count
+            lost.extend(np.where(np.isnan(won), np.nan, n - alive))
         m = cfg.eval_episodes
         return {"episode": self.episodes, "eval_return": float(np.mean(returns[:m])),
                 "eval_success": float(np.mean(success[:m])),

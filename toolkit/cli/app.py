@@ -34,6 +34,14 @@ for _module_name in _VERB_MODULES:
     _module.register(app)
 
 
+def _usage_line(exc: Exception, message: str) -> str:
+    """One line for a usage error: the verb, what is wrong, and where help is."""
+    ctx = getattr(exc, "ctx", None)
+    command = ctx.command_path if ctx is not None else "recon"
+    text = " ".join(message.split())
+    return f"{command}: {text} (see '{command} --help')"
+
+
 def main() -> None:
     """Run the CLI; a user error prints one line and exits with code 2."""
     try:
@@ -46,15 +54,14 @@ def main() -> None:
     except typer.Abort:
         typer.echo("aborted", err=True)
         sys.exit(130)
-    except Exception as exc:  # click usage errors come through here in non-standalone mode
-        import click
-
-        # typer vendors its own click, whose exceptions derive from typer.TyperException
-        usage = (click.ClickException, typer.TyperException)
-        if isinstance(exc, usage) and hasattr(exc, "show"):
-            exc.show()
-            sys.exit(2)
-        raise
+    except typer.TyperException as exc:
+        # Usage errors (bad flag, bad value) come through here in non-standalone mode. typer
+        # vendors its own click, whose exceptions derive from TyperException: no click import.
+        message = getattr(exc, "format_message", None)
+        if not callable(message):
+            raise
+        typer.echo(f"error: {_usage_line(exc, message())}", err=True)
+        sys.exit(2)
     if isinstance(code, int) and code != 0:
         sys.exit(code)
 

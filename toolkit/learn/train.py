@@ -401,21 +401,45 @@ def read_run_config(out_dir: Path) -> dict[str, Any]:
         raise ConfigError(str(path), "file", f"not valid JSON ({exc})") from None
 
 
-def _progress_bar(total: int, initial: int, enabled: bool) -> Any:
-    if not enabled:
-        return None
-    from tqdm import tqdm
+class _ProgressBar:
+    """A rich progress bar over training episodes, with the last return, ε and loss."""
 
-    return tqdm(total=total, initial=initial, unit="ep", dynamic_ncols=True)
+    def __init__(self, total: int, initial: int) -> None:
+        from rich.progress import (
+            BarColumn,
+            MofNCompleteColumn,
+            Progress,
+            TextColumn,
+            TimeElapsedColumn,
+            TimeRemainingColumn,
+        )
+
+        self._progress = Progress(
+            TextColumn("training"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+            TimeRemainingColumn(), TextColumn("{task.fields[stats]}"), transient=False,
+        )
+        self._task = self._progress.add_task("train", total=total, completed=initial, stats="")
+        self._progress.start()
+
+    def update(self, rows: list[dict[str, float]]) -> None:
+        """Advance by the episodes in ``rows`` and show their mean return."""
+        last = rows[-1]
+        stats = (f"ret {np.mean([r['team_return'] for r in rows]):.1f} "
+                 f"eps {last['epsilon']:.3f} loss {last['loss']:.3g}")
+        self._progress.update(self._task, advance=len(rows), stats=stats)
+
+    def close(self) -> None:
+        """Stop drawing the bar."""
+        self._progress.stop()
 
 
-def _update_bar(bar: Any, rows: list[dict[str, float]]) -> None:
-    if bar is None:
-        return
-    last = rows[-1]
-    bar.update(len(rows))
-    bar.set_postfix(ret=f"{np.mean([r['team_return'] for r in rows]):.1f}",
-                    eps=f"{last['epsilon']:.3f}", loss=f"{last['loss']:.3g}")
+def _progress_bar(total: int, initial: int, enabled: bool) -> _ProgressBar | None:
+    return _ProgressBar(total, initial) if enabled else None
+
+
+def _update_bar(bar: _ProgressBar | None, rows: list[dict[str, float]]) -> None:
+    if bar is not None:
+        bar.update(rows)
 
 
 def train_for_bench(

@@ -25,6 +25,7 @@ uavs:
     - {position: [3.0, 3.0, 0.0], yaw_deg: 45.0}
     - {position: [5.0, 3.0, 0.0], yaw_deg: 45.0}
     - {position: [3.0, 5.0, 0.0], yaw_deg: 45.0}
+  start_jitter: 0.3    # ±0.3 m per axis and seed, so that seeds differ for a deterministic method.
   cruise_altitude: 5.0
   cruise_speed: 5.0
   safety_distance: 1.0
@@ -38,13 +39,13 @@ targets:
     value: 10.0
     position: [30.0, 33.0, 0.0]
     threat_radius: 3.0
-    report: {position: [30.5, 32.4, 0.0], sigma: 1.0}
+    report: {position: null, sigma: 1.0}
   - id: jeep
     value_class: low
     value: 1.0
     position: [34.0, 14.0, 0.0]
     threat_radius: 2.0
-    report: {position: [33.4, 14.5, 0.0], sigma: 1.0}
+    report: {position: null, sigma: 1.0}
 
 obstacles:
   - {id: t01, type: cylinder, center: [5.2, 11.0], radius: 0.9, height: 7.7}

@@ -25,6 +25,7 @@ uavs:
     - {position: [3.0, 3.0, 0.0], yaw_deg: 45.0}
     - {position: [5.0, 3.0, 0.0], yaw_deg: 45.0}
     - {position: [3.0, 5.0, 0.0], yaw_deg: 45.0}
+  start_jitter: 0.3    # ±0.3 m per axis and seed, so that seeds differ for a deterministic method.
   cruise_altitude: 5.0
   cruise_speed: 5.0
   safety_distance: 1.0
@@ -43,14 +44,14 @@ targets:
       speed: 1.0
       loop: true
     threat_radius: 3.0
-    report: {position: [26.5, 25.5, 0.0], sigma: 1.0}
+    report: {position: null, sigma: 1.0}
   - id: car
     value_class: low
     value: 1.0
     position: [30.0, 10.0, 0.0]
     motion: {type: constant_velocity, velocity: [0.4, 0.3, 0.0]}   # 0.5 m/s towards north-east.
     threat_radius: 2.0
-    report: {position: [29.6, 10.5, 0.0], sigma: 1.0}
+    report: {position: null, sigma: 1.0}
   - id: patrol
     value_class: low
     value: 1.0
@@ -62,7 +63,7 @@ targets:
       speed: 1.2
       loop: false
     threat_radius: 2.0
-    report: {position: [8.5, 33.4, 0.0], sigma: 1.0}
+    report: {position: null, sigma: 1.0}
 
 obstacles:
   # Inside the convoy's loop: the convoy circles it.

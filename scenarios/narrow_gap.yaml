@@ -24,6 +24,7 @@ uavs:
     - {position: [3.0, 3.0, 0.0], yaw_deg: 45.0}
     - {position: [5.0, 3.0, 0.0], yaw_deg: 45.0}
     - {position: [3.0, 5.0, 0.0], yaw_deg: 45.0}
+  start_jitter: 0.3    # ±0.3 m per axis and seed, so that seeds differ for a deterministic method.
   cruise_altitude: 5.0
   cruise_speed: 5.0
   safety_distance: 1.0       # the 3 m gap fits the UAVs one at a time with room to spare.
@@ -36,13 +37,13 @@ targets:
     value: 10.0
     position: [10.0, 32.0, 0.0]     # north-west: the path doubles back after the gap.
     threat_radius: 3.0
-    report: {position: [10.5, 31.5, 0.0], sigma: 1.0}
+    report: {position: null, sigma: 1.0}
   - id: truck
     value_class: low
     value: 1.0
     position: [32.0, 30.0, 0.0]     # north-east.
     threat_radius: 2.0
-    report: {position: [31.6, 30.4, 0.0], sigma: 1.0}
+    report: {position: null, sigma: 1.0}
 
 obstacles:
   # Wall: x 0-18 m and x 21-40 m, 1 m thick; the gap is x 18-21 m. A UAV of 0.34 m radius

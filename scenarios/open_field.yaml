@@ -22,6 +22,7 @@ uavs:
   starts:
     - {position: [3.0, 3.0, 0.0], yaw_deg: 45.0}
     - {position: [5.0, 3.0, 0.0], yaw_deg: 45.0}
+  start_jitter: 0.3    # ±0.3 m per axis and seed, so that seeds differ for a deterministic method.
   cruise_altitude: 5.0
   cruise_speed: 5.0
   safety_distance: 1.0
@@ -34,6 +35,6 @@ targets:
     value: 10.0
     position: [25.0, 26.0, 0.0]
     threat_radius: 3.0
-    report: {position: [25.6, 25.3, 0.0], sigma: 1.0}
+    report: {position: null, sigma: 1.0}
 
 obstacles: []

@@ -33,6 +33,7 @@ uavs:
     - {position: [9.0, 5.0, 0.0], yaw_deg: 45.0}
     - {position: [3.0, 7.0, 0.0], yaw_deg: 45.0}
     - {position: [5.0, 7.0, 0.0], yaw_deg: 45.0}
+  start_jitter: 0.3    # ±0.3 m per axis and seed, so that seeds differ for a deterministic method.
   cruise_altitude: 5.0
   cruise_speed: 5.0
   safety_distance: 1.0
@@ -41,21 +42,21 @@ uavs:
 
 targets:
   - {id: depot_n, value_class: high, value: 10.0, position: [20.0, 52.0, 0.0], threat_radius: 3.0,
-     report: {position: [20.6, 51.5, 0.0], sigma: 1.0}}
+     report: {position: null, sigma: 1.0}}
   - {id: depot_e, value_class: high, value: 10.0, position: [52.0, 40.0, 0.0], threat_radius: 3.0,
-     report: {position: [51.4, 40.5, 0.0], sigma: 1.0}}
+     report: {position: null, sigma: 1.0}}
   - {id: car_1, value_class: low, value: 1.0, position: [30.0, 10.0, 0.0], threat_radius: 1.5,
-     report: {position: [30.5, 10.4, 0.0], sigma: 1.0}}
+     report: {position: null, sigma: 1.0}}
   - {id: car_2, value_class: low, value: 1.0, position: [50.0, 12.0, 0.0], threat_radius: 1.5,
-     report: {position: [49.5, 12.5, 0.0], sigma: 1.0}}
+     report: {position: null, sigma: 1.0}}
   - {id: car_3, value_class: low, value: 1.0, position: [12.0, 30.0, 0.0], threat_radius: 1.5,
-     report: {position: [12.4, 29.5, 0.0], sigma: 1.0}}
+     report: {position: null, sigma: 1.0}}
   - {id: car_4, value_class: low, value: 1.0, position: [32.0, 32.0, 0.0], threat_radius: 1.5,
-     report: {position: [31.6, 32.5, 0.0], sigma: 1.0}}
+     report: {position: null, sigma: 1.0}}
   - {id: car_5, value_class: low, value: 1.0, position: [40.0, 55.0, 0.0], threat_radius: 1.5,
-     report: {position: [40.5, 54.6, 0.0], sigma: 1.0}}
+     report: {position: null, sigma: 1.0}}
   - {id: car_6, value_class: low, value: 1.0, position: [56.0, 56.0, 0.0], threat_radius: 1.5,
-     report: {position: [55.5, 55.4, 0.0], sigma: 1.0}}
+     report: {position: null, sigma: 1.0}}
 
 obstacles:
   - {id: b1, type: box, center: [20.0, 20.0, 4.0], size: [5.0, 5.0, 8.0], yaw_deg: 45.0}

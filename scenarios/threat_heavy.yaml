@@ -24,6 +24,7 @@ uavs:
     - {position: [3.0, 3.0, 0.0], yaw_deg: 45.0}
     - {position: [5.0, 3.0, 0.0], yaw_deg: 45.0}
     - {position: [3.0, 5.0, 0.0], yaw_deg: 45.0}
+  start_jitter: 0.3    # ±0.3 m per axis and seed, so that seeds differ for a deterministic method.
   cruise_altitude: 5.0
   cruise_speed: 5.0
   safety_distance: 1.0
@@ -36,19 +37,19 @@ targets:
     value: 10.0
     position: [28.0, 28.0, 0.0]
     threat_radius: 8.0               # 8 m: the last 1.6 s of any approach is exposed.
-    report: {position: [28.5, 27.5, 0.0], sigma: 1.0}
+    report: {position: null, sigma: 1.0}
   - id: radar
     value_class: low
     value: 2.0
     position: [32.0, 16.0, 0.0]      # 12.6 m from sam_site: the zones overlap by 1.4 m.
     threat_radius: 6.0
-    report: {position: [31.5, 16.5, 0.0], sigma: 1.0}
+    report: {position: null, sigma: 1.0}
   - id: patrol_car
     value_class: low
     value: 1.0
     position: [14.0, 32.0, 0.0]      # 14.6 m from sam_site: a 0.6 m corridor between zones.
     threat_radius: 6.0
-    report: {position: [14.5, 31.5, 0.0], sigma: 1.0}
+    report: {position: null, sigma: 1.0}
 
 obstacles:
   - {id: b1, type: box, center: [18.0, 18.0, 4.0], size: [4.0, 4.0, 8.0], yaw_deg: 30.0}

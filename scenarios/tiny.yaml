@@ -22,6 +22,7 @@ uavs:
   starts:
     - {position: [2.0, 2.0, 0.0], yaw_deg: 45.0}
     - {position: [4.0, 2.0, 0.0], yaw_deg: 45.0}
+  start_jitter: 0.3    # ±0.3 m per axis and seed, so that seeds differ for a deterministic method.
   cruise_altitude: 5.0
   cruise_speed: 5.0
   safety_distance: 1.0
@@ -34,7 +35,7 @@ targets:
     value: 1.0
     position: [11.0, 9.0, 0.0]      # ~10.5 m from the start: 2 s of cruise.
     threat_radius: 1.0
-    report: {position: [11.3, 8.8, 0.0], sigma: 0.5}
+    report: {position: null, sigma: 0.5}
 
 obstacles:
   # One pole beside the straight line to the target, so the range sensors see something.

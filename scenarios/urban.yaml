@@ -26,6 +26,7 @@ uavs:
     - {position: [5.0, 3.0, 0.0], yaw_deg: 45.0}
     - {position: [3.0, 5.0, 0.0], yaw_deg: 45.0}
     - {position: [5.0, 5.0, 0.0], yaw_deg: 45.0}
+  start_jitter: 0.3    # ±0.3 m per axis and seed, so that seeds differ for a deterministic method.
   cruise_altitude: 5.0
   cruise_speed: 5.0
   safety_distance: 1.0
@@ -38,19 +39,19 @@ targets:
     value: 10.0
     position: [42.0, 49.0, 0.0]     # a courtyard behind the north-east blocks.
     threat_radius: 4.0
-    report: {position: [42.8, 48.3, 0.0], sigma: 1.5}
+    report: {position: null, sigma: 1.5}
   - id: van
     value_class: low
     value: 1.0
     position: [30.0, 21.0, 0.0]     # a street crossing in the district's middle.
     threat_radius: 2.0
-    report: {position: [29.4, 21.5, 0.0], sigma: 1.5}
+    report: {position: null, sigma: 1.5}
   - id: checkpoint
     value_class: low
     value: 2.0                      # a manned post: worth more than a single vehicle.
     position: [54.0, 8.0, 0.0]      # the south-east corner, in the open.
     threat_radius: 3.0
-    report: {position: [53.5, 8.6, 0.0], sigma: 1.5}
+    report: {position: null, sigma: 1.5}
 
 obstacles:
   - {id: blk_11, type: box, center: [12.0, 14.0, 5.0], size: [7.0, 5.0, 10.0], yaw_deg: 0.0}

@@ -32,7 +32,14 @@ from pydantic import (
 
 from toolkit.errors import ScenarioError
 from toolkit.scenario_errors import ScenarioCheckError
-from toolkit.scenario_settings import AssignmentConfig, EnvConfig, RewardConfig, RewardWeights
+from toolkit.scenario_settings import (
+    LITERAL_ENV,
+    AssignmentConfig,
+    EnvConfig,
+    RewardConfig,
+    RewardWeights,
+    fill_profile,
+)
 from toolkit.scenario_types import (
     Ident,
     Interval,
@@ -400,6 +407,17 @@ class Scenario(ScenarioModel):
     """Assignment settings."""
 
     _source: str = PrivateAttr(default=MEMORY_SOURCE)
+
+    @model_validator(mode="before")
+    @classmethod
+    def _literal_env(cls, data: Any) -> Any:
+        """``reward.profile: literal`` also gives the env section the paper's Eq. 23 groups."""
+        if not isinstance(data, dict):
+            return data
+        reward = data.get("reward")
+        if isinstance(reward, dict) and reward.get("profile") == "literal":
+            return {**data, "env": fill_profile(data.get("env") or {}, LITERAL_ENV)}
+        return data
 
     @model_validator(mode="after")
     def _cross_checks(self) -> Scenario:

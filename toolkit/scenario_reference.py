@@ -11,6 +11,7 @@ from typing import Any
 from pydantic import BaseModel
 
 from toolkit.scenario import Scenario
+from toolkit.scenario_settings import LITERAL_ENV, LITERAL_REWARD, EnvConfig, RewardConfig
 
 _HEADER = """# Scenario file reference
 
@@ -70,12 +71,33 @@ def _default(prop: dict[str, Any], required: bool) -> str:
     return text if len(text) <= 40 else text[:37] + "..."
 
 
+def _profiles() -> list[str]:
+    """The table of the two reward profiles: the fields whose defaults they set differently."""
+    lines = [
+        "## Reward profiles\n",
+        "`reward.profile` picks the defaults of every reward field a file does not set, and of "
+        "`env.task_allocation`. `learnable` (the default) holds the numbers docs/learning.md "
+        "measured to let the learners learn the task (`scenarios/paper.yaml` writes each of "
+        "them out with its reason); `literal` keeps paper Eqs. 23 and 26-32 as the paper gives "
+        "them, 1 for the weights it leaves open. Fields not listed have one default.\n",
+        "| field | `learnable` (default) | `literal` |",
+        "|---|---|---|",
+    ]
+    learnable = {f"reward.{k}": v for k, v in RewardConfig().model_dump().items()}
+    learnable |= {f"env.{k}": v for k, v in EnvConfig().model_dump().items()}
+    literal = {f"reward.{k}": v for k, v in LITERAL_REWARD.items()}
+    literal |= {f"env.{k}": v for k, v in LITERAL_ENV.items()}
+    for key, value in literal.items():
+        lines.append(f"| `{key}` | {learnable[key]} | {value} |")
+    return lines + [""]
+
+
 def render(model: type[BaseModel] = Scenario) -> str:
     """Markdown reference of every section and field of ``model`` and its sub-models."""
     schema = model.model_json_schema()
     defs = schema.get("$defs", {})
     sections = [("Scenario (top level)", schema)] + sorted(defs.items())
-    lines = [_HEADER]
+    lines = [_HEADER, *_profiles()]
     for name, sub in sections:
         lines.append(f"## {name}\n")
         if sub.get("description"):

@@ -4,31 +4,84 @@ from __future__ import annotations
 
 from typing import Literal
 
-from pydantic import StrictBool, field_validator
+from pydantic import StrictBool, field_validator, model_validator
 
 from toolkit.scenario_types import NonNegative, Positive, PositiveInt, Real, ScenarioModel
 
-__all__ = ["AssignmentConfig", "EnvConfig", "RewardConfig", "RewardWeights"]
+__all__ = [
+    "LITERAL_ENV",
+    "LITERAL_REWARD",
+    "AssignmentConfig",
+    "EnvConfig",
+    "RewardConfig",
+    "RewardProfile",
+    "RewardWeights",
+]
+
+RewardProfile = Literal["learnable", "literal"]
+"""``learnable``: the defaults measured to let the learners learn (docs/learning.md);
+``literal``: paper Eqs. 23 and 26-32 with the numbers the paper gives (or 1 where it gives none)."""
+
+#: The reward fields whose ``literal`` value differs from the ``learnable`` default.
+LITERAL_REWARD: dict[str, object] = {
+    "weights": {"safe": 1.0, "priority": 1.0, "speed": 1.0, "guide": 1.0, "finish": 1.0},
+    "teammate_distance_factor": 0.1,
+    "finish_reward": 10.0,
+    "finish_split": "value_share",
+    "priority_gain": 1.0,
+    "priority_split": "value",
+    "priority_when_done": "stop",
+    "separation_gain": 0.0,
+    "priority_distance": "straight",
+}
+
+#: The env fields whose ``literal`` value differs from the ``learnable`` default.
+LITERAL_ENV: dict[str, object] = {"task_allocation": "order"}
+
+
+def fill_profile(data: object, literal: dict[str, object]) -> object:
+    """``data`` with every key of ``literal`` that it does not set filled in (a mapping only).
+
+    A partial ``weights`` mapping keeps the keys it sets and takes the rest from ``literal``.
+    """
+    if not isinstance(data, dict):
+        return data
+    filled = dict(data)
+    for key, value in literal.items():
+        if key not in filled:
+            filled[key] = value
+        elif isinstance(value, dict) and isinstance(filled[key], dict):
+            filled[key] = {**value, **filled[key]}
+    return filled
+
 
 
 class RewardWeights(ScenarioModel):
-    """Weights e1..e5 of the reward terms (paper Eq. 26)."""
+    """Weights e1..e5 of the reward terms (paper Eq. 26; the paper gives none: ``literal`` = 1)."""
 
     safe: Real = 1.0
     """e1, weight of r_safe."""
     priority: Real = 1.0
     """e2, weight of r_priority."""
-    speed: Real = 1.0
-    """e3, weight of r_speed."""
-    guide: Real = 1.0
-    """e4, weight of r_guide."""
+    speed: Real = 0.1
+    """e3, weight of r_speed (0.1: at 1, cruising paid as much as detecting)."""
+    guide: Real = 0.02
+    """e4, weight of r_guide (0.02: at 1, hovering between two reports paid more than
+    detecting, which ends the episode)."""
     finish: Real = 1.0
     """e5, weight of r_finish."""
 
 
 class RewardConfig(ScenarioModel):
-    """Numbers of the reward (paper Eqs. 26-32) that the paper leaves open or states."""
+    """Numbers of the reward (paper Eqs. 26-32) that the paper leaves open or states.
 
+    The defaults are the ``learnable`` profile; ``profile: literal`` fills every field the file
+    does not set with :data:`LITERAL_REWARD` instead (the paper's own numbers).
+    """
+
+    profile: RewardProfile = "learnable"
+    """Which defaults fill the fields this section does not set (and ``env.task_allocation``'s):
+    ``learnable`` (measured in docs/learning.md) or ``literal`` (paper Eqs. 23, 26-32)."""
     weights: RewardWeights = RewardWeights()
     """Term weights e1..e5."""
     collision_penalty: Real = -5.0
@@ -39,8 +92,9 @@ class RewardConfig(ScenarioModel):
     """Penalty for coming within a target's threat radius (counter-reconnaissance), per step."""
     obstacle_distance: Positive = 1.0
     """d_obstacle: horizontal distance to an obstacle that counts as a collision, m."""
-    teammate_distance_factor: Positive = 0.1
-    """A teammate closer than factor × safety_distance counts as a collision."""
+    teammate_distance_factor: Positive = 1.0
+    """A teammate closer than factor × safety_distance counts as a collision (Eq. 31 says 0.1,
+    which with a 1 m d_safe fires only after two airframes touch)."""
     target_distance: Positive = 1.0
     """3-D distance to a target's true position that counts as a collision, m (3-D: the
     camera must pass right over a target to detect it)."""
@@ -50,36 +104,44 @@ class RewardConfig(ScenarioModel):
     """r_speed when v_x < 0 and v_y < 0."""
     guide_distance_scale: Positive = 10.0
     """The 10 in r_guide = max(0, M − Σ_j |P_i − P̂_j| / (10·M))."""
-    finish_reward: Real = 10.0
+    finish_reward: Real = 200.0
     """r_finish paid once per target first detected (scaled as ``finish_split`` says)."""
-    finish_split: Literal["value_share", "flat"] = "value_share"
+    finish_split: Literal["value_share", "flat"] = "flat"
     """r_finish per target: finish_reward × value / Σ value, or finish_reward for every target."""
-    priority_gain: Real = 1.0
+    priority_gain: Real = 5.0
     """Scale of r_priority (approach to the UAV's value group's targets)."""
-    priority_split: Literal["value", "flat"] = "value"
+    priority_split: Literal["value", "flat"] = "flat"
     """r_priority per target: priority_gain × value / max value, or priority_gain (flat)."""
-    priority_when_done: Literal["stop", "others"] = "stop"
+    priority_when_done: Literal["stop", "others"] = "others"
     """Once the UAV's value group has detected its targets: r_priority stops (0), or pulls
     towards the nearest target still undetected by the team (``others``)."""
     loss_penalty: Real = 0.0
     """Paid once when a UAV is lost (crash or leaving the arena), on top of Eqs. 31-32."""
-    separation_gain: NonNegative = 0.0
-    """Not in the paper (0: off). Potential-based teammate separation in r_safe: with
-    Φ_i = −gain · Σ_k max(0, 1 − d_ik / separation_distance) over the teammates alive at the
-    step's start (3-D distances), r_separation = Φ_i(end) − Φ_i(start): closing in on a
-    teammate costs as it happens, moving apart pays it back."""
+    separation_gain: NonNegative = 20.0
+    """Not in the paper (0: off, as ``literal`` has it). Potential-based teammate separation
+    in r_safe: with Φ_i = −gain · Σ_k max(0, 1 − d_ik / separation_distance) over the
+    teammates alive at the step's start (3-D distances), r_separation = Φ_i(end) − Φ_i(start):
+    closing in on a teammate costs as it happens, moving apart pays it back."""
     separation_distance: Positive = 3.0
     """Range of the separation potential, m (3 m: about the distance two UAVs closing at
     cruise speed need to turn away)."""
-    priority_distance: Literal["straight", "geodesic"] = "straight"
+    priority_distance: Literal["straight", "geodesic"] = "geodesic"
     """r_priority's distance to a report: the horizontal straight line, or the shortest
     horizontal path at cruise altitude keeping ``priority_clearance`` from obstacles."""
-    priority_clearance: Positive | None = None
+    priority_clearance: Positive | None = 2.0
     """Horizontal clearance from obstacles of the ``geodesic`` path, m (null:
-    ``obstacle_distance``). More than ``obstacle_distance`` leaves the pulled route some room
-    for the airframe's overshoot before r_collision's margin begins."""
+    ``obstacle_distance``). 2 m, more than ``obstacle_distance``, leaves the pulled route some
+    room for the airframe's overshoot before r_collision's margin begins."""
     backward_speed_threshold: NonNegative = 0.1
     """r_speed's backward test: both v_x and v_y below −threshold, m/s (ignores hover jitter)."""
+
+    @model_validator(mode="before")
+    @classmethod
+    def _profile_defaults(cls, data: object) -> object:
+        """With ``profile: literal``, the fields not set take the paper's own numbers."""
+        if isinstance(data, dict) and data.get("profile") == "literal":
+            return fill_profile(data, LITERAL_REWARD)
+        return data
 
 
 class EnvConfig(ScenarioModel):
@@ -97,7 +159,7 @@ class EnvConfig(ScenarioModel):
     """Value of coverage-window cells that lie outside the arena (scouted = 1, not = 0)."""
     obs_clip: Positive = 5.0
     """Every observation and state value is clipped to ±obs_clip (the spaces' bounds)."""
-    task_allocation: Literal["order", "nearest"] = "order"
+    task_allocation: Literal["order", "nearest"] = "nearest"
     """Which UAVs form the high-value group (Eq. 23 task flag, see
     :func:`toolkit.envs.reward.task_flags`): the first ones in ``uavs.starts`` order, or the
     split with the least total start-to-target distance (no crossing routes)."""

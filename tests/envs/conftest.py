@@ -9,7 +9,7 @@ from typing import Any
 import pytest
 import yaml
 
-from toolkit.scenario import Scenario, load_scenario, scenario_from_dict
+from toolkit.scenario import Scenario, scenario_from_dict
 
 ROOT = Path(__file__).resolve().parents[2]
 PAPER = ROOT / "scenarios" / "paper.yaml"
@@ -74,9 +74,19 @@ def paper() -> Scenario:
     return variant(PAPER, {})
 
 
+TINY_FIXED: dict[str, Any] = {"start_jitter": 0.0,
+                              "report": {"position": [11.3, 8.8, 0.0], "sigma": 0.5}}
+"""What the env tests fix in tiny.yaml's world: no start jitter and a fixed report, so each
+episode is the same whatever the seed."""
+
+
 @pytest.fixture(scope="session")
 def tiny() -> Scenario:
-    return load_scenario(TINY)
+    """tiny.yaml's world with the fixed starts and report of :data:`TINY_FIXED`."""
+    data = yaml.safe_load(TINY.read_text())
+    data["uavs"]["start_jitter"] = TINY_FIXED["start_jitter"]
+    data["targets"][0]["report"] = TINY_FIXED["report"]
+    return scenario_from_dict(data, "tiny.yaml (fixed variant)")
 
 
 @pytest.fixture(scope="session")

@@ -11,6 +11,7 @@ from pettingzoo.test import api_test, parallel_api_test, parallel_seed_test
 
 from toolkit.envs import recon_v0
 from toolkit.errors import ConfigError
+from toolkit.scenario import load_scenario
 
 SCENARIOS = Path(__file__).resolve().parents[2] / "scenarios"
 PAPER = SCENARIOS / "paper.yaml"
@@ -46,9 +47,9 @@ def test_agents_and_spaces(paper):
     assert env.state().shape == (env.builder.state_dim,)
 
 
-def test_scenario_path_and_object_agree(tiny):
+def test_scenario_path_and_object_agree():
     a = recon_v0.parallel_env(scenario=TINY)
-    b = recon_v0.parallel_env(scenario=tiny)
+    b = recon_v0.parallel_env(scenario=load_scenario(TINY))
     oa, _ = a.reset(seed=5)
     ob, _ = b.reset(seed=5)
     for agent in a.agents:

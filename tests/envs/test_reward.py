@@ -311,8 +311,8 @@ def test_separation_is_a_potential_difference(hover_env, make_variant):
     assert move_uav_1(17.0)["separation"][0, 0] == 0.0  # 6 m → 7 m: outside the range
 
 
-def test_separation_is_off_by_default(hover_env):
-    assert RewardConfig().separation_gain == 0.0
+def test_separation_is_off_in_the_literal_profile(hover_env):
+    assert RewardConfig(profile="literal").separation_gain == 0.0
     env = hover_env({0: (10.0, 20.0, 5.0), 1: (12.5, 20.0, 5.0)})  # PAPER_FIXED: gain 0
     prev = snapshot(env.sim)
     env.sim.place_uav(0, 1, (11.5, 20.0, 5.0))

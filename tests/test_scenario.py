@@ -13,8 +13,11 @@ import yaml
 from scenario_cases import accept, drop, reject, set_, small
 
 from toolkit.errors import ScenarioError
-from toolkit.scenario import Scenario, load_scenario, scenario_from_dict
-from toolkit.scenario_checks import airframe_radius, obstacle_signed_distance
+from toolkit.scenario import Scenario, ScenarioCheckError, load_scenario, scenario_from_dict
+from toolkit.scenario.airframes import AIRFRAME_RADII
+from toolkit.scenario.checks import airframe_radius, check_scenario, obstacle_signed_distance
+from toolkit.sim.quadrotor import PRESETS as PHYSICS_PRESETS
+from toolkit.sim.quadrotor import for_preset
 
 ROOT = Path(__file__).resolve().parents[1]
 SCENARIOS = sorted((ROOT / "scenarios").glob("*.yaml"))
@@ -128,11 +131,21 @@ def test_defaults_follow_the_schema() -> None:
     assert s.env.coverage_window == 9 and s.assignment.cost == "length"
 
 
-def test_model_validate_runs_the_cross_checks() -> None:
+def test_the_checks_run_on_a_model_built_without_the_loader() -> None:
     data = small()
     data["targets"][0]["position"] = [10.0, 10.0, 0.0]
-    with pytest.raises(pydantic.ValidationError, match="lies inside obstacle 'b1'"):
-        Scenario.model_validate(data)
+    scenario = Scenario.model_validate(data)  # the fields alone are valid
+    with pytest.raises(ScenarioCheckError, match="lies inside obstacle 'b1'") as info:
+        check_scenario(scenario)
+    assert info.value.field == "targets[0].position"
+    with pytest.raises(ScenarioError, match="lies inside obstacle 'b1'"):
+        scenario_from_dict(data)
+
+
+@pytest.mark.parametrize("name", sorted(PHYSICS_PRESETS))
+def test_the_schema_airframe_table_matches_the_physics_presets(name: str) -> None:
+    assert sorted(AIRFRAME_RADII) == sorted(PHYSICS_PRESETS)
+    assert AIRFRAME_RADII[name] == for_preset(name).collision_radius
 
 
 # ------------------------------------------------------------------------- file problems

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from scenario_cases import accept, reject, set_
 
-from toolkit.scenario_checks import airframe_radius, obstacle_signed_distance
+from toolkit.scenario.checks import airframe_radius, obstacle_signed_distance
 
 CYL = {"id": "c1", "type": "cylinder", "center": [10.0, 10.0], "radius": 2.0, "height": 5.0}
 

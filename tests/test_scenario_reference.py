@@ -2,7 +2,7 @@
 
 from pathlib import Path
 
-from toolkit.scenario_reference import render
+from toolkit.scenario.reference import render
 
 DOC = Path(__file__).resolve().parents[1] / "docs" / "scenario-reference.md"
 
@@ -10,7 +10,7 @@ DOC = Path(__file__).resolve().parents[1] / "docs" / "scenario-reference.md"
 def test_committed_reference_matches_the_models() -> None:
     assert DOC.read_text() == render(), (
         "docs/scenario-reference.md is stale: run "
-        "`python -m toolkit.scenario_reference > docs/scenario-reference.md`"
+        "`python -m toolkit.scenario.reference > docs/scenario-reference.md`"
     )
 
 

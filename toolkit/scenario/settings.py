@@ -6,7 +6,7 @@ from typing import Literal
 
 from pydantic import StrictBool, field_validator
 
-from toolkit.scenario_types import NonNegative, Positive, PositiveInt, Real, ScenarioModel
+from toolkit.scenario.types import NonNegative, Positive, PositiveInt, Real, ScenarioModel
 
 __all__ = ["AssignmentConfig", "EnvConfig", "RewardConfig", "RewardWeights"]
 

@@ -1,4 +1,5 @@
-"""Building blocks of the scenario models: strict finite number types and the frozen base."""
+"""Building blocks of the scenario models: strict finite number types, the frozen base, and
+the error a cross-field check raises."""
 
 from __future__ import annotations
 
@@ -15,6 +16,7 @@ __all__ = [
     "PositiveInt",
     "PositiveVec3",
     "Real",
+    "ScenarioCheckError",
     "ScenarioModel",
     "Vec2",
     "Vec3",
@@ -41,6 +43,15 @@ NonNegativeInt = Annotated[int, Field(strict=True, ge=0)]
 """A whole number >= 0."""
 Ident = Annotated[StrictStr, Field(min_length=1)]
 """A non-empty text id."""
+
+
+class ScenarioCheckError(ValueError):
+    """A cross-field check that failed, with the field path it concerns."""
+
+    def __init__(self, field: str, reason: str) -> None:
+        self.field = field
+        self.reason = reason
+        super().__init__(f"{field}: {reason}")
 
 
 class ScenarioModel(BaseModel):

@@ -1,6 +1,6 @@
 """Render the scenario schema as a markdown field reference (docs/scenario-reference.md).
 
-Run ``python -m toolkit.scenario_reference > docs/scenario-reference.md``; a test checks the
+Run ``python -m toolkit.scenario.reference > docs/scenario-reference.md``; a test checks the
 committed page equals this output, so the reference cannot drift from the models.
 """
 
@@ -10,12 +10,12 @@ from typing import Any
 
 from pydantic import BaseModel
 
-from toolkit.scenario import Scenario
+from toolkit.scenario.models import Scenario
 
 _HEADER = """# Scenario file reference
 
-Generated from the models in `toolkit/scenario.py` by
-`python -m toolkit.scenario_reference`; do not edit by hand. Frame: ENU, metres, z up, ground
+Generated from the models in `toolkit/scenario/models.py` by
+`python -m toolkit.scenario.reference`; do not edit by hand. Frame: ENU, metres, z up, ground
 at z = 0; angles in degrees where a field name ends in `_deg`, seconds for times.
 `scenarios/paper.yaml` is an annotated example. Unknown keys, wrong types, NaN/inf, and
 impossible worlds (objects outside the arena, starts or targets inside obstacles, UAVs closer

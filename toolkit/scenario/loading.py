@@ -1,4 +1,9 @@
-"""Reading scenario YAML and turning validation failures into one located ScenarioError.
+"""Loading a scenario: read the YAML, build the models, run the cross-field checks.
+
+``load_scenario(path)`` reads a file and ``scenario_from_dict(data, source)`` validates an
+in-memory mapping. Every failure, in the YAML, in one field, or in a check that spans
+several fields, becomes one :class:`toolkit.errors.ScenarioError` naming the file, the field
+path and the reason.
 
 The YAML reader rejects duplicate keys (PyYAML silently keeps the last one) and reads
 exponent floats such as ``5e-3`` as numbers (YAML 1.1 would read them as text).
@@ -18,17 +23,11 @@ import yaml
 from pydantic import BaseModel, ValidationError
 
 from toolkit.errors import ScenarioError
+from toolkit.scenario.checks import check_scenario
+from toolkit.scenario.models import MEMORY_SOURCE, Scenario
+from toolkit.scenario.types import ScenarioCheckError
 
-__all__ = ["ScenarioCheckError", "field_path", "located_error", "read_yaml"]
-
-
-class ScenarioCheckError(ValueError):
-    """A cross-field check that failed, with the field path it concerns."""
-
-    def __init__(self, field: str, reason: str) -> None:
-        self.field = field
-        self.reason = reason
-        super().__init__(f"{field}: {reason}")
+__all__ = ["field_path", "load_scenario", "located_error", "read_yaml", "scenario_from_dict"]
 
 
 # ---------------------------------------------------------------------------------- YAML
@@ -249,8 +248,6 @@ def _reason(err: Any, root: type[BaseModel], data: Any) -> tuple[str, str]:
 
 def located_error(exc: ValidationError, data: Any, source: str) -> ScenarioError:
     """Turn a pydantic ValidationError into one ScenarioError naming file, field and reason."""
-    from toolkit.scenario import Scenario
-
     errors = exc.errors()
     # A vector with a bad element also fails its length check (pydantic counts only the
     # valid elements); the element's error is the one that explains it.
@@ -267,3 +264,27 @@ def located_error(exc: ValidationError, data: Any, source: str) -> ScenarioError
         more = len(errors) - 1
         reason += f" (and {more} more problem{'s' if more > 1 else ''})"
     return ScenarioError(source, path, reason)
+
+
+# ------------------------------------------------------------------------------- loading
+def scenario_from_dict(data: Any, source: str | Path = MEMORY_SOURCE) -> Scenario:
+    """Validate a mapping as a scenario; raise one located ScenarioError on any problem."""
+    source = str(source)
+    if not isinstance(data, dict):
+        got = "an empty document" if data is None else type(data).__name__
+        raise ScenarioError(source, "<top level>", f"expected a mapping of sections, got {got}")
+    try:
+        scenario = Scenario.model_validate(data)
+    except ValidationError as exc:
+        raise located_error(exc, data, source) from None
+    try:
+        check_scenario(scenario)
+    except ScenarioCheckError as exc:
+        raise ScenarioError(source, exc.field, exc.reason) from None
+    scenario._source = source
+    return scenario
+
+
+def load_scenario(path: str | Path) -> Scenario:
+    """Read and validate a YAML scenario file; raise one located ScenarioError on any problem."""
+    return scenario_from_dict(read_yaml(path), str(path))

@@ -1,6 +1,6 @@
 """Cross-field checks of a scenario: timing ratios, ids, and the geometry of the world.
 
-Each check raises :class:`toolkit.scenario_errors.ScenarioCheckError` naming the field path and
+Each check raises :class:`toolkit.scenario.types.ScenarioCheckError` naming the field path and
 the reason; the loader turns it into a ScenarioError that also names the file.
 
 Choices made here (the schema leaves them open):
@@ -13,7 +13,8 @@ Choices made here (the schema leaves them open):
 - Waypoint routes (start position → points, and back when looping) must stay inside the
   arena and clear of obstacles, sampled every ``ROUTE_SAMPLE_STEP`` metres. Constant-velocity
   targets are only checked at their start: their path depends on the episode length.
-- ``uavs.airframe`` must name a preset of :mod:`toolkit.sim.quadrotor`.
+- ``uavs.airframe`` must name a preset of :mod:`toolkit.scenario.airframes` (the same
+  presets as :mod:`toolkit.sim.quadrotor`).
 - A start pose must keep the airframe's collision radius plus the worst-case start jitter clear of
   every obstacle and inside the arena walls, and the cruise altitude must leave that radius
   below the ceiling.
@@ -29,10 +30,11 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from toolkit.scenario_errors import ScenarioCheckError
+from toolkit.scenario.airframes import airframe_radius
+from toolkit.scenario.types import ScenarioCheckError
 
 if TYPE_CHECKING:
-    from toolkit.scenario import (
+    from toolkit.scenario.models import (
         ArenaConfig,
         BoxObstacle,
         CylinderObstacle,
@@ -44,16 +46,10 @@ __all__ = [
     "MAX_GRID_CELLS",
     "MAX_UAVS",
     "ROUTE_SAMPLE_STEP",
-    "UAV_COLLISION_RADIUS",
     "airframe_radius",
     "check_scenario",
     "obstacle_signed_distance",
 ]
-
-UAV_COLLISION_RADIUS = 0.35
-"""Fallback airframe clearance, m, used only while ``toolkit.sim.quadrotor`` is not installed:
-the AirSim generic quad's arm (0.2275 m) plus a rotor radius (0.1143 m), rounded up. Normally
-the clearance is the preset's own ``collision_radius``."""
 
 MAX_UAVS = 63
 """Most UAVs in one scenario: the coverage grid keeps one bit per UAV in an int64 cell."""
@@ -235,20 +231,6 @@ def _check_targets(scenario: Scenario) -> None:
                     if k < len(motion.points)
                     else f"the route back to the start passes through obstacle {hit!r}",
                 )
-
-
-def airframe_radius(name: str) -> float:
-    """Collision radius of an airframe preset, m; ScenarioCheckError for an unknown name."""
-    try:
-        from toolkit.sim.quadrotor import for_preset
-    except ModuleNotFoundError as exc:
-        if exc.name not in ("toolkit.sim.quadrotor", "toolkit.sim"):
-            raise
-        return UAV_COLLISION_RADIUS
-    try:
-        return float(for_preset(name).collision_radius)
-    except ValueError as exc:
-        raise ScenarioCheckError("uavs.airframe", str(exc)) from None
 
 
 def _check_uavs(scenario: Scenario) -> None:

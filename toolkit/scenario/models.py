@@ -1,13 +1,15 @@
-"""Scenario files: the typed schema of a reconnaissance world and its loader.
+"""The typed schema of a reconnaissance world: one frozen pydantic model per section.
 
 A scenario holds everything one episode needs: the arena and its coverage grid, the timing,
 the UAVs (airframe, start poses, cruise, sensors), the targets (value, motion, threat zone,
 reported position), the obstacles, and the reward / env / assignment settings.
 
-``load_scenario(path)`` reads a YAML file; ``scenario_from_dict(data, source)`` validates an
-in-memory mapping. Every failure raises one :class:`toolkit.errors.ScenarioError` that names
-the file, the field path (``targets[1].position``) and the reason. The cross-field checks
-(geometry, ids, timing ratios) live in :mod:`toolkit.scenario_checks`.
+These models check each field on its own (types, limits, an interval's order). The checks
+that span several fields (geometry, ids, timing ratios) live in
+:mod:`toolkit.scenario.checks`, and :mod:`toolkit.scenario.loading` runs both:
+``load_scenario(path)`` and ``scenario_from_dict(data, source)`` are the way to build a
+checked scenario, and every failure raises one :class:`toolkit.errors.ScenarioError` that
+names the file, the field path (``targets[1].position``) and the reason.
 
 All models are frozen, reject unknown keys, and accept only finite numbers. Numbers are
 strict: a quoted ``"5"`` is a string, not a number.
@@ -16,7 +18,6 @@ strict: a quoted ``"5"`` is a string, not a number.
 from __future__ import annotations
 
 import math
-from pathlib import Path
 from typing import Annotated, Any, Literal
 
 import numpy as np
@@ -25,15 +26,12 @@ from pydantic import (
     PrivateAttr,
     StrictBool,
     StrictStr,
-    ValidationError,
     field_validator,
     model_validator,
 )
 
-from toolkit.errors import ScenarioError
-from toolkit.scenario_errors import ScenarioCheckError
-from toolkit.scenario_settings import AssignmentConfig, EnvConfig, RewardConfig, RewardWeights
-from toolkit.scenario_types import (
+from toolkit.scenario.settings import AssignmentConfig, EnvConfig, RewardConfig, RewardWeights
+from toolkit.scenario.types import (
     Ident,
     Interval,
     NonNegative,
@@ -42,6 +40,7 @@ from toolkit.scenario_types import (
     PositiveInt,
     PositiveVec3,
     Real,
+    ScenarioCheckError,
     ScenarioModel,
     Vec2,
     Vec3,
@@ -71,8 +70,6 @@ __all__ = [
     "TimingConfig",
     "UavConfig",
     "WaypointMotion",
-    "load_scenario",
-    "scenario_from_dict",
 ]
 
 MEMORY_SOURCE = "<memory>"
@@ -375,7 +372,7 @@ class Scenario(ScenarioModel):
 
     Cross-field checks (objects inside the arena and clear of obstacles, start separations,
     unique ids, timing ratios, cruise altitude below the ceiling) run after the fields are
-    valid; see :mod:`toolkit.scenario_checks`.
+    valid when the scenario is loaded; see :mod:`toolkit.scenario.checks`.
     """
 
     name: Ident
@@ -400,14 +397,6 @@ class Scenario(ScenarioModel):
     """Assignment settings."""
 
     _source: str = PrivateAttr(default=MEMORY_SOURCE)
-
-    @model_validator(mode="after")
-    def _cross_checks(self) -> Scenario:
-        """Run the geometry, id and timing checks that span several fields."""
-        from toolkit.scenario_checks import check_scenario
-
-        check_scenario(self)
-        return self
 
     @property
     def source(self) -> str:
@@ -464,27 +453,3 @@ class Scenario(ScenarioModel):
         """Camera footprint width at cruise altitude, m (paper Eq. 9)."""
         half = math.radians(self.uavs.camera.view_angle_deg) / 2
         return 2.0 * self.uavs.cruise_altitude * math.tan(half)
-
-
-# -------------------------------------------------------------------------------- loading
-def scenario_from_dict(data: Any, source: str | Path = MEMORY_SOURCE) -> Scenario:
-    """Validate a mapping as a scenario; raise one located ScenarioError on any problem."""
-    from toolkit.scenario_errors import located_error
-
-    source = str(source)
-    if not isinstance(data, dict):
-        got = "an empty document" if data is None else type(data).__name__
-        raise ScenarioError(source, "<top level>", f"expected a mapping of sections, got {got}")
-    try:
-        scenario = Scenario.model_validate(data)
-    except ValidationError as exc:
-        raise located_error(exc, data, source) from None
-    scenario._source = source
-    return scenario
-
-
-def load_scenario(path: str | Path) -> Scenario:
-    """Read and validate a YAML scenario file; raise one located ScenarioError on any problem."""
-    from toolkit.scenario_errors import read_yaml
-
-    return scenario_from_dict(read_yaml(path), str(path))

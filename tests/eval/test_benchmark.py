@@ -8,10 +8,11 @@ import numpy as np
 import pytest
 
 from toolkit.errors import ConfigError
-from toolkit.eval.benchmark import Task, run_benchmark
+from toolkit.eval.benchmark import run_benchmark
 from toolkit.eval.metrics import COLUMNS, TIMING_COLUMNS
 from toolkit.eval.results import read_results, row_key
 from toolkit.eval.suite import suite_from_dict
+from toolkit.eval.workers import Task
 
 PAPER = Path(__file__).resolve().parents[2] / "scenarios" / "paper.yaml"
 

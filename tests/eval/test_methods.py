@@ -6,15 +6,15 @@ import pytest
 
 from toolkit.controller import Controller
 from toolkit.errors import ConfigError
-from toolkit.methods import METHODS, NEEDS_ARG, make_method, method_class, parse_spec
+from toolkit.methods import BUILTINS, make_method, method_class, parse_spec
 
 
-@pytest.mark.parametrize("name", sorted(METHODS))
+@pytest.mark.parametrize("name", sorted(BUILTINS))
 def test_every_entry_imports_a_controller_class(name):
     cls = method_class(name)
     for attr in ("reset", "act"):
         assert callable(getattr(cls, attr))
-    if name not in NEEDS_ARG:
+    if not BUILTINS[name].needs_arg:
         method = make_method(name)
         assert isinstance(method, Controller)
         assert method.name == name

@@ -135,7 +135,7 @@ def test_resume_refuses_changed_scenario(tmp_path, tiny_scenario) -> None:
 
 
 def test_train_for_bench_trains_once_and_reuses(tmp_path, tiny_scenario) -> None:
-    from toolkit.learn.train import train_for_bench
+    from toolkit.learn.run import train_for_bench
 
     options = dict(item.split("=") for item in TINY_OPTIONS)
     options = {k: int(v) for k, v in options.items()} | {"preset": "fast"}
@@ -148,3 +148,26 @@ def test_train_for_bench_trains_once_and_reuses(tmp_path, tiny_scenario) -> None
     before = (out / CURVE_CSV).read_text()
     assert train_for_bench("idqn", str(tiny_scenario), out, 2, 1, options) == path
     assert (out / CURVE_CSV).read_text() == before
+
+
+def test_a_suite_trains_a_learned_method_through_its_registry_hook(tmp_path, tiny_scenario):
+    from toolkit.eval.benchmark import run_benchmark
+    from toolkit.eval.results import read_results
+    from toolkit.eval.suite import suite_from_dict
+
+    options = {k: int(v) for k, v in (item.split("=") for item in TINY_OPTIONS)}
+    entry = {"name": "idqn", "train": {"episodes": 2, "seed": 1, "options": options}}
+    suite = suite_from_dict(
+        {"name": "t", "scenarios": [str(tiny_scenario)], "methods": [entry], "seeds": 1,
+         "keep_logs": 0},
+        "t.yaml",
+    )
+    run = run_benchmark(suite, tmp_path / "run", workers=1)
+    run_dir = tmp_path / "run" / "train" / "idqn" / "tiny"
+    config = json.loads((run_dir / "config.json").read_text())
+    assert config["learner"]["method"] == "idqn" and config["seed"] == 1
+    assert (run_dir / BEST_POLICY_FILE).is_file()
+    assert [(r["method"], r["seed"]) for r in read_results(tmp_path / "run" / "results.csv")] == [
+        ("idqn", 0)
+    ]
+    assert run.ran == 1

@@ -12,65 +12,21 @@ from __future__ import annotations
 import json
 import os
 import platform
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Callable
 from dataclasses import dataclass
 from importlib import metadata
 from pathlib import Path
-from typing import Any, TypeVar
 
 import yaml
 
-from toolkit.errors import ConfigError, LocatedError, ReconError
-from toolkit.eval.results import Key, ResultsWriter, read_results, row_key, write_sorted
+from toolkit.errors import ConfigError
+from toolkit.eval.results import ResultsWriter, read_results, row_key, write_sorted
 from toolkit.eval.suite import Suite
+from toolkit.eval.training import given_specs, train_methods
+from toolkit.eval.workers import Row, Task, check_options, run_task, run_tasks
 
 #: Software whose versions are recorded in ``versions.json`` (distribution names).
 VERSIONED = ("numpy", "numba", "torch", "ompl", "casadi", "cvxpy", "python-fcl", "ray")
-
-#: The repository root, put on the workers' ``PYTHONPATH``.
-ROOT = Path(__file__).resolve().parents[2]
-
-Row = dict[str, Any]
-T = TypeVar("T")
-R = TypeVar("R")
-
-#: Where episodes can run.
-BACKENDS = ("local", "ray")
-
-
-@dataclass(frozen=True)
-class Task:
-    """One episode to run: where the scenario is, which method (label + spec), which seed."""
-
-    scenario_path: str
-    scenario: str
-    label: str
-    spec: str
-    seed: int
-    log_path: str | None = None
-
-    @property
-    def key(self) -> Key:
-        """The (scenario, method, seed) identity of this episode."""
-        return (self.scenario, self.label, self.seed)
-
-
-class EpisodeError(ReconError):
-    """A user error (bad checkpoint, impossible plan) met while running one episode."""
-
-
-def run_task(task: Task) -> Row:
-    """Run one episode (in a worker) and return its row; keep its log when asked."""
-    from toolkit.eval.harness import run_episode
-
-    try:
-        result = run_episode(task.scenario_path, task.spec, task.seed, label=task.label)
-    except LocatedError as exc:  # re-raised as a one-argument error, which pickles
-        raise EpisodeError(f"{task.scenario} / {task.label} / seed {task.seed}: {exc}") from None
-    if task.log_path:
-        result.log.save(task.log_path)
-    return result.row
-
 
 def versions() -> dict[str, str]:
     """Python, platform and package versions (``"absent"`` where not installed)."""
@@ -116,84 +72,6 @@ def make_tasks(
                 full = str(Path(path).resolve())
                 tasks.append(Task(full, name, method.column, spec, seed, log))
     return tasks
-
-
-def run_local(fn: Callable[[T], R], tasks: Sequence[T], workers: int) -> Iterator[R]:
-    """Run ``fn`` over tasks on a spawn-started process pool, yielding results as they end."""
-    import multiprocessing
-    from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
-
-    os.environ.setdefault("OMP_NUM_THREADS", "1")
-    os.environ.setdefault("MKL_NUM_THREADS", "1")
-    ctx = multiprocessing.get_context("spawn")
-    pool = ProcessPoolExecutor(max_workers=workers, mp_context=ctx)
-    finished = False
-    try:
-        pending = {pool.submit(fn, t) for t in tasks}
-        while pending:
-            done, pending = wait(pending, return_when=FIRST_COMPLETED)
-            for fut in done:
-                yield fut.result()
-        finished = True
-    finally:
-        # on an error or Ctrl-C drop the queued episodes instead of waiting for them
-        pool.shutdown(wait=finished, cancel_futures=True)
-
-
-def _run_ray(
-    fn: Callable[[Task], Row], tasks: Sequence[Task], workers: int, address: str | None
-) -> Iterator[Row]:
-    """Run tasks as Ray tasks (a local instance, or the cluster at ``address``)."""
-    import ray
-
-    started = False
-    if not ray.is_initialized():
-        env = {"env_vars": {"PYTHONPATH": str(ROOT), "OMP_NUM_THREADS": "1"}}
-        if address:
-            ray.init(address=address, runtime_env=env, log_to_driver=False)
-        else:
-            ray.init(
-                num_cpus=workers,
-                include_dashboard=False,
-                runtime_env=env,
-                log_to_driver=False,
-            )
-        started = True
-    try:
-        remote = ray.remote(num_cpus=1)(fn)
-        pending = [remote.remote(t) for t in tasks]
-        while pending:
-            done, pending = ray.wait(pending, num_returns=1)
-            yield ray.get(done[0])
-    finally:
-        if started:
-            ray.shutdown()
-
-
-def run_tasks(
-    tasks: Sequence[Task],
-    *,
-    workers: int = 1,
-    backend: str = "local",
-    address: str | None = None,
-    fn: Callable[[Task], Row] = run_task,
-) -> Iterator[Row]:
-    """Run tasks on ``backend`` (``local`` or ``ray``) and yield rows as they finish."""
-    check_options(workers, backend)
-    if not tasks:
-        return iter(())
-    if backend == "local":
-        return run_local(fn, tasks, workers)
-    return _run_ray(fn, tasks, workers, address)
-
-
-def check_options(workers: int, backend: str) -> None:
-    """Reject a worker count below 1 and an unknown backend."""
-    if workers < 1:
-        raise ConfigError("--workers", "workers", f"must be >= 1 (got {workers})")
-    if backend not in BACKENDS:
-        known = ", ".join(BACKENDS)
-        raise ConfigError("--backend", "backend", f"unknown backend {backend!r} ({known})")
 
 
 def check_methods(specs: dict[tuple[str, str], str]) -> None:
@@ -253,8 +131,6 @@ def run_benchmark(
     one-line notes (training runs). Training always runs on local processes (its run
     folders are local); episodes run on ``backend``.
     """
-    from toolkit.eval.training import given_specs, train_methods
-
     check_options(workers, backend)
     given = given_specs(suite)
     if fn is run_task:  # a bad name or checkpoint stops here, before anything is written

@@ -21,6 +21,7 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 from matplotlib.patches import Circle, Patch, Polygon, Rectangle  # noqa: E402
 
+from toolkit.eval.columns import ALL, METRICS, method_order  # noqa: E402
 from toolkit.eval.metrics import DIRECTIONS, popcount  # noqa: E402
 from toolkit.sim.log import EpisodeLog  # noqa: E402
 
@@ -265,8 +266,6 @@ def kept_logs(run: Path) -> dict[str, dict[str, EpisodeLog]]:
 
 def draw_all(run: Path, df: pd.DataFrame, summary: pd.DataFrame) -> dict[str, dict[str, list[str]]]:
     """Every figure of a report; returns ``[scenario or ALL][title] -> paths``."""
-    from toolkit.eval.report import ALL, METRICS, method_order
-
     out: dict[str, dict[str, list[str]]] = defaultdict(dict)
     order = method_order(df)
     for scenario, by_method in kept_logs(run).items():

@@ -23,7 +23,8 @@ import pandas as pd
 import yaml
 
 from toolkit.errors import ConfigError
-from toolkit.eval.metrics import COLUMNS, DIRECTIONS
+from toolkit.eval.columns import ALL, METRICS, OVERALL, in_suite_order, method_order
+from toolkit.eval.metrics import DIRECTIONS
 from toolkit.eval.results import read_results
 
 
@@ -39,36 +40,7 @@ class ReportConfig:
     """Seed of the bootstrap resampling (each cell derives its own stream from it)."""
 
 
-#: Metrics shown in the tables, in order (constant scenario counts are left out).
-METRICS: tuple[str, ...] = tuple(
-    c for c in COLUMNS[3:] if c not in ("targets_total", "high_total", "low_total")
-)
-
-#: Metrics of the overall table.
-OVERALL: tuple[str, ...] = (
-    "success",
-    "coverage",
-    "redundant_coverage",
-    "value_detected",
-    "targets_detected",
-    "time_to_first_detection_s",
-    "time_to_all_detected_s",
-    "energy_J",
-    "path_length_m",
-    "collisions",
-    "out_of_bounds",
-    "min_separation_m",
-    "threat_exposure_s",
-    "team_return",
-    "decision_ms_mean",
-    "setup_ms",
-    "fallbacks",
-)
-
 _ARROW = {"higher": "↑", "lower": "↓", "none": ""}
-
-ALL = "ALL"
-
 
 def bootstrap_ci(
     values: np.ndarray, rng: np.random.Generator, n_boot: int, level: float
@@ -154,19 +126,6 @@ def _best_flags(summary: pd.DataFrame) -> np.ndarray:
             continue  # every method ties: nothing to mark
         best[part.index.to_numpy()[hit]] = True
     return best
-
-
-def in_suite_order(df: pd.DataFrame, suite: dict) -> pd.DataFrame:
-    """Rows reordered (stably) so methods come in the suite's order; others after them."""
-    labels = [m.get("label") or m["name"] for m in suite.get("methods", [])]
-    rank = {label: i for i, label in enumerate(labels)}
-    key = df["method"].map(lambda m: rank.get(m, len(rank)))
-    return df.iloc[np.argsort(key.to_numpy(), kind="stable")].reset_index(drop=True)
-
-
-def method_order(df: pd.DataFrame) -> list[str]:
-    """Methods in the order they first appear in the results."""
-    return list(dict.fromkeys(df["method"].tolist()))
 
 
 def _num(v: float) -> str:

@@ -6,10 +6,11 @@ A suite file (``scenarios/suites/*.yaml``)::
     description: "..."              # str [""]
     scenarios: [tiny, paper]        # scenario names (scenarios/NAME.yaml) or paths
                                     # relative to the suite file
-    methods:                        # registry names (toolkit.methods.METHODS)
-      - sweep                       # a plain name
+    methods:                        # method names (toolkit.methods: built-ins, module:Class,
+      - sweep                       # plug-ins of the recon.methods entry points)
       - classical
       - vdn=runs/vdn/checkpoint.pt  # name=ARG, ARG passed to the method
+      - mypkg.mine:MyController     # any importable Controller class
       - {name: vdn, label: vdn-50, train: {episodes: 50}}   # train first, per scenario
       - {name: qmix, checkpoint: runs/qmix/checkpoint.pt}
       - {name: vdn, label: vdn-paper, checkpoint: ck.pt, scenarios: [paper]}  # only there
@@ -31,7 +32,7 @@ from typing import Any
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
 
-from toolkit.errors import SuiteError
+from toolkit.errors import ConfigError, SuiteError
 
 #: Directory holding the scenario files that bare names in a suite refer to.
 SCENARIO_DIR = Path(__file__).resolve().parents[2] / "scenarios"
@@ -54,7 +55,9 @@ class MethodEntry(BaseModel):
 
     model_config = ConfigDict(extra="forbid", frozen=True)
 
-    name: str = Field(min_length=1, description="Registry name (toolkit.methods.METHODS).")
+    name: str = Field(
+        min_length=1, description="Method name: a built-in, module:Class, or a plug-in."
+    )
     label: str | None = Field(default=None, description="Column label [name].")
     arg: str | None = Field(default=None, description="Argument after '=' in name=ARG.")
     checkpoint: str | None = Field(default=None, description="Checkpoint path (learned).")
@@ -176,6 +179,21 @@ def _field_of(error: dict[str, Any]) -> str:
     return ".".join(parts) if parts else "<root>"
 
 
+def _check_method(method: MethodEntry, file: str, i: int) -> None:
+    """The entry's name resolves to a Controller class, and a ``train`` section to a hook."""
+    from toolkit.methods import BUILTINS, method_class, train_hook
+
+    try:
+        if method.name not in BUILTINS:
+            method_class(method.name, file)
+        if method.train is not None and train_hook(method.name, file) is None:
+            raise SuiteError(
+                file, f"methods.{i}.train", f"method {method.name!r} has no train hook"
+            )
+    except ConfigError as exc:
+        raise SuiteError(file, f"methods.{i}.name", exc.reason) from None
+
+
 def suite_from_dict(data: Any, file: str | Path = "<suite>") -> Suite:
     """Validate a suite mapping; scenario entries resolve relative to ``file``'s folder."""
     file = str(file)
@@ -195,15 +213,9 @@ def suite_from_dict(data: Any, file: str | Path = "<suite>") -> Suite:
             raise SuiteError(file, f"scenarios.{i}", f"no scenario file found for {entry!r}")
         resolved.append(_relative(path))
 
-    from toolkit.methods import METHODS
-
     seen: set[str] = set()
     for i, method in enumerate(suite.methods):
-        if method.name not in METHODS:
-            names = ", ".join(sorted(METHODS))
-            raise SuiteError(
-                file, f"methods.{i}.name", f"unknown method {method.name!r} (known: {names})"
-            )
+        _check_method(method, file, i)
         if method.column in seen:
             raise SuiteError(
                 file, f"methods.{i}.label", f"label {method.column!r} repeats; give a label"

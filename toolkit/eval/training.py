@@ -1,9 +1,11 @@
-"""Training the learned methods a suite asks for, before their episodes run.
+"""Training the methods a suite asks for, before their episodes run.
 
 A method entry with ``train: {episodes: E, seed: S, options: {...}}`` is trained once per
-scenario of the suite, into ``DIR/train/LABEL/SCENARIO/`` (checkpoint and learning curve);
-an existing run there is resumed to its budget (a finished one is reused as it is), so a
-resumed benchmark neither trains again nor loses a killed training run.
+scenario of the suite by its method's train hook (:func:`toolkit.methods.train_hook`; this
+module knows no method family), into ``DIR/train/LABEL/SCENARIO/`` (checkpoint and learning
+curve). The learned methods' hook resumes an existing run there to its budget (a finished
+one is reused as it is), so a resumed benchmark neither trains again nor loses a killed
+training run.
 """
 
 from __future__ import annotations
@@ -12,7 +14,10 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
+from toolkit.errors import ConfigError
 from toolkit.eval.suite import MethodEntry, Suite
+from toolkit.eval.workers import run_local
+from toolkit.methods import TrainRequest, train_hook
 
 #: File name of the learning curve a training run writes beside its checkpoint.
 CURVE_FILE = "curve.csv"
@@ -24,20 +29,21 @@ def train_dir(out_dir: Path, label: str, scenario: str) -> Path:
 
 
 def train_one(entry: MethodEntry, scenario_path: str, run_dir: Path) -> Path:
-    """Train ``entry`` on one scenario into ``run_dir``; return the checkpoint path."""
-    from toolkit.learn.run import train_for_bench
-
+    """Train ``entry`` on one scenario into ``run_dir`` through its method's train hook;
+    return the path the method is then built from (its checkpoint)."""
     assert entry.train is not None
-    return Path(
-        train_for_bench(
-            algorithm=entry.name,
-            scenario=scenario_path,
-            out_dir=run_dir,
-            episodes=entry.train.episodes,
-            seed=entry.train.seed,
-            options=dict(entry.train.options),
-        )
+    hook = train_hook(entry.name, f"method {entry.column}")
+    if hook is None:
+        raise ConfigError(f"method {entry.column}", "train", f"{entry.name!r} has no train hook")
+    request = TrainRequest(
+        method=entry.name,
+        scenario_path=scenario_path,
+        out_dir=run_dir,
+        episodes=entry.train.episodes,
+        seed=entry.train.seed,
+        options=dict(entry.train.options),
     )
+    return Path(hook(request))
 
 
 def absolute_arg(spec: str) -> str:
@@ -84,8 +90,6 @@ def train_methods(
 
     Training runs go to a spawn-started process pool of ``workers`` processes.
     """
-    from toolkit.eval.benchmark import run_local
-
     specs = given_specs(suite)
     jobs: dict[str, tuple[str, str]] = {}
     todo: list[TrainJob] = []

@@ -10,7 +10,7 @@ from __future__ import annotations
 import hashlib
 from collections.abc import Iterable, Mapping
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from toolkit.errors import ConfigError
 from toolkit.learn.adapters import BatchEnv, PettingZooAdapter, load_factory
@@ -23,6 +23,9 @@ from toolkit.learn.train import (
     TrainResult,
     read_run_config,
 )
+
+if TYPE_CHECKING:
+    from toolkit.methods import TrainRequest
 
 
 def file_sha256(path: Path) -> str:
@@ -146,3 +149,16 @@ def train_for_bench(
                        preset_name=preset_name, options=opts, progress=False)
     best = out_dir / BEST_POLICY_FILE
     return best if best.exists() else out_dir / CHECKPOINT_FILE
+
+
+def train_method(request: TrainRequest) -> Path:
+    """The registry's train hook of the learned methods: :func:`train_for_bench` with the
+    method's registry name (vdn, qmix, idqn) as the algorithm."""
+    return train_for_bench(
+        request.method,
+        request.scenario_path,
+        request.out_dir,
+        request.episodes,
+        request.seed,
+        request.options,
+    )

@@ -440,17 +440,3 @@ def _progress_bar(total: int, initial: int, enabled: bool) -> _ProgressBar | Non
 def _update_bar(bar: _ProgressBar | None, rows: list[dict[str, float]]) -> None:
     if bar is not None:
         bar.update(rows)
-
-
-def train_for_bench(
-    algorithm: str,
-    scenario: str | Path,
-    out_dir: Path,
-    episodes: int,
-    seed: int,
-    options: dict[str, Any] | None = None,
-) -> Path:
-    """Train one learned method for a benchmark suite (see :mod:`toolkit.learn.run`)."""
-    from toolkit.learn.run import train_for_bench as _train_for_bench
-
-    return _train_for_bench(algorithm, scenario, out_dir, episodes, seed, options)

@@ -28,7 +28,7 @@ METHOD = "sweep"
 
 def _timed_task(task: object) -> tuple[int, float]:
     """Run one episode; return the worker's process id and the CPU seconds it used."""
-    from toolkit.eval.benchmark import run_task
+    from toolkit.eval.workers import run_task
 
     cpu = time.process_time()
     run_task(task)  # type: ignore[arg-type]
@@ -50,7 +50,7 @@ def _time_run(workers: int, episodes: int) -> _Run:
     Steady: the episodes that end after every worker has finished its first one (which
     carries the process start and the first-call costs), over the time they took.
     """
-    from toolkit.eval.benchmark import Task, run_local
+    from toolkit.eval.workers import Task, run_local
     from toolkit.scenario import load_scenario
 
     name = load_scenario(PAPER).name

@@ -1,0 +1,152 @@
+"""Where episodes and training runs execute: a local process pool or a Ray cluster.
+
+:class:`Task` is one episode (scenario, method spec, seed) and :func:`run_task` runs it in a
+worker. :func:`run_local` and :func:`run_tasks` run any picklable function over a list of
+jobs on ``workers`` spawn-started processes, or as Ray tasks (``backend="ray"``), yielding
+results as they finish. A method travels as its spec string and is built in the worker.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Callable, Iterator, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, TypeVar
+
+from toolkit.errors import ConfigError, LocatedError, ReconError
+from toolkit.eval.results import Key
+
+#: The repository root, put on the workers' ``PYTHONPATH``.
+ROOT = Path(__file__).resolve().parents[2]
+
+Row = dict[str, Any]
+T = TypeVar("T")
+R = TypeVar("R")
+
+#: Where episodes can run.
+BACKENDS = ("local", "ray")
+
+
+@dataclass(frozen=True)
+class Task:
+    """One episode to run: where the scenario is, which method (label + spec), which seed."""
+
+    scenario_path: str
+    scenario: str
+    label: str
+    spec: str
+    seed: int
+    log_path: str | None = None
+
+    @property
+    def key(self) -> Key:
+        """The (scenario, method, seed) identity of this episode."""
+        return (self.scenario, self.label, self.seed)
+
+
+class EpisodeError(ReconError):
+    """A user error (bad checkpoint, impossible plan) met while running one episode."""
+
+
+def run_task(task: Task) -> Row:
+    """Run one episode (in a worker) and return its row; keep its log when asked."""
+    from toolkit.eval.harness import run_episode
+
+    try:
+        result = run_episode(task.scenario_path, task.spec, task.seed, label=task.label)
+    except LocatedError as exc:  # re-raised as a one-argument error, which pickles
+        raise EpisodeError(f"{task.scenario} / {task.label} / seed {task.seed}: {exc}") from None
+    if task.log_path:
+        result.log.save(task.log_path)
+    return result.row
+
+
+def run_local(fn: Callable[[T], R], tasks: Sequence[T], workers: int) -> Iterator[R]:
+    """Run ``fn`` over tasks on a spawn-started process pool, yielding results as they end."""
+    import multiprocessing
+    from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+
+    os.environ.setdefault("OMP_NUM_THREADS", "1")
+    os.environ.setdefault("MKL_NUM_THREADS", "1")
+    ctx = multiprocessing.get_context("spawn")
+    pool = ProcessPoolExecutor(max_workers=workers, mp_context=ctx)
+    finished = False
+    try:
+        pending = {pool.submit(fn, t) for t in tasks}
+        while pending:
+            done, pending = wait(pending, return_when=FIRST_COMPLETED)
+            for fut in done:
+                yield fut.result()
+        finished = True
+    finally:
+        # on an error or Ctrl-C drop the queued episodes instead of waiting for them
+        pool.shutdown(wait=finished, cancel_futures=True)
+
+
+def worker_pythonpath() -> str:
+    """``PYTHONPATH`` of a Ray worker: the repository root, then the driver's own entries.
+
+    A method given as ``module:Class`` or installed as a plug-in is imported in the worker,
+    so whatever put it on the driver's path must reach the worker too.
+    """
+    extra = [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p]
+    return os.pathsep.join(dict.fromkeys([str(ROOT), *extra]))
+
+
+def _run_ray(
+    fn: Callable[[Task], Row], tasks: Sequence[Task], workers: int, address: str | None
+) -> Iterator[Row]:
+    """Run tasks as Ray tasks (a local instance, or the cluster at ``address``)."""
+    import ray
+
+    started = False
+    if not ray.is_initialized():
+        env = {"env_vars": {"PYTHONPATH": worker_pythonpath(), "OMP_NUM_THREADS": "1"}}
+        if address:
+            ray.init(address=address, runtime_env=env, log_to_driver=False)
+        else:
+            ray.init(
+                num_cpus=workers,
+                include_dashboard=False,
+                runtime_env=env,
+                log_to_driver=False,
+            )
+        started = True
+    try:
+        remote = ray.remote(num_cpus=1)(fn)
+        pending = [remote.remote(t) for t in tasks]
+        while pending:
+            done, pending = ray.wait(pending, num_returns=1)
+            yield ray.get(done[0])
+    finally:
+        if started:
+            ray.shutdown()
+
+
+def run_tasks(
+    tasks: Sequence[Task],
+    *,
+    workers: int = 1,
+    backend: str = "local",
+    address: str | None = None,
+    fn: Callable[[Task], Row] = run_task,
+) -> Iterator[Row]:
+    """Run tasks on ``backend`` (``local`` or ``ray``) and yield rows as they finish."""
+    check_options(workers, backend)
+    if not tasks:
+        return iter(())
+    if backend == "local":
+        return run_local(fn, tasks, workers)
+    return _run_ray(fn, tasks, workers, address)
+
+
+def check_options(workers: int, backend: str) -> None:
+    """Reject a worker count below 1 and an unknown backend."""
+    if workers < 1:
+        raise ConfigError("--workers", "workers", f"must be >= 1 (got {workers})")
+    if backend not in BACKENDS:
+        known = ", ".join(BACKENDS)
+        raise ConfigError("--backend", "backend", f"unknown backend {backend!r} ({known})")
+
+

@@ -30,7 +30,14 @@ from pydantic import (
     model_validator,
 )
 
-from toolkit.scenario.settings import AssignmentConfig, EnvConfig, RewardConfig, RewardWeights
+from toolkit.scenario.settings import (
+    LITERAL_ENV,
+    AssignmentConfig,
+    EnvConfig,
+    RewardConfig,
+    RewardWeights,
+    fill_profile,
+)
 from toolkit.scenario.types import (
     Ident,
     Interval,
@@ -397,6 +404,17 @@ class Scenario(ScenarioModel):
     """Assignment settings."""
 
     _source: str = PrivateAttr(default=MEMORY_SOURCE)
+
+    @model_validator(mode="before")
+    @classmethod
+    def _literal_env(cls, data: Any) -> Any:
+        """``reward.profile: literal`` also gives the env section the paper's Eq. 23 groups."""
+        if not isinstance(data, dict):
+            return data
+        reward = data.get("reward")
+        if isinstance(reward, dict) and reward.get("profile") == "literal":
+            return {**data, "env": fill_profile(data.get("env") or {}, LITERAL_ENV)}
+        return data
 
     @property
     def source(self) -> str:

@@ -16,8 +16,7 @@ from toolkit.errors import ScenarioError
 from toolkit.scenario import Scenario, ScenarioCheckError, load_scenario, scenario_from_dict
 from toolkit.scenario.airframes import AIRFRAME_RADII
 from toolkit.scenario.checks import airframe_radius, check_scenario, obstacle_signed_distance
-from toolkit.sim.quadrotor import PRESETS as PHYSICS_PRESETS
-from toolkit.sim.quadrotor import for_preset
+from toolkit.sim.quadrotor import AIRFRAMES, for_preset
 
 ROOT = Path(__file__).resolve().parents[1]
 SCENARIOS = sorted((ROOT / "scenarios").glob("*.yaml"))
@@ -142,9 +141,9 @@ def test_the_checks_run_on_a_model_built_without_the_loader() -> None:
         scenario_from_dict(data)
 
 
-@pytest.mark.parametrize("name", sorted(PHYSICS_PRESETS))
+@pytest.mark.parametrize("name", sorted(AIRFRAMES))
 def test_the_schema_airframe_table_matches_the_physics_presets(name: str) -> None:
-    assert sorted(AIRFRAME_RADII) == sorted(PHYSICS_PRESETS)
+    assert sorted(AIRFRAME_RADII) == sorted(AIRFRAMES)
     assert AIRFRAME_RADII[name] == for_preset(name).collision_radius
 
 

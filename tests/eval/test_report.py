@@ -12,7 +12,7 @@ import pytest
 from handlogs import log_builder, straight_line
 
 from toolkit.errors import ConfigError
-from toolkit.eval.report import ALL, ReportConfig, bootstrap_ci, summarize, write_report
+from toolkit.eval.report import ALL, BootstrapConfig, bootstrap_ci, summarize, write_report
 from toolkit.eval.results import read_results
 
 DATA = Path(__file__).parent / "data"
@@ -72,13 +72,13 @@ def test_bootstrap_interval_known_answers():
 
 def test_report_is_reproducible_and_seeded(run_dir, tmp_path):
     df = pd.DataFrame.from_records(read_results(run_dir / "results.csv"))
-    a = summarize(df, ReportConfig(seed=1))
-    b = summarize(df, ReportConfig(seed=1))
-    c = summarize(df, ReportConfig(seed=2))
+    a = summarize(df, BootstrapConfig(seed=1))
+    b = summarize(df, BootstrapConfig(seed=1))
+    c = summarize(df, BootstrapConfig(seed=2))
     pd.testing.assert_frame_equal(a, b)
     assert not np.allclose(a["ci_low"].fillna(0), c["ci_low"].fillna(0))
     # a cell's interval does not depend on which other methods are in the table
-    alone = summarize(df[df["method"] == "sweep"], ReportConfig(seed=1))
+    alone = summarize(df[df["method"] == "sweep"], BootstrapConfig(seed=1))
     key = ["scenario", "method", "metric"]
     merged = alone.merge(a, on=key, suffixes=("", "_all"))
     assert np.allclose(merged["ci_low"], merged["ci_low_all"], equal_nan=True)

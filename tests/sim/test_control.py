@@ -13,7 +13,7 @@ from toolkit.sim.control import (
     control_and_step,
 )
 from toolkit.sim.quadrotor import (
-    PRESETS,
+    AIRFRAMES,
     QuadState,
     airsim_generic,
     for_preset,
@@ -209,7 +209,7 @@ def test_saturated_thrust_keeps_roll_and_pitch_control() -> None:
     np.testing.assert_allclose(rec[-1, 6:8], [-0.3, 0.2], atol=0.02)
 
 
-@pytest.mark.parametrize("preset", sorted(PRESETS))
+@pytest.mark.parametrize("preset", sorted(AIRFRAMES))
 def test_default_gains_fly_every_preset(preset: str) -> None:
     params = for_preset(preset)
     state = QuadState.hover(np.array([[0.0, 0.0, 5.0]]), 0.0, params)

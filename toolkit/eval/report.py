@@ -29,8 +29,8 @@ from toolkit.eval.results import read_results
 
 
 @dataclass(frozen=True)
-class ReportConfig:
-    """Options of the statistics in a report."""
+class BootstrapConfig:
+    """Options of the bootstrap intervals in a report."""
 
     n_boot: int = 2000
     """Bootstrap resamples per interval."""
@@ -61,9 +61,9 @@ def _cell_rng(seed: int, *names: str) -> np.random.Generator:
     return np.random.default_rng([seed, zlib.crc32("|".join(names).encode())])
 
 
-def summarize(df: pd.DataFrame, cfg: ReportConfig | None = None) -> pd.DataFrame:
+def summarize(df: pd.DataFrame, cfg: BootstrapConfig | None = None) -> pd.DataFrame:
     """One row per (scenario or ``ALL``, method, metric): n, k, mean, interval, best."""
-    cfg = cfg or ReportConfig()
+    cfg = cfg or BootstrapConfig()
     records = []
     groups = [(s, df[df["scenario"] == s]) for s in sorted(df["scenario"].unique())]
     groups.append((ALL, df))
@@ -214,11 +214,11 @@ def render_markdown(
     *,
     suite: dict | None = None,
     figures: dict[str, dict[str, list[str]]] | None = None,
-    cfg: ReportConfig | None = None,
+    cfg: BootstrapConfig | None = None,
     versions: dict[str, str] | None = None,
 ) -> str:
     """The whole ``report.md`` text; ``figures[scenario or ALL][title]`` lists figure paths."""
-    cfg = cfg or ReportConfig()
+    cfg = cfg or BootstrapConfig()
     figures = figures or {}
     suite = suite or {}
     scenarios = sorted(df["scenario"].unique())
@@ -269,7 +269,7 @@ def write_report(
     run_dir: str | os.PathLike[str],
     *,
     figures: bool = True,
-    cfg: ReportConfig | None = None,
+    cfg: BootstrapConfig | None = None,
 ) -> Path:
     """Write ``report.md``, ``summary.csv`` (and ``figures/``) for a benchmark directory."""
     run = Path(run_dir)
@@ -279,7 +279,7 @@ def write_report(
     suite_path = run / "suite.resolved.yaml"
     suite = yaml.safe_load(suite_path.read_text()) if suite_path.is_file() else {}
     df = in_suite_order(df, suite)
-    cfg = cfg or ReportConfig()
+    cfg = cfg or BootstrapConfig()
     summary = summarize(df, cfg)
     summary.to_csv(run / "summary.csv", index=False, float_format="%.6g")
     figs: dict[str, dict[str, list[str]]] = {}

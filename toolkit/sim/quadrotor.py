@@ -231,15 +231,15 @@ def airsim_flamewheel() -> QuadrotorParams:
 
 
 #: Airframe presets by name (the scenario's ``uavs.airframe``).
-PRESETS = {"airsim_generic": airsim_generic, "airsim_flamewheel": airsim_flamewheel}
+AIRFRAMES = {"airsim_generic": airsim_generic, "airsim_flamewheel": airsim_flamewheel}
 
 
 def for_preset(name: str) -> QuadrotorParams:
     """Return the airframe preset ``name``; ``ValueError`` lists the known presets."""
     try:
-        return PRESETS[name]()
+        return AIRFRAMES[name]()
     except KeyError:
-        known = ", ".join(sorted(PRESETS))
+        known = ", ".join(sorted(AIRFRAMES))
         raise ValueError(f"unknown airframe {name!r}; known presets: {known}") from None
 
 
@@ -516,8 +516,8 @@ def step_dynamics(
 
 
 __all__ = [
+    "AIRFRAMES",
     "N_PARAMS",
-    "PRESETS",
     "QuadState",
     "QuadrotorParams",
     "airsim_flamewheel",

@@ -9,7 +9,7 @@ from scenario_cases import small
 
 from toolkit.errors import ScenarioError
 from toolkit.scenario import load_scenario, scenario_from_dict
-from toolkit.scenario_settings import LITERAL_ENV, LITERAL_REWARD, EnvConfig, RewardConfig
+from toolkit.scenario.settings import LITERAL_ENV, LITERAL_REWARD, EnvConfig, RewardConfig
 
 PAPER = Path(__file__).resolve().parents[1] / "scenarios" / "paper.yaml"
 

@@ -30,7 +30,7 @@ from baselines.paths import PlannerConfig, PlanningSpace, plan_path
 from baselines.pipeline import ClassicalPipeline
 from baselines.tracking_run import fly_reference
 from baselines.visgraph import band_is_prismatic, shortest_path_2d, world_polygons
-from toolkit.controller import Observation
+from toolkit.inform import make_briefing, make_percept
 from toolkit.perf import Figure
 from toolkit.scenario import Scenario, load_scenario, scenario_from_dict
 from toolkit.sim.quadrotor import for_preset
@@ -147,9 +147,9 @@ def _pipeline_figure(scenario: Scenario) -> list[Figure]:
     for seed in range(PIPELINE_SEEDS):
         sim = Simulation(scenario, seed=seed, log=False)
         pipe = ClassicalPipeline()
-        pipe.reset(sim, seed)
-        for k in range(scenario.timing.max_steps):
-            sim.step(pipe.act(Observation(sim=sim, step=k, time=float(sim.time))))
+        pipe.reset(make_briefing(sim), seed)
+        for _ in range(scenario.timing.max_steps):
+            sim.step(pipe.act(make_percept(sim)))
         ok += int(bool(sim.detected.all() and sim.alive.all()))
         failures += int(pipe.tracker.failures.sum())
         rescues += int(pipe.tracker.rescues.sum())

@@ -1,9 +1,12 @@
 """ClassicalPipeline: gains and costs → exact assignment → OMPL paths → NMPC tracking.
 
-What it knows: the scenario's map (arena, obstacles, threat radii), the targets' values and
-reports, its own UAVs' states, and what its cameras have detected (``sim.detected``). A
-target's estimated position is its report shifted by the scenario's motion model (the
-report gives where the track starts; a static target's estimate is the report).
+What it knows is the :class:`~toolkit.knowledge.Briefing` (map, threat radii, the
+targets' values and reports, motion models only where the scenario declares them known)
+and each step's :class:`~toolkit.knowledge.Percept` (its own UAVs' states, coverage, what
+its cameras have detected and seen). Target estimates come from
+:class:`baselines.estimates.TargetEstimator`: a declared motion is predicted from the
+report; any other target is believed at its report until the cameras see it moving, and
+is then followed from its sightings.
 
 Per episode (`reset`): every UAV gets an altitude layer (cruise altitude minus
 ``layer_step`` times its index modulo ``layers``), so UAVs that share a route are
@@ -21,13 +24,17 @@ predicted paths):
    reports with sigma ≥ ``wide_search_sigma`` use a faster profile;
 3. ``sweep``: a boustrophedon over its strip of the arena.
 
-A UAV whose target is detected (by anyone) joins the search of the nearest undetected
-target, or sweeps when none is left. Re-planning: when a target's predicted position at
+A search that ends without its target detected is flown again, wider (radius times
+``widen_factor``, up to ``max_widen`` times): the target was not where the report said, so
+it is either further out in the report's tail or has moved away. A UAV whose target is
+detected (by anyone) joins the search of the nearest undetected target, or sweeps when
+none is left. A target no planned route reaches (walled in) is marked unreachable and
+left out; the UAVs serve the others. Re-planning: when a target's predicted position at
 the transit's arrival time drifts more than `PipelineConfig.replan_distance` from the
 route's goal, the route is planned again; when a UAV is lost, the assignment is solved
 again for the UAVs not yet sweeping (if the high-value quora cannot be met any more, they
 become soft: the most value is covered). `ClassicalPipeline.stats` reports the counters
-(MPC solves, rescues, braking fallbacks, re-plans).
+(MPC solves, rescues, braking fallbacks, re-plans, widened searches, unreachable targets).
 """
 
 from __future__ import annotations
@@ -47,6 +54,7 @@ from baselines.coverage import (
     sweep_lanes,
     truncate_polyline,
 )
+from baselines.estimates import TargetEstimator, TrackConfig
 from baselines.gains import GainCost, GainInputs, compute_gains
 from baselines.paths import PlannerConfig, PlanningSpace, connect_waypoints, plan_path
 from baselines.reference import (
@@ -58,11 +66,10 @@ from baselines.reference import (
     truncated,
 )
 from baselines.tracking import MPCConfig, MPCTracker
-from toolkit.controller import Observation
 from toolkit.errors import ConfigError, PlanningError
+from toolkit.knowledge import Briefing, Percept
 from toolkit.sim.control import CommandLevel, Commands
 from toolkit.sim.sensors import footprint_width
-from toolkit.sim.simulation import Simulation
 
 
 @dataclass(frozen=True)
@@ -101,6 +108,12 @@ class PipelineConfig:
     """Lowest layer altitude, m."""
     replan_distance: float = 1.0
     """Estimate shift that triggers re-planning a transit, m."""
+    widen_factor: float = 2.0
+    """Radius factor of a search flown again because its target was not found."""
+    max_widen: int = 3
+    """Most times one UAV's search of one target is widened before it sweeps."""
+    track: TrackConfig = TrackConfig()
+    """Sighting-tracker settings."""
 
 
 @dataclass
@@ -114,6 +127,7 @@ class _Task:
     goal: np.ndarray = field(default_factory=lambda: np.zeros(3))
     rank: int = 0
     team: int = 1
+    widen: int = 0
 
 
 class ClassicalPipeline:
@@ -138,109 +152,132 @@ class ClassicalPipeline:
                     "<method>", f"classical.{key}", f"unknown option; known: {sorted(known)}"
                 )
         self.cfg = dataclasses.replace(base, **overrides)  # type: ignore[arg-type]
-        self.sim: Simulation | None = None
+        self.brief: Briefing | None = None
         self.gains: GainCost | None = None
 
+    # ------------------------------------------------------------------ what it knows
+    @property
+    def _b(self) -> Briefing:
+        assert self.brief is not None, "reset() must be called first"
+        return self.brief
+
+    @property
+    def now(self) -> float:
+        """Time of the latest percept, s."""
+        return float(self.percept.time)
+
     # ------------------------------------------------------------------ episode set-up
-    def reset(self, sim: Simulation, seed: int) -> None:
+    def reset(self, briefing: Briefing, seed: int) -> None:
         """Compute gains/costs, solve the assignment, plan the routes for a new episode."""
-        self.sim = sim
+        self.brief = briefing
+        self.percept: Percept = briefing.initial
         self.seed = int(seed)
-        sc = sim.scenario
         cfg = self.cfg
-        n, m = sim.n_uavs, sim.n_targets
-        self.speed = float(sc.uavs.cruise_speed)
-        self.view = math.radians(sc.uavs.camera.view_angle_deg)
-        cruise = float(sc.uavs.cruise_altitude)
+        n, m = briefing.n_uavs, briefing.n_targets
+        self.speed = float(briefing.uavs.cruise_speed)
+        self.view = math.radians(briefing.uavs.camera.view_angle_deg)
+        cruise = float(briefing.uavs.cruise_altitude)
         layer = np.arange(n) % max(1, cfg.layers)
         self.altitudes = np.maximum(cruise - cfg.layer_step * layer, cfg.min_layer_altitude)
         self.footprints = np.array([footprint_width(a, self.view) for a in self.altitudes])
-        self.yaws = np.array(sim.euler[:, 2], dtype=float)
-        self.radius = float(sim.params.collision_radius)
-        self.duration = float(sc.timing.max_steps * sc.timing.decision_dt)
-        self._t_initial = np.array(sim.targets.positions_at(0.0))
-        self._moving = any(t.motion.type != "static" for t in sc.targets)
-        self._spaces: dict[tuple[int, int], PlanningSpace] = {}
-        self.tracker = MPCTracker(sim.params, sim.gains, sim.decision_dt, cfg.mpc, n_uavs=n)
+        self.yaws = np.array(briefing.initial.euler[:, 2], dtype=float)
+        self.radius = float(briefing.params.collision_radius)
+        self.duration = briefing.duration
+        self.targets = TargetEstimator(briefing, cfg.track)
+        self._spaces: dict[tuple[int, int, int], PlanningSpace] = {}
+        self.tracker = MPCTracker(briefing.params, briefing.gains, briefing.decision_dt,
+                                  cfg.mpc, n_uavs=n)
         self.tasks = [_Task() for _ in range(n)]
         self.replans = 0
         self.assign_failures = 0
-        self._alive = np.array(sim.alive, dtype=bool)
+        self.widened = 0
+        self._alive = np.array(briefing.initial.alive, dtype=bool)
         self._detected = np.zeros(m, dtype=bool)
+        self.unreachable = np.zeros(m, dtype=bool)
+        """(M,) targets no planned route reaches; left out of every assignment."""
         self._assign(np.flatnonzero(self._alive))
+
+    def _moving(self) -> bool:
+        """Whether estimates change with time (declared motion or a target seen moving)."""
+        return self.targets.predicts_motion or bool(self.targets.tracked.any())
 
     def _space(self, alt: float, target: int) -> PlanningSpace:
         """Planning space at altitude ``alt`` towards ``target`` (-1: no destination).
 
-        Cached; with moving targets the cache is per second, so keep-outs follow them.
+        Cached; with moving estimates the cache is per second, so keep-outs follow them.
         """
-        sim = self.sim
-        assert sim is not None
-        key = (round(alt * 1000), target, int(sim.time) if self._moving else 0)
+        b = self._b
+        key = (round(alt * 1000), target, int(self.now) if self._moving() else 0)
         if key not in self._spaces:
-            est = self.estimates(sim.time)
-            discs = np.column_stack([est[:, :2], np.asarray(sim.threat_radius, float)])
+            est = self.estimates(self.now)
+            discs = np.column_stack([est[:, :2], np.asarray(b.threat_radius, float)])
             if target >= 0:
                 discs = np.delete(discs, target, axis=0)
             self._spaces[key] = PlanningSpace.build(
-                sim.world, self.radius, alt, self.cfg.planner, discs
+                b.world, self.radius, alt, self.cfg.planner, discs
             )
         return self._spaces[key]
 
     def estimates(self, t: float) -> np.ndarray:
-        """Estimated target positions (M, 3): reports moved by the scenario's motion model."""
-        sim = self.sim
-        assert sim is not None
-        moved = np.array(sim.targets.positions_at(t)) - self._t_initial
-        return np.asarray(sim.reports, dtype=float) + moved
+        """Estimated target positions (M, 3) at time ``t`` (`TargetEstimator`)."""
+        return self.targets.at(t)
+
+    def _open_targets(self) -> np.ndarray:
+        """Targets still to find: neither detected nor unreachable."""
+        return np.flatnonzero(~self._detected & ~self.unreachable)
 
     def _assign(self, uavs: np.ndarray) -> None:
-        """Solve the allocation for ``uavs`` over undetected targets and start their tasks."""
-        sim = self.sim
-        assert sim is not None
-        sc = sim.scenario
-        open_targets = np.flatnonzero(~self._detected)
+        """Solve the allocation for ``uavs`` over the open targets and start their tasks."""
+        b = self._b
+        pc = self.percept
         if len(uavs) == 0:
             return
+        open_targets = self._open_targets()
         if len(open_targets) == 0:
             for i in uavs:
                 self._start_sweep(int(i))
             return
-        est = self.estimates(sim.time)[open_targets]
+        est = self.estimates(self.now)[open_targets]
         inputs = GainInputs(
-            starts=np.array(sim.pos)[uavs],
+            starts=np.array(pc.pos)[uavs],
             reports=est,
-            sigmas=np.asarray(sim.report_sigma, float)[open_targets],
+            sigmas=np.asarray(b.report_sigma, float)[open_targets],
             altitudes=self.altitudes[uavs],
             cruise_speed=self.speed,
             search_speed=self.cfg.search_speed,
             footprints=self.footprints[uavs],
-            time_left=max(0.0, self.duration - float(sim.time)),
-            grid=sim.grid,
-            covered=np.asarray(sim.coverage_bits) != 0,
+            time_left=max(0.0, self.duration - self.now),
+            grid=b.grid,
+            covered=np.asarray(pc.coverage_bits) != 0,
         )
         self.gains = compute_gains(
             inputs,
             lambda i, j: self._space(float(self.altitudes[uavs[i]]), int(open_targets[j])),
-            sim.params,
+            b.params,
             self.cfg.planner,
             self.cfg.search,
             self.seed,
         )
-        values = np.asarray(sim.target_value, float)[open_targets]
-        required = np.array([sc.targets[j].required_uavs for j in open_targets])
-        high = np.asarray(sim.target_high, bool)[open_targets]
+        walled = ~np.isfinite(self.gains.length).any(axis=0)
+        if walled.any():  # no UAV has a route: leave these targets out and assign again
+            self.unreachable[open_targets[walled]] = True
+            self._assign(uavs)
+            return
+        values = np.asarray(b.target_value, float)[open_targets]
+        required = np.asarray(b.required_uavs)[open_targets]
+        high = np.asarray(b.target_high, bool)[open_targets]
         problem = AssignmentProblem(
-            self.gains.gain, self.gains.cost(sc.assignment.cost), values, required, high
+            self.gains.gain, self.gains.cost(b.assignment.cost), values, required, high
         )
+        objective, weight = b.assignment.objective, b.assignment.cost_weight
         try:
-            result = solve_assignment(problem, sc.assignment.objective, sc.assignment.cost_weight)
+            result = solve_assignment(problem, objective, weight)
         except PlanningError:
             self.assign_failures += 1
             soft = AssignmentProblem(
                 problem.gain, problem.cost, values, required, np.zeros(len(values), bool)
             )
-            result = solve_assignment(soft, sc.assignment.objective, sc.assignment.cost_weight)
+            result = solve_assignment(soft, objective, weight)
         for k, i in enumerate(uavs):
             j_local = int(result.target_of[k])
             if j_local < 0:
@@ -253,6 +290,8 @@ class ClassicalPipeline:
             goal = self._intercept(int(i), j)
             if np.linalg.norm(goal[:2] - route[-1, :2]) > self.cfg.replan_distance:
                 route = self._route(int(i), j, goal)  # a moving target: meet it ahead
+                if route is None:
+                    route = self.gains.paths[(k, j_local)].points
             self._start_transit(int(i), j, route, rank, len(team))
 
     # ------------------------------------------------------------------ phases
@@ -266,28 +305,27 @@ class ClassicalPipeline:
         shape: ReferenceConfig,
         space: PlanningSpace,
     ) -> None:
-        sim = self.sim
-        assert sim is not None
-        pos = np.array(sim.pos[i], dtype=float)
+        b, pc = self._b, self.percept
+        pos = np.array(pc.pos[i], dtype=float)
         pts = np.vstack([pos[None], points])
         # start at the speed the UAV already has along the new reference's first leg
         legs = np.diff(pts, axis=0)
         lengths = np.linalg.norm(legs, axis=1)
         first = legs[int(np.argmax(lengths > 1e-6))] / max(float(lengths.max()), 1e-9)
         first = first / max(float(np.linalg.norm(first)), 1e-9)
-        v0 = max(0.0, float(np.asarray(sim.vel[i]) @ first))
+        v0 = max(0.0, float(np.asarray(pc.vel[i]) @ first))
         ref = build_reference(pts, speed, shape, valid=space.obstacle_free, start_speed=v0)
-        body_camera = sim.scenario.uavs.camera.mount == "body"
+        body_camera = b.uavs.camera.mount == "body"
         if phase == "search" and self.cfg.camera_compensation and body_camera:
-            prm = sim.params
+            prm = b.params
             ref = camera_compensated(ref, prm.mass, prm.linear_drag, prm.gravity)
         task = self.tasks[i]
-        task.phase, task.target, task.ref, task.t0 = phase, target, ref, float(sim.time)
+        task.phase, task.target, task.ref, task.t0 = phase, target, ref, self.now
         task.goal = np.asarray(points[-1], dtype=float)
 
     def _start_transit(self, i: int, target: int, route: np.ndarray, rank: int, team: int) -> None:
         task = self.tasks[i]
-        task.rank, task.team = rank, team
+        task.rank, task.team, task.widen = rank, team, 0
         space = self._space(float(self.altitudes[i]), target)
         self._set(i, "transit", target, route, self.speed, self.cfg.transit, space)
 
@@ -295,13 +333,11 @@ class ClassicalPipeline:
         """Where to meet ``target``: its estimate when UAV i could get there (3,), at its altitude.
 
         Two fixed-point steps on the arrival time (straight distance plus climb at cruise
-        speed, plus the time to accelerate); for a static target this is its estimate.
+        speed, plus the time to accelerate); for a target believed static, its estimate.
         """
-        sim = self.sim
-        assert sim is not None
-        pos = np.asarray(sim.pos[i], dtype=float)
+        pos = np.asarray(self.percept.pos[i], dtype=float)
         alt = float(self.altitudes[i])
-        t_now = float(sim.time)
+        t_now = self.now
         goal = self.estimates(t_now)[target]
         for _ in range(2):
             dist = float(np.linalg.norm(goal[:2] - pos[:2])) + abs(alt - pos[2])
@@ -309,38 +345,36 @@ class ClassicalPipeline:
             goal = self.estimates(arrive)[target]
         return np.array([goal[0], goal[1], alt])
 
-    def _route(self, i: int, target: int, goal: np.ndarray) -> np.ndarray:
-        """Planned polyline from UAV i (at its altitude) to ``goal``; straight if planning fails."""
-        sim = self.sim
-        assert sim is not None
+    def _route(self, i: int, target: int, goal: np.ndarray) -> np.ndarray | None:
+        """Planned polyline from UAV i (at its altitude) to ``goal``; None if none is found."""
         alt = float(self.altitudes[i])
-        start = np.array([*np.asarray(sim.pos[i])[:2], alt])
+        start = np.array([*np.asarray(self.percept.pos[i])[:2], alt])
         try:
             path = plan_path(self._space(alt, target), start, goal, self.cfg.planner, self.seed + i)
             return path.points
         except PlanningError:
-            return np.array([start, goal])
+            return None
 
     def _start_search(self, i: int) -> None:
-        sim = self.sim
-        assert sim is not None
+        b = self._b
         task = self.tasks[i]
         j = task.target
         alt = float(self.altitudes[i])
-        centre = np.array([*self.estimates(sim.time)[j, :2], alt])
+        centre = np.array([*self.estimates(self.now)[j, :2], alt])
         spacing = lane_spacing(float(self.footprints[i]), self.cfg.search)
-        radius = search_radius(float(sim.report_sigma[j]), self.cfg.search)
+        radius = search_radius(float(b.report_sigma[j]), self.cfg.search)
+        radius *= self.cfg.widen_factor ** task.widen
         turn = 2.0 * math.pi * task.rank / max(1, task.team)
         pattern = expanding_square(centre, spacing, radius, turn)
         space = self._space(alt, j)
         pts = connect_waypoints(space, pattern, self.cfg.planner, self.seed + 31 * i)
-        wide = float(sim.report_sigma[j]) >= self.cfg.wide_search_sigma
+        wide = float(b.report_sigma[j]) >= self.cfg.wide_search_sigma
         speed = self.cfg.wide_search_speed if wide else self.cfg.search_speed
         shape = self.cfg.wide_searching if wide else self.cfg.searching
         self._set(i, "search", j, pts, speed, shape, space)
-        if self._moving and task.ref is not None:
-            # fly the pattern in the target's frame, so it stays centred on the target
-            t0 = float(sim.time)
+        if self._moving() and task.ref is not None:
+            # fly the pattern in the target's frame, so it stays centred on the estimate
+            t0 = self.now
             ts = np.arange(0.0, task.ref.duration + 0.2, 0.1)
             est0 = self.estimates(t0)[j]
             disp = np.array([self.estimates(t0 + t)[j] - est0 for t in ts])
@@ -348,17 +382,19 @@ class ClassicalPipeline:
             task.ref = truncated(moving_frame(task.ref, ts, disp), space.obstacle_free)
 
     def _start_sweep(self, i: int) -> None:
-        sim = self.sim
-        assert sim is not None
+        b = self._b
         alt = float(self.altitudes[i])
         space = self._space(alt, -1)
         spacing = lane_spacing(float(self.footprints[i]), self.cfg.search)
-        lanes = sweep_lanes(space, spacing, sim.n_uavs, i, self.cfg.search)
-        budget = self.speed * max(0.0, self.duration - float(sim.time)) + 10.0
+        lanes = sweep_lanes(space, spacing, b.n_uavs, i, self.cfg.search)
+        budget = self.speed * max(0.0, self.duration - self.now) + 10.0
         lanes = truncate_polyline(lanes, budget)
+        here = np.array([*np.asarray(self.percept.pos[i])[:2], alt])
         if len(lanes) == 0:
-            lanes = np.array([[*np.asarray(sim.pos[i])[:2], alt]])
+            lanes = here[None]
         first = self._route(i, -1, lanes[0])
+        if first is None:  # its strip cannot be reached from here: hold the position
+            first = here[None]
         pts = connect_waypoints(
             space, np.vstack([first, lanes]), self.cfg.planner, self.seed + 31 * i
         )
@@ -366,57 +402,71 @@ class ClassicalPipeline:
 
     # ------------------------------------------------------------------ decisions
     def _update_tasks(self) -> None:
-        sim = self.sim
-        assert sim is not None
-        alive = np.array(sim.alive, dtype=bool)
+        pc = self.percept
+        self.targets.update(pc)
+        alive = np.array(pc.alive, dtype=bool)
         lost = self._alive & ~alive
         self._alive = alive
-        self._detected |= np.asarray(sim.detected, dtype=bool)
+        self._detected |= np.asarray(pc.detected, dtype=bool)
         if lost.any():
             self.replans += 1
             redo = [i for i in np.flatnonzero(alive) if self.tasks[i].phase != "sweep"]
             self._assign(np.array(redo, dtype=int))
         for i in np.flatnonzero(alive):
             task = self.tasks[i]
-            if task.target >= 0 and self._detected[task.target]:
+            if task.target >= 0 and (self._detected[task.target]
+                                     or self.unreachable[task.target]):
                 self._next_target(i)
                 continue
             if task.ref is None:
                 continue
-            done = sim.time - task.t0 >= task.ref.duration
+            done = self.now - task.t0 >= task.ref.duration
             if task.phase == "transit":
                 arrival = task.t0 + task.ref.duration
-                est = self.estimates(max(arrival, float(sim.time)))[task.target]
+                est = self.estimates(max(arrival, self.now))[task.target]
                 if np.linalg.norm(est[:2] - task.goal[:2]) > self.cfg.replan_distance:
                     goal = self._intercept(int(i), task.target)
                     self.replans += 1
                     route = self._route(i, task.target, goal)
+                    if route is None:
+                        self.unreachable[task.target] = True
+                        self._next_target(i)
+                        continue
                     space = self._space(float(self.altitudes[i]), task.target)
                     self._set(i, "transit", task.target, route, self.speed, self.cfg.transit, space)
                 elif done:
                     self._start_search(i)
             elif task.phase == "search" and done:
-                self._start_sweep(i)
+                if task.widen < self.cfg.max_widen:
+                    task.widen += 1
+                    self.widened += 1
+                    self._start_search(i)
+                else:
+                    self._start_sweep(i)
 
     def _next_target(self, i: int) -> None:
-        """Send UAV i to the nearest undetected target's search, or to its sweep."""
-        sim = self.sim
-        assert sim is not None
-        open_targets = np.flatnonzero(~self._detected)
-        if len(open_targets) == 0:
-            if self.tasks[i].phase != "sweep":
-                self._start_sweep(i)
-            return
-        est = self.estimates(sim.time)[open_targets]
-        j = int(open_targets[np.argmin(np.linalg.norm(est[:, :2] - sim.pos[i, :2], axis=1))])
+        """Send UAV i to the nearest open target it can reach, or to its sweep."""
+        while True:
+            open_targets = self._open_targets()
+            if len(open_targets) == 0:
+                if self.tasks[i].phase != "sweep":
+                    self._start_sweep(i)
+                return
+            est = self.estimates(self.now)[open_targets]
+            gap = np.linalg.norm(est[:, :2] - self.percept.pos[i, :2], axis=1)
+            j = int(open_targets[np.argmin(gap)])
+            goal = self._intercept(i, j)
+            route = self._route(i, j, goal)
+            if route is not None:
+                break
+            self.unreachable[j] = True
         task = self.tasks[i]
         task.rank = int(sum(t.target == j for t in self.tasks))
         task.team = task.rank + 1
-        goal = self._intercept(i, j)
-        self._start_transit(i, j, self._route(i, j, goal), task.rank, task.team)
+        self._start_transit(i, j, route, task.rank, task.team)
 
     def stats(self) -> dict[str, float]:
-        """Counters of the episode so far: MPC solves, rescues, fallbacks, re-plans."""
+        """Counters of the episode so far: MPC solves, rescues, fallbacks, re-plans, …"""
         tr = self.tracker
         return {
             "mpc_solves": float(tr.solves.sum()),
@@ -425,53 +475,53 @@ class ClassicalPipeline:
             "fallbacks": float(tr.failures.sum()),
             "replans": float(self.replans),
             "assignment_relaxed": float(self.assign_failures),
+            "searches_widened": float(self.widened),
+            "unreachable": float(self.unreachable.sum()),
         }
 
     def _predictions(self) -> dict[int, np.ndarray]:
         """Each flying UAV's predicted positions over the horizon (last MPC solution)."""
-        sim = self.sim
-        assert sim is not None
+        pc = self.percept
         n = self.tracker.cfg.horizon
         out = {}
-        for i in np.flatnonzero(sim.alive):
+        for i in np.flatnonzero(pc.alive):
             pred = self.tracker.predicted_positions(int(i))
-            out[int(i)] = pred if pred is not None else np.repeat(sim.pos[i][None], n + 1, axis=0)
+            out[int(i)] = pred if pred is not None else np.repeat(pc.pos[i][None], n + 1, axis=0)
         return out
 
     def _neighbours(self, i: int, predictions: dict[int, np.ndarray]) -> np.ndarray:
         """Predictions of the nearest flying teammates of UAV i, nearest first."""
-        sim = self.sim
-        assert sim is not None
+        pos = self.percept.pos
         ids = [j for j in predictions if j != i]
         if not ids:
             return np.zeros((0, self.tracker.cfg.horizon + 1, 3))
-        d = np.linalg.norm(np.asarray(sim.pos)[ids] - sim.pos[i], axis=1)
+        d = np.linalg.norm(np.asarray(pos)[ids] - pos[i], axis=1)
         near = [ids[k] for k in np.argsort(d)[: self.tracker.cfg.neighbours]]
         return np.stack([predictions[j] for j in near])
 
-    def act(self, obs: Observation) -> Commands:
+    def act(self, percept: Percept) -> Commands:
         """One ATTITUDE command (roll, pitch, yaw, thrust) per UAV from the MPC."""
-        sim = obs.sim
+        self.percept = percept
         self._update_tasks()
-        n = sim.n_uavs
+        n = self._b.n_uavs
         values = np.zeros((n, 4))
         level = np.full(n, int(CommandLevel.ATTITUDE), dtype=np.int64)
         hover = self.tracker.hover_input()
         horizon = self.tracker.cfg.horizon
-        times = sim.decision_dt * np.arange(horizon + 1)
+        times = self._b.decision_dt * np.arange(horizon + 1)
         predictions = self._predictions()
         for i in range(n):
             task = self.tasks[i]
-            if not sim.alive[i] or task.ref is None:
+            if not percept.alive[i] or task.ref is None:
                 values[i] = [0.0, 0.0, self.yaws[i], hover[2]]
                 continue
-            p, v, a = task.ref.sample(sim.time - task.t0 + times)
+            p, v, a = task.ref.sample(self.now - task.t0 + times)
             others = self._neighbours(i, predictions)
             u, _ = self.tracker.solve(
                 i,
-                sim.pos[i],
-                sim.vel[i],
-                sim.euler[i, :2],
+                percept.pos[i],
+                percept.vel[i],
+                percept.euler[i, :2],
                 float(self.yaws[i]),
                 p,
                 v,

@@ -1,39 +1,36 @@
-"""The one protocol every method implements, and the observation it receives."""
+"""The one protocol every method implements, and what it is given.
+
+A method is told a :class:`~toolkit.knowledge.Briefing` before take-off and senses a
+:class:`~toolkit.knowledge.Percept` at every decision step; both are read-only copies
+built by the harness (:mod:`toolkit.inform`), with no path back to the simulation. So every
+method works from the same information, and that follows from the types: ground truth is
+for the metrics alone.
+"""
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from typing import TYPE_CHECKING, Protocol, runtime_checkable
+
+from toolkit.knowledge import Briefing, MotionIntel, Percept, TargetBrief
 
 if TYPE_CHECKING:
     from toolkit.sim.control import Commands
-    from toolkit.sim.simulation import Simulation
 
-
-@dataclass(frozen=True)
-class Observation:
-    """What a controller sees at a decision step: a read-only view of the simulation.
-
-    A method reads only what it may know: learned policies build each UAV's own
-    observation vector from it; the classical pipeline reads the map and the reports.
-    """
-
-    sim: Simulation
-    step: int
-    time: float
+__all__ = ["Briefing", "Controller", "MotionIntel", "Percept", "TargetBrief"]
 
 
 @runtime_checkable
 class Controller(Protocol):
-    """A method that flies every UAV of one simulation, one decision period at a time."""
+    """A method that flies every UAV of one team, one decision period at a time."""
 
     name: str
 
-    def reset(self, sim: Simulation, seed: int) -> None:
-        """Prepare for a new episode on ``sim`` (already reset) with ``seed``."""
+    def reset(self, briefing: Briefing, seed: int) -> None:
+        """Prepare for a new episode from what the team knows before take-off; ``seed``
+        seeds the method's own randomness."""
         ...
 
-    def act(self, obs: Observation) -> Commands:
+    def act(self, percept: Percept) -> Commands:
         """Return one command per UAV for the next decision period."""
         ...
 

@@ -288,6 +288,10 @@ class ReportConfig(ScenarioModel):
     """Reported centre ``[x, y, z]``, m; null draws it per seed from N(true, sigma²)."""
     sigma: NonNegative = 0.0
     """Report uncertainty (standard deviation per horizontal axis), m."""
+    motion_known: bool = False
+    """Whether the team is told the target's motion model (its type, velocity or route
+    relative to its start, speed, loop) before take-off. False: the report is a position
+    estimate only, and a moving target must be found and followed from detections."""
 
 
 class TargetConfig(ScenarioModel):

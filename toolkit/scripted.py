@@ -13,10 +13,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from toolkit.controller import Observation
+from toolkit.knowledge import Briefing, Percept
 from toolkit.sim.control import CommandLevel, Commands
 from toolkit.sim.sensors import footprint_width
-from toolkit.sim.simulation import Simulation
 from toolkit.sim.world import obstacle_distance
 
 
@@ -65,39 +64,39 @@ class ScriptedSweep:
     def __init__(self, config: SweepConfig | None = None) -> None:
         self.config = config if config is not None else SweepConfig()
 
-    def reset(self, sim: Simulation, seed: int) -> None:
+    def reset(self, briefing: Briefing, seed: int) -> None:
         """Cut the arena into strips and build each UAV's waypoint list."""
         cfg = self.config
-        scenario = sim.scenario
-        self._sim = sim
-        self._altitude = float(scenario.uavs.cruise_altitude)
-        self._speed = float(scenario.uavs.cruise_speed)
-        width = footprint_width(self._altitude, np.radians(scenario.uavs.camera.view_angle_deg))
+        uavs = briefing.uavs
+        self._briefing = briefing
+        self._altitude = float(uavs.cruise_altitude)
+        self._speed = float(uavs.cruise_speed)
+        width = footprint_width(self._altitude, np.radians(uavs.camera.view_angle_deg))
         spacing = max(cfg.lane_spacing_min, width * (1.0 - cfg.lane_overlap))
-        (x0, x1), (y0, y1) = sim.bounds[0], sim.bounds[1]
+        (x0, x1), (y0, y1) = briefing.bounds[0], briefing.bounds[1]
         m = cfg.wall_margin
-        n = sim.n_uavs
+        n = briefing.n_uavs
         edges = np.linspace(x0 + m, x1 - m, n + 1)
         self._routes = []
         for i in range(n):
             route = lawnmower(edges[i], edges[i + 1], y0 + m, y1 - m, spacing)
             pts = np.column_stack([route, np.full(len(route), self._altitude)])
-            free = obstacle_distance(pts, sim.world.boxes, sim.world.cylinders) > cfg.clearance
+            free = obstacle_distance(pts, briefing.boxes, briefing.cylinders) > cfg.clearance
             self._routes.append(route[free] if free.any() else route)
         self._next = np.zeros(n, dtype=np.int64)
 
     def _repulsion(self, p: np.ndarray) -> tuple[np.ndarray, float]:
         """Unit gradient of the obstacle distance field at ``p`` (xy) and the distance."""
         h = 0.05
-        world = self._sim.world
+        brief = self._briefing
         probes = np.array([p, p + (h, 0, 0), p + (0, h, 0)])
-        d = obstacle_distance(probes, world.boxes, world.cylinders)
+        d = obstacle_distance(probes, brief.boxes, brief.cylinders)
         grad = np.array([d[1] - d[0], d[2] - d[0]]) / h
         norm = float(np.linalg.norm(grad))
         return (grad / norm if norm > 0 else np.zeros(2)), float(d[0])
 
     def _keep_apart(
-        self, sim: Simulation, i: int, direction: np.ndarray
+        self, percept: Percept, i: int, direction: np.ndarray
     ) -> tuple[np.ndarray, float]:
         """Bend ``direction`` away from close teammates; return it and a speed factor.
 
@@ -107,11 +106,12 @@ class ScriptedSweep:
         cfg = self.config
         push = np.zeros(2)
         give_way = 1.0
-        for j in range(sim.n_uavs):
-            if j == i or not sim.alive[j]:
+        pos, vel = percept.pos, percept.vel
+        for j in range(len(pos)):
+            if j == i or not percept.alive[j]:
                 continue
-            d = sim.pos[i, :2] - sim.pos[j, :2]
-            v = sim.vel[i, :2] - sim.vel[j, :2]
+            d = pos[i, :2] - pos[j, :2]
+            v = vel[i, :2] - vel[j, :2]
             vv = float(v @ v)
             tc = 0.0 if vv < 1e-9 else min(max(-float(d @ v) / vv, 0.0), cfg.lookahead)
             closest = d + v * tc
@@ -125,22 +125,21 @@ class ScriptedSweep:
         out = direction + push
         return out / max(float(np.linalg.norm(out)), 1e-9), give_way
 
-    def act(self, obs: Observation) -> Commands:
+    def act(self, percept: Percept) -> Commands:
         """Velocity set-points toward each UAV's next waypoint, bent away from obstacles."""
-        sim = obs.sim
         cfg = self.config
-        n = sim.n_uavs
+        n = len(percept.pos)
         values = np.zeros((n, 4))
         values[:, 2] = self._altitude
         values[:, 3] = np.nan
         for i in range(n):
             route = self._routes[i]
-            p = sim.pos[i]
+            p = percept.pos[i]
             while self._next[i] < len(route) and (
                 np.linalg.norm(route[self._next[i]] - p[:2]) < cfg.waypoint_tolerance
             ):
                 self._next[i] += 1
-            if self._next[i] >= len(route) or not sim.alive[i]:
+            if self._next[i] >= len(route) or not percept.alive[i]:
                 continue
             to_goal = route[self._next[i]] - p[:2]
             direction = to_goal / max(float(np.linalg.norm(to_goal)), 1e-9)
@@ -158,7 +157,7 @@ class ScriptedSweep:
                 direction /= max(float(np.linalg.norm(direction)), 1e-9)
                 span = cfg.clearance - cfg.hard_clearance
                 slow = max(cfg.min_speed_fraction, (dist - cfg.hard_clearance) / span)
-            direction, give_way = self._keep_apart(sim, i, direction)
+            direction, give_way = self._keep_apart(percept, i, direction)
             speed = min(self._speed, cfg.approach_gain * float(np.linalg.norm(to_goal)))
             speed *= min(slow, give_way)
             values[i, :2] = direction * speed

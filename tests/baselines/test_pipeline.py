@@ -8,7 +8,8 @@ import numpy as np
 import yaml
 
 from baselines.pipeline import ClassicalPipeline
-from toolkit.controller import Controller, Observation
+from toolkit.controller import Controller
+from toolkit.inform import make_briefing, make_percept
 from toolkit.scenario import load_scenario, scenario_from_dict
 from toolkit.sim.simulation import Simulation
 
@@ -16,8 +17,8 @@ PAPER = Path(__file__).resolve().parents[2] / "scenarios" / "paper.yaml"
 
 
 def run(sim: Simulation, pipe: ClassicalPipeline, steps: int) -> None:
-    for k in range(steps):
-        sim.step(pipe.act(Observation(sim=sim, step=k, time=float(sim.time))))
+    for _ in range(steps):
+        sim.step(pipe.act(make_percept(sim)))
 
 
 def test_paper_scenario_detects_both_targets_without_collision() -> None:
@@ -25,7 +26,7 @@ def test_paper_scenario_detects_both_targets_without_collision() -> None:
     sim = Simulation(scenario, seed=0, log=False)
     pipe = ClassicalPipeline()
     assert isinstance(pipe, Controller)
-    pipe.reset(sim, seed=0)
+    pipe.reset(make_briefing(sim), seed=0)
     # the paper's allocation: two UAVs to the high-value depot, one to the vehicle
     targets = [t.target for t in pipe.tasks]
     assert sorted(targets) == [0, 0, 1]
@@ -41,12 +42,12 @@ def test_lost_uav_triggers_reassignment() -> None:
     scenario = load_scenario(PAPER)
     sim = Simulation(scenario, seed=0, log=False)
     pipe = ClassicalPipeline()
-    pipe.reset(sim, seed=0)
+    pipe.reset(make_briefing(sim), seed=0)
     lone = next(i for i, t in enumerate(pipe.tasks) if t.target == 1)
     run(sim, pipe, 5)
     # drop the vehicle's UAV into obstacle b1: the simulation removes it
     sim.place_uav(lone, [15.0, 17.0, 4.0])
-    sim.step(pipe.act(Observation(sim=sim, step=5, time=float(sim.time))))
+    sim.step(pipe.act(make_percept(sim)))
     assert not sim.alive[lone]
     run(sim, pipe, 1)
     assert pipe.replans == 1
@@ -61,7 +62,7 @@ def test_moving_target_is_met_ahead_and_replanned_on_drift() -> None:
     scenario = scenario_from_dict(data)
     sim = Simulation(scenario, seed=0, log=False)
     pipe = ClassicalPipeline()
-    pipe.reset(sim, seed=0)
+    pipe.reset(make_briefing(sim), seed=0)
     lone = next(i for i, t in enumerate(pipe.tasks) if t.target == 1)
     task = pipe.tasks[lone]
     # the route aims where the car will be on arrival, not at its report
@@ -103,7 +104,7 @@ def test_same_seed_same_flight() -> None:
     for _ in range(2):
         sim = Simulation(scenario, seed=4, log=False)
         pipe = ClassicalPipeline()
-        pipe.reset(sim, seed=4)
+        pipe.reset(make_briefing(sim), seed=4)
         run(sim, pipe, 60)
         finals.append(np.array(sim.pos))
     np.testing.assert_array_equal(finals[0], finals[1])

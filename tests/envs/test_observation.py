@@ -6,12 +6,13 @@ import numpy as np
 import pytest
 
 from toolkit.envs.actions import HOLD
+from toolkit.inform import make_batch_percept
 
 DEPOT_REPORT = np.array([27.5, 28.5, 0.0])
 
 
 def _obs(env):
-    return env.builder.observe(env.sim)[0]
+    return env.builder.observe(make_batch_percept(env.sim), env._reports)[0]
 
 
 def test_layout_covers_the_vector(paper):

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 import yaml
 
-from toolkit.controller import Observation
+from toolkit.controller import Briefing, Percept
 from toolkit.envs.actions import action_commands
 from toolkit.eval.harness import run_episode
 from toolkit.scenario import scenario_from_dict
@@ -26,7 +26,7 @@ def _strip_world():
     data["name"] = "strip"
     data["arena"].update(x=[0.0, 10.0], y=[0.0, 12.0])
     data["timing"]["max_steps"] = 80
-    data["uavs"]["starts"] = [{"position": [5.0, 2.0, 0.0], "yaw_deg": 90.0}]
+    data["uavs"]["starts"] = [{"position": [5.0, 2.0, ALT], "yaw_deg": 90.0}]  # hovering
     data["uavs"]["camera"]["mount"] = "gimbal"  # nadir footprint: no tilt while accelerating
     data["targets"] = [{"id": "t", "value_class": "low", "value": 1.0, "required_uavs": 1,
                         "position": [5.0, 8.0, 0.0], "threat_radius": 0.0,
@@ -40,10 +40,10 @@ class StraightNorth:
 
     name = "north"
 
-    def reset(self, sim, seed):
-        sim.place_uav(0, (5.0, 2.0, ALT), yaw=math.pi / 2)
+    def reset(self, briefing: Briefing, seed: int) -> None:
+        assert briefing.initial.pos[0].tolist() == [5.0, 2.0, ALT]
 
-    def act(self, obs: Observation) -> Commands:
+    def act(self, percept: Percept) -> Commands:
         return Commands.full(1, CommandLevel.VELOCITY_ALTITUDE, (0.0, SPEED, ALT, np.nan))
 
 
@@ -71,9 +71,8 @@ def test_straight_flight_over_a_known_strip():
     assert t_det == pytest.approx(reach, abs=scenario.timing.sensor_dt + 1e-9)
     assert row["steps"] == math.ceil(t_det / scenario.timing.decision_dt - 1e-9)
     assert row["success"] == 1 and row["value_detected"] == 1.0
-    # path length: the distance flown along the trajectory the log recorded (its first
-    # sample is the ground start, before the controller placed the UAV in the air)
-    flown = np.linalg.norm(np.diff(log.pos[1:, 0], axis=0), axis=1).sum()
+    # path length: the distance flown along the trajectory the log recorded
+    flown = np.linalg.norm(np.diff(log.pos[:, 0], axis=0), axis=1).sum()
     assert row["path_length_m"] == pytest.approx(flown, rel=0.05)
     # energy: the integral of the logged rotor power
     energy = np.trapezoid(log.power[:, 0], log.t) + log.energy[0, 0]
@@ -89,12 +88,12 @@ class FixedActions:
     def __init__(self, actions: np.ndarray) -> None:
         self.actions = actions
 
-    def reset(self, sim, seed):
-        self.sc = sim.scenario
+    def reset(self, briefing: Briefing, seed: int) -> None:
+        self.uavs = briefing.uavs
 
-    def act(self, obs: Observation) -> Commands:
-        a = self.actions[min(obs.step, len(self.actions) - 1)]
-        return action_commands(a, self.sc.uavs.cruise_speed, self.sc.uavs.cruise_altitude)
+    def act(self, percept: Percept) -> Commands:
+        a = self.actions[min(int(percept.step), len(self.actions) - 1)]
+        return action_commands(a, self.uavs.cruise_speed, self.uavs.cruise_altitude)
 
 
 def test_team_return_and_episode_end_are_the_envs():

@@ -100,13 +100,13 @@ def test_fallbacks_come_from_the_controllers_stats() -> None:
     class Stumbling(ScriptedSweep):
         """A sweep that reports one fallback per decision it makes."""
 
-        def reset(self, sim, seed):
-            super().reset(sim, seed)
+        def reset(self, briefing, seed):
+            super().reset(briefing, seed)
             self.count = 0
 
-        def act(self, obs):
+        def act(self, percept):
             self.count += 1
-            return super().act(obs)
+            return super().act(percept)
 
         def stats(self):
             return {"fallbacks": float(self.count)}

@@ -9,8 +9,9 @@ import pytest
 import torch
 from learn_helpers import TINY_OPTIONS
 
-from toolkit.controller import Controller, Observation
+from toolkit.controller import Controller
 from toolkit.errors import CheckpointError
+from toolkit.inform import make_briefing, make_percept
 from toolkit.learn.policy import LearnedPolicy
 from toolkit.learn.run import start_training
 from toolkit.learn.train import CHECKPOINT_FILE, POLICY_FILE
@@ -34,9 +35,9 @@ def test_policy_is_a_controller_flying_the_action_table(trained, tiny_scenario) 
     policy = LearnedPolicy(trained / POLICY_FILE)
     assert isinstance(policy, Controller) and policy.name == "vdn"
     sim = Simulation(scenario, seed=1, log=False)
-    policy.reset(sim, 1)
-    for step in range(5):
-        cmd = policy.act(Observation(sim=sim, step=step, time=float(sim.time)))
+    policy.reset(make_briefing(sim), 1)
+    for _ in range(5):
+        cmd = policy.act(make_percept(sim))
         actions = policy._last[0]
         assert np.all(cmd.level == int(CommandLevel.VELOCITY_ALTITUDE))
         np.testing.assert_allclose(cmd.values[:, :2],
@@ -51,10 +52,10 @@ def test_training_checkpoint_and_policy_file_act_alike(trained, tiny_scenario) -
     for name in (POLICY_FILE, CHECKPOINT_FILE):
         policy = LearnedPolicy(trained / name)
         sim = Simulation(scenario, seed=2, log=False)
-        policy.reset(sim, 2)
+        policy.reset(make_briefing(sim), 2)
         seq = []
-        for step in range(8):
-            cmd = policy.act(Observation(sim=sim, step=step, time=float(sim.time)))
+        for _ in range(8):
+            cmd = policy.act(make_percept(sim))
             seq.append(cmd.values.copy())
             sim.step(cmd)
         runs.append(np.array(seq))
@@ -94,4 +95,4 @@ def test_scenario_with_other_team_size_is_refused(trained) -> None:
     policy = LearnedPolicy(trained / POLICY_FILE)
     sim = Simulation(load_scenario(paper), seed=0, log=False)
     with pytest.raises(CheckpointError, match="trained for 2 UAVs"):
-        policy.reset(sim, 0)
+        policy.reset(make_briefing(sim), 0)

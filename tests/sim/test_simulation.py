@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from toolkit.controller import Observation
+from toolkit.inform import make_briefing, make_percept
 from toolkit.scenario import load_scenario, scenario_from_dict
 from toolkit.scripted import ScriptedSweep
 from toolkit.sim.control import CommandLevel, Commands
@@ -43,9 +43,9 @@ def _scenario(**changes: object) -> object:
 def _fly_sweep(scenario: object, seed: int, steps: int) -> Simulation:
     sim = Simulation(scenario, seed)
     ctrl = ScriptedSweep()
-    ctrl.reset(sim, seed)
-    for k in range(steps):
-        sim.step(ctrl.act(Observation(sim, k, sim.time)))
+    ctrl.reset(make_briefing(sim), seed)
+    for _ in range(steps):
+        sim.step(ctrl.act(make_percept(sim)))
     return sim
 
 

@@ -29,7 +29,9 @@ coverage   W·W                 Eq. 24 window of the coverage-history grid centr
 
 Every value is clipped to ``±env.obs_clip`` (the observation space's bounds); parts are
 scaled to about [−1, 1] in normal flight. The observation of a lost UAV is all zeros
-(``observe(sim, rows=...)`` can still give the final one of a UAV lost this step). The
+(``observe(percept, reports, rows=...)`` can still give the final one of a UAV lost this
+step). Observations are built from a :class:`~toolkit.knowledge.Percept` and the briefed
+reports alone, so recon_v0 and a trained policy flown by the harness see the same numbers. The
 agent's own previous action (paper Eq. 17's history input) is not part of the
 observation: the learners append it.
 
@@ -50,6 +52,7 @@ from numba import njit
 from toolkit.envs.reward import task_flags
 
 if TYPE_CHECKING:
+    from toolkit.knowledge import Briefing, Percept
     from toolkit.scenario import Scenario
     from toolkit.sim.simulation import BatchSimulation
 
@@ -223,9 +226,14 @@ def _state_kernel(
 
 
 class ObservationBuilder:
-    """Builds every UAV's observation and the global state from a batched simulation."""
+    """Builds every UAV's observation from percepts, and the global state from a batched
+    simulation.
 
-    def __init__(self, scenario: Scenario, task: np.ndarray | None = None) -> None:
+    ``scenario`` may be the scenario (the env) or a :class:`~toolkit.knowledge.Briefing`
+    (a method); ``task`` defaults to :func:`toolkit.envs.reward.task_flags` of it.
+    """
+
+    def __init__(self, scenario: Scenario | Briefing, task: np.ndarray | None = None) -> None:
         env = scenario.env
         uav = scenario.uavs
         self.n_uavs = scenario.n_uavs
@@ -273,27 +281,34 @@ class ObservationBuilder:
                                   L["targets"].start], dtype=np.int64)
 
     # ------------------------------------------------------------------ building
-    def observe(self, sim: BatchSimulation, rows: np.ndarray | None = None) -> np.ndarray:
-        """Observations (B, N, obs_dim) float32 of every UAV.
+    def observe(self, percept: Percept, reports: np.ndarray,
+                rows: np.ndarray | None = None) -> np.ndarray:
+        """Observations (B, N, obs_dim) float32 of every UAV (``(N, obs_dim)`` for an
+        unbatched percept).
 
-        ``rows`` (B, N) bool picks the UAVs to observe (default: the alive ones); the
-        others get zeros. A UAV lost this step can be included to get its final
-        observation (teammates are always shown by their current alive flag).
+        ``reports`` (B, M, 3) or (M, 3) are the briefed report centres. ``rows`` (B, N) or
+        (N,) bool picks the UAVs to observe (default: the alive ones); the others get zeros.
+        A UAV lost this step can be included to get its final observation (teammates are
+        always shown by their current alive flag).
         """
-        alive = sim.alive
-        rows = alive if rows is None else rows
+        single = percept.pos.ndim == 2
+        lead = (lambda a: np.asarray(a)[None]) if single else np.asarray
+        alive = lead(percept.alive)
+        rows = alive if rows is None else lead(rows)
+        pos = lead(percept.pos)
         B, N = alive.shape
         obs = np.zeros((B, N, self.obs_dim), dtype=np.float32)
-        _observe_kernel(sim.pos, sim.vel, sim.quat, sim.omega, alive, rows, sim.ranges,
-                        sim.reports, sim.detected, self.task, self.centre, self.half_extent,
-                        self.extent, self.cruise_speed, self.rate_scale, self.max_range,
-                        self.clip, self.teammate_near, self._offsets, obs)
+        _observe_kernel(pos, lead(percept.vel), lead(percept.quat), lead(percept.omega), alive,
+                        rows, lead(percept.ranges), lead(reports), lead(percept.detected),
+                        self.task, self.centre, self.half_extent, self.extent,
+                        self.cruise_speed, self.rate_scale, self.max_range, self.clip,
+                        self.teammate_near, self._offsets, obs)
         cov = self.layout["coverage"]
         win = obs[:, :, cov.start:]
-        coverage_window(sim.pos, rows, sim.coverage_bits, self.origin[0], self.origin[1],
+        coverage_window(pos, rows, lead(percept.coverage_bits), self.origin[0], self.origin[1],
                         self.cell, self.window // 2, self.outside, win)
         np.clip(win, -self.clip, self.clip, out=win)
-        return obs
+        return obs[0] if single else obs
 
     def state(self, sim: BatchSimulation) -> np.ndarray:
         """Global states (B, state_dim) float32."""

@@ -4,7 +4,9 @@
 :class:`ReconParallelEnv`; ``env(...)`` its AEC form (``parallel_to_aec`` plus the
 standard out-of-bounds and order-enforcing wrappers); ``raw_env(...)`` the unwrapped AEC.
 The env adds no physics: each step maps actions to flight commands, runs one decision
-period of the shared :class:`~toolkit.sim.simulation.Simulation`, and reads its state.
+period of the shared :class:`~toolkit.sim.simulation.Simulation`, and builds the agents'
+observations from its :class:`~toolkit.knowledge.Percept` (:mod:`toolkit.inform`), as the
+harness does for a method.
 
 Agents
     ``uav_0 … uav_{N-1}`` in the scenario's order.
@@ -25,10 +27,11 @@ Reward
     unweighted term as ``r_<term>`` plus ``reward`` (the weighted sum) and
     ``team_reward`` (sum over all UAVs alive at the start of the step).
 
-Episode end
+Episode end (decided by :mod:`toolkit.rules`, as for the harness)
     * A UAV is *lost* when the simulation marks it no longer alive: it crashed (into an
-      obstacle or a teammate) or left the arena. The lost agent gets ``terminated = True``
-      on that step and leaves ``agents``; the others fly on.
+      obstacle or a teammate, unless ``env.lose_on_collision`` is false) or left the
+      arena. The lost agent gets ``terminated = True`` on that step and leaves
+      ``agents``; the others fly on.
     * The episode *terminates* for every remaining agent when every target has been
       detected, when no UAV is left, or, with ``env.end_on_loss``, on the step any UAV
       is lost.
@@ -56,6 +59,8 @@ from toolkit.envs.actions import HOLD, N_ACTIONS, action_commands
 from toolkit.envs.observation import ObservationBuilder
 from toolkit.envs.reward import TERMS, RewardContext, compute_rewards, snapshot
 from toolkit.errors import ConfigError
+from toolkit.inform import batch_reports, make_batch_percept
+from toolkit.rules import EpisodeRules
 from toolkit.scenario import Scenario, load_scenario
 from toolkit.sim.simulation import BatchSimulation
 
@@ -101,6 +106,8 @@ class ReconParallelEnv(ParallelEnv):
         sc = self.scenario
         self.sim = BatchSimulation(sc, [0 if seed is None else int(seed)])
         self.builder = ObservationBuilder(sc)
+        self.rules = EpisodeRules.of(sc)
+        self._reports = batch_reports(self.sim)
         self.reward_ctx = RewardContext.from_scenario(sc, task=self.builder.task)
         self.possible_agents = agent_names(sc.n_uavs)
         self.agents: list[str] = []
@@ -136,7 +143,8 @@ class ReconParallelEnv(ParallelEnv):
             self.episode_seed = next_seed(self._seed_rng)
         self.sim.reset([self.episode_seed])
         self.agents = list(self.possible_agents)
-        obs = self.builder.observe(self.sim)[0]
+        self._reports = batch_reports(self.sim)
+        obs = self.builder.observe(make_batch_percept(self.sim), self._reports)[0]
         return ({a: obs[i] for i, a in enumerate(self.agents)},
                 {a: {} for a in self.agents})
 
@@ -156,12 +164,12 @@ class ReconParallelEnv(ParallelEnv):
         prev = snapshot(self.sim)
         self.sim.step(action_commands(acts[None], sc.uavs.cruise_speed, sc.uavs.cruise_altitude))
         rewards, terms = compute_rewards(self.sim, prev, ctx=self.reward_ctx)
-        obs = self.builder.observe(self.sim, rows=prev.alive)[0]  # lost now: final obs
-        alive = self.sim.alive[0]
+        percept = make_batch_percept(self.sim)
+        obs = self.builder.observe(percept, self._reports, rows=prev.alive)[0]  # final obs
+        alive = percept.alive[0]
         lost = prev.alive[0] & ~alive
-        all_found = bool(self.sim.detected[0].all())
-        end = all_found or not alive.any() or (sc.env.end_on_loss and bool(lost.any()))
-        trunc = (not end) and self.sim.step_count >= sc.timing.max_steps
+        end = bool(self.rules.terminated(percept.detected[0], alive))
+        trunc = bool(self.rules.truncated(end, self.sim.step_count))
         team = float(rewards[0].sum())
         out_obs, out_rew, out_term, out_trunc, out_info = {}, {}, {}, {}, {}
         for agent in self.agents:

@@ -81,6 +81,7 @@ from toolkit.envs.geodesic import GeodesicField, straight_distances
 from toolkit.sim.world import horizontal_obstacle_distance
 
 if TYPE_CHECKING:
+    from toolkit.knowledge import Briefing
     from toolkit.scenario import RewardConfig, Scenario
     from toolkit.sim.simulation import BatchSimulation, Simulation
 
@@ -91,35 +92,46 @@ TERMS: tuple[str, ...] = (
 """Names of the unweighted terms returned by :func:`compute_rewards` (plus ``"total"``)."""
 
 
-def task_flags(scenario: Scenario) -> np.ndarray:
+def task_flags(scenario: Scenario | Briefing) -> np.ndarray:
     """The Eq. 23 task flag of every UAV (N,) bool: True = high-value group.
 
-    A fixed allocation computed from the scenario alone. The high-value group has
-    ``n_high`` UAVs: the sum of ``required_uavs`` over the high-value targets, capped so
-    that at least one UAV is left for the low-value group when there are low-value
-    targets, and at least one UAV joins the high-value group when there are high-value
-    targets. Which UAVs, ``env.task_allocation`` says: ``order`` takes the first ``n_high``
-    in scenario order; ``nearest`` takes the group split with the least total horizontal
-    distance from each UAV's start to the nearest target of its group (first in
-    ``itertools.combinations`` order on a tie). A least-total-distance matching never has
-    two crossing start-to-target lines (uncrossing two shortens them by the triangle
-    inequality), so the groups do not fly through each other on the way out.
+    A fixed allocation computed before take-off: from the scenario's target positions, or,
+    given a :class:`~toolkit.knowledge.Briefing` (what a method knows), from its reports.
+    The high-value group has ``n_high`` UAVs: the sum of ``required_uavs`` over the high-
+    value targets, capped so that at least one UAV is left for the low-value group when
+    there are low-value targets, and at least one UAV joins the high-value group when there
+    are high-value targets. Which UAVs, ``env.task_allocation`` says: ``order`` takes the
+    first ``n_high`` in scenario order; ``nearest`` takes the group split with the least
+    total horizontal distance from each UAV's start to the nearest target of its group
+    (first in ``itertools.combinations`` order on a tie). A least-total-distance matching
+    never has two crossing start-to-target lines (uncrossing two shortens them by the
+    triangle inequality), so the groups do not fly through each other on the way out.
     """
-    n = scenario.n_uavs
-    req_high = sum(t.required_uavs for t in scenario.targets if t.value_class == "high")
-    any_high = any(t.value_class == "high" for t in scenario.targets)
-    any_low = any(t.value_class == "low" for t in scenario.targets)
+    if hasattr(scenario, "reports"):
+        targets = np.asarray(scenario.reports, dtype=np.float64)[:, :2]
+    else:
+        targets = np.array([t.position[:2] for t in scenario.targets], dtype=np.float64)
+    starts = np.array([s.position for s in scenario.uavs.starts], dtype=np.float64)[:, :2]
+    high = np.array([t.value_class == "high" for t in scenario.targets], dtype=bool)
+    required = np.array([t.required_uavs for t in scenario.targets], dtype=np.int64)
+    return _allocate(starts, targets, high, required, scenario.env.task_allocation)
+
+
+def _allocate(starts: np.ndarray, targets: np.ndarray, high: np.ndarray, required: np.ndarray,
+              allocation: str) -> np.ndarray:
+    """The Eq. 23 flags (N,) of UAVs at ``starts`` (N,2) for targets at ``targets`` (M,2)."""
+    n = len(starts)
+    req_high = int(required[high].sum())
+    any_high = bool(high.any())
+    any_low = bool((~high).any())
     n_high = min(req_high, n - (1 if any_low else 0))
     if any_high:
         n_high = max(n_high, 1)
     n_high = max(0, min(n, n_high))
     flags = np.zeros(n, dtype=np.bool_)
-    if scenario.env.task_allocation == "order" or n_high in (0, n):
+    if allocation == "order" or n_high in (0, n):
         flags[:n_high] = True
         return flags
-    starts = scenario.start_positions[:, :2]
-    targets = np.array([t.position[:2] for t in scenario.targets], dtype=np.float64)
-    high = np.array([t.value_class == "high" for t in scenario.targets])
     dist = np.linalg.norm(starts[:, None, :] - targets[None, :, :], axis=2)
     to_high = dist[:, high].min(axis=1) if high.any() else np.zeros(n)
     to_low = dist[:, ~high].min(axis=1) if (~high).any() else np.zeros(n)

@@ -26,7 +26,10 @@ truncated (B,) bool, info)``
       ``team_reward (B,)``;
     * ``episode_return (B,)``, ``episode_length (B,)``: team return and length of each
       copy's episode so far (final values on the step where it ends);
-    * ``reset (B,)``: the copies reset at the end of this step (all or none).
+    * ``reset (B,)``: the copies reset at the end of this step (all or none);
+    * ``success (B,)``, ``n_detected (B,)``, ``coverage (B,)``: the episode's success so far
+      (:func:`toolkit.rules.success`), targets detected and the covered fraction of the
+      grid, as of this step (meaningful for the copies with ``was_active``).
 
 Episodes run in lock-step, because the simulation's clock (and with it the targets'
 motion) is shared by its copies: every copy starts together. A copy whose episode ends
@@ -62,6 +65,9 @@ from toolkit.envs.observation import ObservationBuilder
 from toolkit.envs.recon_v0 import agent_names, as_scenario, next_seed
 from toolkit.envs.reward import TERMS, RewardContext, compute_rewards, snapshot
 from toolkit.errors import ConfigError
+from toolkit.inform import batch_reports, make_batch_percept
+from toolkit.rules import EpisodeRules
+from toolkit.rules import success as rules_success
 from toolkit.scenario import Scenario
 from toolkit.sim.simulation import BatchSimulation
 
@@ -82,6 +88,7 @@ class ReconVectorEnv:
         self.n_actions = N_ACTIONS
         self.agents = agent_names(sc.n_uavs)
         self.builder = ObservationBuilder(sc)
+        self.rules = EpisodeRules.of(sc)
         self.reward_ctx = RewardContext.from_scenario(sc, task=self.builder.task)
         self.obs_dim = self.builder.obs_dim
         self.state_dim = self.builder.state_dim
@@ -119,7 +126,8 @@ class ReconVectorEnv:
         self.active[:] = True
         self._return[:] = 0.0
         self._length[:] = 0
-        obs = self.builder.observe(self.sim)
+        self._reports = batch_reports(self.sim)
+        obs = self.builder.observe(make_batch_percept(self.sim), self._reports)
         state = self.builder.state(self.sim)
         alive = self.sim.alive.copy()
         info = {"avail_actions": self.avail_from_alive(alive), "alive": alive,
@@ -160,15 +168,15 @@ class ReconVectorEnv:
         self.sim.step(action_commands(acts, sc.uavs.cruise_speed, sc.uavs.cruise_altitude))
         rewards, terms = compute_rewards(self.sim, prev, ctx=self.reward_ctx)
         rewards = np.where(was_active[:, None], rewards, 0.0)
-        obs = self.builder.observe(self.sim, rows=prev.alive)  # lost now: final obs
+        percept = make_batch_percept(self.sim)
+        obs = self.builder.observe(percept, self._reports, rows=prev.alive)  # final obs
         state = self.builder.state(self.sim)
-        alive = self.sim.alive.copy()
+        alive = percept.alive.copy()
         lost = prev.alive & ~alive
-        end = self.sim.detected.all(axis=1) | ~alive.any(axis=1)
-        if sc.env.end_on_loss:
-            end |= lost.any(axis=1)
+        end = self.rules.terminated(percept.detected, alive)
         terminated = was_active & end
-        truncated = was_active & ~end & (self.sim.step_count >= self.max_steps)
+        truncated = was_active & self.rules.truncated(end, self.sim.step_count)
+        won = rules_success(percept.detected, alive, self.sim.collided, self.sim.out_of_bounds)
         finished = terminated | truncated
         # frozen copies keep their final observation
         idle = ~was_active
@@ -195,6 +203,9 @@ class ReconVectorEnv:
             episode_return=self._return.copy(),
             episode_length=self._length.copy(),
             reset=np.zeros(B, dtype=np.bool_),
+            success=won,
+            n_detected=percept.detected.sum(axis=1),
+            coverage=(percept.coverage_bits != 0).mean(axis=(1, 2)),
         )
         if not self.active.any():
             obs, state, first = self._begin(self._next_seeds())

@@ -1,9 +1,11 @@
 """Run one episode of one method on one scenario and score it.
 
 The harness is the same loop for every method: build the simulation, ``reset`` the
-controller, then ``act`` → ``sim.step`` until the episode ends, timing each decision and
-summing the shared team reward, and finally score the log with
-:func:`toolkit.eval.metrics.episode_metrics`.
+controller with the episode's :class:`~toolkit.knowledge.Briefing`, then ``act`` on each
+step's :class:`~toolkit.knowledge.Percept` → ``sim.step`` until :mod:`toolkit.rules` says
+the episode is over, timing each decision and summing the shared team reward, and finally
+score the log with :func:`toolkit.eval.metrics.episode_metrics`. A method never receives
+the simulation itself.
 """
 
 from __future__ import annotations
@@ -15,8 +17,9 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from toolkit.controller import Controller, Observation
+from toolkit.controller import Controller
 from toolkit.eval.metrics import episode_metrics
+from toolkit.rules import EpisodeRules
 
 if TYPE_CHECKING:
     from toolkit.scenario import Scenario
@@ -42,15 +45,9 @@ def as_scenario(scenario: Scenario | str | Path) -> Scenario:
 
 
 def episode_over(sim: Simulation) -> bool:
-    """The end rules of ``recon_v0``: every target detected, no UAV left, with
-    ``env.end_on_loss`` any UAV lost, or ``timing.max_steps`` decision steps flown."""
-    scen = sim.scenario
-    alive = np.asarray(sim.alive, dtype=bool)
-    if bool(np.all(sim.detected)) or not alive.any():
-        return True
-    if scen.env.end_on_loss and not alive.all():
-        return True
-    return int(sim.step_count) >= scen.timing.max_steps
+    """Whether ``sim``'s episode is over by :class:`toolkit.rules.EpisodeRules`."""
+    rules = EpisodeRules.of(sim.scenario)
+    return bool(rules.over(sim.detected, sim.alive, int(sim.step_count)))
 
 
 class TeamReturn:
@@ -84,6 +81,7 @@ def run_episode(
 
     ``label`` is the ``method`` column (default: the spec's name or the controller's name).
     """
+    from toolkit.inform import make_briefing, make_percept
     from toolkit.methods import make_method, parse_spec
     from toolkit.sim.simulation import Simulation
 
@@ -94,15 +92,17 @@ def run_episode(
     else:
         name, controller = method.name, method
     sim = Simulation(scen, seed, log=True)
+    briefing = make_briefing(sim)
     start = time.perf_counter()
-    controller.reset(sim, seed)
+    controller.reset(briefing, seed)
     setup_s = time.perf_counter() - start
     team = TeamReturn(sim)
     decision_s = 0.0
     steps = 0
     while not episode_over(sim):
+        percept = make_percept(sim)
         start = time.perf_counter()
-        commands = controller.act(Observation(sim=sim, step=steps, time=float(sim.time)))
+        commands = controller.act(percept)
         decision_s += time.perf_counter() - start
         sim.step(commands)
         steps += 1

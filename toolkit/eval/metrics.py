@@ -33,7 +33,8 @@ Definitions (one row of ``results.csv`` per episode):
   computation failed (the classical pipeline's MPC braking fallback), from the controller's
   optional ``stats()["fallbacks"]``; 0 for methods that have none.
 - ``success``: 1 when every target was detected **and** no UAV collided, left the bounds or
-  was lost (not alive at the end of the episode); else 0.
+  was lost (not alive at the end of the episode); else 0 (:func:`toolkit.rules.success`,
+  the notion model selection in training uses too).
 """
 
 from __future__ import annotations
@@ -42,6 +43,8 @@ import math
 from typing import Any, Literal, Protocol
 
 import numpy as np
+
+from toolkit.rules import success as rules_success
 
 #: Columns of ``results.csv``, in order.
 COLUMNS: tuple[str, ...] = (
@@ -197,7 +200,7 @@ def episode_metrics(
     left = np.asarray(log.out_of_bounds, dtype=bool)
     alive_end = np.asarray(log.alive, dtype=bool)[-1]
     all_found = bool(detected.all())
-    success = all_found and not collided.any() and not left.any() and bool(alive_end.all())
+    success = bool(rules_success(detected, alive_end, collided, left))
 
     t = np.asarray(log.t, dtype=np.float64)
     n_uavs = int(np.asarray(log.path_length).size)

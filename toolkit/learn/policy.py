@@ -1,9 +1,10 @@
 """A trained policy as a :class:`toolkit.controller.Controller` (decentralised, greedy).
 
 ``LearnedPolicy(checkpoint=path)`` loads a ``policy.pt`` or a training ``checkpoint.pt``.
-At every decision step each UAV's own observation is built with recon_v0's observation
-builder (paper Eq. 22: own state, teammates' shared state, task flag, ranges, reports,
-local coverage window), the shared agent network picks the greedy action from it (and, as
+At every decision step each UAV's own observation is built from the percept and the
+briefed reports with recon_v0's observation builder (paper Eq. 22: own state, teammates'
+shared state, task flag, ranges, reports, local coverage window), the very numbers the env
+gave in training; the shared agent network picks the greedy action from it (and, as
 in training, from the UAV's previous action and its own recurrent state), and the action
 maps to a velocity-and-altitude command with recon_v0's action table. No UAV sees another
 UAV's Q-values, and no mixer runs at execution.
@@ -24,9 +25,8 @@ from toolkit.learn.config import LearnerConfig
 from toolkit.learn.learner import EnvSpec, build_agent
 
 if TYPE_CHECKING:
-    from toolkit.controller import Observation
+    from toolkit.knowledge import Briefing, Percept
     from toolkit.sim.control import Commands
-    from toolkit.sim.simulation import Simulation
 
 
 class LearnedPolicy:
@@ -47,24 +47,24 @@ class LearnedPolicy:
         self.agent.eval()
         self.name = self.cfg.method
         self._builder = None
-        self._sim: Simulation | None = None
+        self._briefing: Briefing | None = None
         self._hidden = self.agent.initial_hidden(1)
         self._last = np.full((1, self.spec.n_agents), -1, np.int64)
 
-    def reset(self, sim: Simulation, seed: int) -> None:
-        """Build the observation builder for ``sim``'s scenario; clear the history."""
+    def reset(self, briefing: Briefing, seed: int) -> None:
+        """Build the observation builder from the briefing; clear the history."""
         from toolkit.envs.observation import ObservationBuilder
 
-        builder = ObservationBuilder(sim.scenario)
-        if builder.obs_dim != self.spec.obs_dim or sim.n_uavs != self.spec.n_agents:
+        builder = ObservationBuilder(briefing)
+        if builder.obs_dim != self.spec.obs_dim or briefing.n_uavs != self.spec.n_agents:
             raise CheckpointError(
                 str(self.path), "spec",
                 f"trained for {self.spec.n_agents} UAVs with {self.spec.obs_dim} observation "
-                f"values; scenario {sim.scenario.name!r} has {sim.n_uavs} UAVs with "
-                f"{builder.obs_dim}",
+                f"values; scenario {briefing.scenario_name!r} has {briefing.n_uavs} UAVs "
+                f"with {builder.obs_dim}",
             )
         self._builder = builder
-        self._sim = sim
+        self._briefing = briefing
         self._hidden = self.agent.initial_hidden(1)
         self._last = np.full((1, self.spec.n_agents), -1, np.int64)
 
@@ -83,15 +83,13 @@ class LearnedPolicy:
         self._last = actions[None].copy()
         return actions
 
-    def act(self, obs: Observation) -> Commands:
+    def act(self, percept: Percept) -> Commands:
         """One velocity-and-altitude command per UAV for the next decision period."""
         from toolkit.envs.actions import action_commands
 
-        if self._builder is None:
+        if self._builder is None or self._briefing is None:
             raise RuntimeError("reset() must be called before act()")
-        sim = obs.sim
-        batch = getattr(sim, "batch", sim)
-        own = self._builder.observe(batch)[0]
-        actions = self.greedy_actions(own, np.asarray(batch.alive[0]))
-        uavs = sim.scenario.uavs
+        own = self._builder.observe(percept, self._briefing.reports)
+        actions = self.greedy_actions(own, np.asarray(percept.alive))
+        uavs = self._briefing.uavs
         return action_commands(actions, uavs.cruise_speed, uavs.cruise_altitude)

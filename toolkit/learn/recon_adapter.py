@@ -2,9 +2,9 @@
 
 Transitions use the env's ``info["next_obs"/"next_state"/"next_alive"]`` (the observation
 each copy reached, before the env's automatic reset). The curve's reward terms are the
-env's unweighted ``r_<term>`` values summed over UAVs; success is every target detected with
-no UAV lost; coverage (covered fraction of the grid) and targets detected are read from the
-global state, whose layout :class:`toolkit.envs.observation.ObservationBuilder` documents.
+env's unweighted ``r_<term>`` values summed over UAVs; success (:func:`toolkit.rules.success`,
+the notion the metrics score), targets detected and coverage (covered fraction of the grid)
+are the env's ``info`` fields.
 """
 
 from __future__ import annotations
@@ -21,16 +21,13 @@ class ReconAdapter:
     """``num_envs`` lock-stepped recon_v0 copies of one scenario."""
 
     def __init__(self, scenario: str | Path, num_envs: int) -> None:
-        from toolkit.envs.observation import OWN_SIZE
         from toolkit.envs.reward import TERMS
         from toolkit.envs.vector import ReconVectorEnv
 
         self.env = ReconVectorEnv(scenario, num_envs, seed=0)
         self.num_envs = self.env.num_envs
         self.terms = tuple(TERMS)
-        n, m = self.env.n_agents, self.env.scenario.n_targets
-        start = n * (OWN_SIZE + 2) + 6
-        self._detected_idx = np.arange(start, start + 7 * m, 7)
+        n = self.env.n_agents
         self.spec = EnvSpec(
             n_agents=n, obs_dim=self.env.obs_dim, state_dim=self.env.state_dim,
             n_actions=self.env.n_actions, max_steps=self.env.max_steps,
@@ -45,15 +42,12 @@ class ReconAdapter:
     def step(self, actions: np.ndarray) -> StepResult:
         """One decision period in every copy."""
         _, _, rewards, terminated, truncated, info = self.env.step(actions)
-        state = info["next_state"]
-        alive = info["next_alive"]
-        detected = (state[:, self._detected_idx] > 0.5).sum(axis=1)
         return StepResult(
-            obs=info["next_obs"], state=state, alive=alive,
+            obs=info["next_obs"], state=info["next_state"], alive=info["next_alive"],
             rewards=np.asarray(rewards, np.float32), terminated=terminated,
             truncated=truncated,
             terms={f"r_{t}": info[f"r_{t}"].sum(axis=1) for t in self.terms},
-            coverage=state[:, -2].astype(np.float64),
-            targets_detected=detected.astype(np.float64),
-            success=(detected == self._detected_idx.size) & alive.all(axis=1),
+            coverage=np.asarray(info["coverage"], np.float64),
+            targets_detected=np.asarray(info["n_detected"], np.float64),
+            success=np.asarray(info["success"], bool),
         )

@@ -14,7 +14,7 @@ PAPER = Path(__file__).resolve().parents[2] / "scenarios" / "paper.yaml"
 
 def _fly(episodes: int) -> tuple[float, float]:
     """Fly ``episodes`` paper episodes with the scripted sweep; return (sim s, wall s)."""
-    from toolkit.controller import Observation
+    from toolkit.inform import make_briefing, make_percept
     from toolkit.scenario import load_scenario
     from toolkit.scripted import ScriptedSweep
     from toolkit.sim.simulation import Simulation
@@ -24,13 +24,13 @@ def _fly(episodes: int) -> tuple[float, float]:
     for seed in range(episodes):
         sim = Simulation(scenario, seed=seed, log=False)
         ctrl = ScriptedSweep()
-        ctrl.reset(sim, seed)
-        commands = ctrl.act(Observation(sim, 0, 0.0))
+        ctrl.reset(make_briefing(sim), seed)
+        commands = ctrl.act(make_percept(sim))
         start = time.perf_counter()
         for step in range(scenario.timing.max_steps):
             sim.step(commands)
             if step % 5 == 0:
-                commands = ctrl.act(Observation(sim, step, sim.time))
+                commands = ctrl.act(make_percept(sim))
         wall += time.perf_counter() - start
         sim_time += sim.time
     return sim_time, wall

@@ -24,6 +24,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from toolkit.rules import EpisodeRules
 from toolkit.scenario import Scenario
 from toolkit.sim.control import CTRL_MEM, Commands, ControllerGains, control_and_step
 from toolkit.sim.log import EpisodeLog
@@ -80,7 +81,7 @@ class BatchSimulation:
         self.target_high = self.targets.high
         self.threat_radius = self.targets.threat_radius
         self.report_sigma = self.targets.report_sigma
-        self.lose_on_collision = bool(scenario.env.lose_on_collision)
+        self.rules = EpisodeRules.of(scenario)
         self._targets_static = all(t.motion.type == "static" for t in scenario.targets)
         self._log_enabled = log
         self.reset(seeds)
@@ -130,6 +131,9 @@ class BatchSimulation:
         self.detected = np.zeros((B, M), dtype=np.bool_)
         self.detect_time = np.full((B, M), np.nan)
         self.detected_by = np.zeros((B, N, M), dtype=np.bool_)
+        self.detect_pos = np.full((B, M, 3), np.nan)
+        self.seen_time = np.full((B, M), np.nan)
+        self.seen_pos = np.full((B, M, 3), np.nan)
         self.in_view = np.zeros((B, N, M), dtype=np.bool_)
         gx, gy = self.grid.shape
         self.coverage_bits = np.zeros((B, gx, gy), dtype=np.int64)
@@ -256,6 +260,7 @@ class BatchSimulation:
             self.detect_time,
             self.detected_by,
         )
+        self._note_sightings(t)
         dist = obstacle_distance(self._quad.pos, self.world.boxes, self.world.cylinders)
         if safety_check(
             self.pos, self.alive, dist.reshape(B, N), self.radius, self.bounds,
@@ -263,6 +268,16 @@ class BatchSimulation:
             self.min_separation, self.threat_exposure, self._in_contact, self._new_event,
         ):
             self._record_events(t)
+
+    def _note_sightings(self, t: float) -> None:
+        """Where and when each target was last in a camera's view (and first, if detected)."""
+        seen = self.in_view.any(axis=1)
+        if not seen.any():
+            return
+        self.seen_pos[seen] = self.target_pos[seen]
+        self.seen_time[seen] = t
+        first = seen & np.isnan(self.detect_pos[..., 0])
+        self.detect_pos[first] = self.target_pos[first]
 
     def _record_events(self, t: float) -> None:
         """Log new contacts and exits; remove the UAVs that they cost."""
@@ -272,13 +287,13 @@ class BatchSimulation:
                 self.events[b].append({"t": t, "kind": "out_of_bounds", "uav": int(i),
                                        "detail": ""})
                 self.out_of_bounds[b, i] = True
-                lost = True
+                lost = self.rules.loses_uav("out_of_bounds")
             else:
                 detail = "obstacle" if code == HIT_OBSTACLE else "teammate"
                 self.events[b].append({"t": t, "kind": "collision", "uav": int(i),
                                        "detail": detail})
                 self.collided[b, i] = True
-                lost = self.lose_on_collision
+                lost = self.rules.loses_uav("collision")
             if lost:
                 self.lost_time[b, i] = t
                 self.alive[b, i] = False
@@ -393,6 +408,7 @@ class Simulation:
         "pos", "vel", "quat", "omega", "motor", "euler", "alive", "power", "energy",
         "path_length", "collided", "out_of_bounds", "lost_time", "ranges", "target_pos",
         "reports", "detected", "detect_time", "detected_by", "in_view", "coverage_bits",
+        "detect_pos", "seen_time", "seen_pos",
         "first_seen", "threat_exposure", "min_obstacle_distance",
     )
 

@@ -43,7 +43,7 @@ def planning_world(scenario: Scenario) -> World:
     """A fresh planning map of ``scenario``'s arena and obstacles, its arrays read-only."""
     world = World(scenario)
     for name in ("bounds", "boxes", "cylinders"):
-        getattr(world, name).setflags(write=False)
+        setattr(world, name, frozen_copy(getattr(world, name)))
     return world
 
 
@@ -63,7 +63,7 @@ def make_briefing(sim: Simulation | BatchSimulation, copy: int = 0) -> Briefing:
     )
     world = planning_world(sc)
     grid = GridSpec.from_arena(sc.arena)
-    grid.origin.setflags(write=False)
+    grid = GridSpec(frozen_copy(grid.origin), grid.cell, grid.shape)
     return Briefing(
         scenario_name=sc.name, n_uavs=sc.n_uavs, n_targets=sc.n_targets, arena=sc.arena,
         bounds=world.bounds, boxes=world.boxes, cylinders=world.cylinders, world=world,

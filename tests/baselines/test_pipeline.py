@@ -59,6 +59,7 @@ def test_lost_uav_triggers_reassignment() -> None:
 def test_moving_target_is_met_ahead_and_replanned_on_drift() -> None:
     data = yaml.safe_load(PAPER.read_text())
     data["targets"][1]["motion"] = {"type": "constant_velocity", "velocity": [0.0, 1.0, 0.0]}
+    data["targets"][1]["report"]["motion_known"] = True
     scenario = scenario_from_dict(data)
     sim = Simulation(scenario, seed=0, log=False)
     pipe = ClassicalPipeline()
@@ -108,3 +109,51 @@ def test_same_seed_same_flight() -> None:
         run(sim, pipe, 60)
         finals.append(np.array(sim.pos))
     np.testing.assert_array_equal(finals[0], finals[1])
+
+
+def _walled_in() -> object:
+    """Two low-value targets: one in the open, one inside four walls up to the ceiling."""
+    data = yaml.safe_load((PAPER.parent / "tiny.yaml").read_text())
+    data["name"] = "walled"
+    data["arena"].update(x=[0.0, 30.0], y=[0.0, 30.0])
+    data["timing"]["max_steps"] = 150
+    report = {"sigma": 0.3}
+    data["targets"] = [
+        {"id": "free", "value_class": "low", "value": 1.0, "position": [8.0, 20.0, 0.0],
+         "threat_radius": 0.0, "report": {"position": [8.0, 20.0, 0.0], **report}},
+        {"id": "walled", "value_class": "low", "value": 1.0, "position": [22.0, 10.0, 0.0],
+         "threat_radius": 0.0, "report": {"position": [22.0, 10.0, 0.0], **report}},
+    ]
+    wall = {"type": "box", "yaw_deg": 0.0}
+    data["obstacles"] = [  # as high as the arena: no way over
+        {"id": "n", "center": [22.0, 13.5, 4.0], "size": [8.0, 1.0, 8.0], **wall},
+        {"id": "s", "center": [22.0, 6.5, 4.0], "size": [8.0, 1.0, 8.0], **wall},
+        {"id": "w", "center": [18.5, 10.0, 4.0], "size": [1.0, 6.0, 8.0], **wall},
+        {"id": "e", "center": [25.5, 10.0, 4.0], "size": [1.0, 6.0, 8.0], **wall},
+    ]
+    return scenario_from_dict(data, "walled")
+
+
+def test_walled_in_target_is_reported_unreachable_and_the_other_served() -> None:
+    scenario = _walled_in()
+    sim = Simulation(scenario, seed=0, log=False)
+    pipe = ClassicalPipeline()
+    pipe.reset(make_briefing(sim), seed=0)
+    assert pipe.unreachable.tolist() == [False, True]
+    assert [t.target for t in pipe.tasks] == [0, 0]  # both serve the reachable one
+    run(sim, pipe, scenario.timing.max_steps)
+    assert sim.detected.tolist() == [True, False]
+    assert not sim.collided.any() and sim.alive.all()
+    assert pipe.stats()["unreachable"] == 1.0
+
+
+def test_unknown_motion_is_not_predicted() -> None:
+    """Without ``report.motion_known`` a moving target is believed at its report."""
+    data = yaml.safe_load(PAPER.read_text())
+    data["targets"][1]["motion"] = {"type": "constant_velocity", "velocity": [0.0, 1.0, 0.0]}
+    sim = Simulation(scenario_from_dict(data), seed=0, log=False)
+    pipe = ClassicalPipeline()
+    pipe.reset(make_briefing(sim), seed=0)
+    np.testing.assert_array_equal(pipe.estimates(20.0), np.asarray(sim.reports))
+    lone = next(i for i, t in enumerate(pipe.tasks) if t.target == 1)
+    assert np.linalg.norm(pipe.tasks[lone].goal[:2] - sim.reports[1, :2]) < 1e-9

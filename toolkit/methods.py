@@ -53,6 +53,9 @@ class Builtin:
     """The train hook as ``"module:function"``, where the class offers none itself."""
 
 
+_SHIELDED = "toolkit.learn.shielded:ShieldedPolicy"
+_SHIELD_TRAIN = "toolkit.learn.shielded:train_shielded"
+
 #: The methods that ship with recon: name → where its class (and train hook) live.
 BUILTINS: dict[str, Builtin] = {
     "sweep": Builtin("toolkit.scripted:ScriptedSweep"),
@@ -60,6 +63,9 @@ BUILTINS: dict[str, Builtin] = {
     "vdn": Builtin("toolkit.learn.policy:LearnedPolicy", True, "toolkit.learn.run:train_method"),
     "qmix": Builtin("toolkit.learn.policy:LearnedPolicy", True, "toolkit.learn.run:train_method"),
     "idqn": Builtin("toolkit.learn.policy:LearnedPolicy", True, "toolkit.learn.run:train_method"),
+    "vdn-shield": Builtin(_SHIELDED, True, _SHIELD_TRAIN),
+    "qmix-shield": Builtin(_SHIELDED, True, _SHIELD_TRAIN),
+    "idqn-shield": Builtin(_SHIELDED, True, _SHIELD_TRAIN),
 }
 
 

@@ -34,6 +34,8 @@ OVERALL: tuple[str, ...] = (
     "decision_ms_mean",
     "setup_ms",
     "fallbacks",
+    "interventions",
+    "brakes",
 )
 
 #: The ``scenario`` of a summary row that pools every scenario.

@@ -18,7 +18,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from toolkit.controller import Controller
-from toolkit.eval.metrics import episode_metrics
+from toolkit.eval.metrics import STAT_COLUMNS, episode_metrics
 from toolkit.rules import EpisodeRules
 
 if TYPE_CHECKING:
@@ -109,7 +109,7 @@ def run_episode(
         team.update(sim)
     log = sim.log
     stats = getattr(controller, "stats", None)
-    fallbacks = int(stats().get("fallbacks", 0)) if callable(stats) else 0
+    counts = stats() if callable(stats) else {}
     row = episode_metrics(
         log,
         scenario=scen.name,
@@ -119,6 +119,6 @@ def run_episode(
         team_return=team.total,
         decision_ms_mean=1000.0 * decision_s / steps if steps else float("nan"),
         setup_ms=1000.0 * setup_s,
-        fallbacks=fallbacks,
+        **{c: int(counts.get(c, 0)) for c in STAT_COLUMNS},
     )
     return EpisodeResult(row=row, log=log)

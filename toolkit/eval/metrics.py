@@ -32,6 +32,10 @@ Definitions (one row of ``results.csv`` per episode):
 - ``fallbacks``: decisions on which the method fell back to a safe command because its own
   computation failed (the classical pipeline's MPC braking fallback), from the controller's
   optional ``stats()["fallbacks"]``; 0 for methods that have none.
+- ``interventions``: UAV-decisions on which a safety filter (:mod:`toolkit.shield`) changed
+  the method's command, from ``stats()["interventions"]``; 0 for methods without one.
+- ``brakes``: UAV-decisions on which the safety filter found no safe command (its QP was
+  infeasible) and braked, from ``stats()["brakes"]``; 0 for methods without one.
 - ``success``: 1 when every target was detected **and** no UAV collided, left the bounds or
   was lost (not alive at the end of the episode); else 0 (:func:`toolkit.rules.success`,
   the notion model selection in training uses too).
@@ -74,8 +78,13 @@ COLUMNS: tuple[str, ...] = (
     "decision_ms_mean",
     "setup_ms",
     "fallbacks",
+    "interventions",
+    "brakes",
     "success",
 )
+
+#: Columns read from the controller's optional ``stats()`` (0 where it has no such entry).
+STAT_COLUMNS: tuple[str, ...] = ("fallbacks", "interventions", "brakes")
 
 #: Columns that identify an episode rather than score it.
 KEY_COLUMNS: tuple[str, ...] = ("scenario", "method", "seed")
@@ -110,6 +119,8 @@ DIRECTIONS: dict[str, Direction] = {
     "decision_ms_mean": "lower",
     "setup_ms": "lower",
     "fallbacks": "lower",
+    "interventions": "lower",
+    "brakes": "lower",
     "success": "higher",
 }
 
@@ -127,6 +138,8 @@ INTEGER_COLUMNS: frozenset[str] = frozenset(
         "collisions",
         "out_of_bounds",
         "fallbacks",
+        "interventions",
+        "brakes",
         "success",
     }
 )
@@ -181,11 +194,13 @@ def episode_metrics(
     decision_ms_mean: float,
     setup_ms: float = math.nan,
     fallbacks: int = 0,
+    interventions: int = 0,
+    brakes: int = 0,
 ) -> dict[str, Any]:
     """Score one episode: a dict with exactly :data:`COLUMNS` as keys (module doc defines each).
 
-    ``steps``, ``team_return``, ``decision_ms_mean``, ``setup_ms`` and ``fallbacks`` come
-    from the harness;
+    ``steps``, ``team_return``, ``decision_ms_mean``, ``setup_ms`` and the
+    :data:`STAT_COLUMNS` come from the harness;
     all else is read from ``log``. Missing values (no detection, one UAV) are NaN.
     """
     detect_time = np.asarray(log.detect_time, dtype=np.float64)
@@ -237,5 +252,7 @@ def episode_metrics(
         "decision_ms_mean": float(decision_ms_mean),
         "setup_ms": float(setup_ms),
         "fallbacks": int(fallbacks),
+        "interventions": int(interventions),
+        "brakes": int(brakes),
         "success": int(success),
     }

@@ -158,7 +158,7 @@ class BarrierQP:
         self._l[2:2 + n_soft] = 0.0
         self._solver = osqp.OSQP()
         self._solver.setup(p, self._q, pattern, self._l, self._u, verbose=False,
-                           eps_abs=1e-7, eps_rel=1e-7, polishing=True, max_iter=4000)
+                           eps_abs=1e-5, eps_rel=1e-5, polishing=True, max_iter=1000)
 
     def solve(self, v_nom: np.ndarray, hard_a: np.ndarray, hard_b: np.ndarray,
               soft_a: np.ndarray, soft_b: np.ndarray, v_max: float) -> np.ndarray | None:

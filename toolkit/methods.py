@@ -55,6 +55,8 @@ class Builtin:
 
 _SHIELDED = "toolkit.learn.shielded:ShieldedPolicy"
 _SHIELD_TRAIN = "toolkit.learn.shielded:train_shielded"
+_ASSIGNED = "baselines.hybrid:AssignedPolicy"
+_ASSIGN_TRAIN = "baselines.hybrid:train_assigned"
 
 #: The methods that ship with recon: name → where its class (and train hook) live.
 BUILTINS: dict[str, Builtin] = {
@@ -66,6 +68,9 @@ BUILTINS: dict[str, Builtin] = {
     "vdn-shield": Builtin(_SHIELDED, True, _SHIELD_TRAIN),
     "qmix-shield": Builtin(_SHIELDED, True, _SHIELD_TRAIN),
     "idqn-shield": Builtin(_SHIELDED, True, _SHIELD_TRAIN),
+    "assign-vdn": Builtin(_ASSIGNED, True, _ASSIGN_TRAIN),
+    "assign-qmix": Builtin(_ASSIGNED, True, _ASSIGN_TRAIN),
+    "assign-idqn": Builtin(_ASSIGNED, True, _ASSIGN_TRAIN),
 }
 
 

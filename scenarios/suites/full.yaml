@@ -5,7 +5,8 @@ name: full
 description: >-
   Full suite: the paper's scenario and nine others (open field, forest, urban, 10-UAV swarm,
   moving targets, heavy threats, uncertain reports, a narrow gap, the tiny world) × the
-  scripted sweep, the classical pipeline and the three value-decomposition learners.
+  scripted sweep, the classical pipeline, the three value-decomposition learners and the two
+  hybrids (VDN inside the safety filter; VDN flying the exact allocation).
 scenarios:
   - paper
   - open_field
@@ -23,5 +24,9 @@ methods:
   - {name: vdn, train: {episodes: 2000, seed: 0}}
   - {name: qmix, train: {episodes: 2000, seed: 0}}
   - {name: idqn, train: {episodes: 2000, seed: 0}}
+  # Hybrids (docs/hybrids.md): their hooks train the bare learner with the same budget and
+  # seed, so each gets the policy vdn gets.
+  - {name: vdn-shield, train: {episodes: 2000, seed: 0}}
+  - {name: assign-vdn, train: {episodes: 2000, seed: 0}}
 seeds: 10
 keep_logs: 1

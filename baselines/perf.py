@@ -15,6 +15,9 @@ Figures (targets from the baselines' issue in brackets):
   (``assign_maxmin_ms_median`` for the two-stage max-min objective).
 * ``pipeline_success_10_seeds`` [1.0]: fraction of 10 seeds on which the pipeline detects
   every target of ``scenarios/paper.yaml`` with no UAV lost, over full episodes.
+* ``pipeline_swarm10_decision_ms_mean`` [≤ 50 ms] and ``…_p95``: wall time of one
+  ``act`` (all 10 UAVs: task updates, re-planning, one MPC solve each) on
+  ``scenarios/swarm10.yaml``, seed 0, over its first `SWARM_STEPS` decision steps.
 """
 
 from __future__ import annotations
@@ -44,6 +47,9 @@ PLAN_SEEDS = 10
 ASSIGN_INSTANCES = 20
 #: Seeds of the pipeline success figure.
 PIPELINE_SEEDS = 10
+#: Decision steps timed on the swarm scenario.
+SWARM_STEPS = 100
+SWARM = PAPER.parent / "swarm10.yaml"
 
 
 def _plan_figures(scenario: Scenario) -> list[Figure]:
@@ -163,9 +169,30 @@ def _pipeline_figure(scenario: Scenario) -> list[Figure]:
     return [Figure("pipeline_success_10_seeds", ok / PIPELINE_SEEDS, "fraction", how)]
 
 
+def _swarm_figures() -> list[Figure]:
+    scenario = load_scenario(SWARM)
+    sim = Simulation(scenario, seed=0, log=False)
+    pipe = ClassicalPipeline()
+    pipe.reset(make_briefing(sim), 0)
+    times = []
+    for _ in range(SWARM_STEPS):
+        percept = make_percept(sim)
+        start = time.perf_counter()
+        commands = pipe.act(percept)
+        times.append(1000.0 * (time.perf_counter() - start))
+        sim.step(commands)
+    how = (f"ClassicalPipeline.act on scenarios/swarm10.yaml ({scenario.n_uavs} UAVs), seed 0, "
+           f"decision steps 0-{SWARM_STEPS - 1}, one process; the decision period is "
+           f"{1000.0 * scenario.timing.decision_dt:.0f} ms")
+    return [Figure("pipeline_swarm10_decision_ms_mean", float(np.mean(times)), "ms", how),
+            Figure("pipeline_swarm10_decision_ms_p95", float(np.percentile(times, 95)), "ms",
+                   how)]
+
+
 def measure() -> list[Figure]:
     """Run every baselines figure (about a minute on one core)."""
     scenario = load_scenario(PAPER)
     return (
         _plan_figures(scenario) + _track_figures() + _assign_figures() + _pipeline_figure(scenario)
+        + _swarm_figures()
     )

@@ -108,6 +108,12 @@ class PipelineConfig:
     """Lowest layer altitude, m."""
     replan_distance: float = 1.0
     """Estimate shift that triggers re-planning a transit, m."""
+    high_search: bool = True
+    """Fly wide and widened searches at the top layers (the arena ceiling minus
+    ``search_ceiling_margin``, minus ``layer_step`` per layer), where the camera's
+    footprint (paper Eq. 9) is widest, with the ``wide`` profile."""
+    search_ceiling_margin: float = 1.0
+    """Distance kept below the arena ceiling by a high search, m."""
     widen_factor: float = 2.0
     """Radius factor of a search flown again because its target was not found."""
     max_widen: int = 3
@@ -356,19 +362,28 @@ class ClassicalPipeline:
             return None
 
     def _start_search(self, i: int) -> None:
+        """Fly the expanding square around target ``tasks[i].target``'s estimate (wider
+        with every ``widen``; high and fast where the search is wide)."""
         b = self._b
+        cfg = self.cfg
         task = self.tasks[i]
         j = task.target
+        wide = float(b.report_sigma[j]) >= cfg.wide_search_sigma or task.widen > 0
         alt = float(self.altitudes[i])
+        footprint = float(self.footprints[i])
+        if wide and cfg.high_search:
+            layer = i % max(1, cfg.layers)
+            top = float(b.bounds[2, 1]) - cfg.search_ceiling_margin - cfg.layer_step * layer
+            alt = max(alt, top)
+            footprint = footprint_width(alt, self.view)
         centre = np.array([*self.estimates(self.now)[j, :2], alt])
-        spacing = lane_spacing(float(self.footprints[i]), self.cfg.search)
-        radius = search_radius(float(b.report_sigma[j]), self.cfg.search)
-        radius *= self.cfg.widen_factor ** task.widen
+        spacing = lane_spacing(footprint, cfg.search)
+        radius = search_radius(float(b.report_sigma[j]), cfg.search)
+        radius *= cfg.widen_factor ** task.widen
         turn = 2.0 * math.pi * task.rank / max(1, task.team)
         pattern = expanding_square(centre, spacing, radius, turn)
         space = self._space(alt, j)
-        pts = connect_waypoints(space, pattern, self.cfg.planner, self.seed + 31 * i)
-        wide = float(b.report_sigma[j]) >= self.cfg.wide_search_sigma
+        pts = connect_waypoints(space, pattern, cfg.planner, self.seed + 31 * i)
         speed = self.cfg.wide_search_speed if wide else self.cfg.search_speed
         shape = self.cfg.wide_searching if wide else self.cfg.searching
         self._set(i, "search", j, pts, speed, shape, space)

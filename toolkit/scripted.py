@@ -2,8 +2,10 @@
 
 The arena is cut into one vertical strip per UAV; each UAV flies a boustrophedon inside
 its strip at cruise altitude and speed, with lanes one camera footprint apart
-(paper Eq. 9), steering round obstacles with a repulsive term from the world's distance
-field. It knows the map (obstacles and bounds) but not the targets, so it scores what a
+(paper Eq. 9), steering round obstacles with a repulsive term from the briefed map's
+distance field. Its own range sensors have the last word: it never flies on towards
+something a beam ahead reads closer than ``sensor_clearance``, nor out past the arena's
+edge. It knows the map (obstacles and bounds) but not the targets, so it scores what a
 blind search achieves: a floor that learned and planned methods should beat.
 """
 
@@ -43,6 +45,12 @@ class SweepConfig:
     """Horizon of the closest-approach prediction between teammates, s."""
     hard_clearance: float = 1.0
     """Obstacle distance below which the UAV only backs away, m."""
+    sensor_clearance: float = 1.0
+    """Range reading below which the UAV stops closing in on what that beam sees, m."""
+    sensor_cone_deg: float = 60.0
+    """Half-angle around the flight direction within which beams are heeded, degrees."""
+    edge_guard: float = 0.75
+    """Distance to the arena's edge within which the UAV stops moving outward, m."""
 
 
 def lawnmower(x_lo: float, x_hi: float, y_lo: float, y_hi: float, spacing: float) -> np.ndarray:
@@ -91,6 +99,8 @@ class ScriptedSweep:
         brief = self._briefing
         probes = np.array([p, p + (h, 0, 0), p + (0, h, 0)])
         d = obstacle_distance(probes, brief.boxes, brief.cylinders)
+        if not np.isfinite(d).all():  # no obstacle anywhere: nothing to steer round
+            return np.zeros(2), float("inf")
         grad = np.array([d[1] - d[0], d[2] - d[0]]) / h
         norm = float(np.linalg.norm(grad))
         return (grad / norm if norm > 0 else np.zeros(2)), float(d[0])
@@ -125,6 +135,34 @@ class ScriptedSweep:
         out = direction + push
         return out / max(float(np.linalg.norm(out)), 1e-9), give_way
 
+    def _guard(self, percept: Percept, i: int, direction: np.ndarray) -> tuple[np.ndarray, float]:
+        """Take out of ``direction`` what closes in on a near beam ahead or leaves the arena;
+        return it (unit, or zero) and a speed factor."""
+        cfg = self.config
+        ranges = np.asarray(percept.ranges[i], dtype=float)
+        out = direction.copy()
+        slow = 1.0
+        k = len(ranges)
+        if k:
+            angle = float(percept.euler[i, 2]) + 2.0 * np.pi * np.arange(k) / k
+            beams = np.column_stack([np.cos(angle), np.sin(angle)])
+            ahead = beams @ direction >= np.cos(np.radians(cfg.sensor_cone_deg))
+            for q in np.flatnonzero(ahead & (ranges < cfg.sensor_clearance)):
+                closing = float(out @ beams[q])
+                if closing > 0.0:
+                    out -= closing * beams[q]
+                out -= (1.0 - ranges[q] / cfg.sensor_clearance) * beams[q]
+                slow = min(slow, max(cfg.min_speed_fraction, ranges[q] / cfg.sensor_clearance))
+        p = percept.pos[i]
+        b = self._briefing.bounds
+        for axis in range(2):
+            if p[axis] < b[axis, 0] + cfg.edge_guard and out[axis] < 0.0:
+                out[axis] = 0.0
+            if p[axis] > b[axis, 1] - cfg.edge_guard and out[axis] > 0.0:
+                out[axis] = 0.0
+        norm = float(np.linalg.norm(out))
+        return (out / norm if norm > 1e-9 else np.zeros(2)), slow
+
     def act(self, percept: Percept) -> Commands:
         """Velocity set-points toward each UAV's next waypoint, bent away from obstacles."""
         cfg = self.config
@@ -158,7 +196,8 @@ class ScriptedSweep:
                 span = cfg.clearance - cfg.hard_clearance
                 slow = max(cfg.min_speed_fraction, (dist - cfg.hard_clearance) / span)
             direction, give_way = self._keep_apart(percept, i, direction)
+            direction, seen = self._guard(percept, i, direction)
             speed = min(self._speed, cfg.approach_gain * float(np.linalg.norm(to_goal)))
-            speed *= min(slow, give_way)
+            speed *= min(slow, give_way, seen)
             values[i, :2] = direction * speed
         return Commands(np.full(n, int(CommandLevel.VELOCITY_ALTITUDE)), values)

@@ -56,20 +56,30 @@ def test_unknown_selection_is_rejected() -> None:
         LearnerConfig(select_on="coverage")
 
 
-def test_recon_success_needs_every_target_and_no_uav_lost(monkeypatch) -> None:
-    adapter = ReconAdapter(TINY, num_envs=4)
-    obs, state, alive = adapter.reset(seed=3)
-    n, m = adapter.spec.n_agents, adapter.env.scenario.n_targets
-    state = np.repeat(state[:1], 4, axis=0).copy()
-    detected = np.array([[1] * m, [1] * m, [1] * (m - 1) + [0], [1] * m], np.float32)
-    state[:, adapter._detected_idx] = detected
-    next_alive = np.ones((4, n), np.bool_)
-    next_alive[1, 0] = False  # copy 1 found everything but lost a UAV
-    next_alive[3, :] = True
-    info = {"next_state": state, "next_obs": obs, "next_alive": next_alive}
-    info.update({f"r_{t}": np.zeros((4, n)) for t in adapter.terms})
-    monkeypatch.setattr(adapter.env, "step", lambda actions: (
-        obs, state, np.zeros((4, n)), np.zeros(4, bool), np.zeros(4, bool), info))
-    res = adapter.step(np.zeros((4, n), np.int64))
-    assert res.success.tolist() == [True, False, False, True]
-    assert res.targets_detected.tolist() == [m, m, m - 1, m]
+def _tiny_adapter(tmp_path, lose_on_collision: bool) -> ReconAdapter:
+    import yaml
+
+    data = yaml.safe_load(TINY.read_text())
+    data.setdefault("env", {})["lose_on_collision"] = lose_on_collision
+    path = tmp_path / "tiny.yaml"
+    path.write_text(yaml.safe_dump(data))
+    return ReconAdapter(path, num_envs=3)
+
+
+@pytest.mark.parametrize("lose_on_collision", [True, False])
+def test_recon_success_is_the_rules_notion(tmp_path, lose_on_collision: bool) -> None:
+    """Success needs every target, every UAV and no collision, whether or not a collision
+    costs the UAV: the notion the metrics score (``toolkit.rules.success``)."""
+    adapter = _tiny_adapter(tmp_path, lose_on_collision)
+    adapter.reset(seed=3)
+    sim = adapter.env.sim
+    n, m = adapter.spec.n_agents, sim.n_targets
+    sim.detected[:2] = True  # copies 0 and 1 have found everything, copy 2 nothing
+    pole = sim.world.cylinders[0]
+    sim.place_uav(1, 0, [pole[0], pole[1], 3.0])  # copy 1's first UAV flies into the pole
+    res = adapter.step(np.zeros((3, n), np.int64))
+    assert sim.collided[1, 0] and sim.alive[1, 0] != lose_on_collision
+    assert res.success.tolist() == [True, False, False]
+    assert res.targets_detected.tolist() == [m, m, 0]
+    covered = (sim.coverage_bits != 0).mean(axis=(1, 2))
+    np.testing.assert_array_equal(res.coverage, covered)

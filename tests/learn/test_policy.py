@@ -96,3 +96,16 @@ def test_scenario_with_other_team_size_is_refused(trained) -> None:
     sim = Simulation(load_scenario(paper), seed=0, log=False)
     with pytest.raises(CheckpointError, match="trained for 2 UAVs"):
         policy.reset(make_briefing(sim), 0)
+
+
+def test_policy_flies_with_the_task_flags_it_trained_with(trained, tiny_scenario) -> None:
+    """The env's fixed allocation is stored in the checkpoint and used at execution, so
+    the harness builds the very observations training saw."""
+    from toolkit.envs.reward import task_flags
+
+    scenario = load_scenario(tiny_scenario)
+    policy = LearnedPolicy(trained / POLICY_FILE)
+    assert policy.spec.task == tuple(bool(f) for f in task_flags(scenario))
+    sim = Simulation(scenario, seed=0, log=False)
+    policy.reset(make_briefing(sim), 0)
+    assert policy._builder.task.tolist() == list(policy.spec.task)

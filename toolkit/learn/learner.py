@@ -31,14 +31,20 @@ class EnvSpec:
     n_actions: int
     max_steps: int
     reward_terms: tuple[str, ...] = ()
+    task: tuple[bool, ...] = ()
+    """Fixed per-agent role flags the env put into the observations it trained on (recon's
+    Eq. 23 task flag; empty where the env has none): a trained policy flies with them."""
 
     def to_dict(self) -> dict[str, object]:
         """Plain dict (JSON / checkpoint)."""
-        return {
+        out: dict[str, object] = {
             "n_agents": self.n_agents, "obs_dim": self.obs_dim, "state_dim": self.state_dim,
             "n_actions": self.n_actions, "max_steps": self.max_steps,
             "reward_terms": list(self.reward_terms),
         }
+        if self.task:
+            out["task"] = list(self.task)
+        return out
 
     @classmethod
     def from_dict(cls, data: dict[str, object]) -> EnvSpec:
@@ -48,6 +54,7 @@ class EnvSpec:
             state_dim=int(data["state_dim"]), n_actions=int(data["n_actions"]),
             max_steps=int(data["max_steps"]),
             reward_terms=tuple(str(t) for t in data.get("reward_terms", ())),
+            task=tuple(bool(t) for t in data.get("task", ())),
         )
 
 

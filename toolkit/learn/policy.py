@@ -1,6 +1,7 @@
 """A trained policy as a :class:`toolkit.controller.Controller` (decentralised, greedy).
 
-``LearnedPolicy(checkpoint=path)`` loads a ``policy.pt`` or a training ``checkpoint.pt``.
+``LearnedPolicy(checkpoint=path)`` loads a ``policy.pt`` or a training ``checkpoint.pt``
+(with the task flags the env gave it in training).
 At every decision step each UAV's own observation is built from the percept and the
 briefed reports with recon_v0's observation builder (paper Eq. 22: own state, teammates'
 shared state, task flag, ranges, reports, local coverage window), the very numbers the env
@@ -52,10 +53,17 @@ class LearnedPolicy:
         self._last = np.full((1, self.spec.n_agents), -1, np.int64)
 
     def reset(self, briefing: Briefing, seed: int) -> None:
-        """Build the observation builder from the briefing; clear the history."""
+        """Build the observation builder from the briefing; clear the history.
+
+        The task flags are the ones the policy trained with (stored in its checkpoint);
+        a checkpoint without them computes them from the briefing's reports.
+        """
         from toolkit.envs.observation import ObservationBuilder
 
-        builder = ObservationBuilder(briefing)
+        task = np.array(self.spec.task, dtype=np.bool_) if self.spec.task else None
+        if task is not None and len(task) != briefing.n_uavs:
+            task = None  # the team-size check below refuses it
+        builder = ObservationBuilder(briefing, task=task)
         if builder.obs_dim != self.spec.obs_dim or briefing.n_uavs != self.spec.n_agents:
             raise CheckpointError(
                 str(self.path), "spec",

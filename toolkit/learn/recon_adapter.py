@@ -32,6 +32,7 @@ class ReconAdapter:
             n_agents=n, obs_dim=self.env.obs_dim, state_dim=self.env.state_dim,
             n_actions=self.env.n_actions, max_steps=self.env.max_steps,
             reward_terms=tuple(f"r_{t}" for t in self.terms),
+            task=tuple(bool(f) for f in self.env.builder.task),
         )
 
     def reset(self, seed: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

@@ -27,6 +27,7 @@ def _strip_world():
     data["arena"].update(x=[0.0, 10.0], y=[0.0, 12.0])
     data["timing"]["max_steps"] = 80
     data["uavs"]["starts"] = [{"position": [5.0, 2.0, ALT], "yaw_deg": 90.0}]  # hovering
+    data["uavs"]["start_jitter"] = 0.0
     data["uavs"]["camera"]["mount"] = "gimbal"  # nadir footprint: no tilt while accelerating
     data["targets"] = [{"id": "t", "value_class": "low", "value": 1.0, "required_uavs": 1,
                         "position": [5.0, 8.0, 0.0], "threat_radius": 0.0,

@@ -56,8 +56,8 @@ class Camera:
     def __call__(self, pos: np.ndarray, q: np.ndarray, alive: np.ndarray, t: float,
                  targets: np.ndarray, gimbal: bool = False) -> None:
         update_camera(pos, q, alive, gimbal, TAN_HALF, self.grid.origin, self.grid.cell,
-                      self.bits, self.first, t, targets, self.in_view, self.detected,
-                      self.detect_time, self.detected_by)
+                      self.bits, self.first, np.full(len(pos), float(t)), targets,
+                      self.in_view, self.detected, self.detect_time, self.detected_by)
 
 
 def test_footprint_width_paper_value() -> None:

@@ -169,3 +169,31 @@ def test_without_lose_on_collision_a_contact_counts_once_and_the_uav_flies_on() 
     assert sim.alive[0] and sim.collided[0]
     assert [e["kind"] for e in sim.events] == ["collision"]
     assert sim.min_obstacle_distance[0] < 0.0, "it passed inside the box"
+
+
+def test_reset_copies_restarts_one_copy_on_its_own_clock() -> None:
+    """A restarted copy replays the episode of a fresh simulation with its seed, while the
+    other copy flies on as if nothing happened; the shared clock is refused once they differ."""
+    sc = load_scenario(PAPER)
+    batch, alone, other = (BatchSimulation(sc, s) for s in ([1, 2], [9], [2]))
+    hold = Commands(np.full(sc.n_uavs, int(CommandLevel.VELOCITY)),
+                    np.tile([1.0, 0.5, 0.4, np.nan], (sc.n_uavs, 1)))
+    for _ in range(5):
+        batch.step(hold)
+        other.step(hold)
+    assert batch.time == pytest.approx(5 * sc.timing.decision_dt)
+    batch.reset_copies([0], [9])
+    assert batch.times.tolist() == [0.0, other.time] and batch.step_counts.tolist() == [0, 5]
+    with pytest.raises(ValueError, match="per copy"):
+        _ = batch.time
+    for _ in range(7):
+        batch.step(hold)
+        alone.step(hold)
+        other.step(hold)
+    for name in ("pos", "vel", "quat", "ranges", "coverage_bits", "first_seen", "reports",
+                 "threat_exposure", "min_obstacle_distance"):
+        np.testing.assert_array_equal(getattr(batch, name)[0], getattr(alone, name)[0])
+        np.testing.assert_array_equal(getattr(batch, name)[1], getattr(other, name)[0])
+    assert batch.step_counts.tolist() == [alone.step_count, other.step_count]
+    with pytest.raises(ValueError, match="distinct"):
+        batch.reset_copies([1, 1], [3, 4])

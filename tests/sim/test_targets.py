@@ -138,3 +138,12 @@ def test_target_set_from_scenario_file() -> None:
     np.testing.assert_allclose(ts.initial, [t["position"] for t in raw])
     np.testing.assert_array_equal(ts.high, [t["value_class"] == "high" for t in raw])
     np.testing.assert_allclose(ts.value, [t["value"] for t in raw])
+
+
+def test_positions_at_each_copys_own_time() -> None:
+    ts = _set()
+    times = np.array([0.0, 3.3, 0.05 * 17, 250.0])
+    batch = ts.positions_at_times(times)
+    assert batch.shape == (4, 4, 3)
+    for b, t in enumerate(times):
+        np.testing.assert_array_equal(batch[b], ts.positions_at(t))

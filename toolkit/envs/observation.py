@@ -186,9 +186,10 @@ def _state_kernel(
     pos: np.ndarray, vel: np.ndarray, quat: np.ndarray, omega: np.ndarray,
     alive: np.ndarray, task: np.ndarray, target_pos: np.ndarray, reports: np.ndarray,
     detected: np.ndarray, bits: np.ndarray, centre: np.ndarray, half_extent: np.ndarray,
-    speed: float, rate: float, clip: float, elapsed: float, out: np.ndarray,
+    speed: float, rate: float, clip: float, elapsed: np.ndarray, out: np.ndarray,
 ) -> None:
-    """Fill the global states ``out`` (B, state_dim) (layout in the module docstring)."""
+    """Fill the global states ``out`` (B, state_dim) (layout in the module docstring);
+    ``elapsed`` (B,) is each copy's fraction of the step limit flown."""
     B, N = alive.shape
     M = reports.shape[1]
     gx, gy = bits.shape[1], bits.shape[2]
@@ -219,7 +220,7 @@ def _state_kernel(
                 if bits[b, x, y] != 0:
                     covered += 1
         out[b, o] = covered / (gx * gy)
-        out[b, o + 1] = min(clip, elapsed)
+        out[b, o + 1] = min(clip, elapsed[b])
 
 
 class ObservationBuilder:
@@ -302,5 +303,5 @@ class ObservationBuilder:
         _state_kernel(sim.pos, sim.vel, sim.quat, sim.omega, sim.alive, self.task,
                       sim.target_pos, sim.reports, sim.detected, sim.coverage_bits,
                       self.centre, self.half_extent, self.cruise_speed, self.rate_scale,
-                      self.clip, sim.step_count / self.max_steps, out)
+                      self.clip, sim.step_counts / self.max_steps, out)
         return out

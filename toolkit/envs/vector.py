@@ -10,8 +10,10 @@ Shapes: ``B = num_envs``, ``N`` UAVs, ``D = obs_dim``, ``S = state_dim``, ``A = 
     ``info``: ``avail_actions (B,N,A) bool``, ``alive (B,N) bool``, ``active (B,) bool``
     (all True after a reset).
 
-``step(actions (B,N) int) -> (obs, state, rewards (B,N) float64, terminated (B,) bool,
-truncated (B,) bool, info)``
+``ReconVectorEnv(scenario, num_envs, seed=0, reset_mode="lockstep")``
+
+``step(actions (B,N) int, restart=None) -> (obs, state, rewards (B,N) float64,
+terminated (B,) bool, truncated (B,) bool, info)``
     ``info`` holds (all arrays):
 
     * ``avail_actions``, ``alive``, ``active``: masks for the *returned* ``obs``;
@@ -26,17 +28,31 @@ truncated (B,) bool, info)``
       ``team_reward (B,)``;
     * ``episode_return (B,)``, ``episode_length (B,)``: team return and length of each
       copy's episode so far (final values on the step where it ends);
-    * ``reset (B,)``: the copies reset at the end of this step (all or none).
+    * ``reset (B,)``: the copies reset at the end of this step (lock-step: all or none).
 
-Episodes run in lock-step, because the simulation's clock (and with it the targets'
-motion) is shared by its copies: every copy starts together. A copy whose episode ends
-(``terminated`` or ``truncated`` True on that step only) becomes inactive: its UAVs are
-sent the hold action, its rewards are 0, its ``obs`` stays frozen at its final
-observation and ``active`` is False, until every copy has ended. On the step the last copy
-ends, all copies are reset at once and that step returns the new episodes' first ``obs``,
-``state`` and masks (``info["next_obs"]`` keeps the final ones). Truncation at
-``timing.max_steps`` is simultaneous for all copies still running, so only terminations
-(all targets detected, or a loss with ``env.end_on_loss``) leave copies idle.
+Two reset modes (``reset_mode``) decide when a finished copy starts its next episode. In
+both, a copy's episode ends on the step where ``terminated`` or ``truncated`` is True for it
+(on that step only), truncation comes after ``timing.max_steps`` steps of *that copy's*
+episode, and an *idle* copy (one that waits) has its UAVs sent the hold action, rewards 0,
+``obs`` frozen at its final observation and ``active`` False.
+
+``"lockstep"`` (the original behaviour)
+    Every copy starts together and a finished copy idles until every copy has ended. On the
+    step the last copy ends, all copies are reset at once and that step returns the new
+    episodes' first ``obs``, ``state`` and masks (``info["next_obs"]`` keeps the final
+    ones). Truncation is simultaneous for all copies still running, so only terminations
+    (all targets detected, or a loss with ``env.end_on_loss``) leave copies idle.
+``"auto"`` (per-copy auto-reset)
+    The simulation keeps a clock per copy (:class:`toolkit.sim.simulation.BatchSimulation`),
+    so a copy that ends is reset on the same step with its next seed: that step returns its
+    new episode's first ``obs``, ``state`` and masks and ``info["reset"]`` is True for it
+    alone (``next_obs`` and the other ``next_*`` arrays keep the final ones). ``step(actions,
+    restart=mask)`` restarts only the copies in ``mask``; the others idle until
+    :meth:`ReconVectorEnv.reset_copies` or :meth:`ReconVectorEnv.reset`.
+
+``reset_copies(mask, seeds=None)`` (either mode) restarts the copies in ``mask`` at once,
+with their next stream seeds or the given ones, and returns ``(obs, state, info)`` for all
+copies (the others unchanged).
 
 Lost UAVs inside a running copy: observation all zeros, ``alive`` False, reward 0, and
 only the hold action available (``avail_actions[..., 0]``); the action sent for them is
@@ -47,7 +63,9 @@ Seeding: copy ``b`` uses the seed stream of a single env seeded ``seed + b``: it
 episode has seed ``seed + b`` and each later one draws
 :func:`toolkit.envs.recon_v0.next_seed` from ``np.random.default_rng(seed + b)``, so copy
 ``b`` replays exactly the episodes of ``recon_v0.parallel_env`` reset with ``seed + b``
-and then reset without a seed (for the same actions).
+and then reset without a seed (for the same actions), in either mode; only when the next
+episode starts differs. A seed given to ``reset_copies`` is used as is and draws nothing
+from the stream.
 """
 
 from __future__ import annotations
@@ -68,13 +86,21 @@ from toolkit.sim.simulation import BatchSimulation
 Info = dict[str, np.ndarray]
 """The info dict of :class:`ReconVectorEnv`: name → array."""
 
+RESET_MODES = ("lockstep", "auto")
+"""When a finished copy starts its next episode (see the module docstring)."""
+
 
 class ReconVectorEnv:
-    """``num_envs`` lock-stepped copies of recon_v0 (see the module docstring)."""
+    """``num_envs`` copies of recon_v0 on one simulation (see the module docstring)."""
 
-    def __init__(self, scenario: str | Path | Scenario, num_envs: int, seed: int = 0) -> None:
+    def __init__(self, scenario: str | Path | Scenario, num_envs: int, seed: int = 0,
+                 reset_mode: str = "lockstep") -> None:
         if int(num_envs) < 1:
             raise ConfigError("ReconVectorEnv", "num_envs", f"must be >= 1, got {num_envs}")
+        if reset_mode not in RESET_MODES:
+            raise ConfigError("ReconVectorEnv", "reset_mode",
+                              f"must be one of {', '.join(RESET_MODES)}, got {reset_mode!r}")
+        self.reset_mode = reset_mode
         self.scenario = as_scenario(scenario)
         sc = self.scenario
         self.num_envs = int(num_envs)
@@ -102,6 +128,7 @@ class ReconVectorEnv:
         self._frozen_alive = np.zeros((B, N), dtype=np.bool_)
         self._return = np.zeros(B)
         self._length = np.zeros(B, dtype=np.int64)
+        self._last: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
         self.episode_seeds = [self._seed + b for b in range(B)]
 
     # ------------------------------------------------------------------ helpers
@@ -114,7 +141,7 @@ class ReconVectorEnv:
 
     def _begin(self, seeds: list[int]) -> tuple[np.ndarray, np.ndarray, Info]:
         """Reset every copy with ``seeds`` and return the first observations."""
-        self.episode_seeds = seeds
+        self.episode_seeds = list(seeds)
         self.sim.reset(seeds)
         self.active[:] = True
         self._return[:] = 0.0
@@ -122,9 +149,27 @@ class ReconVectorEnv:
         obs = self.builder.observe(self.sim)
         state = self.builder.state(self.sim)
         alive = self.sim.alive.copy()
+        self._last = (obs, state, alive)
         info = {"avail_actions": self.avail_from_alive(alive), "alive": alive,
                 "active": self.active.copy()}
         return obs, state, info
+
+    def _restart(self, mask: np.ndarray, seeds: list[int] | None,
+                 obs: np.ndarray, state: np.ndarray, alive: np.ndarray) -> None:
+        """Start the next episode of the copies in ``mask`` (stream seeds unless given);
+        write their first observations into ``obs``, ``state`` and ``alive``."""
+        rows = np.flatnonzero(mask)
+        if seeds is None:
+            seeds = [next_seed(self._streams[b]) for b in rows.tolist()]
+        self.sim.reset_copies(rows, seeds)
+        for b, seed in zip(rows.tolist(), seeds, strict=True):
+            self.episode_seeds[b] = int(seed)
+        self.active[rows] = True
+        self._return[rows] = 0.0
+        self._length[rows] = 0
+        obs[rows] = self.builder.observe(self.sim)[rows]
+        state[rows] = self.builder.state(self.sim)[rows]
+        alive[rows] = self.sim.alive[rows]
 
     def _next_seeds(self) -> list[int]:
         """Each copy's next episode seed from its stream."""
@@ -145,10 +190,32 @@ class ReconVectorEnv:
             seeds = self._next_seeds()
         return self._begin(seeds)
 
-    def step(self, actions: np.ndarray) -> tuple[
+    def reset_copies(self, mask: np.ndarray, seeds: list[int] | None = None) -> tuple[
+        np.ndarray, np.ndarray, Info
+    ]:
+        """Start the next episode of the copies in ``mask`` (B,) now, with their stream
+        seeds or ``seeds`` (one per copy in the mask, in copy order); return ``obs``,
+        ``state`` and ``info`` (masks) of every copy, the others as the last call left them."""
+        mask = np.asarray(mask, dtype=np.bool_).reshape(-1)
+        if mask.shape != (self.num_envs,):
+            raise ValueError(f"mask must have shape {(self.num_envs,)}, got {mask.shape}")
+        if seeds is not None and len(seeds) != int(mask.sum()):
+            raise ValueError(f"{int(mask.sum())} copies to reset but {len(seeds)} seeds")
+        if self._last is None:
+            raise RuntimeError("reset() must come before reset_copies()")
+        obs, state, alive = (a.copy() for a in self._last)
+        if mask.any():
+            self._restart(mask, None if seeds is None else list(seeds), obs, state, alive)
+        self._last = (obs, state, alive)
+        info = {"avail_actions": self.avail_from_alive(alive), "alive": alive.copy(),
+                "active": self.active.copy()}
+        return obs.copy(), state.copy(), info
+
+    def step(self, actions: np.ndarray, restart: np.ndarray | None = None) -> tuple[
         np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, Info
     ]:
-        """Fly one decision period in every copy (see the module docstring)."""
+        """Fly one decision period in every copy (see the module docstring); in ``auto``
+        mode ``restart`` (B,) bool limits which finished copies start their next episode."""
         sc = self.scenario
         B, N = self.num_envs, self.n_agents
         acts = np.asarray(actions, dtype=np.int64)
@@ -168,9 +235,9 @@ class ReconVectorEnv:
         if sc.env.end_on_loss:
             end |= lost.any(axis=1)
         terminated = was_active & end
-        truncated = was_active & ~end & (self.sim.step_count >= self.max_steps)
+        truncated = was_active & ~end & (self.sim.step_counts >= self.max_steps)
         finished = terminated | truncated
-        # frozen copies keep their final observation
+        # idle copies keep their final observation
         idle = ~was_active
         obs[idle] = self._frozen_obs[idle]
         state[idle] = self._frozen_state[idle]
@@ -196,11 +263,18 @@ class ReconVectorEnv:
             episode_length=self._length.copy(),
             reset=np.zeros(B, dtype=np.bool_),
         )
-        if not self.active.any():
+        if self.reset_mode == "lockstep" and not self.active.any():
             obs, state, first = self._begin(self._next_seeds())
             alive, avail = first["alive"], first["avail_actions"]
             info["reset"][:] = True
         else:
             obs, state = obs * alive[..., None], state.copy()
+            go = finished if restart is None else finished & np.asarray(restart, np.bool_)
+            if self.reset_mode == "auto" and go.any():
+                alive = alive.copy()
+                self._restart(go, None, obs, state, alive)
+                avail = self.avail_from_alive(alive)
+                info["reset"] = go.copy()
+            self._last = (obs.copy(), state.copy(), alive.copy())
         info.update(avail_actions=avail, alive=alive, active=self.active.copy())
         return obs, state, rewards, terminated, truncated, info

@@ -188,17 +188,18 @@ def _cell_range(lo: float, hi: float, origin: float, cell: float, n: int) -> tup
 @njit(cache=True)
 def update_camera(pos: np.ndarray, quat: np.ndarray, alive: np.ndarray, mount_gimbal: bool,
                   tan_half: float, grid_origin: np.ndarray, cell: float,
-                  coverage_bits: np.ndarray, first_seen: np.ndarray, t: float,
+                  coverage_bits: np.ndarray, first_seen: np.ndarray, t: np.ndarray,
                   target_pos: np.ndarray, in_view: np.ndarray, detected: np.ndarray,
                   detect_time: np.ndarray, detected_by: np.ndarray) -> None:
     """Mark coverage and detections for every alive UAV of every copy, in place.
 
     Shapes: pos (B,N,3), quat (B,N,4), alive (B,N), coverage_bits / first_seen (B,gx,gy),
-    target_pos (B,M,3), in_view / detected_by (B,N,M), detected / detect_time (B,M).
-    For UAV i, every ground cell (z = 0) whose centre is seen gets bit ``1 << i`` (N <= 63)
-    and, if not seen before, ``first_seen = t``. ``in_view`` is rewritten for this instant;
-    a target seen by UAV i sets ``detected_by[b,i,j]``, ``detected[b,j]`` and, the first
-    time, ``detect_time[b,j] = t`` (paper Eq. 13). Only the cells inside the footprint's
+    target_pos (B,M,3), in_view / detected_by (B,N,M), detected / detect_time (B,M), and
+    ``t`` (B,) each copy's own clock (s). For UAV i, every ground cell (z = 0) whose centre
+    is seen gets bit ``1 << i`` (N <= 63) and, if not seen before, ``first_seen = t[b]``.
+    ``in_view`` is rewritten for this instant; a target seen by UAV i sets
+    ``detected_by[b,i,j]``, ``detected[b,j]`` and, the first time,
+    ``detect_time[b,j] = t[b]`` (paper Eq. 13). Only the cells inside the footprint's
     bounding box are tested.
     """
     nb, nu = pos.shape[0], pos.shape[1]
@@ -224,7 +225,7 @@ def update_camera(pos: np.ndarray, quat: np.ndarray, alive: np.ndarray, mount_gi
                         if _sees(r, p, cx, cy, 0.0, tan_half):
                             coverage_bits[b, ix, iy] |= bit
                             if first_seen[b, ix, iy] == np.inf:
-                                first_seen[b, ix, iy] = t
+                                first_seen[b, ix, iy] = t[b]
             for j in range(nm):
                 q = target_pos[b, j]
                 if _sees(r, p, q[0], q[1], q[2], tan_half):
@@ -232,7 +233,7 @@ def update_camera(pos: np.ndarray, quat: np.ndarray, alive: np.ndarray, mount_gi
                     detected_by[b, i, j] = True
                     if not detected[b, j]:
                         detected[b, j] = True
-                        detect_time[b, j] = t
+                        detect_time[b, j] = t[b]
 
 
 # --------------------------------------------------------------------------- range beams

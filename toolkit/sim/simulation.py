@@ -40,7 +40,11 @@ def _ratio(a: float, b: float) -> int:
 
 
 class BatchSimulation:
-    """B independent copies of one scenario, stepped together (arrays lead with B)."""
+    """B independent copies of one scenario, stepped together (arrays lead with B).
+
+    Each copy keeps its own clock (``times``, ``step_counts``): :meth:`reset_copies`
+    restarts some copies while the others fly on, and targets move by each copy's clock.
+    """
 
     def __init__(
         self,
@@ -93,19 +97,8 @@ class BatchSimulation:
         B, N, M = len(self.seeds), self.n_uavs, self.n_targets
         self.n_copies = B
         self.rngs = [np.random.default_rng(s) for s in self.seeds]
-        starts = np.array([s.position for s in self.scenario.uavs.starts], dtype=np.float64)
-        yaws = np.radians([s.yaw_deg for s in self.scenario.uavs.starts])
-        jitter = float(self.scenario.uavs.start_jitter)
-        positions = np.repeat(starts[None], B, axis=0)
-        reports = np.empty((B, M, 3))
-        for b, rng in enumerate(self.rngs):
-            if jitter > 0.0:
-                positions[b, :, :2] += rng.uniform(-jitter, jitter, size=(N, 2))
-            reports[b] = self.targets.draw_reports(rng)
-        self._quad = QuadState.hover(
-            positions.reshape(B * N, 3), np.tile(yaws, B), self.params
-        )
         P = B * N
+        self._quad = QuadState.zeros(P)
         self._level = np.zeros(P, dtype=np.int64)
         self._cmd = np.zeros((P, 4))
         self._ctrl_mem = np.zeros((P, CTRL_MEM))
@@ -123,10 +116,11 @@ class BatchSimulation:
             "power": self._power_flat.reshape(shape), "energy": self._energy_flat.reshape(shape),
             "path_length": self._path_flat.reshape(shape),
         }
-        self.time = 0.0
-        self.step_count = 0
-        self.reports = reports
-        self.target_pos = np.repeat(self.targets.positions_at(0.0)[None], B, axis=0)
+        self.sensor_counts = np.zeros(B, dtype=np.int64)
+        self.times = np.zeros(B)
+        self.step_counts = np.zeros(B, dtype=np.int64)
+        self.reports = np.zeros((B, M, 3))
+        self.target_pos = np.zeros((B, M, 3))
         self.detected = np.zeros((B, M), dtype=np.bool_)
         self.detect_time = np.full((B, M), np.nan)
         self.detected_by = np.zeros((B, N, M), dtype=np.bool_)
@@ -145,10 +139,68 @@ class BatchSimulation:
         self.ranges = np.full((B, N, len(self.beam_dirs)), self.max_range)
         self.events: list[list[dict[str, object]]] = [[] for _ in range(B)]
         self._samples: list[tuple[np.ndarray, ...]] = []
-        self._sensor_count = 0
-        self._sense()
-        self._read_ranges()
-        if self._log_enabled:
+        self._start(np.arange(B))
+
+    def reset_copies(self, copies: Sequence[int] | np.ndarray, seeds: Sequence[int]) -> None:
+        """Start the copies ``copies`` anew with ``seeds`` (one each); the others fly on.
+
+        Each restarted copy's clock and step counter go back to 0, so it replays exactly
+        the episode of a simulation reset with that seed alone.
+        """
+        rows = np.asarray(copies, dtype=np.int64).reshape(-1)
+        if len(rows) != len(seeds):
+            raise ValueError(f"{len(rows)} copies but {len(seeds)} seeds")
+        if len(rows) == 0:
+            return
+        if rows.min() < 0 or rows.max() >= self.n_copies or len(set(rows.tolist())) < len(rows):
+            raise ValueError(f"copies must be distinct indices below {self.n_copies}")
+        for b, seed in zip(rows.tolist(), seeds, strict=True):
+            self.seeds[b] = int(seed)
+            self.rngs[b] = np.random.default_rng(int(seed))
+        self._start(rows)
+
+    def _start(self, rows: np.ndarray) -> None:
+        """Put copies ``rows`` (seeds and generators set) at the start of their episode."""
+        N = self.n_uavs
+        starts = np.array([s.position for s in self.scenario.uavs.starts], dtype=np.float64)
+        yaws = np.radians([s.yaw_deg for s in self.scenario.uavs.starts])
+        jitter = float(self.scenario.uavs.start_jitter)
+        positions = np.repeat(starts[None], len(rows), axis=0)
+        for k, b in enumerate(rows.tolist()):
+            rng = self.rngs[b]
+            if jitter > 0.0:
+                positions[k, :, :2] += rng.uniform(-jitter, jitter, size=(N, 2))
+            self.reports[b] = self.targets.draw_reports(rng)
+        flat = (rows[:, None] * N + np.arange(N)[None, :]).reshape(-1)
+        hover = QuadState.hover(positions.reshape(-1, 3), np.tile(yaws, len(rows)), self.params)
+        q = self._quad
+        for name in ("pos", "vel", "quat", "omega", "motor"):
+            getattr(q, name)[flat] = getattr(hover, name)
+        for arr in (self._level, self._cmd, self._ctrl_mem, self._power_flat,
+                    self._energy_flat, self._path_flat):
+            arr[flat] = 0
+        self._alive_flat[flat] = True
+        self.sensor_counts[rows] = 0
+        self.times[rows] = 0.0
+        self.step_counts[rows] = 0
+        self.target_pos[rows] = self.targets.positions_at(0.0)
+        for arr, value in ((self.detected, False), (self.detect_time, np.nan),
+                           (self.detected_by, False), (self.in_view, False),
+                           (self.coverage_bits, 0), (self.first_seen, np.inf),
+                           (self.collided, False), (self.out_of_bounds, False),
+                           (self.lost_time, np.nan), (self._in_contact, False),
+                           (self._new_event, 0), (self.threat_exposure, 0.0),
+                           (self.min_separation, np.inf), (self.min_obstacle_distance, np.inf)):
+            arr[rows] = value
+        for b in rows.tolist():
+            self.events[b] = []
+        logs_copy0 = self._log_enabled and bool((rows == 0).any())
+        if logs_copy0:
+            self._samples = []
+        everyone = len(rows) == self.n_copies
+        self._sense(None if everyone else rows)
+        self._read_ranges(None if everyone else rows)
+        if logs_copy0:
             self._record()
 
     # ------------------------------------------------------------------ views
@@ -202,6 +254,28 @@ class BatchSimulation:
         """Distance flown so far (B,N), m."""
         return self._views["path_length"]
 
+    # ------------------------------------------------------------------ clocks
+    @property
+    def time(self) -> float:
+        """The clock (s) of copies that run in step: every copy's ``times`` entry.
+
+        Raises ValueError once the copies' clocks differ (after :meth:`reset_copies`);
+        read ``times`` (B,) then.
+        """
+        return float(self._shared(self.times, "times"))
+
+    @property
+    def step_count(self) -> int:
+        """Decision steps flown by copies that run in step (see :attr:`time`)."""
+        return int(self._shared(self.step_counts, "step_counts"))
+
+    def _shared(self, values: np.ndarray, name: str) -> object:
+        """The one value of ``values`` (B,) shared by every copy; ValueError if they differ."""
+        first = values[0]
+        if len(values) > 1 and not (values == first).all():
+            raise ValueError(f"the copies' clocks differ: read {name} per copy")
+        return first
+
     # ------------------------------------------------------------------ stepping
     def step(self, commands: Commands) -> None:
         """Advance every copy by one decision period under ``commands`` (…,N)."""
@@ -225,48 +299,67 @@ class BatchSimulation:
                 self._energy_flat,
                 self._path_flat,
             )
-            self._sensor_count += 1
-            self.time = self._sensor_count * self.sensor_dt
+            self.sensor_counts += 1
+            np.multiply(self.sensor_counts, self.sensor_dt, out=self.times)
             self._sense()
-            if self._log_enabled and self._sensor_count % self._log_every == 0:
+            if self._log_enabled and self.sensor_counts[0] % self._log_every == 0:
                 self._record()
         self._read_ranges()
-        self.step_count += 1
+        self.step_counts += 1
 
-    def _sense(self) -> None:
-        """Sensor period: targets, camera, collisions, bounds, threats, separations."""
-        B, N = self.n_copies, self.n_uavs
-        t = self.time
-        if not self._targets_static:
-            self.target_pos[:] = self.targets.positions_at(t)[None]
+    #: Arrays a sensor period updates in place (gathered and scattered for a subset).
+    _SENSED = ("coverage_bits", "first_seen", "in_view", "detected", "detect_time",
+               "detected_by", "min_obstacle_distance", "min_separation", "threat_exposure",
+               "_in_contact", "_new_event")
+
+    def _sense(self, rows: np.ndarray | None = None) -> None:
+        """Sensor period of every copy (or of copies ``rows``, each at its own clock):
+        targets, camera, collisions, bounds, threats, separations."""
+        N = self.n_uavs
+        sel: slice | np.ndarray = slice(None) if rows is None else rows
+        if rows is None and not self._targets_static:
+            self.targets.positions_at_times(self.times, out=self.target_pos)
+        # basic slicing gives views that the kernels update in place; a row subset is
+        # gathered into copies and scattered back afterwards
+        out = {name: getattr(self, name)[sel] for name in self._SENSED}
+        pos, alive, target_pos = self.pos[sel], self.alive[sel], self.target_pos[sel]
         update_camera(
-            self.pos,
-            self.quat,
-            self.alive,
+            pos,
+            self.quat[sel],
+            alive,
             self._gimbal,
             self._tan_half,
             self.grid.origin,
             self.grid.cell,
-            self.coverage_bits,
-            self.first_seen,
-            t,
-            self.target_pos,
-            self.in_view,
-            self.detected,
-            self.detect_time,
-            self.detected_by,
+            out["coverage_bits"],
+            out["first_seen"],
+            self.times[sel],
+            target_pos,
+            out["in_view"],
+            out["detected"],
+            out["detect_time"],
+            out["detected_by"],
         )
-        dist = obstacle_distance(self._quad.pos, self.world.boxes, self.world.cylinders)
-        if safety_check(
-            self.pos, self.alive, dist.reshape(B, N), self.radius, self.bounds,
-            self.target_pos, self.threat_radius, self.sensor_dt, self.min_obstacle_distance,
-            self.min_separation, self.threat_exposure, self._in_contact, self._new_event,
-        ):
-            self._record_events(t)
+        dist = obstacle_distance(pos.reshape(-1, 3), self.world.boxes, self.world.cylinders)
+        new = safety_check(
+            pos, alive, dist.reshape(-1, N), self.radius, self.bounds, target_pos,
+            self.threat_radius, self.sensor_dt, out["min_obstacle_distance"],
+            out["min_separation"], out["threat_exposure"], out["_in_contact"],
+            out["_new_event"],
+        )
+        if rows is not None:
+            for name, arr in out.items():
+                getattr(self, name)[rows] = arr
+        if new:
+            self._record_events(rows)
 
-    def _record_events(self, t: float) -> None:
-        """Log new contacts and exits; remove the UAVs that they cost."""
-        for b, i in zip(*np.nonzero(self._new_event), strict=True):
+    def _record_events(self, rows: np.ndarray | None) -> None:
+        """Log new contacts and exits (of copies ``rows``, else all); remove the UAVs
+        that they cost."""
+        events = self._new_event if rows is None else self._new_event[rows]
+        for k, i in zip(*np.nonzero(events), strict=True):
+            b = int(k) if rows is None else int(rows[k])
+            t = float(self.times[b])
             code = self._new_event[b, i]
             if code == LEFT_ARENA:
                 self.events[b].append({"t": t, "kind": "out_of_bounds", "uav": int(i),
@@ -285,20 +378,32 @@ class BatchSimulation:
                 self.vel[b, i] = 0.0
                 self.omega[b, i] = 0.0
 
-    def _read_ranges(self) -> None:
+    def _read_ranges(self, rows: np.ndarray | None = None) -> None:
         """Read the ring of range beams, rotated by each UAV's yaw, against the obstacles
-        (and the other UAVs' enclosing spheres when ``range_sensors.sees_uavs``)."""
-        dirs = yaw_ring_dirs(self._quad.quat, self.beam_dirs)
-        r = ray_cast(self._quad.pos, dirs, self.max_range, self.world.boxes,
-                     self.world.cylinders)
-        r = r.reshape(self.n_copies, self.n_uavs, -1)
+        (and the other UAVs' enclosing spheres when ``range_sensors.sees_uavs``), for every
+        copy or for copies ``rows``."""
+        N = self.n_uavs
+        if rows is None:
+            copies, sel = list(range(self.n_copies)), slice(None)
+            pos, quat = self._quad.pos, self._quad.quat
+        else:
+            copies, sel = rows.tolist(), rows
+            flat = (rows[:, None] * N + np.arange(N)[None, :]).reshape(-1)
+            pos, quat = self._quad.pos[flat], self._quad.quat[flat]
+        dirs = yaw_ring_dirs(quat, self.beam_dirs)
+        r = ray_cast(pos, dirs, self.max_range, self.world.boxes, self.world.cylinders)
+        r = r.reshape(len(copies), N, -1)
         if self.ranges_see_uavs:
-            teammate_ranges(self.pos, self.alive, dirs, self.radius, r)
+            teammate_ranges(self.pos[sel], self.alive[sel], dirs, self.radius, r)
         if self.range_noise > 0.0:
-            for b, rng in enumerate(self.rngs):
-                r[b] += rng.normal(0.0, self.range_noise, size=r[b].shape)
+            for k, b in enumerate(copies):
+                r[k] += self.rngs[b].normal(0.0, self.range_noise, size=r[k].shape)
             np.clip(r, 0.0, self.max_range, out=r)
-        self.ranges = r
+        if rows is None:
+            self.ranges = r
+        else:
+            self.ranges = self.ranges.copy()
+            self.ranges[rows] = r
 
     # ------------------------------------------------------------------ test & log helpers
     def place_uav(self, copy: int, uav: int, position: Sequence[float],
@@ -316,7 +421,7 @@ class BatchSimulation:
         """Append one log sample of copy 0."""
         self._samples.append(
             (
-                self.time,
+                float(self.times[0]),
                 self.pos[0].copy(),
                 self.vel[0].copy(),
                 self.euler[0].copy(),
@@ -362,7 +467,7 @@ class BatchSimulation:
             threat_exposure=self.threat_exposure[copy].copy(),
             min_obstacle_distance=self.min_obstacle_distance[copy].copy(),
             reports=self.reports[copy].copy(),
-            steps=self.step_count,
+            steps=int(self.step_counts[copy]),
             grid_origin=np.asarray(self.grid.origin, dtype=np.float64),
             grid_cell=float(self.grid.cell),
             grid_shape=np.asarray(self.grid.shape, dtype=np.int64),

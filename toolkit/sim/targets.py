@@ -1,7 +1,8 @@
 """Targets: values, threat zones, motion (static, constant velocity, waypoints) and reports.
 
-Target positions depend only on time, so one (M,3) array serves every batched episode copy;
-reports are drawn per copy from that copy's generator.
+Target positions depend only on time, so copies at the same time share one (M,3) array and
+:meth:`TargetSet.positions_at_times` evaluates them at each copy's own clock; reports are
+drawn per copy from that copy's generator.
 
 Motion models (chosen per target by the scenario's ``motion.type``):
 
@@ -196,6 +197,16 @@ class TargetSet:
         """Positions (M,3) at time ``t`` (s)."""
         return self.state_at(t)[0]
 
+    def positions_at_times(self, times: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
+        """Positions (B,M,3) at each copy's own time ``times`` (B,) (s), written into ``out``
+        when given; row b equals ``positions_at(times[b])`` bit for bit."""
+        times = np.asarray(times, dtype=np.float64).reshape(-1)
+        if out is None:
+            out = np.empty((len(times), self.n, 3))
+        _motion_batch(self.kind, self.initial, self.velocity, self.route, self.route_len,
+                      self.route_cum, self.speed, self.loop, self.bounds, times, out)
+        return out
+
     def velocities_at(self, t: float) -> np.ndarray:
         """Velocities (M,3) at time ``t`` (s); at a waypoint, the velocity of the next leg."""
         return self.state_at(t)[1]
@@ -285,3 +296,14 @@ def _motion_kernel(kind: np.ndarray, initial: np.ndarray, velocity: np.ndarray,
         else:
             # An open route never reaches the closing leg (index n-1 → 0).
             _route_point(route[j], n, route_cum[j], s, speed[j], pos[j], vel[j])
+
+
+@njit(cache=True)
+def _motion_batch(kind: np.ndarray, initial: np.ndarray, velocity: np.ndarray,
+                  route: np.ndarray, route_len: np.ndarray, route_cum: np.ndarray,
+                  speed: np.ndarray, loop: np.ndarray, bounds: np.ndarray, times: np.ndarray,
+                  pos: np.ndarray) -> None:
+    vel = np.empty((kind.shape[0], 3))
+    for b in range(times.shape[0]):
+        _motion_kernel(kind, initial, velocity, route, route_len, route_cum, speed, loop,
+                       bounds, times[b], pos[b], vel)

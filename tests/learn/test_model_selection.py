@@ -68,7 +68,7 @@ def test_recon_success_needs_every_target_and_no_uav_lost(monkeypatch) -> None:
     next_alive[3, :] = True
     info = {"next_state": state, "next_obs": obs, "next_alive": next_alive}
     info.update({f"r_{t}": np.zeros((4, n)) for t in adapter.terms})
-    monkeypatch.setattr(adapter.env, "step", lambda actions: (
+    monkeypatch.setattr(adapter.env, "step", lambda actions, restart=None: (
         obs, state, np.zeros((4, n)), np.zeros(4, bool), np.zeros(4, bool), info))
     res = adapter.step(np.zeros((4, n), np.int64))
     assert res.success.tolist() == [True, False, False, True]

@@ -86,9 +86,11 @@ def test_checkpoint_loads_with_weights_only(tmp_path, tiny_scenario) -> None:
     assert isinstance(data["replay"]["obs"], torch.Tensor)
 
 
-def test_same_seed_same_curve_other_seed_other_curve(tmp_path, tiny_scenario) -> None:
+@pytest.mark.parametrize("mode", ["auto", "lockstep"])
+def test_same_seed_same_curve_other_seed_other_curve(tmp_path, tiny_scenario, mode) -> None:
     for name, seed in (("a", 3), ("b", 3), ("c", 4)):
-        tiny_run(tmp_path / name, tiny_scenario, seed=seed, episodes=6)
+        tiny_run(tmp_path / name, tiny_scenario, seed=seed, episodes=6,
+                 extra=(f"vector_reset={mode}",))
     a, b, c = ((tmp_path / n / CURVE_CSV).read_bytes() for n in "abc")
     assert a == b
     assert a != c
@@ -99,7 +101,7 @@ def test_same_seed_same_curve_other_seed_other_curve(tmp_path, tiny_scenario) ->
 
 @pytest.mark.parametrize("network", ["mlp", "gru"])
 def test_resume_after_interruption_equals_uninterrupted(tmp_path, tiny_scenario, network) -> None:
-    extra = (f"network={network}",)
+    extra = (f"network={network}", "vector_reset=lockstep")  # auto: test_autoreset.py
     full, cut = tmp_path / "full", tmp_path / "cut"
     tiny_run(full, tiny_scenario, episodes=8, extra=extra)
     # Killed after 6 episodes: the last checkpoint is at 4, rows 5-6 are beyond it.

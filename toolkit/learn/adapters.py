@@ -49,7 +49,17 @@ class BatchEnv(Protocol):
         ...
 
     def step(self, actions: np.ndarray) -> StepResult:
-        """Apply actions (B, N) int; copies already done may be stepped and are ignored."""
+        """Apply actions (B, N) int; copies already done may be stepped and are ignored
+        (a copy never starts its next episode by itself)."""
+        ...
+
+    def reset_copies(
+        self, mask: np.ndarray, seeds: list[int]
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Start a new episode in each copy of ``mask`` (B,) with ``seeds`` (one per copy in
+        the mask, in copy order), the others untouched; obs, state, alive of every copy (rows
+        outside the mask are unspecified). Copy b with seed s replays the episode that
+        ``reset(s - b)`` gives it."""
         ...
 
 
@@ -121,6 +131,14 @@ class PettingZooAdapter:
         self._t = 0
         arr, alive = self._obs(obs)
         return arr[None], self._state(obs)[None], alive[None]
+
+    def reset_copies(
+        self, mask: np.ndarray, seeds: list[int]
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Reset the one copy with ``seeds[0]`` when ``mask[0]``."""
+        if not bool(np.asarray(mask)[0]):
+            raise ValueError("reset_copies: the mask selects no copy")
+        return self.reset(int(seeds[0]))
 
     def step(self, actions: np.ndarray) -> StepResult:
         """Step the live agents with ``actions[0]``."""

@@ -23,6 +23,11 @@ NETWORKS = ("mlp", "gru")
 LOSSES = ("mse", "huber")
 TEAM_REWARDS = ("sum", "mean")
 SELECT_ON = ("success", "return")
+VECTOR_RESETS = ("auto", "lockstep")
+
+#: Values that a saved config (config.json, checkpoint) written before the option existed
+#: was trained with; :func:`saved_config` fills them in instead of today's defaults.
+LEGACY_DEFAULTS: dict[str, Any] = {"vector_reset": "lockstep"}
 
 
 @dataclass
@@ -122,6 +127,14 @@ class LearnerConfig:
     num_envs: int = 8
     """Episode copies stepped together by the vector env (recon only; speed, not maths)."""
 
+    vector_reset: str = "auto"
+    """When a finished episode copy starts its next episode: ``auto`` at once (per-copy
+    auto-reset: no copy waits, until a checkpoint or greedy evaluation is due, when the
+    running episodes finish first) or ``lockstep`` (all copies start together, so a copy
+    that finished waits for the slowest; every result before the option was trained so,
+    and a saved config without it loads as ``lockstep``). Both are exactly reproducible;
+    they collect the same episode seeds in another order, so their results differ."""
+
     checkpoint_every: int = 50
     """Episodes between checkpoints (rounded up to a multiple of num_envs)."""
 
@@ -161,6 +174,7 @@ class LearnerConfig:
             "team_reward": TEAM_REWARDS,
             "optimizer": ("adam", "rmsprop"),
             "select_on": SELECT_ON,
+            "vector_reset": VECTOR_RESETS,
         }
         for name, allowed in choices.items():
             if getattr(self, name) not in allowed:
@@ -214,6 +228,12 @@ class LearnerConfig:
         except ConfigError as exc:
             raise ConfigError(source, exc.field, exc.reason) from None
         return cfg
+
+    @classmethod
+    def from_saved(cls, data: Mapping[str, Any], source: str = "config") -> LearnerConfig:
+        """Build from a saved config (config.json, checkpoint): options it lacks take
+        :data:`LEGACY_DEFAULTS` (what runs made before they existed did), then the defaults."""
+        return cls.from_dict({**LEGACY_DEFAULTS, **data}, source)
 
     def replace(self, source: str = "config", **changes: Any) -> LearnerConfig:
         """Copy with ``changes`` applied (validated like ``from_dict``)."""

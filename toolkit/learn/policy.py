@@ -36,7 +36,7 @@ class LearnedPolicy:
         self.path = Path(checkpoint)
         data = load_checkpoint(self.path)
         try:
-            self.cfg = LearnerConfig.from_dict(json.loads(data["config"]), str(self.path))
+            self.cfg = LearnerConfig.from_saved(json.loads(data["config"]), str(self.path))
             self.spec = EnvSpec.from_dict(json.loads(data["spec"]))
             self.agent = build_agent(self.cfg, self.spec)
             self.agent.load_state_dict(data["agent"])

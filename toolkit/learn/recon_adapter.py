@@ -18,14 +18,16 @@ from toolkit.learn.learner import EnvSpec
 
 
 class ReconAdapter:
-    """``num_envs`` lock-stepped recon_v0 copies of one scenario."""
+    """``num_envs`` recon_v0 copies of one scenario; a finished copy waits (idle) until the
+    trainer resets it (``reset`` or ``reset_copies``)."""
 
     def __init__(self, scenario: str | Path, num_envs: int) -> None:
         from toolkit.envs.observation import OWN_SIZE
         from toolkit.envs.reward import TERMS
         from toolkit.envs.vector import ReconVectorEnv
 
-        self.env = ReconVectorEnv(scenario, num_envs, seed=0)
+        self.env = ReconVectorEnv(scenario, num_envs, seed=0, reset_mode="auto")
+        self._hold = np.zeros(self.env.num_envs, np.bool_)
         self.num_envs = self.env.num_envs
         self.terms = tuple(TERMS)
         n, m = self.env.n_agents, self.env.scenario.n_targets
@@ -42,9 +44,16 @@ class ReconAdapter:
         obs, state, info = self.env.reset(seed=int(seed))
         return obs, state, info["alive"]
 
+    def reset_copies(
+        self, mask: np.ndarray, seeds: list[int]
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Start the copies in ``mask`` anew with ``seeds``; the others fly on."""
+        obs, state, info = self.env.reset_copies(mask, [int(s) for s in seeds])
+        return obs, state, info["alive"]
+
     def step(self, actions: np.ndarray) -> StepResult:
-        """One decision period in every copy."""
-        _, _, rewards, terminated, truncated, info = self.env.step(actions)
+        """One decision period in every copy (finished copies stay idle)."""
+        _, _, rewards, terminated, truncated, info = self.env.step(actions, restart=self._hold)
         state = info["next_state"]
         alive = info["next_alive"]
         detected = (state[:, self._detected_idx] > 0.5).sum(axis=1)

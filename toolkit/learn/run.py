@@ -114,7 +114,7 @@ def resume_training(
     data = read_run_config(out_dir)
     source = str(out_dir / CONFIG_FILE)
     try:
-        cfg = LearnerConfig.from_dict(data["learner"], source)
+        cfg = LearnerConfig.from_saved(data["learner"], source)
         info, seed = data["env"], int(data["seed"])
         total = int(episodes if episodes is not None else data["episodes"])
     except KeyError as exc:

@@ -87,6 +87,12 @@ class MatrixGameBatch:
         b, n = self.num_envs, self.spec.n_agents
         return np.ones((b, n, 1), np.float32), np.ones((b, 1), np.float32), np.ones((b, n), bool)
 
+    def reset_copies(
+        self, mask: np.ndarray, seeds: list[int]
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Nothing to draw: the same constant observation."""
+        return self.reset(0)
+
     def step(self, actions: np.ndarray) -> StepResult:
         """Pay ``payoff[a]`` split equally between the agents; every episode ends."""
         b, n = self.num_envs, self.spec.n_agents
@@ -105,41 +111,48 @@ class CueGameBatch:
     Step 0 shows every agent a random cue bit c (observation ``[c, 1]``) and pays nothing;
     step 1 shows ``[0, 0]`` and pays each agent 0.5 when its action equals c. Without memory
     (no recurrent state, no previous-action input) the best expected team return is 0.5;
-    with memory it is 1.
+    with memory it is 1. Copy b's cue is drawn from ``np.random.default_rng(seed + b)``.
     """
 
     def __init__(self, num_envs: int) -> None:
         self.num_envs = num_envs
         self.spec = EnvSpec(n_agents=2, obs_dim=2, state_dim=2, n_actions=2, max_steps=2)
-        self._rng = np.random.default_rng(0)
         self._cue = np.zeros(num_envs, np.int64)
-        self._t = 0
+        self._t = np.zeros(num_envs, np.int64)
 
     def _obs(self) -> tuple[np.ndarray, np.ndarray]:
         obs = np.zeros((self.num_envs, 2, 2), np.float32)
-        if self._t == 0:
-            obs[:, :, 0] = self._cue[:, None]
-            obs[:, :, 1] = 1.0
+        first = self._t == 0
+        obs[first, :, 0] = self._cue[first, None]
+        obs[first, :, 1] = 1.0
         return obs, obs[:, 0].copy()
 
     def reset(self, seed: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Draw the cues from ``seed``."""
-        self._rng = np.random.default_rng(seed)
-        self._cue = self._rng.integers(0, 2, self.num_envs)
-        self._t = 0
+        """Draw every copy's cue from ``seed`` (copy b: ``seed + b``)."""
+        return self.reset_copies(np.ones(self.num_envs, np.bool_),
+                                 [int(seed) + b for b in range(self.num_envs)])
+
+    def reset_copies(
+        self, mask: np.ndarray, seeds: list[int]
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Draw a new cue for each copy in ``mask`` from its seed; restart its episode."""
+        rows = np.flatnonzero(mask)
+        for b, seed in zip(rows.tolist(), seeds, strict=True):
+            self._cue[b] = np.random.default_rng(int(seed)).integers(0, 2)
+        self._t[rows] = 0
         obs, state = self._obs()
         return obs, state, np.ones((self.num_envs, 2), bool)
 
     def step(self, actions: np.ndarray) -> StepResult:
-        """Advance one step; the second one pays and ends every episode."""
+        """Advance one step; the second one pays and ends the copy's episode."""
         b = self.num_envs
-        rewards = np.zeros((b, 2), np.float32)
-        if self._t == 1:
-            rewards = 0.5 * (actions == self._cue[:, None]).astype(np.float32)
+        pays = self._t == 1
+        rewards = 0.5 * (actions == self._cue[:, None]).astype(np.float32) * pays[:, None]
         self._t += 1
         obs, state = self._obs()
-        done = np.full(b, self._t >= 2)
-        return StepResult(obs=obs, state=state, alive=np.ones((b, 2), bool), rewards=rewards,
+        done = self._t == 2
+        return StepResult(obs=obs, state=state, alive=np.ones((b, 2), bool),
+                          rewards=rewards.astype(np.float32),
                           terminated=done, truncated=np.zeros(b, bool))
 
 

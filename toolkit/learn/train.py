@@ -1,19 +1,27 @@
-"""The training loop: B synchronous episodes per round, replay, learning phases, checkpoints.
+"""The training loop: B episode copies, replay, learning phases, checkpoints.
 
 Schedule (all counted in environment steps = decision steps of one episode copy):
 ε = max(ε_min, ε_max − ε_decay·steps); one learning phase of ``updates_per_train`` gradient
 steps every ``train_every`` steps once ``learning_starts`` steps exist; lr decays once per
-finished episode. Finished episodes enter the replay when their round ends, so a learning
-phase samples only from earlier rounds. Both ε and lr are pure functions of the counters,
-and all other randomness comes from one numpy Generator saved in every checkpoint, so a
-resumed run repeats the uninterrupted one exactly.
+finished episode. Both ε and lr are pure functions of the counters, and all other
+randomness comes from one numpy Generator saved in every checkpoint, so a resumed run
+repeats the uninterrupted one exactly.
+
+How the copies' episodes follow each other is the ``vector_reset`` option:
+
+* ``lockstep``: rounds of B episodes that start together; a copy that finished waits for
+  the round's slowest one. Finished episodes enter the replay when their round ends, so a
+  learning phase samples only from earlier rounds.
+* ``auto``: a copy that finished starts the next episode at once; the episodes of the
+  run count, enter the replay and write their curve rows in the order they end
+  (:mod:`toolkit.learn.segments`, which says how this stays exact).
 
 Every ``eval_every`` episodes the current network plays ``eval_episodes`` greedy episodes
 (ε = 0) on evaluation seeds fixed for the run; they touch neither the replay, the curve nor
 the training RNG, so they change nothing in training.
 
 Files in the run folder: ``config.json`` (resolved config, environment and its hash),
-``curve.csv`` (one row per episode, appended as rounds end), ``curve.png``,
+``curve.csv`` (one row per episode, appended as rounds or segments end), ``curve.png``,
 ``eval.csv`` (one row per greedy evaluation), ``checkpoint.pt`` (everything needed to
 resume), ``policy.pt`` (the final greedy policy) and ``policy_best.pt`` (the network of the
 best greedy evaluation).
@@ -34,9 +42,11 @@ from toolkit.errors import CheckpointError, ConfigError
 from toolkit.learn.adapters import BatchEnv
 from toolkit.learn.buffer import EpisodeReplay
 from toolkit.learn.checkpoint import KIND_POLICY, KIND_TRAINING, load_checkpoint, save_atomic
-from toolkit.learn.config import LearnerConfig
+from toolkit.learn.config import LEGACY_DEFAULTS, LearnerConfig
 from toolkit.learn.curve import CurveWriter, curve_columns, plot_curve
 from toolkit.learn.learner import EnvSpec, ValueDecompositionLearner
+from toolkit.learn.schedule import episode_seed, epsilon_at, eval_seed, lr_at
+from toolkit.learn.segments import evaluate_auto, run_segment
 
 CONFIG_FILE = "config.json"
 CURVE_CSV = "curve.csv"
@@ -47,28 +57,6 @@ BEST_POLICY_FILE = "policy_best.pt"
 EVAL_CSV = "eval.csv"
 EVAL_COLUMNS = ("episode", "eval_return", "eval_success", "eval_agents_lost",
                 "eval_targets_detected", "eval_coverage", "best")
-
-
-def episode_seed(seed: int, episode: int) -> int:
-    """Environment seed of the round starting at episode ``episode`` (0-based) of a run
-    seeded ``seed``; the env derives each copy's episode from it."""
-    return int(np.random.SeedSequence([seed, episode]).generate_state(1)[0] >> 1)
-
-
-def eval_seed(seed: int, round_index: int) -> int:
-    """Environment seed of greedy-evaluation round ``round_index`` of a run seeded ``seed``
-    (the same rounds at every evaluation, none of them a training round's seed)."""
-    return int(np.random.SeedSequence([seed, 2**32 - 1, round_index]).generate_state(1)[0] >> 1)
-
-
-def epsilon_at(cfg: LearnerConfig, env_steps: int) -> float:
-    """ε after ``env_steps`` environment steps (linear decay, floored)."""
-    return max(cfg.epsilon_min, cfg.epsilon_max - cfg.epsilon_decay * env_steps)
-
-
-def lr_at(cfg: LearnerConfig, episodes: int) -> float:
-    """Learning rate after ``episodes`` finished episodes (per-episode decay, floored)."""
-    return max(cfg.lr_min, cfg.lr * cfg.lr_decay**episodes)
 
 
 @dataclass
@@ -117,7 +105,8 @@ class Trainer:
         self.env_steps = 0
         self.next_train = cfg.train_every
         self.columns = curve_columns(self.spec.reward_terms)
-        b = env.num_envs
+        self.auto = cfg.vector_reset == "auto"
+        b = env.num_envs  # an auto-reset segment thus never leaves a copy without work
         self.checkpoint_every = b * math.ceil(cfg.checkpoint_every / b)
         self.eval_every = b * math.ceil(cfg.eval_every / b)
         self.best_eval = -math.inf
@@ -190,6 +179,22 @@ class Trainer:
         """Mean team return, success rate, agents lost, targets detected and coverage of
         ``eval_episodes`` greedy episodes on the run's evaluation seeds (nothing is learned
         or stored; success and agents lost are NaN when the env defines no success)."""
+        m = self.cfg.eval_episodes
+        if self.auto:
+            per = evaluate_auto(self)
+            returns, success, lost = per["return"], per["success"], per["lost"]
+            detected, coverage = per["detected"], per["coverage"]
+        else:
+            returns, detected, coverage, success, lost = self._evaluate_lockstep()
+        return {"episode": self.episodes, "eval_return": float(np.mean(returns[:m])),
+                "eval_success": float(np.mean(success[:m])),
+                "eval_agents_lost": float(np.mean(lost[:m])),
+                "eval_targets_detected": float(np.mean(detected[:m])),
+                "eval_coverage": float(np.mean(coverage[:m]))}
+
+    def _evaluate_lockstep(self) -> tuple[list[float], ...]:
+        """Greedy rounds of ``num_envs`` episodes: returns, detected, coverage, success and
+        agents lost per episode."""
         cfg, spec, env = self.cfg, self.spec, self.env
         b, n = env.num_envs, spec.n_agents
         unused = np.random.default_rng(0)  # ε = 0: act() draws but never uses these numbers
@@ -228,12 +233,7 @@ class Trainer:
             # only an env that defines success keeps lost agents apart from finished ones
             # (a PettingZoo env drops both), so only there is n − alive a loss count
             lost.extend(np.where(np.isnan(won), np.nan, n - alive))
-        m = cfg.eval_episodes
-        return {"episode": self.episodes, "eval_return": float(np.mean(returns[:m])),
-                "eval_success": float(np.mean(success[:m])),
-                "eval_agents_lost": float(np.mean(lost[:m])),
-                "eval_targets_detected": float(np.mean(detected[:m])),
-                "eval_coverage": float(np.mean(coverage[:m]))}
+        return returns, detected, coverage, success, lost
 
     def _beats_best(self, row: dict[str, float]) -> bool:
         """Whether evaluation ``row`` is better than the best so far under ``select_on``."""
@@ -316,7 +316,7 @@ class Trainer:
         data = load_checkpoint(path, kinds=(KIND_TRAINING,))
         if json.loads(data["spec"]) != self.spec.to_dict():
             raise CheckpointError(str(path), "spec", "checkpoint was made on another environment")
-        if json.loads(data["config"]) != self.cfg.to_dict():
+        if {**LEGACY_DEFAULTS, **json.loads(data["config"])} != self.cfg.to_dict():
             raise CheckpointError(str(path), "config", "checkpoint was made with another config")
         try:
             self.learner.load_state_dict(data["learner"])
@@ -339,7 +339,8 @@ class Trainer:
         stop_after: int | None = None,
         progress: bool = True,
     ) -> TrainResult:
-        """Train until ``episodes`` episodes are done (rounded up to a multiple of num_envs).
+        """Train until ``episodes`` episodes are done (lock-step: rounded up to a multiple
+        of num_envs).
 
         ``resume`` continues from ``out_dir/checkpoint.pt``; ``stop_after`` ends early after
         that many episodes without a final checkpoint (it simulates a killed run).
@@ -361,7 +362,8 @@ class Trainer:
         bar = _progress_bar(episodes, self.episodes, progress)
         try:
             while self.episodes < episodes:
-                rows = self.run_round()
+                rows = (run_segment(self, self._segment_end(episodes)) if self.auto
+                        else self.run_round())
                 writer.append(rows)
                 returns.extend(r["team_return"] for r in rows)
                 _update_bar(bar, rows)
@@ -378,6 +380,15 @@ class Trainer:
         plot_curve(self.out_dir / CURVE_CSV, self.out_dir / CURVE_PNG, self.cfg.smoothing,
                    title=f"{self.cfg.method} · seed {self.seed}")
         return self._result(returns)
+
+    def _segment_end(self, episodes: int) -> int:
+        """The next episode count at which a checkpoint or evaluation is due (or
+        ``episodes``): where an auto-reset segment ends."""
+        due = [episodes]
+        for every in (self.checkpoint_every, self.eval_every):
+            if every > 0:
+                due.append(every * (self.episodes // every + 1))
+        return min(due)
 
     def _result(self, returns: list[float]) -> TrainResult:
         return TrainResult(self.out_dir, self.episodes, self.env_steps,

@@ -73,6 +73,14 @@ class GeodesicField:
         self.blocked = horizontal_obstacle_distance(pts, world.boxes, world.cylinders) <= clearance
         self.blocked_cost = float(blocked_cost)
         self._rows, self._cols, self._weights = self._edges()
+        n = self.nx * self.ny
+        # the grid's graph with an empty row for the virtual source, in CSR form once: each
+        # report only fills that last row (building the whole matrix per report cost 3×
+        # the search itself)
+        base = csr_matrix((self._weights, (self._rows, self._cols)), shape=(n + 1, n + 1))
+        base.sort_indices()
+        self._base_data, self._base_indices = base.data, base.indices
+        self._base_indptr = base.indptr
         self._cache: OrderedDict[bytes, np.ndarray] = OrderedDict()
         self._stacked = np.zeros((0, 0, 0))
         self._stacked_key = b""
@@ -106,10 +114,12 @@ class GeodesicField:
         if seeds.size == 0:  # a report outside the arena: join it to the nearest node
             seeds = np.array([int(np.argmin(d))])
         w = np.where(self.blocked[seeds], d[seeds] * self.blocked_cost, d[seeds])
+        indptr = self._base_indptr.copy()
+        indptr[n + 1] = indptr[n] + seeds.size
         graph = csr_matrix(
-            (np.concatenate([self._weights, w + 1e-12]),
-             (np.concatenate([self._rows, np.full(seeds.size, n)]),
-              np.concatenate([self._cols, seeds]))),
+            (np.concatenate([self._base_data, w + 1e-12]),
+             np.concatenate([self._base_indices, seeds.astype(self._base_indices.dtype)]),
+             indptr),
             shape=(n + 1, n + 1),
         )
         out = dijkstra(graph, directed=True, indices=n)[:n]

@@ -161,4 +161,36 @@ def test_shipped_policy_loads_as_lockstep() -> None:
         pytest.skip("shipped checkpoint missing")
     assert "vector_reset" not in json.loads(load_checkpoint(path)["config"])
     assert LearnedPolicy(path).cfg.vector_reset == "lockstep"
-    assert LearnerConfig().vector_reset == "auto"
+    assert LearnerConfig().vector_reset == "lockstep"
+
+
+def test_learns_the_known_optimum_when_episodes_end_at_different_steps(tmp_path) -> None:
+    """StopGame: episodes last 1-4 steps while exploring, so auto-reset copies run out of
+    step; the learned greedy policy must stop at once (return 1, the known optimum)."""
+    from toolkit.learn.toy import StopGameBatch
+
+    env = StopGameBatch(16)
+    starts: list[int] = []
+    original = env.reset_copies
+
+    def spy(mask, seeds):
+        starts.append(int(np.sum(mask)))
+        return original(mask, seeds)
+
+    env.reset_copies = spy  # type: ignore[method-assign]
+    cfg = LearnerConfig(
+        method="vdn", max_steps=4, replay_size=4096, batch_size=256, train_every=64,
+        updates_per_train=2, learning_starts=256, epsilon_decay=1 / 3000, epsilon_min=0.05,
+        hidden=16, gamma=0.9, lr_decay=0.999, lr_min=0.001, checkpoint_every=10**6,
+        eval_every=0, eval_episodes=20, vector_reset="auto",
+    )
+    trainer = Trainer(cfg, env, tmp_path, seed=0)
+    result = trainer.run(episodes=1000, progress=False)
+    assert result.episodes == 1000
+    assert any(0 < k < 16 for k in starts)  # copies restarted alone
+    curve = pd.read_csv(tmp_path / CURVE_CSV)
+    assert (curve["team_return"] == 0.0).sum() > 20  # early episodes ran out unpaid
+    row = trainer.evaluate()
+    assert row["eval_return"] == pytest.approx(1.0)
+    # still exploring at the end (ε ≈ 0.34), yet nearly every episode is paid
+    assert np.mean(result.returns[-200:]) >= 0.9

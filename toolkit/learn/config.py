@@ -127,13 +127,16 @@ class LearnerConfig:
     num_envs: int = 8
     """Episode copies stepped together by the vector env (recon only; speed, not maths)."""
 
-    vector_reset: str = "auto"
-    """When a finished episode copy starts its next episode: ``auto`` at once (per-copy
-    auto-reset: no copy waits, until a checkpoint or greedy evaluation is due, when the
-    running episodes finish first) or ``lockstep`` (all copies start together, so a copy
-    that finished waits for the slowest; every result before the option was trained so,
-    and a saved config without it loads as ``lockstep``). Both are exactly reproducible;
-    they collect the same episode seeds in another order, so their results differ."""
+    vector_reset: str = "lockstep"
+    """When a finished episode copy starts its next episode: ``lockstep`` (all copies start
+    together, so a copy that finished waits for the slowest; every committed result was
+    trained so) or ``auto`` (per-copy auto-reset: at once, until a checkpoint or greedy
+    evaluation is due, when the running episodes finish first). Both are exactly
+    reproducible; they train on the same episode seeds in another order, so their results
+    differ. ``lockstep`` stays the default: with the ``paper`` preset learning phases take
+    about 80 % of a run's time, so ``auto`` collects 1.3-1.5x faster but trains no faster
+    (``recon perf --only autoreset``; docs/learning.md). A saved config without the option
+    loads as ``lockstep``."""
 
     checkpoint_every: int = 50
     """Episodes between checkpoints (rounded up to a multiple of num_envs)."""

@@ -156,6 +156,48 @@ class CueGameBatch:
                           terminated=done, truncated=np.zeros(b, bool))
 
 
+class StopGameBatch:
+    """A game whose episodes end at different steps, ``num_envs`` copies, 2 agents, 2 actions.
+
+    Every step shows the constant observation ``[1]``. When both agents pick action 1 the
+    team is paid 1 (0.5 each) and the episode terminates; any other joint action pays 0 and
+    the episode goes on, until it is truncated after ``max_steps`` steps. The optimal
+    greedy policy plays (1, 1) at once: one step, team return 1 (with discount γ every
+    other joint action is worth γ, so the optimum is unique).
+    """
+
+    def __init__(self, num_envs: int, max_steps: int = 4) -> None:
+        self.num_envs = num_envs
+        self.spec = EnvSpec(n_agents=2, obs_dim=1, state_dim=1, n_actions=2,
+                            max_steps=max_steps)
+        self._t = np.zeros(num_envs, np.int64)
+
+    def _first(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        b = self.num_envs
+        return np.ones((b, 2, 1), np.float32), np.ones((b, 1), np.float32), np.ones((b, 2), bool)
+
+    def reset(self, seed: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Start every copy (nothing is drawn)."""
+        self._t[:] = 0
+        return self._first()
+
+    def reset_copies(
+        self, mask: np.ndarray, seeds: list[int]
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Start the copies in ``mask`` anew."""
+        self._t[np.asarray(mask, bool)] = 0
+        return self._first()
+
+    def step(self, actions: np.ndarray) -> StepResult:
+        """Pay and stop a copy whose agents both chose 1; truncate at ``max_steps``."""
+        stop = (actions == 1).all(axis=1)
+        self._t += 1
+        obs, state, alive = self._first()
+        rewards = np.repeat(0.5 * stop[:, None], 2, axis=1).astype(np.float32)
+        return StepResult(obs=obs, state=state, alive=alive, rewards=rewards, terminated=stop,
+                          truncated=~stop & (self._t >= self.spec.max_steps))
+
+
 def matrix_game() -> MatrixGame:
     """The non-additive 3 × 3 game :data:`NON_ADDITIVE`."""
     return MatrixGame(NON_ADDITIVE)

@@ -48,7 +48,11 @@ episode, and an *idle* copy (one that waits) has its UAVs sent the hold action, 
     new episode's first ``obs``, ``state`` and masks and ``info["reset"]`` is True for it
     alone (``next_obs`` and the other ``next_*`` arrays keep the final ones). ``step(actions,
     restart=mask)`` restarts only the copies in ``mask``; the others idle until
-    :meth:`ReconVectorEnv.reset_copies` or :meth:`ReconVectorEnv.reset`.
+    :meth:`ReconVectorEnv.reset_copies` or :meth:`ReconVectorEnv.reset`. The trainer's
+    ``vector_reset: auto`` uses this mode with ``restart`` all False and ``reset_copies``
+    with its own seeds (it decides which episode each copy starts next). With a policy
+    that succeeds, auto-reset steps about 1.5x more useful copy steps per second than
+    lock-step (``recon perf --only autoreset``; docs/learning.md has the figures).
 
 ``reset_copies(mask, seeds=None)`` (either mode) restarts the copies in ``mask`` at once,
 with their next stream seeds or the given ones, and returns ``(obs, state, info)`` for all

@@ -2,6 +2,9 @@
 #   make quick   the main job: validate the scenarios and run the quick benchmark suite
 #   make test    install what the tests need, lint, and run the test suite
 VENV ?= .venv
+# A second venv with the base install alone (no test extras): the README's commands are run
+# in it by tests/test_readme_commands.py, so a dependency missing from pyproject.toml fails.
+BASE_VENV ?= .venv-base
 PY := $(VENV)/bin/python
 PIP := $(PY) -m pip
 OUT ?= runs/quick
@@ -20,6 +23,12 @@ $(VENV)/.test: $(VENV)/.base
 	$(PIP) install -q -c constraints.txt -e ".[test]"
 	touch $@
 
+$(BASE_VENV)/.base: pyproject.toml constraints.txt
+	python3 -m venv $(BASE_VENV)
+	$(BASE_VENV)/bin/python -m pip install -q --upgrade pip
+	$(BASE_VENV)/bin/python -m pip install -q -c constraints.txt -e .
+	touch $@
+
 quick: $(VENV)/.base
 	$(VENV)/bin/recon validate scenarios/*.yaml
 	$(VENV)/bin/recon bench --suite scenarios/suites/quick.yaml --out $(OUT) --workers 2 --resume
@@ -27,11 +36,11 @@ quick: $(VENV)/.base
 lint: $(VENV)/.test
 	$(VENV)/bin/ruff check .
 
-test: lint
-	$(VENV)/bin/python -m pytest -q
+test: lint $(BASE_VENV)/.base
+	RECON_BASE_VENV=$(BASE_VENV) $(VENV)/bin/python -m pytest -q
 
 perf: $(VENV)/.base
 	$(VENV)/bin/recon perf
 
 clean:
-	rm -rf $(VENV) .pytest_cache .ruff_cache
+	rm -rf $(VENV) $(BASE_VENV) .pytest_cache .ruff_cache

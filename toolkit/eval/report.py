@@ -257,8 +257,10 @@ def render_markdown(
     figures: dict[str, dict[str, list[str]]] | None = None,
     cfg: ReportConfig | None = None,
     versions: dict[str, str] | None = None,
+    statistics: list[str] | None = None,
 ) -> str:
-    """The whole ``report.md`` text; ``figures[scenario or ALL][title]`` lists figure paths."""
+    """The whole ``report.md`` text; ``figures[scenario or ALL][title]`` lists figure paths;
+    ``statistics``: the lines of the verdict and aggregates (:mod:`toolkit.eval.stats`)."""
     cfg = cfg or ReportConfig()
     figures = figures or {}
     suite = suite or {}
@@ -282,6 +284,7 @@ def render_markdown(
         "definitions: `toolkit/eval/metrics.py`.",
         "",
         *_setup_lines(suite, versions or {}),
+        *(statistics or []),
         "## Overall (all scenarios pooled)",
         "",
         *(["A method run on some scenarios only is pooled over those.", ""]
@@ -312,7 +315,8 @@ def write_report(
     figures: bool = True,
     cfg: ReportConfig | None = None,
 ) -> Path:
-    """Write ``report.md``, ``summary.csv`` (and ``figures/``) for a benchmark directory."""
+    """Write ``report.md``, ``summary.csv`` (and ``figures/``) for a benchmark directory,
+    and the statistics files of :mod:`toolkit.eval.stats.section`."""
     run = Path(run_dir)
     if not run.is_dir():
         raise ConfigError(str(run), "DIR", "no such benchmark directory")
@@ -328,9 +332,14 @@ def write_report(
         from toolkit.eval.figures import draw_all
 
         figs = draw_all(run, df, summary)
+    from toolkit.eval.stats.section import write_statistics
+
+    stats = write_statistics(run, df, suite, n_boot=cfg.n_boot, level=cfg.level, seed=cfg.seed,
+                             figures=figures)
     versions_path = run / "versions.json"
     versions = json.loads(versions_path.read_text()) if versions_path.is_file() else {}
-    text = render_markdown(df, summary, suite=suite, figures=figs, cfg=cfg, versions=versions)
+    text = render_markdown(df, summary, suite=suite, figures=figs, cfg=cfg, versions=versions,
+                           statistics=stats)
     path = run / "report.md"
     path.write_text(text)
     return path

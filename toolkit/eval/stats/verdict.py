@@ -107,6 +107,8 @@ def verdicts(
     scenario then in ``metrics`` order."""
     out = []
     for metric in metrics:
+        if metric not in df:  # a results file from before the column existed
+            continue
         values = run_values(df, metric)
         for scenario in sorted(df["scenario"].unique()):
             here = (df["scenario"] == scenario).to_numpy()

@@ -168,6 +168,18 @@ def _grid(n: int, width: float = 4.2, height: float = 4.0, **kw: Any) -> tuple[A
     return fig, axes.flat[:n]
 
 
+#: The episode figures of a scenario: file suffix -> title in the report.
+EPISODE_FIGURES: dict[str, str] = {
+    "top": "Trajectories, top view",
+    "3d": "Trajectories, 3-D",
+    "rates": "Speed, angular rate and attitude",
+    "coverage": "Coverage maps",
+}
+
+#: The title of a scenario's learning curves.
+LEARNING_CURVES = "Learning curves"
+
+
 def episode_figures(run: Path, scenario: str, logs: dict[str, EpisodeLog]) -> dict[str, list[str]]:
     """Top view, 3-D, rates and coverage figures of one scenario, one panel per method."""
     out: dict[str, list[str]] = {}
@@ -177,24 +189,24 @@ def episode_figures(run: Path, scenario: str, logs: dict[str, EpisodeLog]) -> di
     for ax, m in zip(axes, methods, strict=True):
         draw_top_view(ax, logs[m], titles[m])
     axes[0].legend(fontsize=7, loc="lower right")
-    out["Trajectories, top view"] = [_save(fig, run, f"{scenario}_top.png")]
+    out[EPISODE_FIGURES["top"]] = [_save(fig, run, f"{scenario}_top.png")]
 
     fig, axes = _grid(len(methods), subplot_kw={"projection": "3d"})
     for ax, m in zip(axes, methods, strict=True):
         draw_3d(ax, logs[m], titles[m])
-    out["Trajectories, 3-D"] = [_save(fig, run, f"{scenario}_3d.png")]
+    out[EPISODE_FIGURES["3d"]] = [_save(fig, run, f"{scenario}_3d.png")]
 
     fig, axes = plt.subplots(3, len(methods), figsize=(4.5 * len(methods), 7), squeeze=False,
                              sharex="col")
     for k, m in enumerate(methods):
         draw_rates(axes[:, k], logs[m], titles[m])
-    out["Speed, angular rate and attitude"] = [_save(fig, run, f"{scenario}_rates.png")]
+    out[EPISODE_FIGURES["rates"]] = [_save(fig, run, f"{scenario}_rates.png")]
 
     fig, axes = _grid(len(methods))
     for ax, m in zip(axes, methods, strict=True):
         im = draw_coverage(ax, logs[m], titles[m], colorbar=False)
     fig.colorbar(im, ax=list(axes), fraction=0.02, label="UAVs that saw the cell")
-    out["Coverage maps"] = [_save(fig, run, f"{scenario}_coverage.png")]
+    out[EPISODE_FIGURES["coverage"]] = [_save(fig, run, f"{scenario}_coverage.png")]
     return out
 
 
@@ -263,6 +275,27 @@ def kept_logs(run: Path) -> dict[str, dict[str, EpisodeLog]]:
     }
 
 
+def keep_undrawable(run: Path, scenarios: list[str], out: dict[str, dict[str, list[str]]]) -> None:
+    """Add to ``out`` the episode figures and learning curves already in ``run/figures``
+    whose sources are not in ``run`` (a committed report keeps ``figures/`` but not
+    ``logs/`` or ``train/``), so that rewriting a report does not drop them."""
+    folder = run / "figures"
+    if not folder.is_dir():
+        return
+    for scenario in sorted(scenarios):
+        have = out.setdefault(scenario, {})
+        for suffix, title in EPISODE_FIGURES.items():
+            if title not in have and (folder / f"{scenario}_{suffix}.png").is_file():
+                have[title] = [f"figures/{scenario}_{suffix}.png"]
+    drawn = {p for by in out.values() for paths in by.values() for p in paths}
+    by_length = sorted(scenarios, key=len, reverse=True)  # "a_b" before "b"
+    for path in sorted(folder.glob("learning_*.png")):
+        rel = f"figures/{path.name}"
+        owner = next((s for s in by_length if path.stem.endswith(f"_{s}")), None)
+        if owner is not None and rel not in drawn:
+            out[owner].setdefault(LEARNING_CURVES, []).append(rel)
+
+
 def draw_all(run: Path, df: pd.DataFrame, summary: pd.DataFrame) -> dict[str, dict[str, list[str]]]:
     """Every figure of a report; returns ``[scenario or ALL][title] -> paths``."""
     from toolkit.eval.report import ALL, METRICS, method_order
@@ -277,7 +310,8 @@ def draw_all(run: Path, df: pd.DataFrame, summary: pd.DataFrame) -> dict[str, di
         label, scenario = curve.parent.parent.name, curve.parent.name
         rel = learning_curve_figure(run, label, scenario, curve)
         if rel:
-            out[scenario].setdefault("Learning curves", []).append(rel)
+            out[scenario].setdefault(LEARNING_CURVES, []).append(rel)
+    keep_undrawable(run, [str(s) for s in df["scenario"].unique()], out)
     charts = [metric_figure(run, summary, m) for m in METRICS if DIRECTIONS[m] != "none"]
     out[ALL]["Metric comparison (mean and 95 % interval per scenario)"] = charts
     return dict(out)

@@ -31,6 +31,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 from pathlib import Path
 from typing import Any
 
@@ -85,5 +86,8 @@ def to_marl_eval(df: pd.DataFrame, source: str = "results.csv") -> dict[str, Any
 def write_marl_eval(df: pd.DataFrame, path: str | os.PathLike[str]) -> Path:
     """Write :func:`to_marl_eval` of ``df`` as strict JSON (no NaN) to ``path``."""
     path = Path(path)
-    path.write_text(json.dumps(to_marl_eval(df), indent=1, allow_nan=False) + "\n")
+    text = json.dumps(to_marl_eval(df), indent=1, allow_nan=False)
+    # one line per metric: the one-number lists written inline
+    text = re.sub(r"\[\s+([^\[\]{}\s]+)\s+\]", r"[\1]", text)
+    path.write_text(text + "\n")
     return path

@@ -145,7 +145,9 @@ def report(
     run_dir: Path = typer.Argument(..., metavar="DIR", help="A bench/compare output directory."),
     figures: bool = _FIGURES,
 ) -> None:
-    """(Re)write DIR/report.md, DIR/summary.csv and DIR/figures/ from DIR/results.csv."""
+    """(Re)write DIR/report.md, DIR/summary.csv, the statistics files (verdict.csv,
+    aggregate.csv, poi.csv, normalisation.csv, marl_eval.json) and DIR/figures/ from
+    DIR/results.csv."""
     from toolkit.eval.report import write_report
 
     typer.echo(f"report: {write_report(run_dir, figures=figures)}")

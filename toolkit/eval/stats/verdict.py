@@ -7,7 +7,8 @@ direction (missing detection times censored as in :mod:`toolkit.eval.stats.score
 difference is ``mean(best) - mean(runner-up)`` in the metric's unit (negative for a
 lower-is-better metric) with a percentile-bootstrap interval (seeded). When both methods
 ran the same seeds the episodes are resampled in pairs (seed ``k`` of one with seed ``k``
-of the other: a seed fixes the scenario's random draws, so the pair shares them), else
+of the other: a seed fixes the episode's random draws, start jitter, target reports and
+sensor noise, for every method, so the pair shares them), else
 each method's episodes are resampled on their own. The difference is *significant* when
 its interval excludes zero. Where every episode of both methods has the same value (a
 deterministic method on a scenario whose seeds change nothing) the interval is a point:

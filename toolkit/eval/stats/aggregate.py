@@ -123,7 +123,9 @@ def stratified_interval(
     :func:`scipy.stats.bootstrap` calls it). Returns NaN bounds when a stratum has fewer
     than two runs: the bootstrap cannot say anything about a scenario seen once.
     """
-    if not strata or any(np.asarray(s).size < 2 for s in strata):
+    if not strata:
+        raise ValueError("no strata")
+    if any(np.asarray(s).size < 2 for s in strata):
         point = np.asarray(statistic(*[np.asarray(s, float) for s in strata], axis=-1))
         nan = np.full(point.shape, np.nan)
         return nan, nan.copy()

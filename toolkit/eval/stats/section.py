@@ -10,8 +10,8 @@
 - ``marl_eval.json``: the episodes in marl-eval's layout;
 - ``figures/performance_profile.png`` (unless figures are off),
 
-and returns the markdown of the section. Methods on the same rules as everywhere:
-:mod:`~toolkit.eval.stats.scores`, :mod:`~toolkit.eval.stats.aggregate`,
+and returns the markdown of the section. The rules behind the numbers are in
+:mod:`~toolkit.eval.stats.scores`, :mod:`~toolkit.eval.stats.aggregate` and
 :mod:`~toolkit.eval.stats.verdict`.
 """
 

@@ -21,6 +21,7 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 from matplotlib.patches import Circle, Patch, Polygon, Rectangle  # noqa: E402
 
+from toolkit.eval.columns import ALL, METRICS, method_order  # noqa: E402
 from toolkit.eval.metrics import DIRECTIONS, popcount  # noqa: E402
 from toolkit.sim.log import EpisodeLog  # noqa: E402
 
@@ -298,8 +299,6 @@ def keep_undrawable(run: Path, scenarios: list[str], out: dict[str, dict[str, li
 
 def draw_all(run: Path, df: pd.DataFrame, summary: pd.DataFrame) -> dict[str, dict[str, list[str]]]:
     """Every figure of a report; returns ``[scenario or ALL][title] -> paths``."""
-    from toolkit.eval.report import ALL, METRICS, method_order
-
     out: dict[str, dict[str, list[str]]] = defaultdict(dict)
     order = method_order(df)
     for scenario, by_method in kept_logs(run).items():

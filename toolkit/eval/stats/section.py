@@ -22,12 +22,12 @@ from pathlib import Path
 
 import pandas as pd
 
+from toolkit.eval.columns import method_order
 from toolkit.eval.stats.marl_eval import write_marl_eval
 from toolkit.eval.stats.scores import SWEEP, Scale
 from toolkit.eval.stats.tables import (
     aggregate_frame,
     headline_statistic,
-    method_order,
     poi_frame,
     profiles,
     score_all,

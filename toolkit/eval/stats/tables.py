@@ -49,11 +49,6 @@ class MetricScores:
         return [g["score"].to_numpy() for _, g in part.groupby("scenario", sort=True)]
 
 
-def method_order(df: pd.DataFrame) -> list[str]:
-    """Methods in the order they first appear in the results."""
-    return [str(m) for m in dict.fromkeys(df["method"])]
-
-
 def score_all(df: pd.DataFrame, floor_method: str | None = SWEEP,
               metrics: tuple[str, ...] = AGGREGATE_METRICS) -> dict[str, MetricScores]:
     """Normalised scores of every aggregated metric present in ``df``."""

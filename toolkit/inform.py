@@ -86,13 +86,11 @@ def batch_reports(sim: BatchSimulation) -> np.ndarray:
 
 def make_batch_percept(sim: BatchSimulation) -> Percept:
     """The percepts of every copy of ``sim`` at once (arrays lead with the copy axis B)."""
-    B = sim.n_copies
     quat = frozen_copy(sim.quat)
     euler = quat_to_euler(quat)
     euler.setflags(write=False)
     return Percept(
-        step=frozen_copy(np.full(B, sim.step_count, dtype=np.int64)),
-        time=frozen_copy(np.full(B, sim.time, dtype=np.float64)),
+        step=frozen_copy(sim.step_counts, np.int64), time=frozen_copy(sim.times, np.float64),
         pos=frozen_copy(sim.pos), vel=frozen_copy(sim.vel), quat=quat, euler=euler,
         omega=frozen_copy(sim.omega), alive=frozen_copy(sim.alive),
         ranges=frozen_copy(sim.ranges), coverage_bits=frozen_copy(sim.coverage_bits),
@@ -109,7 +107,7 @@ def make_percept(sim: Simulation | BatchSimulation, copy: int = 0) -> Percept:
     quat = frozen_copy(batch.quat[copy])
     euler = frozen_copy(batch.euler[copy])
     return Percept(
-        step=int(batch.step_count), time=float(batch.time),
+        step=int(batch.step_counts[copy]), time=float(batch.times[copy]),
         pos=frozen_copy(batch.pos[copy]), vel=frozen_copy(batch.vel[copy]), quat=quat,
         euler=euler, omega=frozen_copy(batch.omega[copy]), alive=frozen_copy(batch.alive[copy]),
         ranges=frozen_copy(batch.ranges[copy]),

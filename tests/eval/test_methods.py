@@ -23,7 +23,8 @@ def test_every_entry_imports_a_controller_class(name):
 def test_specs_parse_and_bad_ones_name_the_problem():
     assert parse_spec("vdn=runs/a/policy.pt") == ("vdn", "runs/a/policy.pt")
     assert parse_spec(" sweep ") == ("sweep", None)
-    with pytest.raises(ConfigError, match="unknown method 'vdm'.*known: classical, idqn"):
+    known = "known: assign-idqn, .*classical, idqn"
+    with pytest.raises(ConfigError, match=f"unknown method 'vdm'.*{known}"):
         make_method("vdm=x.pt", "--methods")
     with pytest.raises(ConfigError, match="qmix needs a checkpoint"):
         make_method("qmix")

@@ -9,7 +9,8 @@ from them, and the exact MILP over the scenario's objective. :class:`AssignedPol
 ``task`` input: which value group a UAV serves) comes from that allocation instead of the
 env's fixed start-distance split; it solves again when a UAV is lost or a target detected.
 The observation is the policy's own (the same size for the same team), so any checkpoint
-trained on the scenario flies it.
+trained on the scenario flies it. :class:`ShieldedAssignedPolicy` adds the safety filter of
+:mod:`toolkit.shield` on top (``assign-vdn-shield``).
 """
 
 from __future__ import annotations
@@ -27,6 +28,8 @@ from baselines.paths import PlannerConfig, PlanningSpace
 from toolkit.allocation import AllocationEvents, allocation_flags
 from toolkit.errors import PlanningError
 from toolkit.learn.policy import LearnedPolicy
+from toolkit.learn.shielded import SUFFIX as SHIELD_SUFFIX
+from toolkit.shield import SafetyFilter, ShieldConfig
 from toolkit.sim.sensors import footprint_width
 
 if TYPE_CHECKING:
@@ -155,5 +158,29 @@ def train_assigned(request: object) -> Path:
 
     from toolkit.learn.run import train_method
 
-    base = request.method.removeprefix(PREFIX)  # type: ignore[attr-defined]
+    base = request.method.removeprefix(PREFIX).removesuffix(SHIELD_SUFFIX)  # type: ignore[attr-defined]
     return train_method(replace(request, method=base))  # type: ignore[type-var]
+
+
+class ShieldedAssignedPolicy(AssignedPolicy):
+    """Both hybrids at once: the exact allocation sets the task flags, the trained policy
+    flies, and the safety filter (:mod:`toolkit.shield`) checks every command."""
+
+    def __init__(self, checkpoint: str | Path, allocator: MilpAllocator | None = None,
+                 shield: ShieldConfig | None = None) -> None:
+        super().__init__(checkpoint, allocator)
+        self.name = f"{PREFIX}{self.cfg.method}{SHIELD_SUFFIX}"
+        self.shield = SafetyFilter(shield)
+
+    def reset(self, briefing: Briefing, seed: int) -> None:
+        """Reset the policy, solve the first allocation and reset the filter."""
+        super().reset(briefing, seed)
+        self.shield.reset(briefing)
+
+    def act(self, percept: Percept) -> Commands:
+        """The allocated policy's commands, made safe by the filter."""
+        return self.shield.filter(super().act(percept), percept)
+
+    def stats(self) -> dict[str, float]:
+        """Allocations solved and the filter's ``interventions`` and ``brakes``."""
+        return {**super().stats(), **self.shield.stats()}

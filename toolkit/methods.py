@@ -71,6 +71,7 @@ BUILTINS: dict[str, Builtin] = {
     "assign-vdn": Builtin(_ASSIGNED, True, _ASSIGN_TRAIN),
     "assign-qmix": Builtin(_ASSIGNED, True, _ASSIGN_TRAIN),
     "assign-idqn": Builtin(_ASSIGNED, True, _ASSIGN_TRAIN),
+    "assign-vdn-shield": Builtin("baselines.hybrid:ShieldedAssignedPolicy", True, _ASSIGN_TRAIN),
 }
 
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 from baselines.assignment import brute_force, evaluate
 from baselines.hybrid import AssignedPolicy, MilpAllocator
@@ -56,9 +57,11 @@ def test_the_allocation_is_the_brute_force_optimum_of_its_matrices() -> None:
     np.testing.assert_array_equal(target_of, local)  # all targets open: same indices
 
 
-def test_assign_vdn_is_deterministic_for_a_seed() -> None:
+@pytest.mark.parametrize("name", ["assign-vdn", "assign-vdn-shield"])
+def test_the_allocation_hybrids_are_deterministic_for_a_seed(name: str) -> None:
     from toolkit.eval.harness import run_episode
 
-    rows = [run_episode(PAPER, f"assign-vdn={CHECKPOINT}", 3).row for _ in range(2)]
+    rows = [run_episode(PAPER, f"{name}={CHECKPOINT}", 3).row for _ in range(2)]
     a, b = ({k: v for k, v in r.items() if k not in TIMING_COLUMNS} for r in rows)
-    assert a == b and a["method"] == "assign-vdn"
+    assert a == b and a["method"] == name
+    assert (a["interventions"] > 0) == name.endswith("-shield")

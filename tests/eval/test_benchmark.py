@@ -139,3 +139,14 @@ def test_a_method_limited_to_a_scenario_runs_only_there(tmp_path):
     keys = {(r["scenario"], r["method"]) for r in run.rows}
     assert keys == {("paper", "sweep"), ("tiny", "sweep"), ("tiny", "only")}
     assert run.ran == 6
+
+
+def test_the_ray_backend_without_ray_says_how_to_get_it(tmp_path, monkeypatch):
+    import importlib.util
+
+    real = importlib.util.find_spec
+    monkeypatch.setattr(importlib.util, "find_spec",
+                        lambda name, *a: None if name == "ray" else real(name, *a))
+    with pytest.raises(ConfigError, match=r"not installed; run pip install 'recon-uav\[ray\]'"):
+        run_benchmark(_suite(1), tmp_path / "r", backend="ray", fn=fake_episode)
+    assert not (tmp_path / "r").exists()

@@ -8,6 +8,7 @@ results as they finish. A method travels as its spec string and is built in the 
 
 from __future__ import annotations
 
+import importlib.util
 import os
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
@@ -26,6 +27,9 @@ R = TypeVar("R")
 
 #: Where episodes can run.
 BACKENDS = ("local", "ray")
+
+#: The install that brings the Ray backend.
+RAY_EXTRA = "recon-uav[ray]"
 
 
 @dataclass(frozen=True)
@@ -142,11 +146,15 @@ def run_tasks(
 
 
 def check_options(workers: int, backend: str) -> None:
-    """Reject a worker count below 1 and an unknown backend."""
+    """Reject a worker count below 1, an unknown backend, and Ray where it is not installed."""
     if workers < 1:
         raise ConfigError("--workers", "workers", f"must be >= 1 (got {workers})")
     if backend not in BACKENDS:
         known = ", ".join(BACKENDS)
         raise ConfigError("--backend", "backend", f"unknown backend {backend!r} ({known})")
+    if backend == "ray" and importlib.util.find_spec("ray") is None:
+        raise ConfigError(
+            "--backend", "backend", f"ray is not installed; run pip install '{RAY_EXTRA}'"
+        )
 
 

@@ -24,6 +24,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from toolkit.rules import EpisodeRules
 from toolkit.scenario import Scenario
 from toolkit.sim.control import CTRL_MEM, Commands, ControllerGains, control_and_step
 from toolkit.sim.log import EpisodeLog
@@ -37,6 +38,20 @@ from toolkit.sim.world import World, obstacle_distance, ray_cast
 def _ratio(a: float, b: float) -> int:
     """Return ``a / b`` as an integer count (the scenario guarantees it is whole)."""
     return max(1, int(round(a / b)))
+
+
+def _note_sightings(out: dict[str, np.ndarray], target_pos: np.ndarray,
+                    times: np.ndarray) -> None:
+    """Where and when each target was last in a camera's view, and where it was first
+    (``out``'s ``seen_pos``, ``seen_time``, ``detect_pos``; ``target_pos`` (b,M,3) and the
+    copies' clocks ``times`` (b,) of the same copies)."""
+    seen = out["in_view"].any(axis=1)
+    if not seen.any():
+        return
+    out["seen_pos"][seen] = target_pos[seen]
+    out["seen_time"][seen] = np.broadcast_to(times[:, None], seen.shape)[seen]
+    first = seen & np.isnan(out["detect_pos"][..., 0])
+    out["detect_pos"][first] = target_pos[first]
 
 
 class BatchSimulation:
@@ -84,7 +99,7 @@ class BatchSimulation:
         self.target_high = self.targets.high
         self.threat_radius = self.targets.threat_radius
         self.report_sigma = self.targets.report_sigma
-        self.lose_on_collision = bool(scenario.env.lose_on_collision)
+        self.rules = EpisodeRules.of(scenario)
         self._targets_static = all(t.motion.type == "static" for t in scenario.targets)
         self._log_enabled = log
         self.reset(seeds)
@@ -124,6 +139,9 @@ class BatchSimulation:
         self.detected = np.zeros((B, M), dtype=np.bool_)
         self.detect_time = np.full((B, M), np.nan)
         self.detected_by = np.zeros((B, N, M), dtype=np.bool_)
+        self.detect_pos = np.full((B, M, 3), np.nan)
+        self.seen_time = np.full((B, M), np.nan)
+        self.seen_pos = np.full((B, M, 3), np.nan)
         self.in_view = np.zeros((B, N, M), dtype=np.bool_)
         gx, gy = self.grid.shape
         self.coverage_bits = np.zeros((B, gx, gy), dtype=np.int64)
@@ -185,6 +203,8 @@ class BatchSimulation:
         self.step_counts[rows] = 0
         self.target_pos[rows] = self.targets.positions_at(0.0)
         for arr, value in ((self.detected, False), (self.detect_time, np.nan),
+                           (self.detect_pos, np.nan), (self.seen_time, np.nan),
+                           (self.seen_pos, np.nan),
                            (self.detected_by, False), (self.in_view, False),
                            (self.coverage_bits, 0), (self.first_seen, np.inf),
                            (self.collided, False), (self.out_of_bounds, False),
@@ -309,6 +329,7 @@ class BatchSimulation:
 
     #: Arrays a sensor period updates in place (gathered and scattered for a subset).
     _SENSED = ("coverage_bits", "first_seen", "in_view", "detected", "detect_time",
+               "detect_pos", "seen_time", "seen_pos",
                "detected_by", "min_obstacle_distance", "min_separation", "threat_exposure",
                "_in_contact", "_new_event")
 
@@ -340,6 +361,7 @@ class BatchSimulation:
             out["detect_time"],
             out["detected_by"],
         )
+        _note_sightings(out, target_pos, self.times[sel])
         dist = obstacle_distance(pos.reshape(-1, 3), self.world.boxes, self.world.cylinders)
         new = safety_check(
             pos, alive, dist.reshape(-1, N), self.radius, self.bounds, target_pos,
@@ -365,13 +387,13 @@ class BatchSimulation:
                 self.events[b].append({"t": t, "kind": "out_of_bounds", "uav": int(i),
                                        "detail": ""})
                 self.out_of_bounds[b, i] = True
-                lost = True
+                lost = self.rules.loses_uav("out_of_bounds")
             else:
                 detail = "obstacle" if code == HIT_OBSTACLE else "teammate"
                 self.events[b].append({"t": t, "kind": "collision", "uav": int(i),
                                        "detail": detail})
                 self.collided[b, i] = True
-                lost = self.lose_on_collision
+                lost = self.rules.loses_uav("collision")
             if lost:
                 self.lost_time[b, i] = t
                 self.alive[b, i] = False
@@ -498,7 +520,8 @@ class Simulation:
         "pos", "vel", "quat", "omega", "motor", "euler", "alive", "power", "energy",
         "path_length", "collided", "out_of_bounds", "lost_time", "ranges", "target_pos",
         "reports", "detected", "detect_time", "detected_by", "in_view", "coverage_bits",
-        "first_seen", "threat_exposure", "min_obstacle_distance",
+        "first_seen", "threat_exposure", "min_obstacle_distance", "detect_pos", "seen_time",
+        "seen_pos",
     )
 
     def __init__(self, scenario: Scenario, seed: int = 0, *, log: bool = True,

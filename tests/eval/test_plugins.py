@@ -38,11 +38,6 @@ PLUGIN = textwrap.dedent(
     from toolkit.sim.control import CommandLevel, Commands
 
 
-    def _team_size(given):
-        n = getattr(given, "n_uavs", None)
-        return int(n) if n is not None else len(given.alive)
-
-
     class HoverInPlace:
         name = "hover"
 
@@ -61,10 +56,10 @@ PLUGIN = textwrap.dedent(
             path.write_text(json.dumps({"altitude": 2.0 + request.seed}))
             return path
 
-        def reset(self, given, seed):
-            self.n = _team_size(given)
+        def reset(self, briefing, seed):
+            self.n = briefing.n_uavs
 
-        def act(self, given):
+        def act(self, percept):
             hold = (0.0, 0.0, self.altitude, math.nan)
             return Commands.full(self.n, CommandLevel.VELOCITY_ALTITUDE, hold)
 
@@ -77,7 +72,7 @@ PLUGIN = textwrap.dedent(
     class NoAct:
         name = "noact"
 
-        def reset(self, given, seed):
+        def reset(self, briefing, seed):
             pass
     '''
 )
@@ -163,7 +158,7 @@ def test_an_entry_point_names_an_installed_method(plugin_dir: Path, tmp_path: Pa
         ("no_such_module_xyz:Thing", "cannot import module 'no_such_module_xyz'"),
         (f"{MODULE}:Missing", f"module '{MODULE}' has no 'Missing'"),
         (f"{MODULE}:NoAct", "is not a Controller (no act method)"),
-        (f"{MODULE}:_team_size", "is not a class"),
+        (f"{MODULE}:math", "is not a class"),
         (":Thing", "is not of the form module:Class"),
         ("nosuch", "unknown method 'nosuch'"),
     ],

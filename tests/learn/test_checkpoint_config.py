@@ -109,7 +109,7 @@ def test_config_rejects_unknown_and_badly_typed_options() -> None:
     with pytest.raises(ConfigError, match="tau"):
         LearnerConfig().with_overrides(["tau=1.5"])
     with pytest.raises(ConfigError, match="method"):
-        LearnerConfig(method="maddpg")
+        LearnerConfig.from_dict({"method": "maddpg"})
     with pytest.raises(ConfigError, match="key=value"):
         LearnerConfig().with_overrides(["gamma"])
     with pytest.raises(ConfigError, match="unknown preset"):

@@ -53,7 +53,7 @@ def test_env_without_success_falls_back_to_return() -> None:
 
 def test_unknown_selection_is_rejected() -> None:
     with pytest.raises(ConfigError, match="select_on"):
-        LearnerConfig(select_on="coverage")
+        LearnerConfig.from_dict({"select_on": "coverage"})
 
 
 def test_recon_success_needs_every_target_and_no_uav_lost(monkeypatch) -> None:

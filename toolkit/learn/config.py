@@ -2,20 +2,20 @@
 
 Every number the paper leaves open lives here with a default and a one-line docstring.
 Where a Table 1 entry is ambiguous, the reading chosen is written next to the default.
-Unknown options raise :class:`toolkit.errors.ConfigError`.
+The config is a :class:`toolkit.config.Settings` model: unknown options and impossible values
+raise :class:`toolkit.errors.ConfigError` naming the source, the field and the reason. To add
+an option, add a typed field with a default and a docstring; ``from_dict``, ``--set``,
+``config.json`` and the checkpoints pick it up.
 """
 
 from __future__ import annotations
 
-import dataclasses
-import json
 import math
-import types
-import typing
-from collections.abc import Iterable, Mapping
-from dataclasses import dataclass, field, fields
-from typing import Any
+from typing import Annotated, Any, Literal
 
+from pydantic import Field, model_validator
+
+from toolkit.config import FieldRuleError, Settings
 from toolkit.errors import ConfigError
 
 METHODS = ("vdn", "qmix", "idqn")
@@ -23,29 +23,34 @@ NETWORKS = ("mlp", "gru")
 LOSSES = ("mse", "huber")
 TEAM_REWARDS = ("sum", "mean")
 SELECT_ON = ("success", "return")
+OPTIMIZERS = ("adam", "rmsprop")
+
+PositiveInt = Annotated[int, Field(ge=1)]
+NonNegativeInt = Annotated[int, Field(ge=0)]
+PositiveFloat = Annotated[float, Field(gt=0.0)]
+Unit = Annotated[float, Field(ge=0.0, le=1.0)]
 
 
-@dataclass
-class LearnerConfig:
+class LearnerConfig(Settings):
     """Hyper-parameters of one training run; defaults are the paper's Table 1 ("paper" preset).
 
     Counting conventions: an *environment step* is one decision step of one episode copy
     (a vector env with B copies advances B environment steps per call).
     """
 
-    method: str = "vdn"
+    method: Literal[METHODS] = "vdn"
     """Mixer: ``vdn`` (Q_tot = sum Q_i), ``qmix`` (monotonic mixer on the state), ``idqn``."""
 
-    network: str = "mlp"
+    network: Literal[NETWORKS] = "mlp"
     """Agent network: ``mlp`` (observation + previous action) or ``gru`` (recurrent history)."""
 
-    hidden: int = 64
+    hidden: PositiveInt = 64
     """Width of the agent network's hidden layers (the paper gives no size)."""
 
-    mixer_embed: int = 32
+    mixer_embed: PositiveInt = 32
     """QMIX mixing-network width (hypernetwork output size)."""
 
-    hypernet_hidden: int = 64
+    hypernet_hidden: PositiveInt = 64
     """QMIX hypernetwork hidden width."""
 
     agent_id_input: bool = True
@@ -54,26 +59,26 @@ class LearnerConfig:
     last_action_input: bool = True
     """Append the previous action one-hot (zeros at the first step), paper Sec. 3.2."""
 
-    gamma: float = 0.99
+    gamma: Unit = 0.99
     """Discount factor γ (Table 1)."""
 
-    lr: float = 0.01
+    lr: PositiveFloat = 0.01
     """Initial learning rate (Table 1: 0.01)."""
 
-    lr_min: float = 0.0005
+    lr_min: PositiveFloat = 0.0005
     """Learning-rate floor (Table 1: 0.0005); lr stays there once reached."""
 
-    lr_decay: float = 0.998
+    lr_decay: Annotated[float, Field(gt=0.0, le=1.0)] = 0.998
     """Per-episode multiplicative lr decay; the paper gives none: 0.998 reaches the floor
     at episode ln(0.05)/ln(0.998) ≈ 1496 of 2000, so the last quarter trains at 0.0005."""
 
-    optimizer: str = "adam"
+    optimizer: Literal[OPTIMIZERS] = "adam"
     """``adam`` or ``rmsprop`` (the paper names none)."""
 
-    grad_clip: float = 10.0
+    grad_clip: PositiveFloat = 10.0
     """Gradient-norm clipping (not in the paper; keeps lr = 0.01 stable)."""
 
-    loss: str = "huber"
+    loss: Literal[LOSSES] = "huber"
     """TD loss: ``huber`` (δ = 1: Eq. 19's squared error for small TD errors, linear beyond)
     or ``mse`` (paper Eq. 19 as written). Huber by default because r_finish pays 200 at
     once: squared errors of 10⁴ then dominate every minibatch, and on the paper scenario
@@ -83,157 +88,74 @@ class LearnerConfig:
     """Double-Q targets (online argmax, target evaluation); the paper uses plain max
     (``false``), which over-estimates with a noisy 200-scale reward."""
 
-    tau: float = 0.01
+    tau: Unit = 0.01
     """Soft target update θ' ← τθ + (1−τ)θ' after every gradient step (Table 1)."""
 
-    epsilon_max: float = 1.0
+    epsilon_max: Unit = 1.0
     """Initial exploration rate ε (Table 1)."""
 
-    epsilon_min: float = 0.1
+    epsilon_min: Unit = 0.1
     """Exploration floor (Table 1)."""
 
-    epsilon_decay: float = 0.00001
+    epsilon_decay: Annotated[float, Field(ge=0.0)] = 0.00001
     """Linear ε decrement per environment step (Table 1: 0.00001): ε hits 0.1 after 90,000
     steps = 225 episodes of 400 steps, i.e. the first 11 % of a 2000 × 400 step run."""
 
-    replay_size: int = 100_000
+    replay_size: PositiveInt = 100_000
     """Replay capacity in transitions (Table 1), held as ceil(size / max_steps) episodes."""
 
-    batch_size: int = 3200
+    batch_size: PositiveInt = 3200
     """Minibatch in transitions (Table 1 "sample size 3200"); a GRU samples
     max(1, batch_size // max_steps) whole episodes (8 episodes of 400 steps)."""
 
-    learning_starts: int = 3200
+    learning_starts: NonNegativeInt = 3200
     """Table 1 "pre-training steps 3200": environment steps collected before any update."""
 
-    train_every: int = 1000
+    train_every: PositiveInt = 1000
     """Table 1 "training frequency K = 1000": one learning phase every K environment steps."""
 
-    updates_per_train: int = 12
+    updates_per_train: NonNegativeInt = 12
     """Gradient steps per learning phase. Table 1 "training step size 10,000" read as the
     total number of gradient steps: 2000 × 400 / K = 800 phases, 10,000 / 800 ≈ 12 each."""
 
-    team_reward: str = "sum"
+    team_reward: Literal[TEAM_REWARDS] = "sum"
     """Team reward from the per-UAV rewards: ``sum`` (the paper's summed reward) or ``mean``."""
 
-    max_steps: int = 400
+    max_steps: PositiveInt = 400
     """Episode step limit for environments that give none (recon takes the scenario's)."""
 
-    num_envs: int = 8
+    num_envs: PositiveInt = 8
     """Episode copies stepped together by the vector env (recon only; speed, not maths)."""
 
-    checkpoint_every: int = 50
+    checkpoint_every: PositiveInt = 50
     """Episodes between checkpoints (rounded up to a multiple of num_envs)."""
 
-    eval_every: int = 100
+    eval_every: NonNegativeInt = 100
     """Episodes between greedy evaluations (rounded up to a multiple of num_envs; 0: none).
     Not in the paper: each evaluation plays ``eval_episodes`` episodes with ε = 0 on seeds
     fixed for the run and apart from the training seeds, learns nothing from them, writes a
     row of ``eval.csv`` and keeps the best network as ``policy_best.pt`` (the usual model
     selection of MARL benchmarks; ``select_on`` says what "best" means)."""
 
-    eval_episodes: int = 32
+    eval_episodes: PositiveInt = 32
     """Greedy episodes per evaluation (32: a success rate to about ±9 points, one s.d.)."""
 
-    select_on: str = "success"
+    select_on: Literal[SELECT_ON] = "success"
     """What makes an evaluation the best so far: ``success`` (the most successful episodes,
     mean return breaking ties, as SMAC benchmarks select on win rate; an env without a
     success notion falls back to the return) or ``return`` (the mean return alone)."""
 
-    torch_threads: int = 1
+    torch_threads: PositiveInt = 1
     """torch intra-op threads during training (1: this machine has 2 shared cores)."""
 
-    smoothing: float = 0.95
+    smoothing: Unit = 0.95
     """Exponential smoothing factor of the plotted learning curve (Fig. 10)."""
 
-    extra: dict[str, Any] = field(default_factory=dict, repr=False)
-    """Reserved (must stay empty): keeps the JSON form forward-compatible."""
-
-    def __post_init__(self) -> None:
-        self.validate("config")
-
-    def validate(self, source: str) -> None:
-        """Raise ConfigError naming ``source`` and the field for an impossible value."""
-        choices = {
-            "method": METHODS,
-            "network": NETWORKS,
-            "loss": LOSSES,
-            "team_reward": TEAM_REWARDS,
-            "optimizer": ("adam", "rmsprop"),
-            "select_on": SELECT_ON,
-        }
-        for name, allowed in choices.items():
-            if getattr(self, name) not in allowed:
-                raise ConfigError(source, name, f"must be one of {', '.join(allowed)}")
-        positive_int = (
-            "hidden", "mixer_embed", "hypernet_hidden", "replay_size", "batch_size",
-            "train_every", "max_steps", "num_envs", "checkpoint_every", "torch_threads",
-            "eval_episodes",
-        )
-        for name in positive_int:
-            if getattr(self, name) < 1:
-                raise ConfigError(source, name, "must be a positive integer")
-        for name in ("learning_starts", "updates_per_train", "eval_every"):
-            if getattr(self, name) < 0:
-                raise ConfigError(source, name, "must be >= 0")
-        unit = ("gamma", "tau", "epsilon_max", "epsilon_min", "smoothing")
-        for name in unit:
-            value = getattr(self, name)
-            if not (math.isfinite(value) and 0.0 <= value <= 1.0):
-                raise ConfigError(source, name, "must lie in [0, 1]")
-        for name in ("lr", "lr_min", "lr_decay", "grad_clip"):
-            value = getattr(self, name)
-            if not (math.isfinite(value) and value > 0.0):
-                raise ConfigError(source, name, "must be a positive finite number")
-        if self.lr_decay > 1.0:
-            raise ConfigError(source, "lr_decay", "must be <= 1 (a decay)")
-        if not (math.isfinite(self.epsilon_decay) and self.epsilon_decay >= 0.0):
-            raise ConfigError(source, "epsilon_decay", "must be >= 0")
+    @model_validator(mode="after")
+    def _rules(self) -> LearnerConfig:
         if self.epsilon_min > self.epsilon_max:
-            raise ConfigError(source, "epsilon_min", "must not exceed epsilon_max")
-        if self.extra:
-            raise ConfigError(source, "extra", f"unknown options {sorted(self.extra)}")
-
-    # ----------------------------------------------------------------- conversions
-    def to_dict(self) -> dict[str, Any]:
-        """Plain JSON-able dictionary of every option (``extra`` omitted)."""
-        out = dataclasses.asdict(self)
-        out.pop("extra")
-        return out
-
-    @classmethod
-    def from_dict(cls, data: Mapping[str, Any], source: str = "config") -> LearnerConfig:
-        """Build from a mapping; unknown keys or wrong types raise ConfigError."""
-        known = {f.name: f for f in fields(cls) if f.name != "extra"}
-        unknown = sorted(set(data) - set(known))
-        if unknown:
-            raise ConfigError(source, unknown[0], f"unknown option (known: {', '.join(known)})")
-        kwargs = {name: _coerce(source, name, known[name], value) for name, value in data.items()}
-        try:
-            cfg = cls(**kwargs)
-        except ConfigError as exc:
-            raise ConfigError(source, exc.field, exc.reason) from None
-        return cfg
-
-    def replace(self, source: str = "config", **changes: Any) -> LearnerConfig:
-        """Copy with ``changes`` applied (validated like ``from_dict``)."""
-        data = self.to_dict()
-        data.update(changes)
-        return LearnerConfig.from_dict(data, source)
-
-    def with_overrides(self, items: Iterable[str], source: str = "--set") -> LearnerConfig:
-        """Apply ``key=value`` strings (values parsed as JSON when possible)."""
-        changes: dict[str, Any] = {}
-        for item in items:
-            key, sep, raw = item.partition("=")
-            key = key.strip()
-            if not sep or not key:
-                raise ConfigError(source, item, "expected key=value")
-            try:
-                changes[key] = json.loads(raw)
-            except json.JSONDecodeError:
-                changes[key] = raw.strip()
-        return self.replace(source, **changes)
+            raise FieldRuleError("epsilon_min", "must not exceed epsilon_max")
+        return self
 
     @property
     def capacity_episodes(self) -> int:
@@ -244,29 +166,6 @@ class LearnerConfig:
     def batch_episodes(self) -> int:
         """Episodes per minibatch for the recurrent network."""
         return max(1, self.batch_size // self.max_steps)
-
-
-def _coerce(source: str, name: str, f: dataclasses.Field, value: Any) -> Any:
-    """Check ``value`` against the field's annotated type (ints may stand for floats)."""
-    hints = typing.get_type_hints(LearnerConfig)
-    kind = hints[name]
-    if isinstance(kind, types.GenericAlias):
-        kind = typing.get_origin(kind)
-    if kind is bool:
-        if isinstance(value, bool):
-            return value
-    elif kind is int:
-        if isinstance(value, int) and not isinstance(value, bool):
-            return value
-        if isinstance(value, float) and value.is_integer():
-            return int(value)
-    elif kind is float:
-        if isinstance(value, int | float) and not isinstance(value, bool):
-            return float(value)
-    elif kind is str:
-        if isinstance(value, str):
-            return value
-    raise ConfigError(source, name, f"expected {getattr(kind, '__name__', kind)}, got {value!r}")
 
 
 #: Named presets: option changes on top of the Table 1 defaults.

@@ -43,27 +43,52 @@ from dataclasses import dataclass, field
 import numba as nb
 import numpy as np
 
+from toolkit.sim import layout
+from toolkit.sim.jitcache import cache_depends_on
+from toolkit.sim.layout import Layout
+
 # ---------------------------------------------------------------------------------------------
-# Layout of ``QuadrotorParams.as_array()`` (float64 vector read by the numba kernels).
-P_MASS = 0  #: mass m (kg)
-P_GRAVITY = 1  #: gravity g (m/s^2)
-P_IXX = 2  #: principal inertia Ixx (kg m^2); Iyy, Izz follow
-P_IYY = 3
-P_IZZ = 4
-P_MAX_THRUST = 5  #: F_max per rotor (N)
-P_MAX_TORQUE = 6  #: tau_max per rotor (N m)
-P_MOTOR_TC = 7  #: motor time constant tau (s)
-P_DRAG = 8  #: linear drag c (N s/m)
-P_ROTOR_INERTIA = 9  #: rotor inertia J_r (kg m^2)
-P_MAX_OMEGA = 10  #: rotor angular speed at u = 1 (rad/s)
-P_MAX_POWER = 11  #: mechanical power per rotor at u = 1 (W); P = P_max u^1.5
-P_HOVER = 12  #: hover input u_h = m g / (4 F_max)
-P_COLLISION_RADIUS = 13  #: collision radius (m)
-P_ROTOR_POS = 14  #: rotor positions, 4 x (x, y, z) row-major (m), body frame
-P_ROTOR_SPIN = 26  #: rotor spin s_i (+1 counter-clockwise seen from above), 4 entries
-P_MIXER = 30  #: 4 x 4 row-major inverse allocation: f_i = sum_k M[i,k] * [T, tx, ty, tz][k]
-P_ANGULAR_DRAG = 46  #: quadratic angular drag k_w (N m s^2/rad^2)
-N_PARAMS = 47  #: length of the parameter vector
+#: Layout of ``QuadrotorParams.as_array()``, the float64 vector the numba kernels read.
+PARAM_LAYOUT = Layout(
+    (
+        ("mass", 1),  # mass m (kg)
+        ("gravity", 1),  # gravity g (m/s^2)
+        ("inertia", 3),  # principal inertia Ixx, Iyy, Izz (kg m^2)
+        ("max_thrust", 1),  # F_max per rotor (N)
+        ("max_torque", 1),  # tau_max per rotor (N m)
+        ("motor_time_constant", 1),  # motor time constant tau (s)
+        ("linear_drag", 1),  # linear drag c (N s/m)
+        ("rotor_inertia", 1),  # rotor inertia J_r (kg m^2)
+        ("max_omega", 1),  # rotor angular speed at u = 1 (rad/s)
+        ("max_power", 1),  # mechanical power per rotor at u = 1 (W); P = P_max u^1.5
+        ("hover_input", 1),  # hover input u_h = m g / (4 F_max)
+        ("collision_radius", 1),  # collision radius (m)
+        ("rotor_positions", 12),  # 4 x (x, y, z) row-major (m), body frame
+        ("rotor_spin", 4),  # s_i (+1 counter-clockwise seen from above)
+        ("mixer", 16),  # 4 x 4 row-major inverse allocation: f_i = sum_k M[i,k] [T, tx, ty, tz][k]
+        ("angular_drag", 1),  # quadratic angular drag k_w (N m s^2/rad^2)
+    )
+)
+# Offsets as module-level ints: numba reads them as compile-time constants.
+P_MASS = PARAM_LAYOUT["mass"]
+P_GRAVITY = PARAM_LAYOUT["gravity"]
+P_IXX = PARAM_LAYOUT["inertia"]
+P_IYY = P_IXX + 1
+P_IZZ = P_IXX + 2
+P_MAX_THRUST = PARAM_LAYOUT["max_thrust"]
+P_MAX_TORQUE = PARAM_LAYOUT["max_torque"]
+P_MOTOR_TC = PARAM_LAYOUT["motor_time_constant"]
+P_DRAG = PARAM_LAYOUT["linear_drag"]
+P_ROTOR_INERTIA = PARAM_LAYOUT["rotor_inertia"]
+P_MAX_OMEGA = PARAM_LAYOUT["max_omega"]
+P_MAX_POWER = PARAM_LAYOUT["max_power"]
+P_HOVER = PARAM_LAYOUT["hover_input"]
+P_COLLISION_RADIUS = PARAM_LAYOUT["collision_radius"]
+P_ROTOR_POS = PARAM_LAYOUT["rotor_positions"]
+P_ROTOR_SPIN = PARAM_LAYOUT["rotor_spin"]
+P_MIXER = PARAM_LAYOUT["mixer"]
+P_ANGULAR_DRAG = PARAM_LAYOUT["angular_drag"]
+N_PARAMS = PARAM_LAYOUT.size  #: length of the parameter vector
 
 
 def _airsim_quad_x_positions(arm: float, rotor_z: float) -> np.ndarray:
@@ -188,25 +213,27 @@ class QuadrotorParams:
         )
 
     def as_array(self) -> np.ndarray:
-        """Pack the parameters into the float64 vector the kernels read (layout: ``P_*``)."""
-        a = np.zeros(N_PARAMS, dtype=np.float64)
-        a[P_MASS] = self.mass
-        a[P_GRAVITY] = self.gravity
-        a[P_IXX : P_IZZ + 1] = self.inertia
-        a[P_MAX_THRUST] = self.max_thrust
-        a[P_MAX_TORQUE] = self.max_torque
-        a[P_MOTOR_TC] = self.motor_time_constant
-        a[P_DRAG] = self.linear_drag
-        a[P_ROTOR_INERTIA] = self.rotor_inertia
-        a[P_MAX_OMEGA] = 2.0 * math.pi * self.max_rev_per_s
-        a[P_MAX_POWER] = self.max_power
-        a[P_HOVER] = self.hover_input
-        a[P_COLLISION_RADIUS] = self.collision_radius
-        a[P_ROTOR_POS : P_ROTOR_POS + 12] = self.rotor_positions.ravel()
-        a[P_ROTOR_SPIN : P_ROTOR_SPIN + 4] = self.rotor_spin_array
-        a[P_MIXER : P_MIXER + 16] = np.linalg.inv(self.allocation).ravel()
-        a[P_ANGULAR_DRAG] = self.angular_drag
-        return a
+        """Pack the parameters into the float64 vector the kernels read (``PARAM_LAYOUT``)."""
+        return PARAM_LAYOUT.pack(
+            {
+                "mass": self.mass,
+                "gravity": self.gravity,
+                "inertia": self.inertia,
+                "max_thrust": self.max_thrust,
+                "max_torque": self.max_torque,
+                "motor_time_constant": self.motor_time_constant,
+                "linear_drag": self.linear_drag,
+                "rotor_inertia": self.rotor_inertia,
+                "max_omega": 2.0 * math.pi * self.max_rev_per_s,
+                "max_power": self.max_power,
+                "hover_input": self.hover_input,
+                "collision_radius": self.collision_radius,
+                "rotor_positions": self.rotor_positions,
+                "rotor_spin": self.rotor_spin_array,
+                "mixer": np.linalg.inv(self.allocation),
+                "angular_drag": self.angular_drag,
+            }
+        )
 
 
 def airsim_generic() -> QuadrotorParams:
@@ -326,15 +353,25 @@ def rotor_power(motor: np.ndarray, params: QuadrotorParams) -> np.ndarray:
 
 
 # ---------------------------------------------------------------------------------------------
-# Kernels. ``_physics_step`` advances one UAV by one step; both ``step_dynamics`` and the flight
+# Kernels. ``physics_step`` advances one UAV by one step; both ``step_dynamics`` and the flight
 # controller's ``control_and_step`` call it, so there is one dynamics implementation.
 
 
 @nb.njit(cache=True, inline="always")
-def _physics_step(pos, vel, quat, omega, motor, i, c0, c1, c2, c3, prm, dt, alpha):
-    """Advance UAV ``i`` one step with rotor commands c0..c3; return (total power W, |dpos| m).
+def physics_step(pos, vel, quat, omega, motor, i, c0, c1, c2, c3, prm, dt, alpha):
+    """Advance UAV ``i`` by one physics step in place; return (total rotor power W, |dpos| m).
 
-    ``alpha = 1 - exp(-dt / tau)`` is the exact motor-lag blend for the step.
+    A numba function inlined into the kernels that call it (``step_dynamics_arrays``, the
+    flight controller's ``control_and_step_arrays``).
+
+    Args:
+        pos, vel, omega: (P, 3) positions (m), world velocities (m/s), body rates (rad/s).
+        quat: (P, 4) attitudes [w, x, y, z]; motor: (P, 4) lagged rotor inputs in [0, 1].
+        i: the UAV's row.
+        c0, c1, c2, c3: rotor input commands (clipped to [0, 1]), held over the step.
+        prm: (N_PARAMS,) ``QuadrotorParams.as_array()``.
+        dt: the step (s).
+        alpha: ``1 - exp(-dt / tau)``, the exact motor-lag blend for the step.
     """
     # motor lag (exact first-order discretisation), inputs in [0, 1]
     c0 = min(max(c0, 0.0), 1.0)
@@ -466,12 +503,16 @@ def step_dynamics_arrays(
         d = 0.0
         pw = 0.0
         for _ in range(n_steps):
-            pw, dl = _physics_step(pos, vel, quat, omega, motor, i, c0, c1, c2, c3, prm, dt, alpha)
+            pw, dl = physics_step(pos, vel, quat, omega, motor, i, c0, c1, c2, c3, prm, dt, alpha)
             e += pw * dt
             d += dl
         energy[i] += e
         path_length[i] += d
         power_out[i] = pw
+
+
+# the offsets it reads are computed by toolkit.sim.layout
+cache_depends_on(step_dynamics_arrays, layout.__file__)
 
 
 def step_dynamics(
@@ -517,12 +558,14 @@ def step_dynamics(
 
 __all__ = [
     "N_PARAMS",
+    "PARAM_LAYOUT",
     "PRESETS",
     "QuadState",
     "QuadrotorParams",
     "airsim_flamewheel",
     "airsim_generic",
     "for_preset",
+    "physics_step",
     "quat_from_euler",
     "quat_to_euler",
     "rotor_power",

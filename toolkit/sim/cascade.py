@@ -163,23 +163,20 @@ def _tilt_first(qw, qx, qy, qz, dw, dx, dy, dz, g):
 
 
 # --------------------------------------------------------------------------------- stages
-# Each stage works on one UAV (row ``i`` of the flat (P, ...) state arrays) and returns scalars;
-# ``g`` is the (len(GAIN_LAYOUT),) gain vector, ``prm`` the (N_PARAMS,) airframe vector and
-# ``mem`` the (P, CTRL_MEM) controller memory.
+# Each stage takes one UAV's state as scalars (read once by ``motor_commands``, before any
+# write to ``mem``, so the compiled loop keeps them in registers) and returns scalars; ``g`` is
+# the (len(GAIN_LAYOUT),) gain vector, ``prm`` the (N_PARAMS,) airframe vector, ``mem`` the
+# (P, CTRL_MEM) controller memory, of which a stage updates row ``i``.
 
 
 @nb.njit(cache=True, inline="always")
-def _yaw_setpoint(quat, i, yaw_cmd, mem):
+def _yaw_setpoint(qw, qx, qy, qz, i, yaw_cmd, mem):
     """Yaw set-point (rad): ``yaw_cmd``, or while it is NaN the heading held since it became NaN.
 
-    quat: (P, 4) attitudes [w, x, y, z]; writes ``mem[i]``'s held-yaw entries.
+    qw..qz: the UAV's attitude [w, x, y, z]; updates the held-yaw entries of ``mem[i]``.
     """
     if math.isnan(yaw_cmd):
         if mem[i, M_YAW_HELD] == 0.0:
-            qw = quat[i, 0]
-            qx = quat[i, 1]
-            qy = quat[i, 2]
-            qz = quat[i, 3]
             mem[i, M_HELD_YAW] = math.atan2(
                 2.0 * (qw * qz + qx * qy), 1.0 - 2.0 * (qy * qy + qz * qz)
             )
@@ -190,20 +187,20 @@ def _yaw_setpoint(quat, i, yaw_cmd, mem):
 
 
 @nb.njit(cache=True, inline="always")
-def _altitude_stage(pos, i, z, g):
-    """Altitude z (m) -> vertical speed set-point (m/s): P on the error. pos: (P, 3)."""
-    return g[G_POS_KP_Z] * (z - pos[i, 2])
+def _altitude_stage(pz, z, g):
+    """Altitude set-point ``z`` (m) at altitude ``pz`` (m) -> vertical speed set-point (m/s)."""
+    return g[G_POS_KP_Z] * (z - pz)
 
 
 @nb.njit(cache=True, inline="always")
-def _position_stage(pos, i, x, y, z, g):
-    """Position (x, y, z) m -> velocity set-point (vx, vy, vz) m/s. pos: (P, 3).
+def _position_stage(px, py, pz, x, y, z, g):
+    """Position set-point (x, y, z) m at position (px, py, pz) -> velocity set-point (m/s).
 
     Horizontally a P law on the distance, capped by the speed from which braking at
     ``pos_decel_xy`` stops at the goal; vertically the altitude stage.
     """
-    ddx = x - pos[i, 0]
-    ddy = y - pos[i, 1]
+    ddx = x - px
+    ddy = y - py
     dist = math.sqrt(ddx * ddx + ddy * ddy)
     vmag = min(g[G_POS_KP_XY] * dist, math.sqrt(2.0 * g[G_POS_DECEL_XY] * dist))
     vdx = 0.0
@@ -211,35 +208,33 @@ def _position_stage(pos, i, x, y, z, g):
     if dist > 0.0:
         vdx = vmag * ddx / dist
         vdy = vmag * ddy / dist
-    return vdx, vdy, _altitude_stage(pos, i, z, g)
+    return vdx, vdy, _altitude_stage(pz, z, g)
 
 
 @nb.njit(cache=True, inline="always")
-def _velocity_stage(vel, i, vdx, vdy, vdz, mem, prm, g, dt, tan_tilt):
+def _velocity_stage(vx, vy, vz, i, vdx, vdy, vdz, mem, m, grav, prm, g, dt, tan_tilt):
     """Velocity set-point (m/s, world) -> thrust vector (fx, fy, fz) N in the world frame.
 
-    vel: (P, 3). The set-point is limited to ``max_speed_xy`` / ``max_speed_z``; a PI law with
-    gravity and drag feed-forward gives the acceleration demand, limited to ``max_accel_*``
-    and to the tilt limit (``tan_tilt = tan(max_tilt)``); each integrator runs only while its
-    axis error is inside ``vel_int_zone`` and its demand inside the limits (anti-windup),
-    and is kept in ``mem[i, M_VEL_INT:+3]``. The vertical thrust is at least
-    ``min_thrust_ratio`` of the weight.
+    (vx, vy, vz): the UAV's velocity (m/s); m: mass (kg); grav: g (m/s^2). The set-point is limited
+    to ``max_speed_xy`` / ``max_speed_z``; a PI law with gravity and drag feed-forward gives the
+    acceleration demand, limited to ``max_accel_*`` and to the tilt limit (``tan_tilt =
+    tan(max_tilt)``); each integrator runs only while its axis error is inside ``vel_int_zone`` and
+    its demand inside the limits (anti-windup), and is kept in ``mem[i, M_VEL_INT:+3]``. The
+    vertical thrust is at least ``min_thrust_ratio`` of the weight.
     """
-    m = prm[P_MASS]
-    grav = prm[P_GRAVITY]
     sp = math.sqrt(vdx * vdx + vdy * vdy)
     if sp > g[G_MAX_SPEED_XY]:
         vdx *= g[G_MAX_SPEED_XY] / sp
         vdy *= g[G_MAX_SPEED_XY] / sp
     vdz = _clip(vdz, -g[G_MAX_SPEED_Z], g[G_MAX_SPEED_Z])
     # velocity PI with gravity and drag feed-forward
-    ex = vdx - vel[i, 0]
-    ey = vdy - vel[i, 1]
-    ez = vdz - vel[i, 2]
+    ex = vdx - vx
+    ey = vdy - vy
+    ez = vdz - vz
     kdrag = prm[P_DRAG] / m
-    ax = g[G_VEL_KP_XY] * ex + mem[i, M_VEL_INT] + kdrag * vel[i, 0]
-    ay = g[G_VEL_KP_XY] * ey + mem[i, M_VEL_INT + 1] + kdrag * vel[i, 1]
-    az = g[G_VEL_KP_Z] * ez + mem[i, M_VEL_INT + 2] + kdrag * vel[i, 2]
+    ax = g[G_VEL_KP_XY] * ex + mem[i, M_VEL_INT] + kdrag * vx
+    ay = g[G_VEL_KP_XY] * ey + mem[i, M_VEL_INT + 1] + kdrag * vy
+    az = g[G_VEL_KP_Z] * ez + mem[i, M_VEL_INT + 2] + kdrag * vz
     # integrate an axis only while its demand is inside the limits (anti-windup)
     lim = g[G_VEL_INT_LIMIT]
     zone = g[G_VEL_INT_ZONE]
@@ -273,13 +268,13 @@ def _velocity_stage(vel, i, vdx, vdy, vdz, mem, prm, g, dt, tan_tilt):
 
 
 @nb.njit(cache=True, inline="always")
-def _thrust_stage(quat, i, fx, fy, fz, yaw_d):
+def _thrust_stage(qw, qx, qy, qz, fx, fy, fz, yaw_d):
     """Thrust vector (N, world) and heading (rad) -> desired attitude and collective thrust.
 
-    quat: (P, 4). Returns ``(dw, dx, dy, dz, thrust)``: the attitude [w, x, y, z] with body z
-    along the thrust vector and body x in the vertical plane of the heading ``yaw_d``
-    (``b1 = y_c x b3`` with ``y_c = (-sin, cos, 0)``, so the ZYX yaw is exactly ``yaw_d``), and
-    the thrust vector projected on the current body z axis (N).
+    qw..qz: the UAV's attitude. Returns ``(dw, dx, dy, dz, thrust)``: the attitude [w, x, y, z] with
+    body z along the thrust vector and body x in the vertical plane of the heading ``yaw_d`` (``b1 =
+    y_c x b3`` with ``y_c = (-sin, cos, 0)``, so the ZYX yaw is exactly ``yaw_d``), and the thrust
+    vector projected on the current body z axis (N).
     """
     fn = math.sqrt(fx * fx + fy * fy + fz * fz)
     b3x = fx / fn
@@ -298,10 +293,6 @@ def _thrust_stage(quat, i, fx, fy, fz, yaw_d):
     b2y = b3z * b1x - b3x * b1z
     b2z = b3x * b1y - b3y * b1x
     dw, dx, dy, dz = _quat_from_matrix(b1x, b2x, b3x, b1y, b2y, b3y, b1z, b2z, b3z)
-    qw = quat[i, 0]
-    qx = quat[i, 1]
-    qy = quat[i, 2]
-    qz = quat[i, 3]
     zx = 2.0 * (qx * qz + qw * qy)
     zy = 2.0 * (qy * qz - qw * qx)
     zz = 1.0 - 2.0 * (qx * qx + qy * qy)
@@ -329,16 +320,12 @@ def _euler_stage(roll, pitch, yaw):
 
 
 @nb.njit(cache=True, inline="always")
-def _attitude_stage(quat, i, dw, dx, dy, dz, g):
+def _attitude_stage(qw, qx, qy, qz, dw, dx, dy, dz, g):
     """Desired attitude (w, x, y, z) -> body-rate set-point (p, q, r) rad/s.
 
-    quat: (P, 4). Tilt first (``_tilt_first``), then P on the error quaternion
+    qw..qz: the UAV's attitude. Tilt first (``_tilt_first``), then P on the error quaternion
     ``conj(q) * q_d`` taken the shortest way round, limited to ``max_rate_rp`` / ``max_rate_yaw``.
     """
-    qw = quat[i, 0]
-    qx = quat[i, 1]
-    qy = quat[i, 2]
-    qz = quat[i, 3]
     dw, dx, dy, dz = _tilt_first(qw, qx, qy, qz, dw, dx, dy, dz, g)
     ew, ex_, ey_, ez_ = _qmul(qw, -qx, -qy, -qz, dw, dx, dy, dz)
     k = 2.0 * g[G_ATT_KP_RP] if ew >= 0.0 else -2.0 * g[G_ATT_KP_RP]
@@ -351,17 +338,14 @@ def _attitude_stage(quat, i, dw, dx, dy, dz, g):
 
 
 @nb.njit(cache=True, inline="always")
-def _rate_stage(omega, i, wd0, wd1, wd2, mem, prm, g, dt):
+def _rate_stage(p, q, r, i, wd0, wd1, wd2, mem, prm, g, dt):
     """Body-rate set-point (rad/s) -> body torques (tx, ty, tz) N m.
 
-    omega: (P, 3). PID per axis (derivative on the measured roll/pitch rate) gives the angular
-    acceleration, times the inertia plus ``w x I w``. Integrators (``mem[i, M_RATE_INT:+3]``)
-    run only while the axis error is inside ``rate_int_zone``; ``mem[i, M_PREV_OMEGA:+3]``
-    keeps the rates of the previous step.
+    (p, q, r): the UAV's body rates (rad/s). PID per axis (derivative on the measured roll/pitch
+    rate) gives the angular acceleration, times the inertia plus ``w x I w``. Integrators (``mem[i,
+    M_RATE_INT:+3]``) run only while the axis error is inside ``rate_int_zone``; ``mem[i,
+    M_PREV_OMEGA:+3]`` keeps the rates of the previous step.
     """
-    p = omega[i, 0]
-    q = omega[i, 1]
-    r = omega[i, 2]
     if mem[i, M_STARTED] == 0.0:
         mem[i, M_PREV_OMEGA] = p
         mem[i, M_PREV_OMEGA + 1] = q
@@ -408,27 +392,41 @@ def motor_commands(pos, vel, quat, omega, i, lev, k0, k1, k2, k3, mem, prm, g, d
     ``tan_tilt`` is ``tan(max_tilt)``, computed once per kernel call. A ``MOTORS`` command
     needs no cascade: the caller passes its values straight to the dynamics.
     """
+    # read the state once, before the stages write to mem: the compiler cannot tell the arrays
+    # apart and would load them again after every write (measured: 25 % slower)
+    m = prm[P_MASS]
+    grav = prm[P_GRAVITY]
+    fmax = prm[P_MAX_THRUST]
+    qw = quat[i, 0]
+    qx = quat[i, 1]
+    qy = quat[i, 2]
+    qz = quat[i, 3]
+    p = omega[i, 0]
+    q = omega[i, 1]
+    r = omega[i, 2]
     yaw_d = 0.0
     if lev >= _ATTITUDE:
-        yaw_d = _yaw_setpoint(quat, i, k2 if lev == _ATTITUDE else k3, mem)
+        yaw_d = _yaw_setpoint(qw, qx, qy, qz, i, k2 if lev == _ATTITUDE else k3, mem)
     if lev >= _VELOCITY:
         if lev == _POSITION:
-            vdx, vdy, vdz = _position_stage(pos, i, k0, k1, k2, g)
+            vdx, vdy, vdz = _position_stage(pos[i, 0], pos[i, 1], pos[i, 2], k0, k1, k2, g)
         elif lev == _VEL_ALT:
-            vdx, vdy, vdz = k0, k1, _altitude_stage(pos, i, k2, g)
+            vdx, vdy, vdz = k0, k1, _altitude_stage(pos[i, 2], k2, g)
         else:
             vdx, vdy, vdz = k0, k1, k2
-        fx, fy, fz = _velocity_stage(vel, i, vdx, vdy, vdz, mem, prm, g, dt, tan_tilt)
-        dw, dx, dy, dz, thrust = _thrust_stage(quat, i, fx, fy, fz, yaw_d)
-        wd0, wd1, wd2 = _attitude_stage(quat, i, dw, dx, dy, dz, g)
+        fx, fy, fz = _velocity_stage(
+            vel[i, 0], vel[i, 1], vel[i, 2], i, vdx, vdy, vdz, mem, m, grav, prm, g, dt, tan_tilt
+        )
+        dw, dx, dy, dz, thrust = _thrust_stage(qw, qx, qy, qz, fx, fy, fz, yaw_d)
+        wd0, wd1, wd2 = _attitude_stage(qw, qx, qy, qz, dw, dx, dy, dz, g)
     elif lev == _ATTITUDE:
         dw, dx, dy, dz = _euler_stage(k0, k1, yaw_d)
         thrust = k3
-        wd0, wd1, wd2 = _attitude_stage(quat, i, dw, dx, dy, dz, g)
+        wd0, wd1, wd2 = _attitude_stage(qw, qx, qy, qz, dw, dx, dy, dz, g)
     else:
         wd0, wd1, wd2, thrust = k0, k1, k2, k3
-    tx, ty, tz = _rate_stage(omega, i, wd0, wd1, wd2, mem, prm, g, dt)
-    thrust = _clip(thrust, 0.0, 4.0 * prm[P_MAX_THRUST])
+    tx, ty, tz = _rate_stage(p, q, r, i, wd0, wd1, wd2, mem, prm, g, dt)
+    thrust = _clip(thrust, 0.0, 4.0 * fmax)
     return _mix(thrust, tx, ty, tz, prm)
 
 

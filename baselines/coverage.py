@@ -23,24 +23,25 @@ Lane spacing is the camera footprint width at cruise altitude (paper Eq. 9,
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from typing import Annotated
 
 import numpy as np
+from pydantic import Field
 
 from baselines.paths import PlanningSpace
+from toolkit.config import Settings
 
 
-@dataclass(frozen=True)
-class SearchConfig:
+class SearchConfig(Settings):
     """Spacing and extent of search patterns."""
 
-    overlap: float = 0.2
+    overlap: Annotated[float, Field(ge=0.0, lt=1.0)] = 0.2
     """Fraction of the footprint width shared by neighbouring lanes (0 = edge to edge)."""
     search_sigmas: float = 2.5
     """Radius of the local search around a report, in report standard deviations."""
     min_search_radius: float = 1.0
     """Smallest local-search radius, m (used when the report is exact)."""
-    sample_ds: float = 0.25
+    sample_ds: Annotated[float, Field(gt=0.0)] = 0.25
     """Spacing of the samples used to cut lanes at obstacles, m."""
 
 

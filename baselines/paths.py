@@ -37,14 +37,16 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import dataclass, field
-from typing import Literal
+from typing import Annotated, Literal
 
 import fcl
 import numpy as np
 from ompl import base as ob
 from ompl import geometric as og
 from ompl import util as ou
+from pydantic import Field
 
+from toolkit.config import Settings
 from toolkit.errors import PlanningError
 from toolkit.sim.world import World
 
@@ -64,16 +66,15 @@ _PLANNERS = {
 _SEGMENT_RADIUS = 1e-4
 
 
-@dataclass(frozen=True)
-class PlannerConfig:
+class PlannerConfig(Settings):
     """Settings of one OMPL query; every field has a default."""
 
     planner: PlannerName = "bitstar"
     """OMPL planner: rrtstar, informed_rrtstar, bitstar or rrtconnect."""
-    check_budget: int = 1000
+    check_budget: Annotated[int, Field(ge=1)] = 1000
     """Validity checks (states plus motions) the planner may spend; counting work instead
     of wall time makes a seed fix the path whatever the machine's load."""
-    time_limit_s: float = 0.5
+    time_limit_s: Annotated[float, Field(gt=0.0)] = 0.5
     """Wall-clock cap per attempt, s (a safety net; when it bites, determinism is lost)."""
     margin: float = 0.3
     """Clearance added to the UAV's collision radius when inflating obstacles, m."""
@@ -83,7 +84,7 @@ class PlannerConfig:
     """Half-height of the allowed altitude band around the cruise altitude, m."""
     threat_margin: float = 0.3
     """Clearance added to every keep-out threat radius, m."""
-    retries: int = 2
+    retries: Annotated[int, Field(ge=0)] = 2
     """Extra attempts (with the next seeds) when the first one finds no exact path."""
 
 

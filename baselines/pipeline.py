@@ -32,11 +32,12 @@ become soft: the most value is covered). `ClassicalPipeline.stats` reports the c
 
 from __future__ import annotations
 
-import dataclasses
 import math
 from dataclasses import dataclass, field
+from typing import Annotated
 
 import numpy as np
+from pydantic import Field
 
 from baselines.assignment import AssignmentProblem, solve_assignment
 from baselines.coverage import (
@@ -58,6 +59,7 @@ from baselines.reference import (
     truncated,
 )
 from baselines.tracking import MPCConfig, MPCTracker
+from toolkit.config import Settings
 from toolkit.controller import Observation
 from toolkit.errors import ConfigError, PlanningError
 from toolkit.sim.control import CommandLevel, Commands
@@ -65,8 +67,7 @@ from toolkit.sim.sensors import footprint_width
 from toolkit.sim.simulation import Simulation
 
 
-@dataclass(frozen=True)
-class PipelineConfig:
+class PipelineConfig(Settings):
     """Settings of the classical pipeline (the scenario supplies speeds and altitudes)."""
 
     planner: PlannerConfig = PlannerConfig()
@@ -79,7 +80,7 @@ class PipelineConfig:
     """Tracker settings."""
     search: SearchConfig = SearchConfig()
     """Search-pattern settings."""
-    search_speed: float = 3.5
+    search_speed: Annotated[float, Field(gt=0.0)] = 3.5
     """Speed of the local search, m/s."""
     wide_search_sigma: float = 2.0
     """Report sigma (m) from which the search uses the faster ``wide`` profile: it covers
@@ -88,12 +89,12 @@ class PipelineConfig:
         corner_radius=0.5, max_lateral_accel=1.5, max_accel=4.0
     )
     """Reference shaping for wide searches (uncertain reports)."""
-    wide_search_speed: float = 5.0
+    wide_search_speed: Annotated[float, Field(gt=0.0)] = 5.0
     """Speed of a wide search, m/s."""
     camera_compensation: bool = True
     """Shift search references so a body-fixed camera, not the UAV, follows the pattern
     (only with ``camera.mount: body``; a gimbal camera already looks straight down)."""
-    layers: int = 3
+    layers: Annotated[int, Field(ge=1)] = 3
     """Number of altitude layers UAVs are spread over."""
     layer_step: float = 1.2
     """Vertical distance between layers, m (below the cruise altitude)."""
@@ -131,13 +132,7 @@ class ClassicalPipeline:
                 "<method>", "classical", f"takes no argument (got {config!r}); use 'classical'"
             )
         base = config if config is not None else PipelineConfig()
-        known = set(PipelineConfig.__dataclass_fields__)
-        for key in overrides:
-            if key not in known:
-                raise ConfigError(
-                    "<method>", f"classical.{key}", f"unknown option; known: {sorted(known)}"
-                )
-        self.cfg = dataclasses.replace(base, **overrides)  # type: ignore[arg-type]
+        self.cfg = base.replace("classical", **overrides)
         self.sim: Simulation | None = None
         self.gains: GainCost | None = None
 

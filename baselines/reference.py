@@ -16,24 +16,26 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass
+from typing import Annotated
 
 import numpy as np
+from pydantic import Field
+
+from toolkit.config import Settings
 
 
-@dataclass(frozen=True)
-class ReferenceConfig:
+class ReferenceConfig(Settings):
     """Shape and timing of a reference; speeds come from the scenario."""
 
-    corner_radius: float = 2.0
+    corner_radius: Annotated[float, Field(ge=0.0)] = 2.0
     """Largest arc radius used to round a corner, m."""
-    max_accel: float = 2.0
+    max_accel: Annotated[float, Field(gt=0.0)] = 2.0
     """Tangential acceleration limit along the path, m/s²."""
-    max_lateral_accel: float = 3.0
+    max_lateral_accel: Annotated[float, Field(gt=0.0)] = 3.0
     """Centripetal acceleration limit on arcs, m/s²."""
-    sample_ds: float = 0.05
+    sample_ds: Annotated[float, Field(gt=0.0)] = 0.05
     """Arc-length spacing of the dense samples, m."""
-    shrink_steps: int = 6
+    shrink_steps: Annotated[int, Field(ge=0)] = 6
     """Times a colliding corner's radius is halved before it is left sharp."""
 
 

@@ -40,11 +40,13 @@ against the velocity by a damping law, thrust holding altitude), counted in
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from typing import Annotated
 
 import casadi as ca
 import numpy as np
+from pydantic import Field
 
+from toolkit.config import FloatTriple, Settings
 from toolkit.sim.control import ControllerGains
 from toolkit.sim.quadrotor import QuadrotorParams
 
@@ -54,31 +56,30 @@ NU = 3
 FAR = 1.0e4
 
 
-@dataclass(frozen=True)
-class MPCConfig:
+class MPCConfig(Settings):
     """Horizon, weights, limits and solver settings of the tracker."""
 
-    horizon: int = 15
+    horizon: Annotated[int, Field(ge=1)] = 15
     """Prediction steps (each one decision period long)."""
-    substeps: int = 2
+    substeps: Annotated[int, Field(ge=1)] = 2
     """RK4 sub-steps per prediction step."""
-    q_pos: tuple[float, float, float] = (20.0, 20.0, 30.0)
+    q_pos: FloatTriple = (20.0, 20.0, 30.0)
     """Weights on x, y, z position error (1/m²)."""
-    q_vel: tuple[float, float, float] = (2.0, 2.0, 2.0)
+    q_vel: FloatTriple = (2.0, 2.0, 2.0)
     """Weights on velocity error (s²/m²)."""
-    r_input: tuple[float, float, float] = (1.0, 1.0, 0.05)
+    r_input: FloatTriple = (1.0, 1.0, 0.05)
     """Weights on roll, pitch (1/rad²) and thrust (1/N²) deviation from the feed-forward."""
-    r_change: tuple[float, float, float] = (5.0, 5.0, 0.1)
+    r_change: FloatTriple = (5.0, 5.0, 0.1)
     """Weights on input changes between steps (same units)."""
-    thrust_max_ratio: float = 0.9
+    thrust_max_ratio: Annotated[float, Field(gt=0.0, le=1.0)] = 0.9
     """Largest collective thrust as a fraction of the four rotors' maximum."""
-    thrust_min_ratio: float = 0.2
+    thrust_min_ratio: Annotated[float, Field(ge=0.0)] = 0.2
     """Smallest collective thrust as a fraction of the weight."""
     min_altitude: float = 0.5
     """Lowest altitude the prediction may use, m."""
-    sqp_iterations: int = 2
+    sqp_iterations: Annotated[int, Field(ge=1)] = 2
     """SQP iterations per solve (warm-started)."""
-    neighbours: int = 3
+    neighbours: Annotated[int, Field(ge=0)] = 3
     """Nearest teammates whose predicted paths the cost keeps clear of."""
     separation_distance: float = 1.5
     """Distance to a teammate's predicted position below which the cost penalises, m."""
@@ -86,7 +87,7 @@ class MPCConfig:
     """Weight of the squared separation shortfall (1/m²)."""
     right_hand_bias: float = 0.3
     """Sideways share added to each separating normal (right-hand rule against deadlock)."""
-    rescue_iterations: int = 20
+    rescue_iterations: Annotated[int, Field(ge=0)] = 20
     """SQP iterations of the second, cold-started solve when the warm-started one fails."""
     brake_gain: float = 1.0
     """Velocity damping of the fallback command, 1/s."""

@@ -23,13 +23,22 @@ import difflib
 import json
 import math
 from collections.abc import Iterable, Mapping
-from typing import Any, Self
+from typing import Annotated, Any, Self
 
-from pydantic import BaseModel, ConfigDict, ValidationError
+from pydantic import BaseModel, BeforeValidator, ConfigDict, ValidationError
 
 from toolkit.errors import ConfigError
 
-__all__ = ["FieldRuleError", "Settings"]
+__all__ = ["FieldRuleError", "FloatTriple", "Settings"]
+
+
+def _listed(value: Any) -> Any:
+    """A list read from a file stands for a tuple (strict validation takes tuples only)."""
+    return tuple(value) if isinstance(value, list) else value
+
+
+FloatTriple = Annotated[tuple[float, float, float], BeforeValidator(_listed)]
+"""Three finite numbers, written as a list in a file (``[1.0, 2.0, 3.0]``)."""
 
 
 class FieldRuleError(ValueError):
@@ -177,6 +186,11 @@ def _reason(err: Any, path: str, model: type[BaseModel], loc: tuple[Any, ...]) -
         if isinstance(cause, FieldRuleError):
             return cause.field, cause.reason
         return path, str(cause) if cause is not None else err["msg"]
+    if kind == "missing":
+        if loc and isinstance(loc[-1], int):
+            parent = path[: path.rfind("[")]
+            return parent, f"too few values (no entry [{loc[-1]}])"
+        return path, "required field is missing"
     if kind == "extra_forbidden":
         parent = _model_at(model, loc[:-1])
         return path, _unknown(str(loc[-1]), list(parent.model_fields) if parent else [])

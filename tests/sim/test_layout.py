@@ -9,7 +9,7 @@ from toolkit.sim import quadrotor
 from toolkit.sim.cascade import CTRL_MEM, MEM_LAYOUT
 from toolkit.sim.gains import GAIN_LAYOUT, ControllerGains
 from toolkit.sim.layout import Layout
-from toolkit.sim.quadrotor import N_PARAMS, PARAM_LAYOUT, PRESETS
+from toolkit.sim.quadrotor import AIRFRAMES, N_PARAMS, PARAM_LAYOUT
 
 
 def test_offsets_run_end_to_end_in_declared_order() -> None:
@@ -45,9 +45,9 @@ def test_every_field_of_the_gains_has_its_entry() -> None:
     assert MEM_LAYOUT.size == CTRL_MEM == 12
 
 
-@pytest.mark.parametrize("name", sorted(PRESETS))
+@pytest.mark.parametrize("name", sorted(AIRFRAMES))
 def test_airframe_vector_holds_the_airframe(name: str) -> None:
-    p = PRESETS[name]()
+    p = AIRFRAMES[name]()
     vec = p.as_array()
     assert vec.shape == (N_PARAMS,) == (PARAM_LAYOUT.size,)
     parts = PARAM_LAYOUT.unpack(vec)

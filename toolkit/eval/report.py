@@ -23,13 +23,14 @@ import pandas as pd
 import yaml
 
 from toolkit.errors import ConfigError
-from toolkit.eval.metrics import COLUMNS, DIRECTIONS
+from toolkit.eval.columns import ALL, METRICS, OVERALL, in_suite_order, method_order
+from toolkit.eval.metrics import DIRECTIONS
 from toolkit.eval.results import read_results
 
 
 @dataclass(frozen=True)
-class ReportConfig:
-    """Options of the statistics in a report."""
+class BootstrapConfig:
+    """Options of the bootstrap intervals in a report."""
 
     n_boot: int = 2000
     """Bootstrap resamples per interval."""
@@ -39,36 +40,7 @@ class ReportConfig:
     """Seed of the bootstrap resampling (each cell derives its own stream from it)."""
 
 
-#: Metrics shown in the tables, in order (constant scenario counts are left out).
-METRICS: tuple[str, ...] = tuple(
-    c for c in COLUMNS[3:] if c not in ("targets_total", "high_total", "low_total")
-)
-
-#: Metrics of the overall table.
-OVERALL: tuple[str, ...] = (
-    "success",
-    "coverage",
-    "redundant_coverage",
-    "value_detected",
-    "targets_detected",
-    "time_to_first_detection_s",
-    "time_to_all_detected_s",
-    "energy_J",
-    "path_length_m",
-    "collisions",
-    "out_of_bounds",
-    "min_separation_m",
-    "threat_exposure_s",
-    "team_return",
-    "decision_ms_mean",
-    "setup_ms",
-    "fallbacks",
-)
-
 _ARROW = {"higher": "↑", "lower": "↓", "none": ""}
-
-ALL = "ALL"
-
 
 def bootstrap_ci(
     values: np.ndarray, rng: np.random.Generator, n_boot: int, level: float
@@ -89,9 +61,9 @@ def _cell_rng(seed: int, *names: str) -> np.random.Generator:
     return np.random.default_rng([seed, zlib.crc32("|".join(names).encode())])
 
 
-def summarize(df: pd.DataFrame, cfg: ReportConfig | None = None) -> pd.DataFrame:
+def summarize(df: pd.DataFrame, cfg: BootstrapConfig | None = None) -> pd.DataFrame:
     """One row per (scenario or ``ALL``, method, metric): n, k, mean, interval, best."""
-    cfg = cfg or ReportConfig()
+    cfg = cfg or BootstrapConfig()
     records = []
     groups = [(s, df[df["scenario"] == s]) for s in sorted(df["scenario"].unique())]
     groups.append((ALL, df))
@@ -154,19 +126,6 @@ def _best_flags(summary: pd.DataFrame) -> np.ndarray:
             continue  # every method ties: nothing to mark
         best[part.index.to_numpy()[hit]] = True
     return best
-
-
-def in_suite_order(df: pd.DataFrame, suite: dict) -> pd.DataFrame:
-    """Rows reordered (stably) so methods come in the suite's order; others after them."""
-    labels = [m.get("label") or m["name"] for m in suite.get("methods", [])]
-    rank = {label: i for i, label in enumerate(labels)}
-    key = df["method"].map(lambda m: rank.get(m, len(rank)))
-    return df.iloc[np.argsort(key.to_numpy(), kind="stable")].reset_index(drop=True)
-
-
-def method_order(df: pd.DataFrame) -> list[str]:
-    """Methods in the order they first appear in the results."""
-    return list(dict.fromkeys(df["method"].tolist()))
 
 
 def _num(v: float) -> str:
@@ -255,11 +214,11 @@ def render_markdown(
     *,
     suite: dict | None = None,
     figures: dict[str, dict[str, list[str]]] | None = None,
-    cfg: ReportConfig | None = None,
+    cfg: BootstrapConfig | None = None,
     versions: dict[str, str] | None = None,
 ) -> str:
     """The whole ``report.md`` text; ``figures[scenario or ALL][title]`` lists figure paths."""
-    cfg = cfg or ReportConfig()
+    cfg = cfg or BootstrapConfig()
     figures = figures or {}
     suite = suite or {}
     scenarios = sorted(df["scenario"].unique())
@@ -310,7 +269,7 @@ def write_report(
     run_dir: str | os.PathLike[str],
     *,
     figures: bool = True,
-    cfg: ReportConfig | None = None,
+    cfg: BootstrapConfig | None = None,
 ) -> Path:
     """Write ``report.md``, ``summary.csv`` (and ``figures/``) for a benchmark directory."""
     run = Path(run_dir)
@@ -320,7 +279,7 @@ def write_report(
     suite_path = run / "suite.resolved.yaml"
     suite = yaml.safe_load(suite_path.read_text()) if suite_path.is_file() else {}
     df = in_suite_order(df, suite)
-    cfg = cfg or ReportConfig()
+    cfg = cfg or BootstrapConfig()
     summary = summarize(df, cfg)
     summary.to_csv(run / "summary.csv", index=False, float_format="%.6g")
     figs: dict[str, dict[str, list[str]]] = {}

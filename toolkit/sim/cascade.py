@@ -418,13 +418,16 @@ def motor_commands(pos, vel, quat, omega, i, lev, k0, k1, k2, k3, mem, prm, g, d
             vel[i, 0], vel[i, 1], vel[i, 2], i, vdx, vdy, vdz, mem, m, grav, prm, g, dt, tan_tilt
         )
         dw, dx, dy, dz, thrust = _thrust_stage(qw, qx, qy, qz, fx, fy, fz, yaw_d)
-        wd0, wd1, wd2 = _attitude_stage(qw, qx, qy, qz, dw, dx, dy, dz, g)
     elif lev == _ATTITUDE:
         dw, dx, dy, dz = _euler_stage(k0, k1, yaw_d)
         thrust = k3
+    else:
+        dw, dx, dy, dz, thrust = 1.0, 0.0, 0.0, 0.0, k3
+    if lev >= _ATTITUDE:
+        # one attitude stage for both entries, so it is compiled once
         wd0, wd1, wd2 = _attitude_stage(qw, qx, qy, qz, dw, dx, dy, dz, g)
     else:
-        wd0, wd1, wd2, thrust = k0, k1, k2, k3
+        wd0, wd1, wd2 = k0, k1, k2
     tx, ty, tz = _rate_stage(p, q, r, i, wd0, wd1, wd2, mem, prm, g, dt)
     thrust = _clip(thrust, 0.0, 4.0 * fmax)
     return _mix(thrust, tx, ty, tz, prm)

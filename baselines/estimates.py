@@ -14,16 +14,14 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 
+from toolkit.config import Settings
 from toolkit.knowledge import Briefing, Percept
 from toolkit.sim.targets import TargetSet
 
 
-@dataclass(frozen=True)
-class TrackConfig:
+class TrackConfig(Settings):
     """Settings of the sighting tracker."""
 
     track_window: float = 2.0

@@ -9,6 +9,7 @@ from typing import Annotated
 import typer
 
 from toolkit.errors import ConfigError
+from toolkit.learn.config import PRESETS
 
 
 def register(app: typer.Typer) -> None:
@@ -29,9 +30,17 @@ def register(app: typer.Typer) -> None:
             Path | None, typer.Option(help="Continue the run in this folder.")
         ] = None,
         env: Annotated[
-            str | None, typer.Option(help="PettingZoo ParallelEnv factory module:factory.")
+            str | None,
+            typer.Option(help="PettingZoo ParallelEnv or AEC env factory module:factory."),
         ] = None,
-        preset: Annotated[str, typer.Option(help="Option preset: paper | fast.")] = "paper",
+        env_arg: Annotated[
+            list[str] | None,
+            typer.Option("--env-arg", help="Factory keyword argument NAME=VALUE, the value "
+                         "read as a YAML scalar (repeatable)."),
+        ] = None,
+        preset: Annotated[
+            str, typer.Option(help="Option preset: " + " | ".join(PRESETS) + ".")
+        ] = "paper",
         network: Annotated[str | None, typer.Option(help="Agent network: mlp | gru.")] = None,
         num_envs: Annotated[
             int | None, typer.Option(help="Episode copies stepped together.")
@@ -44,6 +53,7 @@ def register(app: typer.Typer) -> None:
     ) -> None:
         """Train a learner; writes config.json, curve.csv/png, eval.csv, checkpoint.pt,
         policy.pt and policy_best.pt."""
+        from toolkit.learn.adapters import parse_env_args
         from toolkit.learn.run import resume_training, start_training
 
         overrides = list(set_ or [])
@@ -52,7 +62,7 @@ def register(app: typer.Typer) -> None:
         if num_envs is not None:
             overrides.append(f"num_envs={num_envs}")
         if resume is not None:
-            if overrides or env or scenario:
+            if overrides or env or scenario or env_arg:
                 raise ConfigError("--resume", "options", "a resumed run keeps its own options; "
                                   "only --episodes may change")
             result = resume_training(resume, episodes, progress=progress)
@@ -63,6 +73,7 @@ def register(app: typer.Typer) -> None:
                 method, out, scenario=scenario, env_factory=env,
                 episodes=2000 if episodes is None else episodes, seed=seed,
                 preset_name=preset, overrides=overrides, progress=progress,
+                env_args=parse_env_args(list(env_arg or [])), echo=typer.echo,
             )
         typer.echo(f"trained {result.episodes} episodes ({result.env_steps} env steps, "
                    f"{result.updates} updates) into {result.out_dir}")

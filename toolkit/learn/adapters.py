@@ -1,8 +1,10 @@
 """Environments as the trainer sees them: B episode copies, arrays in, arrays out.
 
-:class:`BatchEnv` is the one interface the training loop drives. Two adapters exist:
-:class:`PettingZooAdapter` wraps any PettingZoo ``ParallelEnv`` with Discrete actions (one
-copy at a time; ``state()`` if the env has one, else the concatenated observations), and
+:class:`BatchEnv` is the one interface the training loop drives; an env whose ``spec`` says
+``masked`` also has ``action_mask()`` (B, N, A) bool. Two adapters exist:
+:class:`PettingZooAdapter` wraps any PettingZoo ``ParallelEnv`` or AEC env with Discrete
+actions (one copy at a time; ``state()`` if the env has one, else the concatenated
+observations; spaces read by :mod:`toolkit.learn.pz_spaces`), and
 :class:`toolkit.learn.recon_adapter.ReconAdapter` wraps the recon vector env.
 """
 
@@ -53,6 +55,40 @@ class BatchEnv(Protocol):
         ...
 
 
+def parse_env_args(items: list[str] | tuple[str, ...], source: str = "--env-arg") -> dict[str, Any]:
+    """``NAME=VALUE`` strings as factory keyword arguments, values read as YAML scalars
+    (``5`` → 5, ``false`` → False, ``0.5`` → 0.5, ``abc`` → "abc")."""
+    import yaml
+
+    out: dict[str, Any] = {}
+    for item in items:
+        key, sep, raw = item.partition("=")
+        key = key.strip()
+        if not sep or not key.isidentifier():
+            raise ConfigError(source, item, "expected NAME=VALUE with NAME a Python identifier")
+        try:
+            value = yaml.safe_load(raw) if raw.strip() else ""
+        except yaml.YAMLError:
+            value = raw.strip()
+        if isinstance(value, dict | list):
+            raise ConfigError(source, key, f"expected a scalar value, got {raw!r}")
+        out[key] = value
+    return out
+
+
+def build_env(spec: str, args: dict[str, Any] | None = None) -> Any:
+    """Call the factory ``module:factory`` with ``args``; its argument errors become one
+    ConfigError line."""
+    factory = load_factory(spec)
+    try:
+        return factory(**dict(args or {}))
+    except TypeError as exc:
+        if args:
+            raise ConfigError("--env-arg", ", ".join(sorted(args)),
+                              f"{spec} does not take these arguments ({exc})") from None
+        raise
+
+
 def load_factory(spec: str) -> Any:
     """Import ``module:factory`` and return the callable; ConfigError if it is not there."""
     module_name, sep, attr = spec.partition(":")
@@ -69,71 +105,108 @@ def load_factory(spec: str) -> Any:
 
 
 class PettingZooAdapter:
-    """One PettingZoo ParallelEnv as a BatchEnv with B = 1.
+    """One PettingZoo ParallelEnv (or AEC env, converted) as a BatchEnv with B = 1.
 
-    Agents are ``possible_agents`` in order; an agent that left the episode has alive False
-    and zero observation. Episodes are cut at ``max_steps`` (truncation).
+    Agents are ``possible_agents`` in order. Observations are flattened and zero-padded to
+    the largest agent's size, actions to the largest agent's count; availability
+    (:meth:`action_mask`) marks the padded actions and any ``action_mask`` the env gives (in
+    a Dict observation or in the infos) as unavailable. An agent is alive while it is in the
+    episode, and on the step it is truncated (its final observation is bootstrapped from);
+    an agent that terminated or left has alive False and a zero observation. Episodes are
+    cut at ``max_steps`` (truncation): the env's declared limit when ``max_steps`` is None.
     """
 
     num_envs = 1
 
-    def __init__(self, env: Any, max_steps: int, source: str = "--env") -> None:
-        self.env = env
+    def __init__(self, env: Any, max_steps: int | None, source: str = "--env",
+                 default_max_steps: int = 400) -> None:
+        from toolkit.learn.pz_spaces import AgentLayout, as_parallel, declared_limit, padded_sizes
+
+        self.env = env = as_parallel(env, source)
         self.agents = list(env.possible_agents)
-        self.max_steps = max_steps
-        spaces = [env.observation_space(a) for a in self.agents]
-        acts = [env.action_space(a) for a in self.agents]
-        if any(not hasattr(s, "n") for s in acts) or len({int(s.n) for s in acts}) != 1:
-            raise ConfigError(source, "action_space", "every agent needs the same Discrete space")
-        shapes = {tuple(s.shape) for s in spaces}
-        if len(shapes) != 1 or len(next(iter(shapes))) != 1:
-            raise ConfigError(source, "observation_space", "every agent needs the same 1-D Box")
-        self.obs_dim = int(next(iter(shapes))[0])
+        if not self.agents:
+            raise ConfigError(source, "possible_agents", "the env declares no agents")
+        self.layouts = [AgentLayout.of(a, env.observation_space(a), env.action_space(a), source)
+                        for a in self.agents]
+        self.obs_dim, n_actions, padded = padded_sizes(self.layouts)
+        limit = declared_limit(env)
+        if max_steps is not None:
+            self.max_steps, self.limit_source = int(max_steps), "config"
+        elif limit is not None:
+            self.max_steps, self.limit_source = limit[0], f"env.{limit[1]}"
+        else:
+            self.max_steps, self.limit_source = int(default_max_steps), "default"
         self._has_state = callable(getattr(env, "state", None))
         self._t = 0
-        obs, _ = env.reset(seed=0)
-        state_dim = len(self._state(obs))
+        self._avail = np.zeros((len(self.agents), n_actions), np.bool_)
+        self._base_avail = np.arange(n_actions)[None, :] < np.array(
+            [lay.n_actions for lay in self.layouts])[:, None]
+        obs, infos = env.reset(seed=0)
+        self.masked = padded or any(lay.dict_obs for lay in self.layouts) or any(
+            isinstance(infos.get(a), dict) and "action_mask" in infos[a] for a in self.agents)
+        arr, _ = self._obs(obs, infos, set(obs))
+        state_dim = len(self._state(arr))
         self.spec = EnvSpec(
             n_agents=len(self.agents), obs_dim=self.obs_dim, state_dim=state_dim,
-            n_actions=int(acts[0].n), max_steps=max_steps,
+            n_actions=n_actions, max_steps=self.max_steps, masked=self.masked,
         )
 
-    def _obs(self, obs: dict[str, Any]) -> tuple[np.ndarray, np.ndarray]:
+    def _obs(self, obs: dict[str, Any], infos: dict[str, Any],
+             present: set[str]) -> tuple[np.ndarray, np.ndarray]:
+        """Padded observations of the agents in ``present`` (zeros elsewhere), alive flags,
+        and the availability of the next actions (kept for :meth:`action_mask`)."""
         arr = np.zeros((len(self.agents), self.obs_dim), np.float32)
         alive = np.zeros(len(self.agents), np.bool_)
+        avail = self._avail
+        avail[:] = False
         for i, agent in enumerate(self.agents):
-            if agent in obs and agent in self.env.agents:
-                arr[i] = np.asarray(obs[agent], np.float32).reshape(-1)
-                alive[i] = True
+            if agent not in present or agent not in obs:
+                continue
+            mask = self.layouts[i].write_obs(arr[i], obs[agent])
+            alive[i] = True
+            info = infos.get(agent)
+            if mask is None and isinstance(info, dict) and "action_mask" in info:
+                mask = np.asarray(info["action_mask"]).reshape(-1)
+            avail[i] = self._base_avail[i]
+            if mask is not None:
+                avail[i, : mask.size] &= mask.astype(np.bool_)
         return arr, alive
 
-    def _state(self, obs: dict[str, Any]) -> np.ndarray:
+    def _state(self, arr: np.ndarray) -> np.ndarray:
         if self._has_state:
             try:
                 return np.asarray(self.env.state(), np.float32).reshape(-1)
             except NotImplementedError:
                 self._has_state = False
-        return self._obs(obs)[0].reshape(-1)
+        return arr.reshape(-1)
+
+    def action_mask(self) -> np.ndarray:
+        """Availability (1, N, A) bool of the actions at the current observation."""
+        return self._avail[None].copy()
 
     def reset(self, seed: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Reset the env with ``seed``."""
-        obs, _ = self.env.reset(seed=int(seed))
+        obs, infos = self.env.reset(seed=int(seed))
         self._t = 0
-        arr, alive = self._obs(obs)
-        return arr[None], self._state(obs)[None], alive[None]
+        arr, alive = self._obs(obs, infos, set(obs))
+        return arr[None], self._state(arr)[None], alive[None]
 
     def step(self, actions: np.ndarray) -> StepResult:
         """Step the live agents with ``actions[0]``."""
         live = list(self.env.agents)
-        act = {a: int(actions[0, i]) for i, a in enumerate(self.agents) if a in live}
-        obs, rewards, terms, truncs, _ = self.env.step(act)
+        row = actions[0]
+        act = {a: int(row[i]) + self.layouts[i].action_start
+               for i, a in enumerate(self.agents) if a in live}
+        obs, rewards, terms, truncs, infos = self.env.step(act)
         self._t += 1
-        arr, alive = self._obs(obs)
+        # the final observation of a truncated agent is bootstrapped from; a terminated one's not
+        present = {a for a in live if not terms.get(a, False)}
+        arr, alive = self._obs(obs, infos, present)
         rew = np.array([[float(rewards.get(a, 0.0)) for a in self.agents]], np.float32)
         terminated = bool(live) and all(terms.get(a, False) for a in live)
         truncated = (any(truncs.get(a, False) for a in live) or self._t >= self.max_steps
                      or not self.env.agents) and not terminated
         return StepResult(
-            obs=arr[None], state=self._state(obs)[None], alive=alive[None], rewards=rew,
+            obs=arr[None], state=self._state(arr)[None], alive=alive[None], rewards=rew,
             terminated=np.array([terminated]), truncated=np.array([truncated]),
         )

@@ -29,12 +29,18 @@ class Batch:
     reward: torch.Tensor
     terminated: torch.Tensor
     mask: torch.Tensor
+    avail: torch.Tensor | None = None
+    """(B, T + 1, N, A) bool: which actions were available (None: all, always)."""
 
 
 class EpisodeReplay:
-    """FIFO store of ``capacity`` episodes of at most ``max_steps`` steps."""
+    """FIFO store of ``capacity`` episodes of at most ``max_steps`` steps.
 
-    _ARRAYS = ("obs", "state", "alive", "actions", "reward", "terminated", "length")
+    Episode number g (counting every episode ever added, ``added``) lives in slot
+    g mod ``capacity``; ``episodes(start, stop)`` and ``put_episodes`` move a range of them
+    in and out, which is how checkpoints save the replay incrementally. With ``n_actions``
+    the replay also keeps the available actions of every step.
+    """
 
     def __init__(
         self,
@@ -44,6 +50,7 @@ class EpisodeReplay:
         obs_dim: int,
         state_dim: int,
         rng: np.random.Generator,
+        n_actions: int | None = None,
     ) -> None:
         self.capacity = capacity
         self.max_steps = max_steps
@@ -56,8 +63,13 @@ class EpisodeReplay:
         self.reward = np.zeros((capacity, max_steps), np.float32)
         self.terminated = np.zeros((capacity, max_steps), np.bool_)
         self.length = np.zeros(capacity, np.int64)
+        self.avail = (np.zeros((capacity, t1, n_agents, n_actions), np.bool_)
+                      if n_actions is not None else None)
+        self._arrays = ("obs", "state", "alive", "actions", "reward", "terminated", "length",
+                        *(("avail",) if n_actions is not None else ()))
         self.ptr = 0
         self.size = 0
+        self.added = 0
 
     @property
     def transitions(self) -> int:
@@ -73,25 +85,30 @@ class EpisodeReplay:
         reward: np.ndarray,
         terminated: np.ndarray,
         length: np.ndarray,
+        avail: np.ndarray | None = None,
     ) -> None:
-        """Store B episodes: obs/state/alive are (B, T + 1, …), the rest (B, T, …), with
-        T = ``max_steps``; ``length`` (B,) steps each (later steps are stored as zeros)."""
+        """Store B episodes: obs/state/alive/avail are (B, T + 1, …), the rest (B, T, …),
+        with T = ``max_steps``; ``length`` (B,) steps each (later steps are stored as zeros)."""
         length = np.asarray(length, np.int64).reshape(-1)
         count = len(length)
         idx = (self.ptr + np.arange(count)) % self.capacity
         steps = np.arange(self.max_steps + 1)[None, :]
         keep_next = steps <= length[:, None]
         keep = keep_next[:, :-1] & (steps[:, :-1] < length[:, None])
-        for name, src, m in (
+        items = [
             ("obs", obs, keep_next), ("state", state, keep_next), ("alive", alive, keep_next),
             ("actions", actions, keep), ("reward", reward, keep), ("terminated", terminated, keep),
-        ):
+        ]
+        if self.avail is not None:
+            items.append(("avail", avail, keep_next))
+        for name, src, m in items:
             src = np.asarray(src)
             mask = m.reshape(m.shape + (1,) * (src.ndim - 2))
             getattr(self, name)[idx] = np.where(mask, src, 0)
         self.length[idx] = length
         self.ptr = int((self.ptr + count) % self.capacity)
         self.size = min(self.size + count, self.capacity)
+        self.added += count
 
     def _gather(self, ep: np.ndarray, t0: np.ndarray, width: int) -> Batch:
         """Steps t0 … t0 + width − 1 (plus the next observation) of episodes ``ep``."""
@@ -109,6 +126,8 @@ class EpisodeReplay:
             reward=torch.from_numpy(self.reward[e1, t]),
             terminated=torch.from_numpy(self.terminated[e1, t]),
             mask=torch.from_numpy(t < self.length[ep][:, None]),
+            avail=(torch.from_numpy(self.avail[e1, t_next]) if self.avail is not None
+                   else None),
         )
 
     def sample_transitions(self, count: int) -> Batch:
@@ -121,30 +140,57 @@ class EpisodeReplay:
         return self._gather(ep, t0, 1)
 
     def sample_episodes(self, count: int) -> Batch:
-        """``count`` whole episodes (without replacement while enough are stored)."""
+        """``count`` whole episodes drawn uniformly without replacement while enough are
+        stored (with replacement before)."""
         ep = self.rng.choice(self.size, size=count, replace=self.size < count)
         width = int(self.length[ep].max())
         return self._gather(np.asarray(ep), np.zeros(count, np.int64), width)
 
     # ----------------------------------------------------------------- persistence
-    def state_dict(self) -> dict[str, object]:
-        """Plain dict of tensors and ints (the stored part only)."""
-        out: dict[str, object] = {"ptr": self.ptr, "size": self.size}
-        for name in self._ARRAYS:
-            out[name] = torch.from_numpy(np.ascontiguousarray(getattr(self, name)[: self.size]))
+    @property
+    def first_stored(self) -> int:
+        """Number of the oldest stored episode."""
+        return self.added - self.size
+
+    def episodes(self, start: int, stop: int) -> dict[str, object]:
+        """Episodes numbered ``start`` … ``stop`` − 1 (all still stored) as tensors."""
+        if not (self.first_stored <= start <= stop <= self.added):
+            raise ValueError(f"episodes {start}..{stop} are not all stored")
+        slots = np.arange(start, stop) % self.capacity
+        out: dict[str, object] = {"first": int(start), "count": int(stop - start)}
+        for name in self._arrays:
+            out[name] = torch.from_numpy(np.ascontiguousarray(getattr(self, name)[slots]))
         return out
+
+    def put_episodes(self, data: dict[str, object]) -> None:
+        """Write the episodes of an :meth:`episodes` dict back into their slots (counters
+        are set by :meth:`set_counters`); ValueError on a shape mismatch."""
+        first, count = int(data["first"]), int(data["count"])
+        slots = np.arange(first, first + count) % self.capacity
+        for name in self._arrays:
+            src = data[name].numpy()
+            dst = getattr(self, name)
+            if src.shape[1:] != dst.shape[1:] or src.shape[0] != count:
+                raise ValueError(f"replay array {name} has shape {src.shape}")
+            dst[slots] = src
+
+    def set_counters(self, added: int) -> None:
+        """Set ``added`` (and with it size and the write position) after loading."""
+        self.added = int(added)
+        self.size = min(self.added, self.capacity)
+        self.ptr = self.added % self.capacity
+
+    def state_dict(self) -> dict[str, object]:
+        """Plain dict of tensors and ints (the stored part only, oldest first)."""
+        return {"ptr": self.ptr, "size": self.size, "added": self.added,
+                **self.episodes(self.first_stored, self.added)}
 
     def load_state_dict(self, data: dict[str, object]) -> None:
         """Restore from :meth:`state_dict`; raises ValueError on a shape mismatch."""
         size = int(data["size"])
         if size > self.capacity:
             raise ValueError(f"replay holds {size} episodes, capacity is {self.capacity}")
-        for name in self._ARRAYS:
-            src = data[name].numpy()
-            dst = getattr(self, name)
-            if src.shape[1:] != dst.shape[1:] or src.shape[0] != size:
-                raise ValueError(f"replay array {name} has shape {src.shape}")
-            dst[:] = 0
-            dst[:size] = src
-        self.size = size
-        self.ptr = int(data["ptr"])
+        for name in self._arrays:
+            getattr(self, name)[:] = 0
+        self.put_episodes(data)
+        self.set_counters(int(data["added"]))

@@ -140,6 +140,33 @@ class LearnerConfig:
     mean return breaking ties, as SMAC benchmarks select on win rate; an env without a
     success notion falls back to the return) or ``return`` (the mean return alone)."""
 
+    episode_batch: int = 0
+    """Whole episodes per minibatch, drawn without replacement, for either network (EPyMARL's
+    ``batch_size``); 0: the MLP samples ``batch_size`` single transitions and the GRU
+    ``batch_size // max_steps`` episodes."""
+
+    replay_episodes: int = 0
+    """Replay capacity in episodes (EPyMARL's ``buffer_size``); 0: ``replay_size`` transitions
+    held as ceil(replay_size / max_steps) episodes."""
+
+    standardise_rewards: bool = False
+    """Standardise the team reward of each minibatch by a running mean and variance of every
+    reward sampled so far (EPyMARL's ``standardise_rewards``)."""
+
+    target_update_every: int = 0
+    """Hard target update (θ' ← θ) every K gradient steps (EPyMARL's
+    ``target_update_interval_or_tau`` > 1); 0: the soft update with ``tau``."""
+
+    epsilon_anneal_steps: int = 0
+    """Anneal ε linearly from ``epsilon_max`` to ``epsilon_min`` over this many environment
+    steps (EPyMARL's ``epsilon_anneal_time``); 0: the ``epsilon_decay`` slope."""
+
+    learn_after_store: bool = False
+    """Learn once per round after its finished episodes enter the replay (EPyMARL's episode
+    runner: one update per episode), and only once the replay holds a whole minibatch of
+    episodes; ``train_every`` is then unused. False: on the ``train_every`` schedule,
+    during the round."""
+
     torch_threads: int = 1
     """torch intra-op threads during training (1: this machine has 2 shared cores)."""
 
@@ -170,6 +197,10 @@ class LearnerConfig:
             "train_every", "max_steps", "num_envs", "checkpoint_every", "torch_threads",
             "eval_episodes",
         )
+        for name in ("episode_batch", "replay_episodes", "target_update_every",
+                     "epsilon_anneal_steps"):
+            if getattr(self, name) < 0:
+                raise ConfigError(source, name, "must be >= 0 (0: off)")
         for name in positive_int:
             if getattr(self, name) < 1:
                 raise ConfigError(source, name, "must be a positive integer")
@@ -237,12 +268,16 @@ class LearnerConfig:
 
     @property
     def capacity_episodes(self) -> int:
-        """Replay capacity in episodes of ``max_steps`` steps."""
+        """Replay capacity in episodes (``replay_episodes``, else of ``max_steps`` steps)."""
+        if self.replay_episodes > 0:
+            return self.replay_episodes
         return max(1, math.ceil(self.replay_size / self.max_steps))
 
     @property
     def batch_episodes(self) -> int:
-        """Episodes per minibatch for the recurrent network."""
+        """Episodes per minibatch when whole episodes are sampled."""
+        if self.episode_batch > 0:
+            return self.episode_batch
         return max(1, self.batch_size // self.max_steps)
 
 
@@ -280,11 +315,44 @@ PRESETS: dict[str, dict[str, Any]] = {
     "fast": {"batch_size": 1024, "train_every": 250, "updates_per_train": 4},
     # The paper's update exactly as written: squared TD error (Eq. 19) and plain max targets.
     "literal": {"loss": "mse", "double_q": False},
+    # EPyMARL's value-based algorithms (uoe-agents/epymarl src/config/default.yaml and
+    # algs/vdn.yaml, qmix.yaml; iql.yaml in METHOD_PRESETS): docs/learning.md maps each
+    # option to EPyMARL's name. Nothing in it is tuned for recon_v0.
+    "epymarl": {
+        "network": "mlp", "hidden": 64, "agent_id_input": True, "last_action_input": False,
+        "mixer_embed": 32, "hypernet_hidden": 64, "gamma": 0.99,
+        "lr": 0.0005, "lr_min": 0.0005, "lr_decay": 1.0, "optimizer": "adam",
+        "grad_clip": 10.0, "loss": "mse", "double_q": True, "target_update_every": 200,
+        "epsilon_max": 1.0, "epsilon_min": 0.05, "epsilon_anneal_steps": 50_000,
+        "replay_episodes": 5000, "episode_batch": 32, "learning_starts": 0,
+        "updates_per_train": 1, "learn_after_store": True, "standardise_rewards": True,
+        "team_reward": "sum", "num_envs": 1,
+    },
 }
+
+#: Per-method changes on top of a preset (EPyMARL's iql.yaml differs from vdn/qmix).
+METHOD_PRESETS: dict[str, dict[str, dict[str, Any]]] = {
+    "epymarl": {
+        "idqn": {"network": "gru", "hidden": 128, "lr": 0.0003, "lr_min": 0.0003,
+                 "epsilon_anneal_steps": 200_000},
+    },
+}
+
+
+#: Presets whose values are not tuned for recon_v0 (the rest are; see describe.py).
+GENERIC_PRESETS = ("epymarl",)
 
 
 def preset(name: str, method: str = "vdn") -> LearnerConfig:
     """Config for the named preset and method; unknown names raise ConfigError."""
     if name not in PRESETS:
         raise ConfigError("--preset", name, f"unknown preset (known: {', '.join(PRESETS)})")
-    return LearnerConfig.from_dict({**PRESETS[name], "method": method}, f"preset {name}")
+    return LearnerConfig.from_dict(
+        {**preset_options(name, method), "method": method}, f"preset {name}")
+
+
+def preset_options(name: str, method: str) -> dict[str, Any]:
+    """The options preset ``name`` sets for ``method`` (unknown names: ConfigError)."""
+    if name not in PRESETS:
+        raise ConfigError("--preset", name, f"unknown preset (known: {', '.join(PRESETS)})")
+    return {**PRESETS[name], **METHOD_PRESETS.get(name, {}).get(method, {})}

@@ -19,6 +19,7 @@ from toolkit.learn.buffer import Batch
 from toolkit.learn.config import LearnerConfig
 from toolkit.learn.mixers import make_mixer
 from toolkit.learn.networks import AgentNetwork
+from toolkit.learn.normalise import RunningMeanStd
 
 
 @dataclass(frozen=True)
@@ -31,14 +32,19 @@ class EnvSpec:
     n_actions: int
     max_steps: int
     reward_terms: tuple[str, ...] = ()
+    masked: bool = False
+    """Some actions can be unavailable (action masks, padded action ranges)."""
 
     def to_dict(self) -> dict[str, object]:
         """Plain dict (JSON / checkpoint)."""
-        return {
+        out: dict[str, object] = {
             "n_agents": self.n_agents, "obs_dim": self.obs_dim, "state_dim": self.state_dim,
             "n_actions": self.n_actions, "max_steps": self.max_steps,
             "reward_terms": list(self.reward_terms),
         }
+        if self.masked:  # absent when False, so that earlier files read the same
+            out["masked"] = True
+        return out
 
     @classmethod
     def from_dict(cls, data: dict[str, object]) -> EnvSpec:
@@ -48,6 +54,7 @@ class EnvSpec:
             state_dim=int(data["state_dim"]), n_actions=int(data["n_actions"]),
             max_steps=int(data["max_steps"]),
             reward_terms=tuple(str(t) for t in data.get("reward_terms", ())),
+            masked=bool(data.get("masked", False)),
         )
 
 
@@ -81,6 +88,7 @@ class ValueDecompositionLearner:
         else:
             self.optimizer = torch.optim.RMSprop(params, lr=cfg.lr, alpha=0.99, eps=1e-5)
         self.updates = 0
+        self.reward_stats = RunningMeanStd() if cfg.standardise_rewards else None
 
     def _online_params(self) -> list[nn.Parameter]:
         mix = list(self.mixer.parameters()) if self.mixer is not None else []
@@ -103,20 +111,33 @@ class ValueDecompositionLearner:
         hidden: torch.Tensor,
         epsilon: float,
         rng: np.random.Generator,
+        avail: np.ndarray | None = None,
     ) -> tuple[np.ndarray, torch.Tensor]:
         """ε-greedy actions (B, N) from observations (B, N, D); returns the next hidden state.
 
-        The random draws do not depend on the Q-values, so the Generator advances the same
-        way whatever the network says.
+        ``avail`` (B, N, A) bool, when given, restricts both the greedy and the random
+        choice to the available actions (an agent with none picks 0). The random draws do
+        not depend on the Q-values, so the Generator advances the same way whatever the
+        network says.
         """
         q, h_next = self.agent(
             torch.from_numpy(np.asarray(obs, np.float32)),
             torch.from_numpy(np.asarray(last_action, np.int64)),
             hidden,
         )
-        greedy = q.argmax(dim=-1).numpy()
-        explore = rng.random(greedy.shape) < epsilon
-        random_actions = rng.integers(0, self.spec.n_actions, size=greedy.shape)
+        if avail is None:
+            greedy = q.argmax(dim=-1).numpy()
+            explore = rng.random(greedy.shape) < epsilon
+            random_actions = rng.integers(0, self.spec.n_actions, size=greedy.shape)
+        else:
+            av = torch.from_numpy(np.asarray(avail, np.bool_))
+            greedy = q.masked_fill(~av, -torch.inf).argmax(dim=-1).numpy()
+            explore = rng.random(greedy.shape) < epsilon
+            # the k-th available action, k uniform over the available count
+            counts = avail.sum(axis=-1)
+            k = np.floor(rng.random(greedy.shape) * counts).astype(np.int64)
+            random_actions = (np.cumsum(avail, axis=-1) > k[..., None]).argmax(axis=-1)
+            random_actions[counts == 0] = 0
         actions = np.where(explore, random_actions, greedy).astype(np.int64)
         return actions, (h_next if h_next is not None else hidden)
 
@@ -135,8 +156,14 @@ class ValueDecompositionLearner:
         chosen = q_all[:, :t_len].gather(-1, batch.actions.unsqueeze(-1)).squeeze(-1)
         with torch.no_grad():
             q_next_target = self.target_agent.sequence(batch.obs, batch.last_action)[:, 1:]
+            q_next_online = q_all[:, 1:].detach()
+            if batch.avail is not None:  # max over the available next actions only
+                av = batch.avail[:, 1:]
+                av = av | ~av.any(dim=-1, keepdim=True)  # none available: agent gone, masked
+                q_next_target = q_next_target.masked_fill(~av, -torch.inf)
+                q_next_online = q_next_online.masked_fill(~av, -torch.inf)
             if cfg.double_q:
-                best = q_all[:, 1:].detach().argmax(dim=-1, keepdim=True)
+                best = q_next_online.argmax(dim=-1, keepdim=True)
                 next_v = q_next_target.gather(-1, best).squeeze(-1)
             else:
                 next_v = q_next_target.max(dim=-1).values
@@ -145,6 +172,9 @@ class ValueDecompositionLearner:
         not_done = 1.0 - batch.terminated.to(torch.float32)
         mask = batch.mask.to(torch.float32)
         reward = batch.reward
+        if self.reward_stats is not None:
+            self.reward_stats.update(reward[batch.mask])
+            reward = self.reward_stats.standardise(reward) * mask
         if self.mixer is not None:
             q_tot = self.mixer(chosen, batch.state[:, :t_len])
             with torch.no_grad():
@@ -163,15 +193,26 @@ class ValueDecompositionLearner:
         return (per * weight).sum() / weight.sum().clamp(min=1.0)
 
     def update(self, batch: Batch) -> float:
-        """One gradient step on ``batch`` then a soft target update; returns the loss."""
+        """One gradient step on ``batch`` then the target update (soft after every step, or
+        hard every ``target_update_every`` steps); returns the loss."""
         loss = self.td_loss(batch)
         self.optimizer.zero_grad(set_to_none=True)
         loss.backward()
         nn.utils.clip_grad_norm_(self._online_params(), self.cfg.grad_clip)
         self.optimizer.step()
-        self.soft_update()
         self.updates += 1
+        every = self.cfg.target_update_every
+        if every <= 0:
+            self.soft_update()
+        elif self.updates % every == 0:
+            self.hard_update()
         return float(loss.detach())
+
+    @torch.no_grad()
+    def hard_update(self) -> None:
+        """θ' ← θ."""
+        for p_t, p in zip(self._target_params(), self._online_params(), strict=True):
+            p_t.copy_(p)
 
     @torch.no_grad()
     def soft_update(self) -> None:
@@ -192,6 +233,8 @@ class ValueDecompositionLearner:
         if self.mixer is not None:
             out["mixer"] = self.mixer.state_dict()
             out["target_mixer"] = self.target_mixer.state_dict()
+        if self.reward_stats is not None:
+            out["reward_stats"] = self.reward_stats.state_dict()
         return out
 
     def load_state_dict(self, data: dict[str, object]) -> None:
@@ -203,3 +246,5 @@ class ValueDecompositionLearner:
             self.target_mixer.load_state_dict(data["target_mixer"])
         self.optimizer.load_state_dict(data["optimizer"])
         self.updates = int(data["updates"])
+        if self.reward_stats is not None:
+            self.reward_stats.load_state_dict(data["reward_stats"])

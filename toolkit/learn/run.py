@@ -8,13 +8,14 @@ seed, so ``resume`` needs nothing but the folder.
 from __future__ import annotations
 
 import hashlib
-from collections.abc import Iterable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 from pathlib import Path
 from typing import Any
 
 from toolkit.errors import ConfigError
-from toolkit.learn.adapters import BatchEnv, PettingZooAdapter, load_factory
-from toolkit.learn.config import METHODS, LearnerConfig, preset
+from toolkit.learn.adapters import BatchEnv, PettingZooAdapter, build_env
+from toolkit.learn.config import METHODS, LearnerConfig, preset, preset_options
+from toolkit.learn.describe import describe_config
 from toolkit.learn.train import (
     BEST_POLICY_FILE,
     CHECKPOINT_FILE,
@@ -30,10 +31,18 @@ def file_sha256(path: Path) -> str:
     return hashlib.sha256(Path(path).read_bytes()).hexdigest()
 
 
-def env_info(scenario: str | Path | None, env_factory: str | None) -> dict[str, Any]:
-    """The ``env`` section of config.json for a scenario file or a PettingZoo factory."""
+def env_info(
+    scenario: str | Path | None, env_factory: str | None,
+    env_args: Mapping[str, Any] | None = None,
+) -> dict[str, Any]:
+    """The ``env`` section of config.json for a scenario file or a PettingZoo factory
+    (with its keyword arguments)."""
     if env_factory:
-        return {"kind": "pettingzoo", "factory": env_factory}
+        if scenario is not None:
+            raise ConfigError("recon train", "--env", "give either --scenario or --env")
+        return {"kind": "pettingzoo", "factory": env_factory, "args": dict(env_args or {})}
+    if env_args:
+        raise ConfigError("--env-arg", next(iter(env_args)), "needs --env (a factory)")
     if scenario is None:
         raise ConfigError("recon train", "--scenario", "give a scenario file or --env")
     path = Path(scenario)
@@ -42,12 +51,19 @@ def env_info(scenario: str | Path | None, env_factory: str | None) -> dict[str, 
     return {"kind": "recon", "scenario": str(path), "scenario_sha256": file_sha256(path)}
 
 
-def make_env(info: Mapping[str, Any], cfg: LearnerConfig, check_hash: bool = False) -> BatchEnv:
-    """Build the BatchEnv that ``info`` (a config.json ``env`` section) describes."""
+def make_env(
+    info: Mapping[str, Any], cfg: LearnerConfig, check_hash: bool = False,
+    explicit_max_steps: bool = True,
+) -> BatchEnv:
+    """Build the BatchEnv that ``info`` (a config.json ``env`` section) describes. A
+    PettingZoo env's declared episode limit replaces ``cfg.max_steps`` unless that was
+    given explicitly."""
     kind = info.get("kind")
     if kind == "pettingzoo":
-        factory = load_factory(str(info["factory"]))
-        return PettingZooAdapter(factory(), cfg.max_steps, source=str(info["factory"]))
+        factory = str(info["factory"])
+        env = build_env(factory, info.get("args") or {})
+        return PettingZooAdapter(env, cfg.max_steps if explicit_max_steps else None,
+                                 source=factory, default_max_steps=cfg.max_steps)
     if kind == "recon":
         path = Path(str(info["scenario"]))
         if check_hash and path.is_file() and file_sha256(path) != info.get("scenario_sha256"):
@@ -77,6 +93,20 @@ def resolve_config(
     return cfg
 
 
+def config_sources(
+    method: str, preset_name: str = "paper", overrides: Iterable[str] = (),
+    options: Mapping[str, Any] | None = None,
+) -> dict[str, str]:
+    """Where each explicitly chosen option came from (``--set``, ``options``, ``preset
+    NAME``); options absent from the result keep LearnerConfig's defaults."""
+    out = {name: f"preset {preset_name}" for name in preset_options(preset_name, method)}
+    out.update({name: "options" for name in (options or {})})
+    for item in overrides:
+        out[item.partition("=")[0].strip()] = "--set"
+    out["method"] = "--method"
+    return out
+
+
 def start_training(
     method: str,
     out_dir: Path,
@@ -90,17 +120,28 @@ def start_training(
     options: Mapping[str, Any] | None = None,
     progress: bool = True,
     stop_after: int | None = None,
+    env_args: Mapping[str, Any] | None = None,
+    echo: Callable[[str], None] | None = None,
 ) -> TrainResult:
-    """Train a fresh run into ``out_dir`` (an existing checkpoint there is refused)."""
+    """Train a fresh run into ``out_dir`` (an existing checkpoint there is refused);
+    ``echo`` receives the resolved config, one line at a time."""
     out_dir = Path(out_dir)
     if (out_dir / CHECKPOINT_FILE).exists():
         raise ConfigError(str(out_dir), "--out", "holds a run already; use --resume to continue")
     if episodes < 1:
         raise ConfigError("--episodes", "episodes", "must be >= 1")
     cfg = resolve_config(method, preset_name, overrides, options)
-    info = env_info(scenario, env_factory)
-    env = make_env(info, cfg)
-    trainer = Trainer(cfg, env, out_dir, seed, run_info={"env": info, "preset": preset_name})
+    sources = config_sources(method, preset_name, overrides, options)
+    info = env_info(scenario, env_factory, env_args)
+    env = make_env(info, cfg, explicit_max_steps="max_steps" in sources)
+    if env.spec.max_steps != cfg.max_steps or getattr(env, "limit_source", "").startswith("env"):
+        sources["max_steps"] = getattr(env, "limit_source", "env")
+    trainer = Trainer(cfg, env, out_dir, seed,
+                      run_info={"env": info, "preset": preset_name, "sources": sources})
+    foreign = info["kind"] != "recon"
+    if echo is not None:
+        for line in describe_config(trainer.cfg, sources, foreign, preset_name):
+            echo(line)
     return trainer.run(episodes, progress=progress, stop_after=stop_after)
 
 
@@ -121,7 +162,8 @@ def resume_training(
         raise ConfigError(source, str(exc.args[0]), "missing from config.json") from None
     env = make_env(info, cfg, check_hash=True)
     trainer = Trainer(cfg, env, out_dir, seed,
-                      run_info={"env": info, "preset": data.get("preset", "paper")})
+                      run_info={"env": info, "preset": data.get("preset", "paper"),
+                                "sources": data.get("sources", {})})
     return trainer.run(total, resume=True, progress=progress, stop_after=stop_after)
 
 

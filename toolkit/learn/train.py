@@ -62,7 +62,11 @@ def eval_seed(seed: int, round_index: int) -> int:
 
 
 def epsilon_at(cfg: LearnerConfig, env_steps: int) -> float:
-    """ε after ``env_steps`` environment steps (linear decay, floored)."""
+    """ε after ``env_steps`` environment steps (linear decay, floored): the slope
+    ``epsilon_decay``, or from ε_max to ε_min over ``epsilon_anneal_steps``."""
+    if cfg.epsilon_anneal_steps > 0:
+        frac = min(1.0, env_steps / cfg.epsilon_anneal_steps)
+        return cfg.epsilon_max + frac * (cfg.epsilon_min - cfg.epsilon_max)
     return max(cfg.epsilon_min, cfg.epsilon_max - cfg.epsilon_decay * env_steps)
 
 
@@ -112,6 +116,7 @@ class Trainer:
         self.replay = EpisodeReplay(
             cfg.capacity_episodes, self.spec.max_steps, self.spec.n_agents,
             self.spec.obs_dim, self.spec.state_dim, self.rng,
+            n_actions=self.spec.n_actions if self.spec.masked else None,
         )
         self.episodes = 0
         self.env_steps = 0
@@ -137,6 +142,11 @@ class Trainer:
         ep_rew = np.zeros((b, t_max), np.float32)
         ep_term = np.zeros((b, t_max), np.bool_)
         ep_obs[:, 0], ep_state[:, 0], ep_alive[:, 0] = obs, state, alive
+        masked = spec.masked
+        avail = env.action_mask() if masked else None
+        ep_avail = np.zeros((b, t_max + 1, n, spec.n_actions), np.bool_) if masked else None
+        if masked:
+            ep_avail[:, 0] = avail
         lengths = np.full(b, t_max, np.int64)
         active = np.ones(b, np.bool_)
         terms = {name: np.zeros(b) for name in spec.reward_terms}
@@ -147,10 +157,13 @@ class Trainer:
         losses: list[float] = []
         for t in range(t_max):
             eps = epsilon_at(cfg, self.env_steps)
-            actions, hidden = self.learner.act(obs, last_action, hidden, eps, self.rng)
+            actions, hidden = self.learner.act(obs, last_action, hidden, eps, self.rng, avail)
             res = env.step(actions)
             team = self._team_reward(res.rewards)
             a = active
+            if masked:
+                avail = env.action_mask()
+                ep_avail[a, t + 1] = avail[a]
             ep_act[a, t], ep_rew[a, t], ep_term[a, t] = actions[a], team[a], res.terminated[a]
             ep_obs[a, t + 1], ep_state[a, t + 1], ep_alive[a, t + 1] = (
                 res.obs[a], res.state[a], res.alive[a])
@@ -165,13 +178,16 @@ class Trainer:
             self.env_steps += int(a.sum())
             active = a & ~done
             obs, last_action = res.obs, actions
-            losses.extend(self._maybe_learn())
+            if not cfg.learn_after_store:
+                losses.extend(self._maybe_learn())
             if not active.any():
                 break
         rows = []
         lr = lr_at(cfg, self.episodes)
+        self.replay.add(ep_obs, ep_state, ep_alive, ep_act, ep_rew, ep_term, lengths, ep_avail)
+        if cfg.learn_after_store:
+            losses.extend(self._learn_after_store())
         loss = float(np.mean(losses)) if losses else math.nan
-        self.replay.add(ep_obs, ep_state, ep_alive, ep_act, ep_rew, ep_term, lengths)
         for i in range(b):
             row = {"episode": self.episodes + i + 1,
                    "team_return": float(ep_rew[i, : lengths[i]].sum()),
@@ -205,9 +221,11 @@ class Trainer:
             active = np.ones(b, np.bool_)
             last_action = np.full((b, n), -1, np.int64)
             hidden = self.learner.initial_hidden(b)
+            avail = env.action_mask() if spec.masked else None
             for _ in range(spec.max_steps):
-                actions, hidden = self.learner.act(obs, last_action, hidden, 0.0, unused)
+                actions, hidden = self.learner.act(obs, last_action, hidden, 0.0, unused, avail)
                 res = env.step(actions)
+                avail = env.action_mask() if spec.masked else None
                 team = self._team_reward(res.rewards)
                 ret[active] += team[active]
                 if res.targets_detected is not None:
@@ -264,12 +282,27 @@ class Trainer:
             self.next_train += cfg.train_every
             if self.replay.size == 0 or self.env_steps < cfg.learning_starts:
                 continue
-            for _ in range(cfg.updates_per_train):
-                if self.learner.agent.recurrent:
-                    batch = self.replay.sample_episodes(cfg.batch_episodes)
-                else:
-                    batch = self.replay.sample_transitions(cfg.batch_size)
-                losses.append(self.learner.update(batch))
+            losses.extend(self._learning_phase())
+        return losses
+
+    def _learn_after_store(self) -> list[float]:
+        """One learning phase after a round's episodes are stored, once the replay holds a
+        minibatch of whole episodes and ``learning_starts`` steps exist."""
+        if self.replay.size < self.cfg.batch_episodes or self.env_steps < self.cfg.learning_starts:
+            return []
+        return self._learning_phase()
+
+    def _learning_phase(self) -> list[float]:
+        """``updates_per_train`` gradient steps on fresh minibatches."""
+        cfg = self.cfg
+        whole = self.learner.agent.recurrent or cfg.episode_batch > 0
+        losses = []
+        for _ in range(cfg.updates_per_train):
+            if whole:
+                batch = self.replay.sample_episodes(cfg.batch_episodes)
+            else:
+                batch = self.replay.sample_transitions(cfg.batch_size)
+            losses.append(self.learner.update(batch))
         return losses
 
     # ----------------------------------------------------------------- persistence

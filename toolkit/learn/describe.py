@@ -1,0 +1,72 @@
+"""The resolved learner config as text, with where each value came from.
+
+Defaults (and the ``paper``/``fast``/``literal`` presets) are tuned for recon_v0; on any
+other env those values are flagged, so that none applies silently.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+from toolkit.learn.config import GENERIC_PRESETS, LearnerConfig
+
+#: Options that steer bookkeeping (files, evaluation, threads), not the learning problem.
+BOOKKEEPING = frozenset({
+    "checkpoint_every", "eval_every", "eval_episodes", "select_on", "torch_threads",
+    "smoothing", "num_envs", "method",
+})
+
+
+def recon_tuned(name: str, sources: Mapping[str, str]) -> bool:
+    """Whether option ``name`` holds a value chosen for recon_v0 (a default, or a value of
+    a preset other than the generic ones) rather than for the env at hand."""
+    if name in BOOKKEEPING:
+        return False
+    source = sources.get(name, "default")
+    if source == "default":
+        return True
+    return source.startswith("preset ") and source.split(" ", 1)[1] not in GENERIC_PRESETS
+
+
+def unused_options(cfg: LearnerConfig) -> set[str]:
+    """Options that other options switch off in this config."""
+    out = set()
+    if cfg.episode_batch > 0:
+        out.add("batch_size")
+    if cfg.replay_episodes > 0:
+        out.add("replay_size")
+    if cfg.learn_after_store:
+        out.add("train_every")
+    if cfg.epsilon_anneal_steps > 0:
+        out.add("epsilon_decay")
+    if cfg.target_update_every > 0:
+        out.add("tau")
+    if cfg.method != "qmix":
+        out.update({"mixer_embed", "hypernet_hidden"})
+    return out
+
+
+def describe_config(
+    cfg: LearnerConfig, sources: Mapping[str, str], foreign: bool, preset_name: str,
+) -> list[str]:
+    """One line per option (``name = value  [source]``), values taken from recon_v0's
+    tuning marked ``RECON DEFAULT`` when ``foreign`` (training on another env)."""
+    data = cfg.to_dict()
+    width = max(len(k) for k in data)
+    lines = [f"learner config (preset {preset_name}):"]
+    flagged = []
+    unused = unused_options(cfg)
+    for name, value in data.items():
+        source = sources.get(name, "default")
+        mark = ""
+        if name in unused:
+            mark = "  (unused)"
+        elif foreign and recon_tuned(name, sources):
+            mark = "  RECON DEFAULT"
+            flagged.append(name)
+        lines.append(f"  {name:<{width}} = {value!r:<12} [{source}]{mark}")
+    lines.append(f"  replay: {cfg.capacity_episodes} episodes of up to {cfg.max_steps} steps")
+    if flagged:
+        lines.append(f"warning: {len(flagged)} values are recon_v0's defaults, not chosen for "
+                     "this env (--preset epymarl or --set to choose): " + ", ".join(flagged))
+    return lines

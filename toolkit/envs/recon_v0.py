@@ -1,6 +1,6 @@
 """recon_v0: the paper's multi-UAV reconnaissance decision problem as a PettingZoo env.
 
-``parallel_env(scenario=..., seed=None, render_mode=None)`` returns a
+``parallel_env(scenario=..., seed=None, render_mode=None, max_cycles=None)`` returns a
 :class:`ReconParallelEnv`; ``env(...)`` its AEC form (``parallel_to_aec`` plus the
 standard out-of-bounds and order-enforcing wrappers); ``raw_env(...)`` the unwrapped AEC.
 The env adds no physics: each step maps actions to flight commands, runs one decision
@@ -33,7 +33,18 @@ Episode end
       detected, when no UAV is left, or, with ``env.end_on_loss``, on the step any UAV
       is lost.
     * Otherwise it is *truncated* for every remaining agent after ``timing.max_steps``
-      decision steps.
+      decision steps (``max_cycles``, when given, replaces the scenario's value).
+
+Infos
+    ``reset`` gives every agent the keys a step gives (every term zero).
+
+Rendering
+    ``rgb_array`` returns the top-down image; ``human`` draws it in a matplotlib window and
+    returns None.
+
+Copies
+    The env pickles and deep-copies by its constructor arguments: a copy is a fresh env
+    (collision objects cannot be pickled), to be reset before use.
 
 Seeding
     ``reset(seed=s)`` runs the episode with seed ``s`` and reseeds the env's seed stream
@@ -85,19 +96,24 @@ def agent_names(n: int) -> list[str]:
 class ReconParallelEnv(ParallelEnv):
     """The recon_v0 parallel environment (see the module docstring for the full contract)."""
 
-    metadata = {"name": "recon_v0", "render_modes": ["rgb_array"], "is_parallelizable": True}
+    metadata = {"name": "recon_v0", "render_modes": ["human", "rgb_array"],
+                "is_parallelizable": True}
 
     def __init__(
         self,
         scenario: str | Path | Scenario = PAPER_SCENARIO,
         seed: int | None = None,
         render_mode: str | None = None,
+        max_cycles: int | None = None,
     ) -> None:
-        self.scenario = as_scenario(scenario)
+        self._init_kwargs = {"scenario": scenario, "seed": seed, "render_mode": render_mode,
+                             "max_cycles": max_cycles}
+        self.scenario = with_max_steps(as_scenario(scenario), max_cycles)
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ConfigError("recon_v0", "render_mode",
-                              f"unknown mode {render_mode!r}; known: rgb_array or None")
+                              f"unknown mode {render_mode!r}; known: human, rgb_array or None")
         self.render_mode = render_mode
+        self._figure: Any = None
         sc = self.scenario
         self.sim = BatchSimulation(sc, [0 if seed is None else int(seed)])
         self.builder = ObservationBuilder(sc)
@@ -114,6 +130,22 @@ class ReconParallelEnv(ParallelEnv):
         self._seed_rng = np.random.default_rng(seed)
         self._actions = np.zeros(sc.n_uavs, dtype=np.int64)
         self.episode_seed: int | None = None
+
+    def __reduce__(self) -> tuple[Any, tuple[dict[str, Any]]]:
+        """Pickle (and deep-copy) by the constructor arguments: the copy is a fresh env."""
+        return (_rebuild, (dict(self._init_kwargs),))
+
+    @property
+    def max_cycles(self) -> int:
+        """Decision steps after which an episode is truncated (settable, as PettingZoo's
+        ``parallel_api_test`` sets it; takes effect from the next step)."""
+        return int(self.scenario.timing.max_steps)
+
+    @max_cycles.setter
+    def max_cycles(self, value: int) -> None:
+        self.scenario = with_max_steps(self.scenario, value)
+        self.builder.max_steps = self.max_cycles  # the observation's time fraction
+        self._init_kwargs["max_cycles"] = self.max_cycles
 
     # ------------------------------------------------------------------ spaces
     def observation_space(self, agent: str) -> spaces.Box:
@@ -137,8 +169,9 @@ class ReconParallelEnv(ParallelEnv):
         self.sim.reset([self.episode_seed])
         self.agents = list(self.possible_agents)
         obs = self.builder.observe(self.sim)[0]
+        blank = {f"r_{k}": 0.0 for k in TERMS} | {"reward": 0.0, "team_reward": 0.0}
         return ({a: obs[i] for i, a in enumerate(self.agents)},
-                {a: {} for a in self.agents})
+                {a: dict(blank) for a in self.agents})
 
     def step(self, actions: dict[str, int]) -> tuple[
         dict[str, np.ndarray], dict[str, float], dict[str, bool], dict[str, bool],
@@ -182,24 +215,61 @@ class ReconParallelEnv(ParallelEnv):
         return self.builder.state(self.sim)[0]
 
     def render(self) -> np.ndarray | None:
-        """Top-down RGB image (``rgb_array`` mode) of coverage, obstacles, targets, UAVs."""
+        """Top-down RGB image (``rgb_array`` mode) of coverage, obstacles, targets, UAVs;
+        in ``human`` mode the same image drawn in a matplotlib window (returns None)."""
         if self.render_mode is None:
             return None
         from toolkit.envs.render import top_down
 
-        return top_down(self.sim, 0)
+        image = top_down(self.sim, 0)
+        if self.render_mode == "rgb_array":
+            return image
+        import matplotlib.pyplot as plt
+
+        if self._figure is None:
+            self._figure, ax = plt.subplots(num="recon_v0")
+            ax.set_axis_off()
+            self._image = ax.imshow(image)
+        else:
+            self._image.set_data(image)
+        self._figure.canvas.draw_idle()
+        self._figure.canvas.flush_events()
+        return None
 
     def close(self) -> None:
-        """Nothing to release."""
+        """Close the ``human`` window, if one is open."""
+        if self._figure is not None:
+            import matplotlib.pyplot as plt
+
+            plt.close(self._figure)
+            self._figure = None
+
+
+def with_max_steps(scenario: Scenario, max_steps: int | None) -> Scenario:
+    """``scenario`` with ``timing.max_steps`` replaced (unchanged for None)."""
+    if max_steps is None:
+        return scenario
+    if isinstance(max_steps, bool) or not isinstance(max_steps, int | np.integer) or max_steps < 1:
+        raise ConfigError("recon_v0", "max_cycles",
+                          f"must be a positive integer, got {max_steps!r}")
+    timing = scenario.timing.model_copy(update={"max_steps": int(max_steps)})
+    return scenario.model_copy(update={"timing": timing})
+
+
+def _rebuild(kwargs: dict[str, Any]) -> ReconParallelEnv:
+    """A fresh env from constructor arguments (the target of pickling)."""
+    return ReconParallelEnv(**kwargs)
 
 
 def parallel_env(
     scenario: str | Path | Scenario = PAPER_SCENARIO,
     seed: int | None = None,
     render_mode: str | None = None,
+    max_cycles: int | None = None,
 ) -> ReconParallelEnv:
     """The recon_v0 parallel environment."""
-    return ReconParallelEnv(scenario=scenario, seed=seed, render_mode=render_mode)
+    return ReconParallelEnv(scenario=scenario, seed=seed, render_mode=render_mode,
+                            max_cycles=max_cycles)
 
 
 def raw_env(**kwargs: Any) -> Any:

@@ -58,7 +58,7 @@ def test_scenario_path_and_object_agree():
 
 def test_unknown_render_mode_is_a_config_error(tiny):
     with pytest.raises(ConfigError, match="render_mode"):
-        recon_v0.parallel_env(scenario=tiny, render_mode="human")
+        recon_v0.parallel_env(scenario=tiny, render_mode="ansi")
 
 
 def test_rgb_render_shows_the_uavs(tiny):

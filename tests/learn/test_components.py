@@ -89,13 +89,17 @@ def test_replay_episodes_are_padded_and_masked_and_fifo() -> None:
 
 def test_replay_state_round_trip() -> None:
     a = EpisodeReplay(3, 4, 2, 1, 1, np.random.default_rng(0))
-    fill(a, [2, 4])
+    fill(a, [2, 3])
+    state = a.state_dict()
+    assert state["obs"].shape[1] == 4 and state["actions"].shape[1] == 3  # cut after 3 steps
     b = EpisodeReplay(3, 4, 2, 1, 1, np.random.default_rng(0))
-    b.load_state_dict(a.state_dict())
-    np.testing.assert_array_equal(a.obs, b.obs)
-    assert (a.ptr, a.size) == (b.ptr, b.size)
-    with pytest.raises(ValueError):
-        EpisodeReplay(3, 6, 2, 1, 1, np.random.default_rng(0)).load_state_dict(a.state_dict())
+    b.obs[:] = 7.0  # whatever was there before is overwritten, the cut-off part with zeros
+    b.load_state_dict(state)
+    for name in ("obs", "state", "alive", "actions", "reward", "terminated", "length"):
+        np.testing.assert_array_equal(getattr(a, name), getattr(b, name))
+    assert (a.ptr, a.size, a.added) == (b.ptr, b.size, b.added)
+    with pytest.raises(ValueError):  # three agents, not two
+        EpisodeReplay(3, 4, 3, 1, 1, np.random.default_rng(0)).load_state_dict(state)
 
 
 def test_pettingzoo_adapter_reads_state_and_rewards() -> None:

@@ -82,8 +82,10 @@ def test_greedy_evaluation_changes_nothing_in_training(tmp_path, tiny_scenario) 
 def test_checkpoint_loads_with_weights_only(tmp_path, tiny_scenario) -> None:
     tiny_run(tmp_path, tiny_scenario, episodes=2)
     data = torch.load(tmp_path / CHECKPOINT_FILE, weights_only=True)
-    assert data["format"] == "recon-learner"
-    assert isinstance(data["replay"]["obs"], torch.Tensor)
+    assert data["format"] == "recon-learner" and data["replay_added"] == 2
+    (segment,) = (tmp_path / "replay").iterdir()
+    episodes = torch.load(segment, weights_only=True)
+    assert isinstance(episodes["obs"], torch.Tensor) and episodes["obs"].shape[0] == 2
 
 
 def test_same_seed_same_curve_other_seed_other_curve(tmp_path, tiny_scenario) -> None:
@@ -114,9 +116,42 @@ def test_resume_after_interruption_equals_uninterrupted(tmp_path, tiny_scenario,
     assert wf["progress"] == wc["progress"] and wf["rng"] == wc["rng"]
     for key, value in wf["learner"]["agent"].items():
         assert torch.equal(value, wc["learner"]["agent"][key])
-    for key, value in wf["replay"].items():
-        if isinstance(value, torch.Tensor):
-            assert torch.equal(value, wc["replay"][key])
+    assert_same_segments(full, cut)
+
+
+def assert_same_segments(a: Path, b: Path) -> None:
+    """Both runs hold the same replay segment files with the same episodes."""
+    names = sorted(p.name for p in (a / "replay").iterdir())
+    assert names == sorted(p.name for p in (b / "replay").iterdir()) and names
+    for name in names:
+        sa = torch.load(a / "replay" / name, weights_only=True)
+        sb = torch.load(b / "replay" / name, weights_only=True)
+        assert sa.keys() == sb.keys()
+        for key, value in sa.items():
+            if isinstance(value, torch.Tensor):
+                assert torch.equal(value, sb[key]), (name, key)
+
+
+def test_replay_is_written_once_per_episode_and_old_segments_go(tmp_path, tiny_scenario) -> None:
+    """Each checkpoint writes only the episodes since the last one; segments whose
+    episodes all left the replay are deleted; a stale segment beyond the checkpoint (a run
+    killed after writing it) is ignored on resume."""
+    out = tmp_path / "run"
+    # replay of 3 episodes of 60 steps; checkpoints every 2 episodes
+    tiny_run(out, tiny_scenario, episodes=8, extra=("replay_size=180",), stop_after=6)
+    names = sorted(p.name for p in (out / "replay").iterdir())
+    # at episode 4 the replay holds episodes 1..3: both segments are still needed
+    assert names == ["ep000000000-000000002.pt", "ep000000002-000000004.pt"]
+    stale = out / "replay" / "ep000000004-000000006.pt"
+    stale.write_bytes((out / "replay" / names[1]).read_bytes())  # wrong episodes
+    resume_training(out, progress=False)
+    full = tmp_path / "full"
+    tiny_run(full, tiny_scenario, episodes=8, extra=("replay_size=180",))
+    assert (out / CURVE_CSV).read_bytes() == (full / CURVE_CSV).read_bytes()
+    assert_same_segments(full, out)
+    # episodes 5..7 remain: the segments holding only 0..3 are gone
+    assert sorted(p.name for p in (out / "replay").iterdir()) == [
+        "ep000000004-000000006.pt", "ep000000006-000000008.pt"]
 
 
 def test_fresh_run_refuses_existing_run_folder(tmp_path, tiny_scenario) -> None:

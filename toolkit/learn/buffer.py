@@ -33,6 +33,11 @@ class Batch:
     """(B, T + 1, N, A) bool: which actions were available (None: all, always)."""
 
 
+#: Arrays with a time axis, and how many steps beyond the episode's length they keep.
+_TIMED = {"obs": 1, "state": 1, "alive": 1, "avail": 1, "actions": 0, "reward": 0,
+          "terminated": 0}
+
+
 class EpisodeReplay:
     """FIFO store of ``capacity`` episodes of at most ``max_steps`` steps.
 
@@ -153,13 +158,18 @@ class EpisodeReplay:
         return self.added - self.size
 
     def episodes(self, start: int, stop: int) -> dict[str, object]:
-        """Episodes numbered ``start`` … ``stop`` − 1 (all still stored) as tensors."""
+        """Episodes numbered ``start`` … ``stop`` − 1 (all still stored) as tensors, the
+        time axis cut after the longest of them (the rest is zeros)."""
         if not (self.first_stored <= start <= stop <= self.added):
             raise ValueError(f"episodes {start}..{stop} are not all stored")
         slots = np.arange(start, stop) % self.capacity
+        width = int(self.length[slots].max()) if len(slots) else 0
         out: dict[str, object] = {"first": int(start), "count": int(stop - start)}
         for name in self._arrays:
-            out[name] = torch.from_numpy(np.ascontiguousarray(getattr(self, name)[slots]))
+            arr = getattr(self, name)[slots]
+            if name in _TIMED:
+                arr = arr[:, : width + _TIMED[name]]
+            out[name] = torch.from_numpy(np.ascontiguousarray(arr))
         return out
 
     def put_episodes(self, data: dict[str, object]) -> None:
@@ -170,9 +180,28 @@ class EpisodeReplay:
         for name in self._arrays:
             src = data[name].numpy()
             dst = getattr(self, name)
-            if src.shape[1:] != dst.shape[1:] or src.shape[0] != count:
+            width = src.shape[1] if name in _TIMED else None
+            inner = (src.shape[2:] == dst.shape[2:] and width <= dst.shape[1]
+                     if width is not None else src.shape[1:] == dst.shape[1:])
+            if not inner or src.shape[0] != count:
                 raise ValueError(f"replay array {name} has shape {src.shape}")
-            dst[slots] = src
+            if width is None:
+                dst[slots] = src
+            else:
+                dst[slots, :width] = src
+                dst[slots, width:] = 0
+
+    @staticmethod
+    def slice_episodes(data: dict[str, object], start: int, stop: int) -> dict[str, object]:
+        """Episodes ``start`` … ``stop`` − 1 of an :meth:`episodes` dict."""
+        first, count = int(data["first"]), int(data["count"])
+        if not (first <= start <= stop <= first + count):
+            raise ValueError(f"episodes {start}..{stop} not in {first}..{first + count}")
+        out: dict[str, object] = {"first": start, "count": stop - start}
+        for key, value in data.items():
+            if isinstance(value, torch.Tensor) and value.dim() > 0 and key != "first":
+                out[key] = value[start - first: stop - first]
+        return out
 
     def set_counters(self, added: int) -> None:
         """Set ``added`` (and with it size and the write position) after loading."""

@@ -25,6 +25,8 @@ VERSION = 1
 #: ``kind`` of a full training checkpoint (resumable) and of a bare policy.
 KIND_TRAINING = "training"
 KIND_POLICY = "policy"
+#: ``kind`` of a replay segment (episodes only; see :mod:`toolkit.learn.replay_store`).
+KIND_REPLAY = "replay"
 
 
 def save_atomic(payload: dict[str, Any], path: Path) -> None:
@@ -68,7 +70,8 @@ def load_checkpoint(path: Path, kinds: tuple[str, ...] = (KIND_TRAINING, KIND_PO
         raise CheckpointError(
             str(path), "kind", f"checkpoint kind {data.get('kind')!r}, expected {expected}"
         )
-    for key in ("config", "spec", "agent"):
+    required = ("first", "count") if data["kind"] == KIND_REPLAY else ("config", "spec", "agent")
+    for key in required:
         if key not in data:
             raise CheckpointError(str(path), key, "missing from checkpoint")
     return data

@@ -37,6 +37,7 @@ from toolkit.learn.checkpoint import KIND_POLICY, KIND_TRAINING, load_checkpoint
 from toolkit.learn.config import LearnerConfig
 from toolkit.learn.curve import CurveWriter, curve_columns, plot_curve
 from toolkit.learn.learner import EnvSpec, ValueDecompositionLearner
+from toolkit.learn.replay_store import ReplayStore
 
 CONFIG_FILE = "config.json"
 CURVE_CSV = "curve.csv"
@@ -127,6 +128,12 @@ class Trainer:
         self.eval_every = b * math.ceil(cfg.eval_every / b)
         self.best_eval = -math.inf
         self.best_success = math.nan
+        self.replay_store = ReplayStore(self.out_dir)
+        self.full_replay_checkpoints = False
+        """Write the whole replay into every checkpoint instead of segments (the layout
+        before segments; kept to measure the difference, ``recon perf --only checkpoint``)."""
+        self.checkpoint_bytes = 0
+        """Bytes written by :meth:`save_checkpoint` so far."""
 
     # ----------------------------------------------------------------- one round
     def run_round(self) -> list[dict[str, float]]:
@@ -314,17 +321,25 @@ class Trainer:
         }
 
     def save_checkpoint(self) -> Path:
-        """Write the resumable checkpoint atomically."""
+        """Write the resumable checkpoint atomically: networks, optimiser, counters, RNG,
+        and the replay's new episodes as a segment (:mod:`toolkit.learn.replay_store`)."""
         path = self.out_dir / CHECKPOINT_FILE
+        if self.full_replay_checkpoints:
+            replay: dict[str, Any] = {"replay": self.replay.state_dict()}
+        else:
+            self.checkpoint_bytes += self.replay_store.save_new(self.replay)
+            replay = {"replay_added": self.replay.added}
         save_atomic({
             "kind": KIND_TRAINING, **self._payload_common(),
-            "learner": self.learner.state_dict(),
-            "replay": self.replay.state_dict(),
+            "learner": self.learner.state_dict(), **replay,
             "progress": {"episodes": self.episodes, "env_steps": self.env_steps,
                          "next_train": self.next_train, "seed": self.seed,
                          "best_eval": self.best_eval, "best_success": self.best_success},
             "rng": json.dumps(self.rng.bit_generator.state),
         }, path)
+        self.checkpoint_bytes += path.stat().st_size
+        if not self.full_replay_checkpoints:
+            self.replay_store.prune(self.replay)
         return path
 
     def save_policy(
@@ -353,7 +368,10 @@ class Trainer:
             raise CheckpointError(str(path), "config", "checkpoint was made with another config")
         try:
             self.learner.load_state_dict(data["learner"])
-            self.replay.load_state_dict(data["replay"])
+            if "replay" in data:
+                self.replay.load_state_dict(data["replay"])
+            else:
+                self.replay_store.load(self.replay, int(data["replay_added"]), path)
             progress = data["progress"]
             self.episodes = int(progress["episodes"])
             self.env_steps = int(progress["env_steps"])

@@ -27,6 +27,7 @@ PROVIDERS: dict[str, str] = {
     "sim": "toolkit.perf.sim:measure",
     "env": "toolkit.perf.env:measure",
     "train": "toolkit.perf.train:measure",
+    "checkpoint": "toolkit.perf.checkpoint:measure",
     "baselines": "baselines.perf:measure",
     "bench": "toolkit.perf.bench:measure",
 }

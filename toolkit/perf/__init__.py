@@ -28,6 +28,7 @@ PROVIDERS: dict[str, str] = {
     "env": "toolkit.perf.env:measure",
     "train": "toolkit.perf.train:measure",
     "checkpoint": "toolkit.perf.checkpoint:measure",
+    "mpe": "toolkit.perf.mpe:measure",
     "baselines": "baselines.perf:measure",
     "bench": "toolkit.perf.bench:measure",
 }

@@ -1,0 +1,139 @@
+"""MPE2 ``simple_spread_v3`` with ``--preset epymarl``: throughput and greedy test return.
+
+The reference measurement of docs/learning.md ("Bringing your own PettingZoo task"): VDN
+with EPyMARL's settings on 3 agents, 25 steps per episode, Discrete actions, one torch
+thread. As a script it trains for ``--steps`` environment steps, then plays
+``--test-episodes`` greedy episodes and prints JSON::
+
+    python -m toolkit.perf.mpe --steps 200000 --seed 0 --out runs/mpe_vdn_s0
+
+* ``env_steps_per_cpu_s``: training environment steps over the process CPU time of the
+  training loop (acting, environment, replay, learning and checkpoints; no startup, no
+  test episodes). ``env_steps_per_wall_s`` beside it (on a shared machine wall time
+  depends on the load).
+* ``test_return``: mean greedy team return (sum over agents) of the test episodes, every
+  step counted; ``test_return_but_last``: the same without each episode's last step, the
+  figure compared with EPyMARL's (whose episode runner leaves out the final step's
+  reward under a time limit).
+
+As a ``recon perf`` provider (``recon perf --only mpe``) it times a short run (4,000
+steps after 1,000 of warm-up) and reports the throughput only; it reports nothing when
+``mpe2`` is not installed (``pip install -e .[pettingzoo]``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import tempfile
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from toolkit.perf import Figure
+
+FACTORY = "mpe2.simple_spread_v3:parallel_env"
+ENV_ARGS = {"N": 3, "max_cycles": 25, "continuous_actions": False}
+
+
+def build(method: str, seed: int, out_dir: Path, extra: tuple[str, ...] = ()) -> Any:
+    """A Trainer of ``method`` with the epymarl preset on simple_spread."""
+    from toolkit.learn.run import env_info, make_env, resolve_config
+    from toolkit.learn.train import Trainer
+
+    cfg = resolve_config(method, "epymarl", ("eval_every=0", *extra))
+    info = env_info(None, FACTORY, ENV_ARGS)
+    env = make_env(info, cfg, explicit_max_steps=False)
+    return Trainer(cfg, env, out_dir, seed, run_info={"env": info, "preset": "epymarl"})
+
+
+def train_steps(trainer: Any, steps: int) -> dict[str, float]:
+    """Train until ``steps`` environment steps; CPU and wall seconds of the loop."""
+    import torch
+
+    torch.set_num_threads(trainer.cfg.torch_threads)
+    trainer.out_dir.mkdir(parents=True, exist_ok=True)
+    start_steps = trainer.env_steps
+    cpu, wall = time.process_time(), time.perf_counter()
+    while trainer.env_steps < steps:
+        trainer.run_round()
+        if trainer.episodes % trainer.checkpoint_every == 0:
+            trainer.save_checkpoint()
+    cpu, wall = time.process_time() - cpu, time.perf_counter() - wall
+    done = trainer.env_steps - start_steps
+    return {"env_steps": done, "cpu_s": cpu, "wall_s": wall,
+            "env_steps_per_cpu_s": done / cpu, "env_steps_per_wall_s": done / wall}
+
+
+def greedy_returns(trainer: Any, episodes: int) -> dict[str, float]:
+    """Mean greedy team return of ``episodes`` test episodes, with and without the last
+    step's reward."""
+    from toolkit.learn.train import eval_seed
+
+    env, learner = trainer.env, trainer.learner
+    n = trainer.spec.n_agents
+    unused = np.random.default_rng(0)
+    full, but_last = [], []
+    for k in range(episodes):
+        obs, _, _ = env.reset(eval_seed(trainer.seed, k))
+        last = np.full((1, n), -1, np.int64)
+        hidden = learner.initial_hidden(1)
+        rewards = []
+        for _ in range(trainer.spec.max_steps):
+            avail = env.action_mask() if trainer.spec.masked else None
+            acts, hidden = learner.act(obs, last, hidden, 0.0, unused, avail)
+            res = env.step(acts)
+            rewards.append(float(res.rewards.sum()))
+            obs, last = res.obs, acts
+            if res.terminated[0] or res.truncated[0]:
+                break
+        full.append(sum(rewards))
+        but_last.append(sum(rewards[:-1]))
+    return {"test_return": float(np.mean(full)), "test_return_but_last": float(np.mean(but_last)),
+            "test_episodes": episodes}
+
+
+def measure() -> list[Figure]:
+    """Steady-state VDN throughput on simple_spread (nothing without mpe2)."""
+    try:
+        import mpe2  # noqa: F401
+    except ImportError:
+        return []
+    with tempfile.TemporaryDirectory() as tmp:
+        trainer = build("vdn", 0, Path(tmp))
+        train_steps(trainer, 1000)  # warm-up: the replay holds a minibatch of episodes
+        stats = train_steps(trainer, 5000)
+    how = ("VDN, --preset epymarl (MLP 64, 32-episode minibatch, one update per episode), "
+           "mpe2 simple_spread_v3 N=3 max_cycles=25 discrete, 1 torch thread; "
+           f"{stats['env_steps']:.0f} env steps after 1000 of warm-up, per CPU second of "
+           "the process (acting, env, replay, learning, checkpoints)")
+    return [Figure("mpe_spread_vdn_env_steps_per_cpu_s", stats["env_steps_per_cpu_s"],
+                   "env steps/s", how)]
+
+
+def main(argv: list[str] | None = None) -> None:
+    """Train, test and print the figures as JSON."""
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--method", default="vdn", choices=("vdn", "qmix", "idqn"))
+    parser.add_argument("--steps", type=int, default=200_000)
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--test-episodes", type=int, default=100)
+    parser.add_argument("--out", type=Path, required=True)
+    args = parser.parse_args(argv)
+    trainer = build(args.method, args.seed, args.out)
+    args.out.mkdir(parents=True, exist_ok=True)
+    trainer.write_config(math.ceil(args.steps / trainer.spec.max_steps))
+    stats = train_steps(trainer, args.steps)
+    trainer.save_checkpoint()
+    trainer.save_policy()
+    result = {"method": args.method, "seed": args.seed, **stats,
+              **greedy_returns(trainer, args.test_episodes)}
+    (args.out / "mpe_result.json").write_text(json.dumps(result, indent=2))
+    print(json.dumps(result, indent=2))
+
+
+if __name__ == "__main__":
+    main()

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import copy
 import sys
 
 import numpy as np
@@ -133,3 +134,27 @@ def test_cli_trains_any_pettingzoo_factory(tmp_path, monkeypatch) -> None:
     curve = pd.read_csv(out / "curve.csv")
     assert len(curve) == 40 and curve["coverage"].isna().all()
     assert set(curve["team_return"].round(6)) <= set(ADDITIVE.reshape(-1).round(6))
+
+
+@pytest.mark.parametrize(("agent_id", "last_action"), [(True, True), (False, True), (True, False)])
+def test_numpy_acting_equals_the_torch_forward(agent_id, last_action) -> None:
+    torch.manual_seed(0)
+    net = AgentNetwork(5, 3, 4, 16, "mlp", agent_id, last_action)
+    rng = np.random.default_rng(0)
+    obs = rng.normal(size=(2, 3, 5)).astype(np.float32)
+    last = np.array([[-1, 0, 3], [2, -1, 1]])
+    with torch.no_grad():
+        ref = net(torch.from_numpy(obs), torch.from_numpy(last))[0].numpy()
+    np.testing.assert_allclose(net.numpy_q(obs, last), ref, rtol=1e-5, atol=1e-6)
+    with torch.no_grad():  # the views follow in-place weight changes
+        for p in net.parameters():
+            p.mul_(0.5)
+        ref = net(torch.from_numpy(obs), torch.from_numpy(last))[0].numpy()
+    np.testing.assert_allclose(net.numpy_q(obs, last), ref, rtol=1e-5, atol=1e-6)
+    twin = copy.deepcopy(net)  # a copy gets views of its own weights
+    with torch.no_grad():
+        for p in twin.parameters():
+            p.mul_(2.0)
+        ref = twin(torch.from_numpy(obs), torch.from_numpy(last))[0].numpy()
+    np.testing.assert_allclose(twin.numpy_q(obs, last), ref, rtol=1e-5, atol=1e-6)
+    assert not np.allclose(twin.numpy_q(obs, last), net.numpy_q(obs, last))

@@ -114,12 +114,15 @@ class PettingZooAdapter:
     episode, and on the step it is truncated (its final observation is bootstrapped from);
     an agent that terminated or left has alive False and a zero observation. Episodes are
     cut at ``max_steps`` (truncation): the env's declared limit when ``max_steps`` is None.
+    ``use_state`` False skips the env's ``state()`` (the concatenated observations stand
+    in): for learners without a state-conditioned mixer, where MPE's ``state()`` alone
+    costs a second observation pass.
     """
 
     num_envs = 1
 
     def __init__(self, env: Any, max_steps: int | None, source: str = "--env",
-                 default_max_steps: int = 400) -> None:
+                 default_max_steps: int = 400, use_state: bool = True) -> None:
         from toolkit.learn.pz_spaces import AgentLayout, as_parallel, declared_limit, padded_sizes
 
         self.env = env = as_parallel(env, source)
@@ -136,7 +139,7 @@ class PettingZooAdapter:
             self.max_steps, self.limit_source = limit[0], f"env.{limit[1]}"
         else:
             self.max_steps, self.limit_source = int(default_max_steps), "default"
-        self._has_state = callable(getattr(env, "state", None))
+        self._has_state = use_state and callable(getattr(env, "state", None))
         self._t = 0
         self._avail = np.zeros((len(self.agents), n_actions), np.bool_)
         self._base_avail = np.arange(n_actions)[None, :] < np.array(

@@ -167,6 +167,12 @@ class LearnerConfig:
     episodes; ``train_every`` is then unused. False: on the ``train_every`` schedule,
     during the round."""
 
+    numpy_acting: bool = False
+    """Compute the MLP's acting Q-values in numpy (float32, on views of the weights) rather
+    than torch: several times cheaper for one env copy at a time, equal to float32
+    rounding (so a near-tie may break the other way: runs are reproducible, but not bit for
+    bit equal to runs with ``false``)."""
+
     torch_threads: int = 1
     """torch intra-op threads during training (1: this machine has 2 shared cores)."""
 
@@ -326,7 +332,7 @@ PRESETS: dict[str, dict[str, Any]] = {
         "epsilon_max": 1.0, "epsilon_min": 0.05, "epsilon_anneal_steps": 50_000,
         "replay_episodes": 5000, "episode_batch": 32, "learning_starts": 0,
         "updates_per_train": 1, "learn_after_store": True, "standardise_rewards": True,
-        "team_reward": "sum", "num_envs": 1,
+        "team_reward": "sum", "num_envs": 1, "numpy_acting": True,
     },
 }
 

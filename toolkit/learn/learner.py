@@ -120,11 +120,15 @@ class ValueDecompositionLearner:
         not depend on the Q-values, so the Generator advances the same way whatever the
         network says.
         """
-        q, h_next = self.agent(
-            torch.from_numpy(np.asarray(obs, np.float32)),
-            torch.from_numpy(np.asarray(last_action, np.int64)),
-            hidden,
-        )
+        if self.cfg.numpy_acting and not self.agent.recurrent:
+            q, h_next = torch.from_numpy(self.agent.numpy_q(
+                np.asarray(obs, np.float32), np.asarray(last_action, np.int64))), None
+        else:
+            q, h_next = self.agent(
+                torch.from_numpy(np.asarray(obs, np.float32)),
+                torch.from_numpy(np.asarray(last_action, np.int64)),
+                hidden,
+            )
         if avail is None:
             greedy = q.argmax(dim=-1).numpy()
             explore = rng.random(greedy.shape) < epsilon

@@ -8,6 +8,7 @@ whole history.
 
 from __future__ import annotations
 
+import numpy as np
 import torch
 from torch import nn
 
@@ -64,6 +65,42 @@ class AgentNetwork(nn.Module):
             onehot = nn.functional.one_hot(idx, self.n_actions).to(obs.dtype)
             parts.append(onehot * (last_action >= 0).unsqueeze(-1).to(obs.dtype))
         return torch.cat(parts, dim=-1)
+
+    def __getstate__(self) -> dict:
+        """Copies (deepcopy, pickling) drop the numpy views, which belong to these weights."""
+        state = super().__getstate__() if hasattr(super(), "__getstate__") else self.__dict__
+        state = dict(state)
+        state.pop("_numpy_views", None)
+        return state
+
+    def numpy_q(self, obs: np.ndarray, last_action: np.ndarray) -> np.ndarray:
+        """The MLP's Q-values (B, N, A) computed in numpy on views of the weights (so they
+        follow every in-place update): the same maths as :meth:`forward`, without torch's
+        per-call overhead, for acting one small batch at a time. Results agree with
+        :meth:`forward` to float32 rounding, not bit for bit."""
+        if self.recurrent:
+            raise ValueError("numpy_q serves the MLP only")
+        views = getattr(self, "_numpy_views", None)
+        if views is None:
+            views = [p.detach().numpy() for p in (
+                self.encoder[0].weight, self.encoder[0].bias, self.core[0].weight,
+                self.core[0].bias, self.head.weight, self.head.bias)]
+            self._numpy_views = views
+        w1, b1, w2, b2, w3, b3 = views
+        d = self.obs_dim
+        # first layer as a sum of blocks: observation, agent id, previous action
+        x = obs @ w1[:, :d].T + b1
+        col = d
+        if self.agent_id_input:
+            x = x + w1[:, col:col + self.n_agents].T[None]
+            col += self.n_agents
+        if self.last_action_input:
+            idx = np.maximum(last_action, 0)
+            block = w1[:, col:col + self.n_actions].T[idx]  # (B, N, H)
+            x = x + block * (last_action >= 0)[..., None]
+        x = np.maximum(x, 0.0, out=x)
+        x = np.maximum(x @ w2.T + b2, 0.0)
+        return x @ w3.T + b3
 
     def initial_hidden(self, batch: int) -> torch.Tensor:
         """Zero hidden state (batch, N, hidden); an empty tensor for the MLP."""

@@ -63,7 +63,8 @@ def make_env(
         factory = str(info["factory"])
         env = build_env(factory, info.get("args") or {})
         return PettingZooAdapter(env, cfg.max_steps if explicit_max_steps else None,
-                                 source=factory, default_max_steps=cfg.max_steps)
+                                 source=factory, default_max_steps=cfg.max_steps,
+                                 use_state=cfg.method == "qmix")
     if kind == "recon":
         path = Path(str(info["scenario"]))
         if check_hash and path.is_file() and file_sha256(path) != info.get("scenario_sha256"):

@@ -13,8 +13,7 @@ thread. As a script it trains for ``--steps`` environment steps, then plays
   depends on the load).
 * ``test_return``: mean greedy team return (sum over agents) of the test episodes, every
   step counted; ``test_return_but_last``: the same without each episode's last step, the
-  figure compared with EPyMARL's (whose episode runner leaves out the final step's
-  reward under a time limit).
+  count of the EPyMARL reference figures in docs/learning.md.
 
 As a ``recon perf`` provider (``recon perf --only mpe``) it times a short run (4,000
 steps after 1,000 of warm-up) and reports the throughput only; it reports nothing when

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import torch
+
 ROOT = Path(__file__).resolve().parents[2]
 TINY = ROOT / "scenarios" / "tiny.yaml"
 
@@ -13,3 +15,16 @@ TINY_OPTIONS = (
     "num_envs=2", "checkpoint_every=2", "learning_starts=60", "train_every=40",
     "batch_size=64", "updates_per_train=2", "hidden=32", "eval_every=2", "eval_episodes=2",
 )
+
+
+def assert_same_segments(a: Path, b: Path) -> None:
+    """Both runs hold the same replay segment files with the same episodes."""
+    names = sorted(p.name for p in (a / "replay").iterdir())
+    assert names == sorted(p.name for p in (b / "replay").iterdir()) and names
+    for name in names:
+        sa = torch.load(a / "replay" / name, weights_only=True)
+        sb = torch.load(b / "replay" / name, weights_only=True)
+        assert sa.keys() == sb.keys()
+        for key, value in sa.items():
+            if isinstance(value, torch.Tensor):
+                assert torch.equal(value, sb[key]), (name, key)

@@ -9,7 +9,7 @@ import numpy as np
 import pandas as pd
 import pytest
 import torch
-from learn_helpers import TINY_OPTIONS
+from learn_helpers import TINY_OPTIONS, assert_same_segments
 
 from toolkit.errors import ConfigError
 from toolkit.learn.checkpoint import load_checkpoint
@@ -88,9 +88,11 @@ def test_checkpoint_loads_with_weights_only(tmp_path, tiny_scenario) -> None:
     assert isinstance(episodes["obs"], torch.Tensor) and episodes["obs"].shape[0] == 2
 
 
-def test_same_seed_same_curve_other_seed_other_curve(tmp_path, tiny_scenario) -> None:
+@pytest.mark.parametrize("mode", ["auto", "lockstep"])
+def test_same_seed_same_curve_other_seed_other_curve(tmp_path, tiny_scenario, mode) -> None:
     for name, seed in (("a", 3), ("b", 3), ("c", 4)):
-        tiny_run(tmp_path / name, tiny_scenario, seed=seed, episodes=6)
+        tiny_run(tmp_path / name, tiny_scenario, seed=seed, episodes=6,
+                 extra=(f"vector_reset={mode}",))
     a, b, c = ((tmp_path / n / CURVE_CSV).read_bytes() for n in "abc")
     assert a == b
     assert a != c
@@ -101,7 +103,7 @@ def test_same_seed_same_curve_other_seed_other_curve(tmp_path, tiny_scenario) ->
 
 @pytest.mark.parametrize("network", ["mlp", "gru"])
 def test_resume_after_interruption_equals_uninterrupted(tmp_path, tiny_scenario, network) -> None:
-    extra = (f"network={network}",)
+    extra = (f"network={network}", "vector_reset=lockstep")  # auto: test_autoreset.py
     full, cut = tmp_path / "full", tmp_path / "cut"
     tiny_run(full, tiny_scenario, episodes=8, extra=extra)
     # Killed after 6 episodes: the last checkpoint is at 4, rows 5-6 are beyond it.
@@ -117,19 +119,6 @@ def test_resume_after_interruption_equals_uninterrupted(tmp_path, tiny_scenario,
     for key, value in wf["learner"]["agent"].items():
         assert torch.equal(value, wc["learner"]["agent"][key])
     assert_same_segments(full, cut)
-
-
-def assert_same_segments(a: Path, b: Path) -> None:
-    """Both runs hold the same replay segment files with the same episodes."""
-    names = sorted(p.name for p in (a / "replay").iterdir())
-    assert names == sorted(p.name for p in (b / "replay").iterdir()) and names
-    for name in names:
-        sa = torch.load(a / "replay" / name, weights_only=True)
-        sb = torch.load(b / "replay" / name, weights_only=True)
-        assert sa.keys() == sb.keys()
-        for key, value in sa.items():
-            if isinstance(value, torch.Tensor):
-                assert torch.equal(value, sb[key]), (name, key)
 
 
 def test_replay_is_written_once_per_episode_and_old_segments_go(tmp_path, tiny_scenario) -> None:

@@ -32,6 +32,9 @@ class EnvSpec:
     n_actions: int
     max_steps: int
     reward_terms: tuple[str, ...] = ()
+    task: tuple[bool, ...] = ()
+    """Fixed per-agent role flags the env put into the observations it trained on (recon's
+    Eq. 23 task flag; empty where the env has none): a trained policy flies with them."""
     masked: bool = False
     """Some actions can be unavailable (action masks, padded action ranges)."""
 
@@ -42,6 +45,8 @@ class EnvSpec:
             "n_actions": self.n_actions, "max_steps": self.max_steps,
             "reward_terms": list(self.reward_terms),
         }
+        if self.task:
+            out["task"] = list(self.task)
         if self.masked:  # absent when False, so that earlier files read the same
             out["masked"] = True
         return out
@@ -54,6 +59,7 @@ class EnvSpec:
             state_dim=int(data["state_dim"]), n_actions=int(data["n_actions"]),
             max_steps=int(data["max_steps"]),
             reward_terms=tuple(str(t) for t in data.get("reward_terms", ())),
+            task=tuple(bool(t) for t in data.get("task", ())),
             masked=bool(data.get("masked", False)),
         )
 

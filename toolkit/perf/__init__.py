@@ -29,6 +29,7 @@ PROVIDERS: dict[str, str] = {
     "train": "toolkit.perf.train:measure",
     "checkpoint": "toolkit.perf.checkpoint:measure",
     "mpe": "toolkit.perf.mpe:measure",
+    "autoreset": "toolkit.perf.autoreset:measure",
     "baselines": "baselines.perf:measure",
     "bench": "toolkit.perf.bench:measure",
 }

@@ -39,11 +39,12 @@ become soft: the most value is covered). `ClassicalPipeline.stats` reports the c
 
 from __future__ import annotations
 
-import dataclasses
 import math
 from dataclasses import dataclass, field
+from typing import Annotated
 
 import numpy as np
+from pydantic import Field
 
 from baselines.assignment import AssignmentProblem, solve_assignment
 from baselines.coverage import (
@@ -66,14 +67,14 @@ from baselines.reference import (
     truncated,
 )
 from baselines.tracking import MPCConfig, MPCTracker
+from toolkit.config import Settings
 from toolkit.errors import ConfigError, PlanningError
 from toolkit.knowledge import Briefing, Percept
 from toolkit.sim.control import CommandLevel, Commands
 from toolkit.sim.sensors import footprint_width
 
 
-@dataclass(frozen=True)
-class PipelineConfig:
+class PipelineConfig(Settings):
     """Settings of the classical pipeline (the scenario supplies speeds and altitudes)."""
 
     planner: PlannerConfig = PlannerConfig()
@@ -86,7 +87,7 @@ class PipelineConfig:
     """Tracker settings."""
     search: SearchConfig = SearchConfig()
     """Search-pattern settings."""
-    search_speed: float = 3.5
+    search_speed: Annotated[float, Field(gt=0.0)] = 3.5
     """Speed of the local search, m/s."""
     wide_search_sigma: float = 2.0
     """Report sigma (m) from which the search uses the faster ``wide`` profile: it covers
@@ -95,12 +96,12 @@ class PipelineConfig:
         corner_radius=0.5, max_lateral_accel=1.5, max_accel=4.0
     )
     """Reference shaping for wide searches (uncertain reports)."""
-    wide_search_speed: float = 5.0
+    wide_search_speed: Annotated[float, Field(gt=0.0)] = 5.0
     """Speed of a wide search, m/s."""
     camera_compensation: bool = True
     """Shift search references so a body-fixed camera, not the UAV, follows the pattern
     (only with ``camera.mount: body``; a gimbal camera already looks straight down)."""
-    layers: int = 3
+    layers: Annotated[int, Field(ge=1)] = 3
     """Number of altitude layers UAVs are spread over."""
     layer_step: float = 1.2
     """Vertical distance between layers, m (below the cruise altitude)."""
@@ -151,13 +152,7 @@ class ClassicalPipeline:
                 "<method>", "classical", f"takes no argument (got {config!r}); use 'classical'"
             )
         base = config if config is not None else PipelineConfig()
-        known = set(PipelineConfig.__dataclass_fields__)
-        for key in overrides:
-            if key not in known:
-                raise ConfigError(
-                    "<method>", f"classical.{key}", f"unknown option; known: {sorted(known)}"
-                )
-        self.cfg = dataclasses.replace(base, **overrides)  # type: ignore[arg-type]
+        self.cfg = base.replace("classical", **overrides)
         self.brief: Briefing | None = None
         self.gains: GainCost | None = None
 

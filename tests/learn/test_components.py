@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import copy
 import sys
 
 import numpy as np
@@ -89,13 +90,17 @@ def test_replay_episodes_are_padded_and_masked_and_fifo() -> None:
 
 def test_replay_state_round_trip() -> None:
     a = EpisodeReplay(3, 4, 2, 1, 1, np.random.default_rng(0))
-    fill(a, [2, 4])
+    fill(a, [2, 3])
+    state = a.state_dict()
+    assert state["obs"].shape[1] == 4 and state["actions"].shape[1] == 3  # cut after 3 steps
     b = EpisodeReplay(3, 4, 2, 1, 1, np.random.default_rng(0))
-    b.load_state_dict(a.state_dict())
-    np.testing.assert_array_equal(a.obs, b.obs)
-    assert (a.ptr, a.size) == (b.ptr, b.size)
-    with pytest.raises(ValueError):
-        EpisodeReplay(3, 6, 2, 1, 1, np.random.default_rng(0)).load_state_dict(a.state_dict())
+    b.obs[:] = 7.0  # whatever was there before is overwritten, the cut-off part with zeros
+    b.load_state_dict(state)
+    for name in ("obs", "state", "alive", "actions", "reward", "terminated", "length"):
+        np.testing.assert_array_equal(getattr(a, name), getattr(b, name))
+    assert (a.ptr, a.size, a.added) == (b.ptr, b.size, b.added)
+    with pytest.raises(ValueError):  # three agents, not two
+        EpisodeReplay(3, 4, 3, 1, 1, np.random.default_rng(0)).load_state_dict(state)
 
 
 def test_pettingzoo_adapter_reads_state_and_rewards() -> None:
@@ -129,3 +134,27 @@ def test_cli_trains_any_pettingzoo_factory(tmp_path, monkeypatch) -> None:
     curve = pd.read_csv(out / "curve.csv")
     assert len(curve) == 40 and curve["coverage"].isna().all()
     assert set(curve["team_return"].round(6)) <= set(ADDITIVE.reshape(-1).round(6))
+
+
+@pytest.mark.parametrize(("agent_id", "last_action"), [(True, True), (False, True), (True, False)])
+def test_numpy_acting_equals_the_torch_forward(agent_id, last_action) -> None:
+    torch.manual_seed(0)
+    net = AgentNetwork(5, 3, 4, 16, "mlp", agent_id, last_action)
+    rng = np.random.default_rng(0)
+    obs = rng.normal(size=(2, 3, 5)).astype(np.float32)
+    last = np.array([[-1, 0, 3], [2, -1, 1]])
+    with torch.no_grad():
+        ref = net(torch.from_numpy(obs), torch.from_numpy(last))[0].numpy()
+    np.testing.assert_allclose(net.numpy_q(obs, last), ref, rtol=1e-5, atol=1e-6)
+    with torch.no_grad():  # the views follow in-place weight changes
+        for p in net.parameters():
+            p.mul_(0.5)
+        ref = net(torch.from_numpy(obs), torch.from_numpy(last))[0].numpy()
+    np.testing.assert_allclose(net.numpy_q(obs, last), ref, rtol=1e-5, atol=1e-6)
+    twin = copy.deepcopy(net)  # a copy gets views of its own weights
+    with torch.no_grad():
+        for p in twin.parameters():
+            p.mul_(2.0)
+        ref = twin(torch.from_numpy(obs), torch.from_numpy(last))[0].numpy()
+    np.testing.assert_allclose(twin.numpy_q(obs, last), ref, rtol=1e-5, atol=1e-6)
+    assert not np.allclose(twin.numpy_q(obs, last), net.numpy_q(obs, last))

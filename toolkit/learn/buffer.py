@@ -29,12 +29,23 @@ class Batch:
     reward: torch.Tensor
     terminated: torch.Tensor
     mask: torch.Tensor
+    avail: torch.Tensor | None = None
+    """(B, T + 1, N, A) bool: which actions were available (None: all, always)."""
+
+
+#: Arrays with a time axis, and how many steps beyond the episode's length they keep.
+_TIMED = {"obs": 1, "state": 1, "alive": 1, "avail": 1, "actions": 0, "reward": 0,
+          "terminated": 0}
 
 
 class EpisodeReplay:
-    """FIFO store of ``capacity`` episodes of at most ``max_steps`` steps."""
+    """FIFO store of ``capacity`` episodes of at most ``max_steps`` steps.
 
-    _ARRAYS = ("obs", "state", "alive", "actions", "reward", "terminated", "length")
+    Episode number g (counting every episode ever added, ``added``) lives in slot
+    g mod ``capacity``; ``episodes(start, stop)`` and ``put_episodes`` move a range of them
+    in and out, which is how checkpoints save the replay incrementally. With ``n_actions``
+    the replay also keeps the available actions of every step.
+    """
 
     def __init__(
         self,
@@ -44,6 +55,7 @@ class EpisodeReplay:
         obs_dim: int,
         state_dim: int,
         rng: np.random.Generator,
+        n_actions: int | None = None,
     ) -> None:
         self.capacity = capacity
         self.max_steps = max_steps
@@ -56,8 +68,13 @@ class EpisodeReplay:
         self.reward = np.zeros((capacity, max_steps), np.float32)
         self.terminated = np.zeros((capacity, max_steps), np.bool_)
         self.length = np.zeros(capacity, np.int64)
+        self.avail = (np.zeros((capacity, t1, n_agents, n_actions), np.bool_)
+                      if n_actions is not None else None)
+        self._arrays = ("obs", "state", "alive", "actions", "reward", "terminated", "length",
+                        *(("avail",) if n_actions is not None else ()))
         self.ptr = 0
         self.size = 0
+        self.added = 0
 
     @property
     def transitions(self) -> int:
@@ -73,25 +90,30 @@ class EpisodeReplay:
         reward: np.ndarray,
         terminated: np.ndarray,
         length: np.ndarray,
+        avail: np.ndarray | None = None,
     ) -> None:
-        """Store B episodes: obs/state/alive are (B, T + 1, …), the rest (B, T, …), with
-        T = ``max_steps``; ``length`` (B,) steps each (later steps are stored as zeros)."""
+        """Store B episodes: obs/state/alive/avail are (B, T + 1, …), the rest (B, T, …),
+        with T = ``max_steps``; ``length`` (B,) steps each (later steps are stored as zeros)."""
         length = np.asarray(length, np.int64).reshape(-1)
         count = len(length)
         idx = (self.ptr + np.arange(count)) % self.capacity
         steps = np.arange(self.max_steps + 1)[None, :]
         keep_next = steps <= length[:, None]
         keep = keep_next[:, :-1] & (steps[:, :-1] < length[:, None])
-        for name, src, m in (
+        items = [
             ("obs", obs, keep_next), ("state", state, keep_next), ("alive", alive, keep_next),
             ("actions", actions, keep), ("reward", reward, keep), ("terminated", terminated, keep),
-        ):
+        ]
+        if self.avail is not None:
+            items.append(("avail", avail, keep_next))
+        for name, src, m in items:
             src = np.asarray(src)
             mask = m.reshape(m.shape + (1,) * (src.ndim - 2))
             getattr(self, name)[idx] = np.where(mask, src, 0)
         self.length[idx] = length
         self.ptr = int((self.ptr + count) % self.capacity)
         self.size = min(self.size + count, self.capacity)
+        self.added += count
 
     def _gather(self, ep: np.ndarray, t0: np.ndarray, width: int) -> Batch:
         """Steps t0 … t0 + width − 1 (plus the next observation) of episodes ``ep``."""
@@ -109,6 +131,8 @@ class EpisodeReplay:
             reward=torch.from_numpy(self.reward[e1, t]),
             terminated=torch.from_numpy(self.terminated[e1, t]),
             mask=torch.from_numpy(t < self.length[ep][:, None]),
+            avail=(torch.from_numpy(self.avail[e1, t_next]) if self.avail is not None
+                   else None),
         )
 
     def sample_transitions(self, count: int) -> Batch:
@@ -121,30 +145,81 @@ class EpisodeReplay:
         return self._gather(ep, t0, 1)
 
     def sample_episodes(self, count: int) -> Batch:
-        """``count`` whole episodes (without replacement while enough are stored)."""
+        """``count`` whole episodes drawn uniformly without replacement while enough are
+        stored (with replacement before)."""
         ep = self.rng.choice(self.size, size=count, replace=self.size < count)
         width = int(self.length[ep].max())
         return self._gather(np.asarray(ep), np.zeros(count, np.int64), width)
 
     # ----------------------------------------------------------------- persistence
-    def state_dict(self) -> dict[str, object]:
-        """Plain dict of tensors and ints (the stored part only)."""
-        out: dict[str, object] = {"ptr": self.ptr, "size": self.size}
-        for name in self._ARRAYS:
-            out[name] = torch.from_numpy(np.ascontiguousarray(getattr(self, name)[: self.size]))
+    @property
+    def first_stored(self) -> int:
+        """Number of the oldest stored episode."""
+        return self.added - self.size
+
+    def episodes(self, start: int, stop: int) -> dict[str, object]:
+        """Episodes numbered ``start`` … ``stop`` − 1 (all still stored) as tensors, the
+        time axis cut after the longest of them (the rest is zeros)."""
+        if not (self.first_stored <= start <= stop <= self.added):
+            raise ValueError(f"episodes {start}..{stop} are not all stored")
+        slots = np.arange(start, stop) % self.capacity
+        width = int(self.length[slots].max()) if len(slots) else 0
+        out: dict[str, object] = {"first": int(start), "count": int(stop - start)}
+        for name in self._arrays:
+            arr = getattr(self, name)[slots]
+            if name in _TIMED:
+                arr = arr[:, : width + _TIMED[name]]
+            out[name] = torch.from_numpy(np.ascontiguousarray(arr))
         return out
+
+    def put_episodes(self, data: dict[str, object]) -> None:
+        """Write the episodes of an :meth:`episodes` dict back into their slots (counters
+        are set by :meth:`set_counters`); ValueError on a shape mismatch."""
+        first, count = int(data["first"]), int(data["count"])
+        slots = np.arange(first, first + count) % self.capacity
+        for name in self._arrays:
+            src = data[name].numpy()
+            dst = getattr(self, name)
+            width = src.shape[1] if name in _TIMED else None
+            inner = (src.shape[2:] == dst.shape[2:] and width <= dst.shape[1]
+                     if width is not None else src.shape[1:] == dst.shape[1:])
+            if not inner or src.shape[0] != count:
+                raise ValueError(f"replay array {name} has shape {src.shape}")
+            if width is None:
+                dst[slots] = src
+            else:
+                dst[slots, :width] = src
+                dst[slots, width:] = 0
+
+    @staticmethod
+    def slice_episodes(data: dict[str, object], start: int, stop: int) -> dict[str, object]:
+        """Episodes ``start`` … ``stop`` − 1 of an :meth:`episodes` dict."""
+        first, count = int(data["first"]), int(data["count"])
+        if not (first <= start <= stop <= first + count):
+            raise ValueError(f"episodes {start}..{stop} not in {first}..{first + count}")
+        out: dict[str, object] = {"first": start, "count": stop - start}
+        for key, value in data.items():
+            if isinstance(value, torch.Tensor) and value.dim() > 0 and key != "first":
+                out[key] = value[start - first: stop - first]
+        return out
+
+    def set_counters(self, added: int) -> None:
+        """Set ``added`` (and with it size and the write position) after loading."""
+        self.added = int(added)
+        self.size = min(self.added, self.capacity)
+        self.ptr = self.added % self.capacity
+
+    def state_dict(self) -> dict[str, object]:
+        """Plain dict of tensors and ints (the stored part only, oldest first)."""
+        return {"ptr": self.ptr, "size": self.size, "added": self.added,
+                **self.episodes(self.first_stored, self.added)}
 
     def load_state_dict(self, data: dict[str, object]) -> None:
         """Restore from :meth:`state_dict`; raises ValueError on a shape mismatch."""
         size = int(data["size"])
         if size > self.capacity:
             raise ValueError(f"replay holds {size} episodes, capacity is {self.capacity}")
-        for name in self._ARRAYS:
-            src = data[name].numpy()
-            dst = getattr(self, name)
-            if src.shape[1:] != dst.shape[1:] or src.shape[0] != size:
-                raise ValueError(f"replay array {name} has shape {src.shape}")
-            dst[:] = 0
-            dst[:size] = src
-        self.size = size
-        self.ptr = int(data["ptr"])
+        for name in self._arrays:
+            getattr(self, name)[:] = 0
+        self.put_episodes(data)
+        self.set_counters(int(data["added"]))

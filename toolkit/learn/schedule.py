@@ -35,7 +35,11 @@ def eval_env_seed(seed: int, episode: int, num_envs: int) -> int:
 
 
 def epsilon_at(cfg: LearnerConfig, env_steps: int) -> float:
-    """ε after ``env_steps`` environment steps (linear decay, floored)."""
+    """ε after ``env_steps`` environment steps (linear decay, floored): the slope
+    ``epsilon_decay``, or from ε_max to ε_min over ``epsilon_anneal_steps``."""
+    if cfg.epsilon_anneal_steps > 0:
+        frac = min(1.0, env_steps / cfg.epsilon_anneal_steps)
+        return cfg.epsilon_max + frac * (cfg.epsilon_min - cfg.epsilon_max)
     return max(cfg.epsilon_min, cfg.epsilon_max - cfg.epsilon_decay * env_steps)
 
 

@@ -45,6 +45,7 @@ from toolkit.learn.checkpoint import KIND_POLICY, KIND_TRAINING, load_checkpoint
 from toolkit.learn.config import LEGACY_DEFAULTS, LearnerConfig
 from toolkit.learn.curve import CurveWriter, curve_columns, plot_curve
 from toolkit.learn.learner import EnvSpec, ValueDecompositionLearner
+from toolkit.learn.replay_store import ReplayStore
 from toolkit.learn.schedule import episode_seed, epsilon_at, eval_seed, lr_at
 from toolkit.learn.segments import evaluate_auto, run_segment
 
@@ -100,6 +101,7 @@ class Trainer:
         self.replay = EpisodeReplay(
             cfg.capacity_episodes, self.spec.max_steps, self.spec.n_agents,
             self.spec.obs_dim, self.spec.state_dim, self.rng,
+            n_actions=self.spec.n_actions if self.spec.masked else None,
         )
         self.episodes = 0
         self.env_steps = 0
@@ -111,6 +113,12 @@ class Trainer:
         self.eval_every = b * math.ceil(cfg.eval_every / b)
         self.best_eval = -math.inf
         self.best_success = math.nan
+        self.replay_store = ReplayStore(self.out_dir)
+        self.full_replay_checkpoints = False
+        """Write the whole replay into every checkpoint instead of segments (the layout
+        before segments; kept to measure the difference, ``recon perf --only checkpoint``)."""
+        self.checkpoint_bytes = 0
+        """Bytes written by :meth:`save_checkpoint` so far."""
 
     # ----------------------------------------------------------------- one round
     def run_round(self) -> list[dict[str, float]]:
@@ -126,6 +134,11 @@ class Trainer:
         ep_rew = np.zeros((b, t_max), np.float32)
         ep_term = np.zeros((b, t_max), np.bool_)
         ep_obs[:, 0], ep_state[:, 0], ep_alive[:, 0] = obs, state, alive
+        masked = spec.masked
+        avail = env.action_mask() if masked else None
+        ep_avail = np.zeros((b, t_max + 1, n, spec.n_actions), np.bool_) if masked else None
+        if masked:
+            ep_avail[:, 0] = avail
         lengths = np.full(b, t_max, np.int64)
         active = np.ones(b, np.bool_)
         terms = {name: np.zeros(b) for name in spec.reward_terms}
@@ -136,10 +149,13 @@ class Trainer:
         losses: list[float] = []
         for t in range(t_max):
             eps = epsilon_at(cfg, self.env_steps)
-            actions, hidden = self.learner.act(obs, last_action, hidden, eps, self.rng)
+            actions, hidden = self.learner.act(obs, last_action, hidden, eps, self.rng, avail)
             res = env.step(actions)
             team = self._team_reward(res.rewards)
             a = active
+            if masked:
+                avail = env.action_mask()
+                ep_avail[a, t + 1] = avail[a]
             ep_act[a, t], ep_rew[a, t], ep_term[a, t] = actions[a], team[a], res.terminated[a]
             ep_obs[a, t + 1], ep_state[a, t + 1], ep_alive[a, t + 1] = (
                 res.obs[a], res.state[a], res.alive[a])
@@ -154,13 +170,16 @@ class Trainer:
             self.env_steps += int(a.sum())
             active = a & ~done
             obs, last_action = res.obs, actions
-            losses.extend(self._maybe_learn())
+            if not cfg.learn_after_store:
+                losses.extend(self._maybe_learn())
             if not active.any():
                 break
         rows = []
         lr = lr_at(cfg, self.episodes)
+        self.replay.add(ep_obs, ep_state, ep_alive, ep_act, ep_rew, ep_term, lengths, ep_avail)
+        if cfg.learn_after_store:
+            losses.extend(self._learn_after_store())
         loss = float(np.mean(losses)) if losses else math.nan
-        self.replay.add(ep_obs, ep_state, ep_alive, ep_act, ep_rew, ep_term, lengths)
         for i in range(b):
             row = {"episode": self.episodes + i + 1,
                    "team_return": float(ep_rew[i, : lengths[i]].sum()),
@@ -210,9 +229,11 @@ class Trainer:
             active = np.ones(b, np.bool_)
             last_action = np.full((b, n), -1, np.int64)
             hidden = self.learner.initial_hidden(b)
+            avail = env.action_mask() if spec.masked else None
             for _ in range(spec.max_steps):
-                actions, hidden = self.learner.act(obs, last_action, hidden, 0.0, unused)
+                actions, hidden = self.learner.act(obs, last_action, hidden, 0.0, unused, avail)
                 res = env.step(actions)
+                avail = env.action_mask() if spec.masked else None
                 team = self._team_reward(res.rewards)
                 ret[active] += team[active]
                 if res.targets_detected is not None:
@@ -264,12 +285,27 @@ class Trainer:
             self.next_train += cfg.train_every
             if self.replay.size == 0 or self.env_steps < cfg.learning_starts:
                 continue
-            for _ in range(cfg.updates_per_train):
-                if self.learner.agent.recurrent:
-                    batch = self.replay.sample_episodes(cfg.batch_episodes)
-                else:
-                    batch = self.replay.sample_transitions(cfg.batch_size)
-                losses.append(self.learner.update(batch))
+            losses.extend(self._learning_phase())
+        return losses
+
+    def _learn_after_store(self) -> list[float]:
+        """One learning phase after a round's episodes are stored, once the replay holds a
+        minibatch of whole episodes and ``learning_starts`` steps exist."""
+        if self.replay.size < self.cfg.batch_episodes or self.env_steps < self.cfg.learning_starts:
+            return []
+        return self._learning_phase()
+
+    def _learning_phase(self) -> list[float]:
+        """``updates_per_train`` gradient steps on fresh minibatches."""
+        cfg = self.cfg
+        whole = self.learner.agent.recurrent or cfg.episode_batch > 0
+        losses = []
+        for _ in range(cfg.updates_per_train):
+            if whole:
+                batch = self.replay.sample_episodes(cfg.batch_episodes)
+            else:
+                batch = self.replay.sample_transitions(cfg.batch_size)
+            losses.append(self.learner.update(batch))
         return losses
 
     # ----------------------------------------------------------------- persistence
@@ -281,17 +317,25 @@ class Trainer:
         }
 
     def save_checkpoint(self) -> Path:
-        """Write the resumable checkpoint atomically."""
+        """Write the resumable checkpoint atomically: networks, optimiser, counters, RNG,
+        and the replay's new episodes as a segment (:mod:`toolkit.learn.replay_store`)."""
         path = self.out_dir / CHECKPOINT_FILE
+        if self.full_replay_checkpoints:
+            replay: dict[str, Any] = {"replay": self.replay.state_dict()}
+        else:
+            self.checkpoint_bytes += self.replay_store.save_new(self.replay)
+            replay = {"replay_added": self.replay.added}
         save_atomic({
             "kind": KIND_TRAINING, **self._payload_common(),
-            "learner": self.learner.state_dict(),
-            "replay": self.replay.state_dict(),
+            "learner": self.learner.state_dict(), **replay,
             "progress": {"episodes": self.episodes, "env_steps": self.env_steps,
                          "next_train": self.next_train, "seed": self.seed,
                          "best_eval": self.best_eval, "best_success": self.best_success},
             "rng": json.dumps(self.rng.bit_generator.state),
         }, path)
+        self.checkpoint_bytes += path.stat().st_size
+        if not self.full_replay_checkpoints:
+            self.replay_store.prune(self.replay)
         return path
 
     def save_policy(
@@ -320,7 +364,10 @@ class Trainer:
             raise CheckpointError(str(path), "config", "checkpoint was made with another config")
         try:
             self.learner.load_state_dict(data["learner"])
-            self.replay.load_state_dict(data["replay"])
+            if "replay" in data:
+                self.replay.load_state_dict(data["replay"])
+            else:
+                self.replay_store.load(self.replay, int(data["replay_added"]), path)
             progress = data["progress"]
             self.episodes = int(progress["episodes"])
             self.env_steps = int(progress["env_steps"])

@@ -83,3 +83,24 @@ def test_recon_success_is_the_rules_notion(tmp_path, lose_on_collision: bool) ->
     assert res.targets_detected.tolist() == [m, m, 0]
     covered = (sim.coverage_bits != 0).mean(axis=(1, 2))
     np.testing.assert_array_equal(res.coverage, covered)
+
+
+def test_a_run_shorter_than_eval_every_still_writes_policy_best(tmp_path) -> None:
+    """With no greedy evaluation inside the run, policy_best.pt is the final network."""
+    import torch
+
+    from toolkit.learn.adapters import PettingZooAdapter
+    from toolkit.learn.config import LearnerConfig
+    from toolkit.learn.toy import ADDITIVE, MatrixGame
+    from toolkit.learn.train import BEST_POLICY_FILE, POLICY_FILE, Trainer
+
+    cfg = LearnerConfig(method="vdn", max_steps=1, replay_size=200, batch_size=8, train_every=4,
+                        learning_starts=8, hidden=8, eval_every=100, checkpoint_every=10**6)
+    trainer = Trainer(cfg, PettingZooAdapter(MatrixGame(ADDITIVE), max_steps=1), tmp_path, seed=0)
+    trainer.run(episodes=20, progress=False)
+    assert not (tmp_path / "eval.csv").exists() or len((tmp_path / "eval.csv").read_text()
+                                                       .strip().splitlines()) <= 1
+    final = torch.load(tmp_path / POLICY_FILE, weights_only=True)
+    best = torch.load(tmp_path / BEST_POLICY_FILE, weights_only=True)
+    for key, value in final["agent"].items():
+        assert torch.equal(value, best["agent"][key]), key

@@ -424,6 +424,10 @@ class Trainer:
             if bar is not None:
                 bar.close()
         self.save_policy()
+        if not (self.out_dir / BEST_POLICY_FILE).exists():
+            # No greedy evaluation fell inside the run (it was shorter than eval_every): the
+            # final network is the best one known, so the README's policy_best.pt exists.
+            self.save_policy(BEST_POLICY_FILE)
         plot_curve(self.out_dir / CURVE_CSV, self.out_dir / CURVE_PNG, self.cfg.smoothing,
                    title=f"{self.cfg.method} · seed {self.seed}")
         return self._result(returns)

@@ -12,7 +12,13 @@ __all__ = ["register", "bench", "compare", "report", "show"]
 
 _WORKERS = typer.Option(1, "--workers", "-j", help="Episodes run at once (processes).")
 _BACKEND = typer.Option("local", "--backend", help="local (process pool) or ray.")
-_ADDRESS = typer.Option(None, "--address", help="Ray cluster address (default: start one).")
+_ADDRESS = typer.Option(
+    None, "--address", help="Join the Ray cluster at HOST:PORT (--backend ray; default: start "
+    "a local instance of --workers CPUs)."
+)
+_BATCH = typer.Option(
+    None, "--batch", help="Episodes per Ray task (--backend ray; default: from the cluster size)."
+)
 _RESUME = typer.Option(False, "--resume", help="Keep finished episodes in DIR, run the rest.")
 _FIGURES = typer.Option(True, "--figures/--no-figures", help="Draw the report's figures.")
 
@@ -68,7 +74,7 @@ class _Bar:
 
 
 def _run(suite: Any, out: Path, workers: int, backend: str, address: str | None,
-         resume: bool, figures: bool) -> None:
+         resume: bool, figures: bool, batch: int | None = None) -> None:
     """Run a validated suite into ``out`` with a progress bar, then write the report."""
     from toolkit.eval.benchmark import run_benchmark
     from toolkit.eval.report import write_report
@@ -76,7 +82,7 @@ def _run(suite: Any, out: Path, workers: int, backend: str, address: str | None,
     start = time.perf_counter()
     with _Bar() as bar:
         run = run_benchmark(suite, out, workers=workers, backend=backend, address=address,
-                            resume=resume, progress=bar, say=bar.say)
+                            resume=resume, progress=bar, say=bar.say, batch=batch)
     wall = time.perf_counter() - start
     path = write_report(out, figures=figures)
     typer.echo(
@@ -93,11 +99,12 @@ def bench(
     address: str | None = _ADDRESS,
     resume: bool = _RESUME,
     figures: bool = _FIGURES,
+    batch: int | None = _BATCH,
 ) -> None:
     """Run a suite: scenarios × methods × seeds into DIR/results.csv, then the report."""
     from toolkit.eval.suite import load_suite
 
-    _run(load_suite(suite), out, workers, backend, address, resume, figures)
+    _run(load_suite(suite), out, workers, backend, address, resume, figures, batch)
 
 
 def _labelled(specs: list[str]) -> list[dict[str, str]]:
@@ -126,6 +133,7 @@ def compare(
     address: str | None = _ADDRESS,
     resume: bool = _RESUME,
     figures: bool = _FIGURES,
+    batch: int | None = _BATCH,
 ) -> None:
     """Compare methods on one scenario (a one-scenario bench); a method named twice (two
     checkpoints) is labelled NAME-1, NAME-2 in order."""
@@ -138,7 +146,8 @@ def compare(
         "methods": specs,
         "seeds": seeds,
     }
-    _run(suite_from_dict(data, "--methods"), out, workers, backend, address, resume, figures)
+    _run(suite_from_dict(data, "--methods"), out, workers, backend, address, resume, figures,
+         batch)
 
 
 def report(

@@ -1,42 +1,35 @@
 """Benchmark = scenarios × methods × seeds, run on local processes or a Ray cluster.
 
-:func:`run_benchmark` expands a :class:`~toolkit.eval.suite.Suite` into episode tasks,
-skips the ones already in ``DIR/results.csv`` (``resume``), runs the rest in parallel and
-appends each row as its episode ends (:class:`~toolkit.eval.results.ResultsWriter`), then
-sorts the file and writes the report. ``suite.resolved.yaml`` and ``versions.json`` are
-written beside the results.
+:func:`run_benchmark` trains what the suite asks for, expands the
+:class:`~toolkit.eval.suite.Suite` into episode tasks, skips the ones already in
+``DIR/results.csv`` (``resume``), runs the rest in parallel and appends each row as it
+arrives (:class:`~toolkit.eval.results.ResultsWriter`), then sorts the file.
+``suite.resolved.yaml`` and ``versions.json`` are written beside the results.
+
+On the Ray backend (:class:`~toolkit.eval.cluster.RayRunner`) training runs and episode
+batches are Ray tasks that get their inputs as data and return rows, logs and run folders
+as data: only this process writes ``DIR``, so the nodes need no shared file system.
 """
 
 from __future__ import annotations
 
 import json
 import os
-import platform
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
-from importlib import metadata
 from pathlib import Path
+from typing import Any
 
 import yaml
 
 from toolkit.errors import ConfigError
+from toolkit.eval.provenance import VERSIONED, versions
 from toolkit.eval.results import ResultsWriter, read_results, row_key, write_sorted
 from toolkit.eval.suite import Suite
 from toolkit.eval.training import given_specs, train_methods
 from toolkit.eval.workers import Row, Task, check_options, run_task, run_tasks
 
-#: Software whose versions are recorded in ``versions.json`` (distribution names).
-VERSIONED = ("numpy", "numba", "torch", "ompl", "casadi", "cvxpy", "python-fcl", "ray")
-
-def versions() -> dict[str, str]:
-    """Python, platform and package versions (``"absent"`` where not installed)."""
-    out = {"python": platform.python_version(), "platform": platform.platform()}
-    for dist in VERSIONED:
-        try:
-            out[dist] = metadata.version(dist)
-        except metadata.PackageNotFoundError:
-            out[dist] = "absent"
-    return out
+__all__ = ["VERSIONED", "BenchmarkRun", "run_benchmark", "versions"]
 
 
 def log_name(scenario: str, label: str, seed: int) -> str:
@@ -102,6 +95,17 @@ def prepare_out_dir(out_dir: Path, suite: Suite, resume: bool) -> None:
     (out_dir / "versions.json").write_text(json.dumps(versions(), indent=2) + "\n")
 
 
+def note_nodes(out_dir: Path, summary: dict[str, Any]) -> None:
+    """Add the Ray backend's ``ray`` section (address, what ran on each node) to
+    ``versions.json``."""
+    path = out_dir / "versions.json"
+    data = json.loads(path.read_text()) if path.is_file() else versions()
+    data["ray"] = summary
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(json.dumps(data, indent=2) + "\n")
+    tmp.replace(path)
+
+
 @dataclass
 class BenchmarkRun:
     """What a benchmark run did: the rows now in ``results.csv`` and how many it ran."""
@@ -123,27 +127,63 @@ def run_benchmark(
     progress: Callable[[int, int], None] | None = None,
     limit: int | None = None,
     say: Callable[[str], None] | None = None,
+    batch: int | None = None,
 ) -> BenchmarkRun:
     """Run ``suite`` into ``out_dir`` (see module doc).
 
-    ``progress(done, total)`` is called as episodes end; ``limit`` stops after that many
-    new episodes (what a killed run leaves behind, for tests and tools); ``say`` receives
-    one-line notes (training runs). Training always runs on local processes (its run
-    folders are local); episodes run on ``backend``.
+    ``fn`` runs one episode in a worker (the real episode by default; tests and perf pass
+    stand-ins). ``progress(done, total)`` is called as rows arrive; ``limit`` stops after
+    that many new episodes (what a killed run leaves behind, for tests and tools); ``say``
+    receives one-line notes (training runs). ``address`` joins a Ray cluster
+    (``backend="ray"`` only; without it a local instance of ``workers`` CPUs is started);
+    ``batch`` is the number of episodes per Ray task (default: from the cluster's size).
     """
     check_options(workers, backend)
+    if address and backend != "ray":
+        raise ConfigError("--address", address, "joins a Ray cluster: give --backend ray")
+    if batch is not None and batch < 1:
+        raise ConfigError("--batch", "batch", f"must be >= 1 (got {batch})")
+    runner = None
+    if backend == "ray":
+        from toolkit.eval.cluster import RayRunner, need_ray
+
+        need_ray()
+        runner = RayRunner(workers, address, batch)
     given = given_specs(suite)
     if fn is run_task:  # a bad name or checkpoint stops here, before anything is written
         check_methods(given)
     out = Path(out_dir)
     prepare_out_dir(out, suite, resume)
     names = scenario_names(suite)
-    specs = train_methods(suite, out, names, workers=workers, say=say)
-    if fn is run_task:
-        check_methods({key: spec for key, spec in specs.items() if key not in given})
-    tasks = make_tasks(suite, out, specs, names)
-    results_path = out / "results.csv"
-    done_rows = [r for r in read_results(results_path)]
+    if runner is None:
+        specs = train_methods(suite, out, names, workers=workers, say=say)
+        if fn is run_task:
+            check_methods({key: spec for key, spec in specs.items() if key not in given})
+        tasks = make_tasks(suite, out, specs, names)
+        run = lambda todo: run_tasks(todo, workers=workers, fn=fn)  # noqa: E731
+        return _episodes(tasks, out / "results.csv", run, progress, limit)
+    with runner:
+        try:
+            specs = train_methods(suite, out, names, say=say, runner=runner.train,
+                                  where=f"as Ray tasks on {runner.cpus()} CPUs")
+            if fn is run_task:
+                check_methods({key: spec for key, spec in specs.items() if key not in given})
+            tasks = make_tasks(suite, out, specs, names)
+            return _episodes(tasks, out / "results.csv", lambda todo: runner.episodes(todo, fn),
+                             progress, limit)
+        finally:
+            note_nodes(out, runner.summary())
+
+
+def _episodes(
+    tasks: list[Task],
+    results_path: Path,
+    run: Callable[[list[Task]], Iterator[Row]],
+    progress: Callable[[int, int], None] | None,
+    limit: int | None,
+) -> BenchmarkRun:
+    """Run the tasks not yet in ``results_path``, appending each row as it arrives."""
+    done_rows = read_results(results_path)
     wanted = {t.key for t in tasks}
     done = {row_key(r) for r in done_rows} & wanted
     todo = [t for t in tasks if t.key not in done]
@@ -154,7 +194,7 @@ def run_benchmark(
         progress(len(done), total)
     rows = list(done_rows)
     with ResultsWriter(results_path) as writer:
-        for row in run_tasks(todo, workers=workers, backend=backend, address=address, fn=fn):
+        for row in run(todo) if todo else iter(()):
             if row_key(row) in done:  # never write one episode twice
                 continue
             writer.write(row)

@@ -3,16 +3,20 @@
 A method entry with ``train: {episodes: E, seed: S, options: {...}}`` is trained once per
 scenario of the suite by its method's train hook (:func:`toolkit.methods.train_hook`; this
 module knows no method family), into ``DIR/train/LABEL/SCENARIO/`` (checkpoint and learning
-curve). The learned methods' hook resumes an existing run there to its budget (a finished
-one is reused as it is), so a resumed benchmark neither trains again nor loses a killed
-training run.
+curve). When a run ends, the driver writes ``trained.json`` beside it (the train section
+and the checkpoint the method is built from): a resumed benchmark reuses a marked run
+without calling the hook, and calls the hook again for an unmarked one, which the learned
+methods' hook resumes to its budget, so a killed local training run is not lost. The runs
+execute on a local process pool or, through ``runner``, elsewhere (Ray tasks).
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
+import json
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 from toolkit.errors import ConfigError
 from toolkit.eval.suite import MethodEntry, Suite
@@ -21,6 +25,8 @@ from toolkit.methods import TrainRequest, train_hook
 
 #: File name of the learning curve a training run writes beside its checkpoint.
 CURVE_FILE = "curve.csv"
+#: File the driver writes into a finished training run's folder.
+TRAINED_FILE = "trained.json"
 
 
 def train_dir(out_dir: Path, label: str, scenario: str) -> Path:
@@ -69,6 +75,59 @@ def run_train_job(job: TrainJob) -> tuple[str, str]:
     return job.run_dir, str(ckpt.resolve())
 
 
+def _train_section(entry: MethodEntry) -> dict[str, Any]:
+    assert entry.train is not None
+    return {"method": entry.name, "train": entry.train.model_dump(mode="json")}
+
+
+def trained_checkpoint(run_dir: Path, entry: MethodEntry) -> Path | None:
+    """The checkpoint of a finished run of ``entry`` in ``run_dir`` (its ``trained.json``
+    names the same method and train section), else None."""
+    marker = Path(run_dir) / TRAINED_FILE
+    try:
+        data = json.loads(marker.read_text())
+        same = {k: data[k] for k in ("method", "train")} == _train_section(entry)
+        ckpt = Path(run_dir) / str(data["checkpoint"])
+    except (OSError, ValueError, KeyError, TypeError):
+        return None
+    return ckpt if same and ckpt.is_file() else None
+
+
+def mark_trained(run_dir: Path, entry: MethodEntry, checkpoint: Path) -> None:
+    """Record in ``run_dir`` that the run of ``entry`` finished with ``checkpoint``."""
+    run_dir = Path(run_dir)
+    ckpt = Path(checkpoint).resolve()
+    name = ckpt.relative_to(run_dir.resolve()) if ckpt.is_relative_to(run_dir.resolve()) else ckpt
+    data = {**_train_section(entry), "checkpoint": str(name)}
+    tmp = run_dir / (TRAINED_FILE + ".tmp")
+    tmp.write_text(json.dumps(data, indent=2, sort_keys=True) + "\n")
+    tmp.replace(run_dir / TRAINED_FILE)
+
+
+def training_jobs(suite: Suite, out_dir: Path, names: dict[str, str]) -> list[TrainJob]:
+    """Every training run the suite asks for, in suite order."""
+    return [
+        TrainJob(entry, path, str(train_dir(out_dir, entry.column, names[path])))
+        for entry in suite.methods if entry.train is not None
+        for path in suite.scenarios if suite.runs_on(entry, path)
+    ]
+
+
+#: Runs training jobs somewhere; yields each job with its checkpoint on the driver's disk.
+TrainRunner = Callable[[Sequence[TrainJob]], Iterable[tuple[TrainJob, Path]]]
+
+
+def local_runner(workers: int) -> TrainRunner:
+    """Training jobs on a spawn-started pool of up to ``workers`` processes."""
+
+    def run(jobs: Sequence[TrainJob]) -> Iterator[tuple[TrainJob, Path]]:
+        by_dir = {job.run_dir: job for job in jobs}
+        for run_dir, ckpt in run_local(run_train_job, jobs, min(workers, max(1, len(jobs)))):
+            yield by_dir[run_dir], Path(ckpt)
+
+    return run
+
+
 def given_specs(suite: Suite) -> dict[tuple[str, str], str]:
     """The method spec of every (label, scenario path) that needs no training."""
     return {
@@ -85,27 +144,30 @@ def train_methods(
     *,
     workers: int = 1,
     say: Callable[[str], None] | None = None,
+    runner: TrainRunner | None = None,
+    where: str | None = None,
 ) -> dict[tuple[str, str], str]:
     """Return the method spec for every (label, scenario path), training where asked.
 
-    Training runs go to a spawn-started process pool of ``workers`` processes.
+    A run marked finished is reused; the others go to ``runner`` (default: a spawn-started
+    pool of ``workers`` processes; ``where`` says where, for the note).
     """
     specs = given_specs(suite)
-    jobs: dict[str, tuple[str, str]] = {}
     todo: list[TrainJob] = []
-    for entry in suite.methods:
-        for path in suite.scenarios:
-            if entry.train is None or not suite.runs_on(entry, path):
-                continue
-            run_dir = str(train_dir(out_dir, entry.column, names[path]))
-            jobs[run_dir] = (entry.column, path)
-            todo.append(TrainJob(entry, path, run_dir))
-    if todo and say:
-        say(f"training {len(todo)} runs on {min(workers, len(todo))} processes")
-    by_dir = {job.run_dir: job for job in todo}
-    for run_dir, ckpt in run_local(run_train_job, todo, min(workers, max(1, len(todo)))):
-        label, path = jobs[run_dir]
-        specs[(label, path)] = by_dir[run_dir].entry.spec(checkpoint=ckpt)
+    for job in training_jobs(suite, out_dir, names):
+        ckpt = trained_checkpoint(Path(job.run_dir), job.entry)
+        if ckpt is None:
+            todo.append(job)
+            continue
+        specs[(job.entry.column, job.scenario_path)] = job.entry.spec(str(ckpt.resolve()))
         if say:
-            say(f"trained {label} on {names[path]}: {ckpt}")
+            say(f"reused {job.entry.column} on {names[job.scenario_path]}: {ckpt}")
+    if todo and say:
+        say(f"training {len(todo)} runs {where or f'on {min(workers, len(todo))} processes'}")
+    run = runner or local_runner(workers)
+    for job, ckpt in run(todo):
+        mark_trained(Path(job.run_dir), job.entry, ckpt)
+        specs[(job.entry.column, job.scenario_path)] = job.entry.spec(str(ckpt.resolve()))
+        if say:
+            say(f"trained {job.entry.column} on {names[job.scenario_path]}: {ckpt}")
     return specs

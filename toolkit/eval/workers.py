@@ -1,9 +1,10 @@
-"""Where episodes and training runs execute: a local process pool or a Ray cluster.
+"""Where episodes and training runs execute: the local process pool.
 
 :class:`Task` is one episode (scenario, method spec, seed) and :func:`run_task` runs it in a
 worker. :func:`run_local` and :func:`run_tasks` run any picklable function over a list of
-jobs on ``workers`` spawn-started processes, or as Ray tasks (``backend="ray"``), yielding
-results as they finish. A method travels as its spec string and is built in the worker.
+jobs on ``workers`` spawn-started processes, yielding results as they finish. A method
+travels as its spec string and is built in the worker. The Ray backend's tasks are in
+:mod:`toolkit.eval.remote` (worker side) and :mod:`toolkit.eval.cluster` (driver side).
 """
 
 from __future__ import annotations
@@ -94,51 +95,15 @@ def worker_pythonpath() -> str:
     return os.pathsep.join(dict.fromkeys([str(ROOT), *extra]))
 
 
-def _run_ray(
-    fn: Callable[[Task], Row], tasks: Sequence[Task], workers: int, address: str | None
-) -> Iterator[Row]:
-    """Run tasks as Ray tasks (a local instance, or the cluster at ``address``)."""
-    import ray
-
-    started = False
-    if not ray.is_initialized():
-        env = {"env_vars": {"PYTHONPATH": worker_pythonpath(), "OMP_NUM_THREADS": "1"}}
-        if address:
-            ray.init(address=address, runtime_env=env, log_to_driver=False)
-        else:
-            ray.init(
-                num_cpus=workers,
-                include_dashboard=False,
-                runtime_env=env,
-                log_to_driver=False,
-            )
-        started = True
-    try:
-        remote = ray.remote(num_cpus=1)(fn)
-        pending = [remote.remote(t) for t in tasks]
-        while pending:
-            done, pending = ray.wait(pending, num_returns=1)
-            yield ray.get(done[0])
-    finally:
-        if started:
-            ray.shutdown()
-
-
 def run_tasks(
-    tasks: Sequence[Task],
-    *,
-    workers: int = 1,
-    backend: str = "local",
-    address: str | None = None,
-    fn: Callable[[Task], Row] = run_task,
+    tasks: Sequence[Task], *, workers: int = 1, fn: Callable[[Task], Row] = run_task
 ) -> Iterator[Row]:
-    """Run tasks on ``backend`` (``local`` or ``ray``) and yield rows as they finish."""
-    check_options(workers, backend)
+    """Run episode tasks on the local process pool and yield rows as they finish (the Ray
+    backend is :class:`toolkit.eval.cluster.RayRunner`)."""
+    check_options(workers, "local")
     if not tasks:
         return iter(())
-    if backend == "local":
-        return run_local(fn, tasks, workers)
-    return _run_ray(fn, tasks, workers, address)
+    return run_local(fn, tasks, workers)
 
 
 def check_options(workers: int, backend: str) -> None:

@@ -29,6 +29,7 @@ PROVIDERS: dict[str, str] = {
     "train": "toolkit.perf.train:measure",
     "baselines": "baselines.perf:measure",
     "bench": "toolkit.perf.bench:measure",
+    "bench_ray": "toolkit.perf.bench_ray:measure",
 }
 
 

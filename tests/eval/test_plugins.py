@@ -126,6 +126,9 @@ def test_module_class_spec_benchmarks_on_the_process_pool(plugin_dir: Path, tmp_
     # training ran once per scenario through the class's hook; the trained altitude flew
     train_dir = out / "train" / "hover-trained" / "tiny"
     assert (train_dir / "calls.txt").read_text() == "x"
+    # a resumed run reuses the finished training run (trained.json) without the hook
+    again = run_benchmark(suite, out, workers=2, resume=True)
+    assert again.ran == 0 and (train_dir / "calls.txt").read_text() == "x"
     for label, altitude in ((spec, 3.0), ("hover-trained", 4.0)):
         log = EpisodeLog.load(out / "logs" / f"tiny__{label}__seed0.npz")
         final_z = log.pos[-1, :, 2]
@@ -213,14 +216,20 @@ def test_module_class_spec_runs_on_ray(plugin_dir: Path, tmp_path: Path):
     pytest.importorskip("ray")
     spec = f"{MODULE}:HoverInPlace"
     suite = suite_from_dict(
-        {"name": "r", "scenarios": [str(TINY)], "methods": [spec], "seeds": 2, "keep_logs": 0},
+        {"name": "r", "scenarios": [str(TINY)], "seeds": 2, "keep_logs": 0,
+         "methods": [spec, {"name": spec, "label": "hover-trained",
+                            "train": {"episodes": 1, "seed": 2}}]},
         "r.yaml",
     )
     local = run_benchmark(suite, tmp_path / "local", workers=2, backend="local")
     remote = run_benchmark(suite, tmp_path / "ray", workers=2, backend="ray")
-    assert local.ran == remote.ran == 2
+    assert local.ran == remote.ran == 4
     a, b = _scored(tmp_path / "local" / "results.csv"), _scored(tmp_path / "ray" / "results.csv")
-    assert [r["method"] for r in b] == [spec, spec]
+    assert [r["method"] for r in b] == ["hover-trained"] * 2 + [spec, spec]
+    # the hook ran once, in a Ray worker; its run folder came back to the driver
+    train_dir = tmp_path / "ray" / "train" / "hover-trained" / "tiny"
+    assert (train_dir / "calls.txt").read_text() == "x"
+    assert json.loads((train_dir / "altitude.json").read_text()) == {"altitude": 4.0}
     for x, y in zip(a, b, strict=True):
         for k in x:
             assert x[k] == y[k] or (np.isnan(x[k]) and np.isnan(y[k])), k

@@ -203,7 +203,8 @@ class RayRunner:
         remote = ray.remote(**TASK_OPTIONS)(run_training)
         pending: dict[Any, tuple[Any, Any]] = {}
         for job in jobs:
-            payload = TrainPayload(job.entry, self.scenario(job.scenario_path))
+            entry = job.entry.model_copy(update={"scenarios": None})  # driver paths stay here
+            payload = TrainPayload(entry, self.scenario(job.scenario_path))
             pending[self._submit(remote, payload)] = (payload, job)
         for _, job, result in self._wait(pending):
             assert isinstance(result, TrainResult)

@@ -106,8 +106,9 @@ class RayRunner:
                 if self.address:
                     ray.init(address=self.address, runtime_env=env, **quiet)
                 else:
-                    ray.init(num_cpus=self.workers, include_dashboard=False, runtime_env=env,
-                             **quiet)
+                    # "local": a new instance, even where another cluster runs on this machine
+                    ray.init(address="local", num_cpus=self.workers, include_dashboard=False,
+                             runtime_env=env, **quiet)
             except (ConnectionError, RuntimeError, ValueError) as exc:
                 where = self.address or "a local instance"
                 raise ConfigError("--address", str(where),

@@ -112,7 +112,7 @@ def measure() -> list[Figure]:
         folder = Path(tmp)
         _timed("local", 2, folder / "warm")  # numba's cache, so no run compiles
         start = time.perf_counter()
-        ray.init(num_cpus=WORKERS, include_dashboard=False, log_to_driver=False,
+        ray.init(address="local", num_cpus=WORKERS, include_dashboard=False, log_to_driver=False,
                  object_store_memory=100 * 1024 * 1024,
                  runtime_env={"env_vars": {"PYTHONPATH": worker_pythonpath(),
                                            "OMP_NUM_THREADS": "1"}})

@@ -32,6 +32,7 @@ PROVIDERS: dict[str, str] = {
     "autoreset": "toolkit.perf.autoreset:measure",
     "baselines": "baselines.perf:measure",
     "bench": "toolkit.perf.bench:measure",
+    "bench_ray": "toolkit.perf.bench_ray:measure",
 }
 
 

@@ -38,11 +38,6 @@ PLUGIN = textwrap.dedent(
     from toolkit.sim.control import CommandLevel, Commands
 
 
-    def _team_size(given):
-        n = getattr(given, "n_uavs", None)
-        return int(n) if n is not None else len(given.alive)
-
-
     class HoverInPlace:
         name = "hover"
 
@@ -61,10 +56,10 @@ PLUGIN = textwrap.dedent(
             path.write_text(json.dumps({"altitude": 2.0 + request.seed}))
             return path
 
-        def reset(self, given, seed):
-            self.n = _team_size(given)
+        def reset(self, briefing, seed):
+            self.n = briefing.n_uavs
 
-        def act(self, given):
+        def act(self, percept):
             hold = (0.0, 0.0, self.altitude, math.nan)
             return Commands.full(self.n, CommandLevel.VELOCITY_ALTITUDE, hold)
 
@@ -77,7 +72,7 @@ PLUGIN = textwrap.dedent(
     class NoAct:
         name = "noact"
 
-        def reset(self, given, seed):
+        def reset(self, briefing, seed):
             pass
     '''
 )
@@ -126,6 +121,9 @@ def test_module_class_spec_benchmarks_on_the_process_pool(plugin_dir: Path, tmp_
     # training ran once per scenario through the class's hook; the trained altitude flew
     train_dir = out / "train" / "hover-trained" / "tiny"
     assert (train_dir / "calls.txt").read_text() == "x"
+    # a resumed run reuses the finished training run (trained.json) without the hook
+    again = run_benchmark(suite, out, workers=2, resume=True)
+    assert again.ran == 0 and (train_dir / "calls.txt").read_text() == "x"
     for label, altitude in ((spec, 3.0), ("hover-trained", 4.0)):
         log = EpisodeLog.load(out / "logs" / f"tiny__{label}__seed0.npz")
         final_z = log.pos[-1, :, 2]
@@ -163,7 +161,7 @@ def test_an_entry_point_names_an_installed_method(plugin_dir: Path, tmp_path: Pa
         ("no_such_module_xyz:Thing", "cannot import module 'no_such_module_xyz'"),
         (f"{MODULE}:Missing", f"module '{MODULE}' has no 'Missing'"),
         (f"{MODULE}:NoAct", "is not a Controller (no act method)"),
-        (f"{MODULE}:_team_size", "is not a class"),
+        (f"{MODULE}:math", "is not a class"),
         (":Thing", "is not of the form module:Class"),
         ("nosuch", "unknown method 'nosuch'"),
     ],
@@ -213,14 +211,20 @@ def test_module_class_spec_runs_on_ray(plugin_dir: Path, tmp_path: Path):
     pytest.importorskip("ray")
     spec = f"{MODULE}:HoverInPlace"
     suite = suite_from_dict(
-        {"name": "r", "scenarios": [str(TINY)], "methods": [spec], "seeds": 2, "keep_logs": 0},
+        {"name": "r", "scenarios": [str(TINY)], "seeds": 2, "keep_logs": 0,
+         "methods": [spec, {"name": spec, "label": "hover-trained",
+                            "train": {"episodes": 1, "seed": 2}}]},
         "r.yaml",
     )
     local = run_benchmark(suite, tmp_path / "local", workers=2, backend="local")
     remote = run_benchmark(suite, tmp_path / "ray", workers=2, backend="ray")
-    assert local.ran == remote.ran == 2
+    assert local.ran == remote.ran == 4
     a, b = _scored(tmp_path / "local" / "results.csv"), _scored(tmp_path / "ray" / "results.csv")
-    assert [r["method"] for r in b] == [spec, spec]
+    assert [r["method"] for r in b] == ["hover-trained"] * 2 + [spec, spec]
+    # the hook ran once, in a Ray worker; its run folder came back to the driver
+    train_dir = tmp_path / "ray" / "train" / "hover-trained" / "tiny"
+    assert (train_dir / "calls.txt").read_text() == "x"
+    assert json.loads((train_dir / "altitude.json").read_text()) == {"altitude": 4.0}
     for x, y in zip(a, b, strict=True):
         for k in x:
             assert x[k] == y[k] or (np.isnan(x[k]) and np.isnan(y[k])), k

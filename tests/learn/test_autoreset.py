@@ -10,7 +10,7 @@ import numpy as np
 import pandas as pd
 import pytest
 import torch
-from learn_helpers import ROOT, TINY_OPTIONS
+from learn_helpers import ROOT, TINY_OPTIONS, assert_same_segments
 
 from toolkit.learn.checkpoint import load_checkpoint, save_atomic
 from toolkit.learn.config import LearnerConfig
@@ -86,9 +86,7 @@ def test_resume_after_interruption_equals_uninterrupted(tmp_path, tiny_scenario,
     assert wf["progress"] == wc["progress"] and wf["rng"] == wc["rng"]
     for key, value in wf["learner"]["agent"].items():
         assert torch.equal(value, wc["learner"]["agent"][key])
-    for key, value in wf["replay"].items():
-        if isinstance(value, torch.Tensor):
-            assert torch.equal(value, wc["replay"][key])
+    assert_same_segments(full, cut)
 
 
 def test_greedy_evaluation_scores_a_network_the_same_in_both_modes(tiny_scenario,

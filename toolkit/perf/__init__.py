@@ -25,6 +25,7 @@ class Figure:
 PROVIDERS: dict[str, str] = {
     "physics": "toolkit.perf.physics:measure",
     "sim": "toolkit.perf.sim:measure",
+    "disturbances": "toolkit.perf.disturb:measure",
     "env": "toolkit.perf.env:measure",
     "train": "toolkit.perf.train:measure",
     "baselines": "baselines.perf:measure",

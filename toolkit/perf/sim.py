@@ -12,14 +12,15 @@ from toolkit.perf import Figure
 PAPER = Path(__file__).resolve().parents[2] / "scenarios" / "paper.yaml"
 
 
-def _fly(episodes: int) -> tuple[float, float]:
-    """Fly ``episodes`` paper episodes with the scripted sweep; return (sim s, wall s)."""
+def _fly(episodes: int, scenario: object = None) -> tuple[float, float]:
+    """Fly ``episodes`` paper episodes (or of ``scenario``) with the scripted sweep; return
+    (sim s, wall s)."""
     from toolkit.controller import Observation
     from toolkit.scenario import load_scenario
     from toolkit.scripted import ScriptedSweep
     from toolkit.sim.simulation import Simulation
 
-    scenario = load_scenario(PAPER)
+    scenario = load_scenario(PAPER) if scenario is None else scenario
     sim_time = wall = 0.0
     for seed in range(episodes):
         sim = Simulation(scenario, seed=seed, log=False)

@@ -20,6 +20,7 @@ Choices made here (the schema leaves them open):
   below the ceiling.
 - Starts closer than ``uavs.safety_distance`` (plus twice the worst-case jitter) are rejected.
 - Ids are unique across targets and obstacles together, so one id names one object.
+- Scheduled failures and motor-efficiency losses must name a UAV of the team (0-based).
 - ``required_uavs`` above the team size is allowed: the assignment reports the shortfall.
 """
 
@@ -291,6 +292,20 @@ def _check_sizes(scenario: Scenario) -> None:
         )
 
 
+def _check_disturbances(scenario: Scenario) -> None:
+    """Failures and efficiency losses name UAVs of the team."""
+    d = scenario.disturbances
+    named = [(f"disturbances.faults.scheduled[{k}].uav", f.uav)
+             for k, f in enumerate(d.faults.scheduled)]
+    named += [(f"disturbances.motors.efficiency[{k}].uav", e.uav)
+              for k, e in enumerate(d.motors.efficiency)]
+    for where, uav in named:
+        if uav >= scenario.n_uavs:
+            raise ScenarioCheckError(
+                where, f"UAV {uav} does not exist: the team has {scenario.n_uavs} (0-based)"
+            )
+
+
 def check_scenario(scenario: Scenario) -> None:
     """Run every cross-field check; raise ScenarioCheckError at the first problem."""
     _check_sizes(scenario)
@@ -299,3 +314,4 @@ def check_scenario(scenario: Scenario) -> None:
     _check_obstacles(scenario)
     _check_targets(scenario)
     _check_uavs(scenario)
+    _check_disturbances(scenario)

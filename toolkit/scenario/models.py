@@ -30,6 +30,7 @@ from pydantic import (
     model_validator,
 )
 
+from toolkit.scenario.disturbances import DisturbanceConfig
 from toolkit.scenario.settings import (
     LITERAL_ENV,
     AssignmentConfig,
@@ -402,6 +403,8 @@ class Scenario(ScenarioModel):
     """Environment settings."""
     assignment: AssignmentConfig = AssignmentConfig()
     """Assignment settings."""
+    disturbances: DisturbanceConfig = DisturbanceConfig()
+    """Wind, rotor aerodynamics, actuation, faults and sensing errors (all off by default)."""
 
     _source: str = PrivateAttr(default=MEMORY_SOURCE)
 

@@ -39,7 +39,7 @@ from toolkit.sim.cascade import CTRL_MEM, motor_commands
 from toolkit.sim.commands import CommandLevel, Commands
 from toolkit.sim.gains import G_MAX_TILT, ControllerGains
 from toolkit.sim.jitcache import cache_depends_on
-from toolkit.sim.quadrotor import P_MOTOR_TC, QuadState, physics_step
+from toolkit.sim.quadrotor import P_MOTOR_TC, QuadState, calm_rows, physics_step
 
 _MOTORS = int(CommandLevel.MOTORS)
 
@@ -62,10 +62,13 @@ def control_and_step_arrays(
     power_out,
     energy,
     path_length,
+    air,
+    held,
 ):
     """Array form of :func:`control_and_step` (numba kernel): the cascade, then the dynamics."""
     alpha = 1.0 - math.exp(-dt / prm[P_MOTOR_TC])
     tan_tilt = math.tan(gains[G_MAX_TILT])
+    last = air.shape[1] - 1
     for i in range(pos.shape[0]):
         if not alive[i]:
             continue
@@ -77,7 +80,7 @@ def control_and_step_arrays(
         e = 0.0
         d = 0.0
         pw = 0.0
-        for _ in range(n_steps):
+        for k in range(n_steps):
             if lev == _MOTORS:
                 c0, c1, c2, c3 = k0, k1, k2, k3
             else:
@@ -98,7 +101,8 @@ def control_and_step_arrays(
                     dt,
                     tan_tilt,
                 )
-            pw, dl = physics_step(pos, vel, quat, omega, motor, i, c0, c1, c2, c3, prm, dt, alpha)
+            pw, dl = physics_step(pos, vel, quat, omega, motor, i, c0, c1, c2, c3, prm, dt, alpha,
+                                  air[i, min(k, last)], held[i])
             e += pw * dt
             d += dl
         energy[i] += e
@@ -129,6 +133,8 @@ def control_and_step(
     power_out: np.ndarray,
     energy: np.ndarray,
     path_length: np.ndarray,
+    air: np.ndarray | None = None,
+    held: np.ndarray | None = None,
 ) -> None:
     """Fly ``n_steps`` physics steps of ``dt`` (s): controller then dynamics at every step.
 
@@ -142,8 +148,10 @@ def control_and_step(
         dt: physics and control step (s).
         n_steps: number of steps.
         alive: (P,) bool; UAVs with False are neither controlled nor moved.
-        power_out, energy, path_length: as in ``step_dynamics``.
+        power_out, energy, path_length, air, held: as in ``step_dynamics`` (None: calm).
     """
+    if air is None or held is None:
+        air, held = calm_rows(state.n)
     control_and_step_arrays(
         state.pos,
         state.vel,
@@ -161,6 +169,8 @@ def control_and_step(
         power_out,
         energy,
         path_length,
+        air,
+        held,
     )
 
 

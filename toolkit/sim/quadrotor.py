@@ -353,16 +353,54 @@ def rotor_power(motor: np.ndarray, params: QuadrotorParams) -> np.ndarray:
 
 
 # ---------------------------------------------------------------------------------------------
+#: One UAV's disturbance row for one physics step (``air`` of :func:`physics_step`).
+STEP_DIST_LAYOUT = Layout((("wind", 3), ("thrust_gain", 4)))
+#: One UAV's disturbance row held over a kernel call (``held`` of :func:`physics_step`).
+HELD_DIST_LAYOUT = Layout(
+    (("force", 3), ("ground_effect_radius", 1), ("ground_effect_min_height", 1))
+)
+D_WIND = STEP_DIST_LAYOUT["wind"]
+D_THRUST_GAIN = STEP_DIST_LAYOUT["thrust_gain"]
+D_FORCE = HELD_DIST_LAYOUT["force"]
+D_GROUND_RADIUS = HELD_DIST_LAYOUT["ground_effect_radius"]
+D_GROUND_MIN_HEIGHT = HELD_DIST_LAYOUT["ground_effect_min_height"]
+
+
+def calm_rows(n: int) -> tuple[np.ndarray, np.ndarray]:
+    """Disturbance rows that change nothing for ``n`` UAVs: ``air`` (n, 1, 7), ``held`` (n, 5)."""
+    air = np.zeros((n, 1, STEP_DIST_LAYOUT.size))
+    air[:, :, D_THRUST_GAIN:D_THRUST_GAIN + 4] = 1.0
+    return air, np.zeros((n, HELD_DIST_LAYOUT.size))
+
+
+@nb.njit(cache=True, inline="always")
+def ground_effect_ratio(z, radius, z_min):
+    """Cheeseman–Bennett in-ground-effect thrust ratio ``1 / (1 - (R / 4z)^2)`` of a rotor of
+    radius ``R`` (m) at height ``z`` (m) over the ground, with ``z`` held at ``z_min`` (m) below
+    it (the formula has a pole at z = R/4)."""
+    k = radius / (4.0 * max(z, z_min))
+    return 1.0 / (1.0 - k * k)
+
+
+# ---------------------------------------------------------------------------------------------
 # Kernels. ``physics_step`` advances one UAV by one step; both ``step_dynamics`` and the flight
 # controller's ``control_and_step`` call it, so there is one dynamics implementation.
 
 
 @nb.njit(cache=True, inline="always")
-def physics_step(pos, vel, quat, omega, motor, i, c0, c1, c2, c3, prm, dt, alpha):
+def physics_step(pos, vel, quat, omega, motor, i, c0, c1, c2, c3, prm, dt, alpha, air, held):
     """Advance UAV ``i`` by one physics step in place; return (total rotor power W, |dpos| m).
 
     A numba function inlined into the kernels that call it (``step_dynamics_arrays``, the
     flight controller's ``control_and_step_arrays``).
+
+    Disturbances (``toolkit.sim.disturb`` fills the rows; calm rows change nothing):
+    the drag acts on the velocity relative to the air, ``-c (v - wind)``; rotor ``i`` gives
+    ``gain_i`` of its thrust and reaction torque (efficiency and motor noise) and, with a
+    ground-effect radius ``R > 0``, its thrust times the Cheeseman–Bennett ratio
+    ``1 / (1 - (R / 4 z_i)^2)`` at its own height ``z_i`` (held at ``z_min`` below it;
+    I. C. Cheeseman and W. E. Bennett, "The effect of the ground on a helicopter rotor in
+    forward flight", ARC R&M 3021, 1955); ``force`` is an external world force (downwash).
 
     Args:
         pos, vel, omega: (P, 3) positions (m), world velocities (m/s), body rates (rad/s).
@@ -372,6 +410,9 @@ def physics_step(pos, vel, quat, omega, motor, i, c0, c1, c2, c3, prm, dt, alpha
         prm: (N_PARAMS,) ``QuadrotorParams.as_array()``.
         dt: the step (s).
         alpha: ``1 - exp(-dt / tau)``, the exact motor-lag blend for the step.
+        air: (STEP_DIST_LAYOUT.size,) this step's row: wind (m/s), rotor thrust gains.
+        held: (HELD_DIST_LAYOUT.size,) the row held over the call: external force (N),
+            ground-effect propeller radius (m, 0: off) and lowest rotor height (m).
     """
     # motor lag (exact first-order discretisation), inputs in [0, 1]
     c0 = min(max(c0, 0.0), 1.0)
@@ -389,19 +430,42 @@ def physics_step(pos, vel, quat, omega, motor, i, c0, c1, c2, c3, prm, dt, alpha
 
     fmax = prm[P_MAX_THRUST]
     tmax = prm[P_MAX_TORQUE]
-    f0 = u0 * fmax
-    f1 = u1 * fmax
-    f2 = u2 * fmax
-    f3 = u3 * fmax
-    thrust = f0 + f1 + f2 + f3
+    g0 = u0 * air[D_THRUST_GAIN]
+    g1 = u1 * air[D_THRUST_GAIN + 1]
+    g2 = u2 * air[D_THRUST_GAIN + 2]
+    g3 = u3 * air[D_THRUST_GAIN + 3]
+    f0 = g0 * fmax
+    f1 = g1 * fmax
+    f2 = g2 * fmax
+    f3 = g3 * fmax
+    qw = quat[i, 0]
+    qx = quat[i, 1]
+    qy = quat[i, 2]
+    qz = quat[i, 3]
     rp = P_ROTOR_POS
+    ge_r = held[D_GROUND_RADIUS]
+    if ge_r > 0.0:
+        # third row of R: world height of each rotor above the centre of mass
+        zx = 2.0 * (qx * qz - qw * qy)
+        zy = 2.0 * (qy * qz + qw * qx)
+        zz = 1.0 - 2.0 * (qx * qx + qy * qy)
+        zmin = held[D_GROUND_MIN_HEIGHT]
+        f0 *= ground_effect_ratio(pos[i, 2] + zx * prm[rp] + zy * prm[rp + 1]
+                                  + zz * prm[rp + 2], ge_r, zmin)
+        f1 *= ground_effect_ratio(pos[i, 2] + zx * prm[rp + 3] + zy * prm[rp + 4]
+                                  + zz * prm[rp + 5], ge_r, zmin)
+        f2 *= ground_effect_ratio(pos[i, 2] + zx * prm[rp + 6] + zy * prm[rp + 7]
+                                  + zz * prm[rp + 8], ge_r, zmin)
+        f3 *= ground_effect_ratio(pos[i, 2] + zx * prm[rp + 9] + zy * prm[rp + 10]
+                                  + zz * prm[rp + 11], ge_r, zmin)
+    thrust = f0 + f1 + f2 + f3
     tx = prm[rp + 1] * f0 + prm[rp + 4] * f1 + prm[rp + 7] * f2 + prm[rp + 10] * f3
     ty = -(prm[rp + 0] * f0 + prm[rp + 3] * f1 + prm[rp + 6] * f2 + prm[rp + 9] * f3)
     s0 = prm[P_ROTOR_SPIN]
     s1 = prm[P_ROTOR_SPIN + 1]
     s2 = prm[P_ROTOR_SPIN + 2]
     s3 = prm[P_ROTOR_SPIN + 3]
-    tz = -tmax * (s0 * u0 + s1 * u1 + s2 * u2 + s3 * u3)
+    tz = -tmax * (s0 * g0 + s1 * g1 + s2 * g2 + s3 * g3)
     # rotor speeds: thrust ~ n^2 ~ u
     r0 = math.sqrt(u0)
     r1 = math.sqrt(u1)
@@ -410,10 +474,6 @@ def physics_step(pos, vel, quat, omega, motor, i, c0, c1, c2, c3, prm, dt, alpha
     h = prm[P_ROTOR_INERTIA] * prm[P_MAX_OMEGA] * (s0 * r0 + s1 * r1 + s2 * r2 + s3 * r3)
     power = prm[P_MAX_POWER] * (u0 * r0 + u1 * r1 + u2 * r2 + u3 * r3)
 
-    qw = quat[i, 0]
-    qx = quat[i, 1]
-    qy = quat[i, 2]
-    qz = quat[i, 3]
     # R e3 (body z axis in the world)
     bx = 2.0 * (qx * qz + qw * qy)
     by = 2.0 * (qy * qz - qw * qx)
@@ -424,9 +484,9 @@ def physics_step(pos, vel, quat, omega, motor, i, c0, c1, c2, c3, prm, dt, alpha
     vx = vel[i, 0]
     vy = vel[i, 1]
     vz = vel[i, 2]
-    ax = thrust / m * bx - kd * vx
-    ay = thrust / m * by - kd * vy
-    az = thrust / m * bz - kd * vz - prm[P_GRAVITY]
+    ax = thrust / m * bx - kd * (vx - air[D_WIND]) + held[D_FORCE] / m
+    ay = thrust / m * by - kd * (vy - air[D_WIND + 1]) + held[D_FORCE + 1] / m
+    az = thrust / m * bz - kd * (vz - air[D_WIND + 2]) + held[D_FORCE + 2] / m - prm[P_GRAVITY]
 
     # rotational dynamics: I w' = -w x (I w) - w x (h e3) + tau
     p = omega[i, 0]
@@ -488,10 +548,12 @@ def physics_step(pos, vel, quat, omega, motor, i, c0, c1, c2, c3, prm, dt, alpha
 
 @nb.njit(cache=True)
 def step_dynamics_arrays(
-    pos, vel, quat, omega, motor, motor_cmd, prm, dt, n_steps, alive, power_out, energy, path_length
+    pos, vel, quat, omega, motor, motor_cmd, prm, dt, n_steps, alive, power_out, energy,
+    path_length, air, held,
 ):
     """Array form of :func:`step_dynamics` (numba kernel; all arguments are arrays or scalars)."""
     alpha = 1.0 - math.exp(-dt / prm[P_MOTOR_TC])
+    last = air.shape[1] - 1
     for i in range(pos.shape[0]):
         if not alive[i]:
             continue
@@ -502,8 +564,9 @@ def step_dynamics_arrays(
         e = 0.0
         d = 0.0
         pw = 0.0
-        for _ in range(n_steps):
-            pw, dl = physics_step(pos, vel, quat, omega, motor, i, c0, c1, c2, c3, prm, dt, alpha)
+        for k in range(n_steps):
+            pw, dl = physics_step(pos, vel, quat, omega, motor, i, c0, c1, c2, c3, prm, dt, alpha,
+                                  air[i, min(k, last)], held[i])
             e += pw * dt
             d += dl
         energy[i] += e
@@ -525,6 +588,8 @@ def step_dynamics(
     power_out: np.ndarray,
     energy: np.ndarray,
     path_length: np.ndarray,
+    air: np.ndarray | None = None,
+    held: np.ndarray | None = None,
 ) -> None:
     """Integrate ``n_steps`` physics steps of ``dt`` (s) in place with rotor commands held.
 
@@ -538,7 +603,12 @@ def step_dynamics(
         power_out: (P,) written with the total rotor power of the last step (W).
         energy: (P,) incremented by the sum of rotor power x dt (J).
         path_length: (P,) incremented by the distance flown (m).
+        air: (P, S, STEP_DIST_LAYOUT.size) disturbance rows per physics step (step k reads
+            row ``min(k, S - 1)``); held: (P, HELD_DIST_LAYOUT.size) rows held over the call.
+            None: calm (:func:`calm_rows`).
     """
+    if air is None or held is None:
+        air, held = calm_rows(state.n)
     step_dynamics_arrays(
         state.pos,
         state.vel,
@@ -553,16 +623,22 @@ def step_dynamics(
         power_out,
         energy,
         path_length,
+        air,
+        held,
     )
 
 
 __all__ = [
     "AIRFRAMES",
+    "HELD_DIST_LAYOUT",
     "N_PARAMS",
     "PARAM_LAYOUT",
     "QuadState",
+    "STEP_DIST_LAYOUT",
     "QuadrotorParams",
     "airsim_flamewheel",
+    "calm_rows",
+    "ground_effect_ratio",
     "airsim_generic",
     "for_preset",
     "physics_step",

@@ -3,13 +3,16 @@
 One decision period (``timing.decision_dt``) is split into sensor periods
 (``timing.sensor_dt``), each split into physics steps (``timing.physics_dt``):
 
+- every sensor period: the disturbances (``toolkit.sim.disturb``) give the wind and rotor
+  gains of each physics step and the downwash held over the period (calm when off);
 - every physics step: the shared flight controller turns each UAV's command into motor
   inputs and the rigid body advances (``toolkit.sim.control.control_and_step``);
 - every sensor period: targets move, the camera marks coverage and detections, and
   collisions (obstacles, teammates), arena bounds, threat exposure and separations are
   checked; a UAV that leaves the arena is lost (it stops and stays put), and so is one
   that collides unless the scenario's ``env.lose_on_collision`` is false (then the
-  collision is counted once per contact and the UAV flies on);
+  collision is counted once per contact and the UAV flies on); a UAV whose failure time
+  (``disturbances.faults``) has come is lost the same way;
 - end of the decision period: the range sensors are read.
 
 Collision and distance checks in this hot loop use the exact analytic kernels of
@@ -26,8 +29,15 @@ import numpy as np
 
 from toolkit.scenario import Scenario
 from toolkit.sim.control import CTRL_MEM, Commands, ControllerGains, control_and_step
+from toolkit.sim.disturb import Disturbances
 from toolkit.sim.log import EpisodeLog
-from toolkit.sim.quadrotor import QuadrotorParams, QuadState, for_preset, quat_to_euler
+from toolkit.sim.quadrotor import (
+    QuadrotorParams,
+    QuadState,
+    calm_rows,
+    for_preset,
+    quat_to_euler,
+)
 from toolkit.sim.safety import HIT_OBSTACLE, LEFT_ARENA, safety_check, yaw_ring_dirs
 from toolkit.sim.sensors import GridSpec, range_beam_dirs, teammate_ranges, update_camera
 from toolkit.sim.targets import TargetSet
@@ -82,6 +92,8 @@ class BatchSimulation:
         self.report_sigma = self.targets.report_sigma
         self.lose_on_collision = bool(scenario.env.lose_on_collision)
         self._targets_static = all(t.motion.type == "static" for t in scenario.targets)
+        self.disturbances = Disturbances(scenario, self.params, self.physics_dt,
+                                         self._steps_per_sensor)
         self._log_enabled = log
         self.reset(seeds)
 
@@ -143,7 +155,10 @@ class BatchSimulation:
         self.min_separation = np.full(B, np.inf)
         self.min_obstacle_distance = np.full((B, N), np.inf)
         self.ranges = np.full((B, N, len(self.beam_dirs)), self.max_range)
+        self.failed = np.zeros((B, N), dtype=np.bool_)
         self.events: list[list[dict[str, object]]] = [[] for _ in range(B)]
+        self.disturbances.reset(self.seeds)
+        self._calm = calm_rows(P)
         self._samples: list[tuple[np.ndarray, ...]] = []
         self._sensor_count = 0
         self._sense()
@@ -210,7 +225,9 @@ class BatchSimulation:
         values = np.broadcast_to(np.asarray(commands.values, dtype=np.float64), (B, N, 4))
         self._level[:] = level.reshape(-1)
         self._cmd[:] = values.reshape(-1, 4)
+        dist = self.disturbances
         for _ in range(self._sensors_per_decision):
+            air, held = dist.period(self.time, self.pos, self.alive) if dist.active else self._calm
             control_and_step(
                 self._quad,
                 self._level,
@@ -224,6 +241,8 @@ class BatchSimulation:
                 self._power_flat,
                 self._energy_flat,
                 self._path_flat,
+                air,
+                held,
             )
             self._sensor_count += 1
             self.time = self._sensor_count * self.sensor_dt
@@ -237,6 +256,8 @@ class BatchSimulation:
         """Sensor period: targets, camera, collisions, bounds, threats, separations."""
         B, N = self.n_copies, self.n_uavs
         t = self.time
+        if self.disturbances.faults_on:
+            self._fail(t)
         if not self._targets_static:
             self.target_pos[:] = self.targets.positions_at(t)[None]
         update_camera(
@@ -264,6 +285,23 @@ class BatchSimulation:
         ):
             self._record_events(t)
 
+    def _fail(self, t: float) -> None:
+        """Take out the UAVs whose failure time has come (``disturbances.faults``)."""
+        failing = self.disturbances.failing(t, self.alive)
+        if failing is None:
+            return
+        for b, i in zip(*np.nonzero(failing), strict=True):
+            self.events[b].append({"t": t, "kind": "failure", "uav": int(i), "detail": ""})
+            self.failed[b, i] = True
+            self._lose(b, i, t)
+
+    def _lose(self, b: int, i: int, t: float) -> None:
+        """UAV ``i`` of copy ``b`` is lost at ``t``: it stops for good."""
+        self.lost_time[b, i] = t
+        self.alive[b, i] = False
+        self.vel[b, i] = 0.0
+        self.omega[b, i] = 0.0
+
     def _record_events(self, t: float) -> None:
         """Log new contacts and exits; remove the UAVs that they cost."""
         for b, i in zip(*np.nonzero(self._new_event), strict=True):
@@ -280,10 +318,7 @@ class BatchSimulation:
                 self.collided[b, i] = True
                 lost = self.lose_on_collision
             if lost:
-                self.lost_time[b, i] = t
-                self.alive[b, i] = False
-                self.vel[b, i] = 0.0
-                self.omega[b, i] = 0.0
+                self._lose(b, i, t)
 
     def _read_ranges(self) -> None:
         """Read the ring of range beams, rotated by each UAV's yaw, against the obstacles
@@ -391,7 +426,7 @@ class Simulation:
 
     _BATCHED = (
         "pos", "vel", "quat", "omega", "motor", "euler", "alive", "power", "energy",
-        "path_length", "collided", "out_of_bounds", "lost_time", "ranges", "target_pos",
+        "path_length", "collided", "out_of_bounds", "failed", "lost_time", "ranges", "target_pos",
         "reports", "detected", "detect_time", "detected_by", "in_view", "coverage_bits",
         "first_seen", "threat_exposure", "min_obstacle_distance",
     )

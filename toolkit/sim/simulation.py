@@ -27,6 +27,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from toolkit.rules import EpisodeRules
 from toolkit.scenario import Scenario
 from toolkit.sim.control import CTRL_MEM, Commands, ControllerGains, control_and_step
 from toolkit.sim.disturb import Disturbances
@@ -90,7 +91,7 @@ class BatchSimulation:
         self.target_high = self.targets.high
         self.threat_radius = self.targets.threat_radius
         self.report_sigma = self.targets.report_sigma
-        self.lose_on_collision = bool(scenario.env.lose_on_collision)
+        self.rules = EpisodeRules.of(scenario)
         self._targets_static = all(t.motion.type == "static" for t in scenario.targets)
         self.disturbances = Disturbances(scenario, self.params, self.physics_dt,
                                          self._steps_per_sensor)
@@ -142,6 +143,9 @@ class BatchSimulation:
         self.detected = np.zeros((B, M), dtype=np.bool_)
         self.detect_time = np.full((B, M), np.nan)
         self.detected_by = np.zeros((B, N, M), dtype=np.bool_)
+        self.detect_pos = np.full((B, M, 3), np.nan)
+        self.seen_time = np.full((B, M), np.nan)
+        self.seen_pos = np.full((B, M, 3), np.nan)
         self.in_view = np.zeros((B, N, M), dtype=np.bool_)
         gx, gy = self.grid.shape
         self.coverage_bits = np.zeros((B, gx, gy), dtype=np.int64)
@@ -277,6 +281,7 @@ class BatchSimulation:
             self.detect_time,
             self.detected_by,
         )
+        self._note_sightings(t)
         dist = obstacle_distance(self._quad.pos, self.world.boxes, self.world.cylinders)
         if safety_check(
             self.pos, self.alive, dist.reshape(B, N), self.radius, self.bounds,
@@ -302,6 +307,16 @@ class BatchSimulation:
         self.vel[b, i] = 0.0
         self.omega[b, i] = 0.0
 
+    def _note_sightings(self, t: float) -> None:
+        """Where and when each target was last in a camera's view (and first, if detected)."""
+        seen = self.in_view.any(axis=1)
+        if not seen.any():
+            return
+        self.seen_pos[seen] = self.target_pos[seen]
+        self.seen_time[seen] = t
+        first = seen & np.isnan(self.detect_pos[..., 0])
+        self.detect_pos[first] = self.target_pos[first]
+
     def _record_events(self, t: float) -> None:
         """Log new contacts and exits; remove the UAVs that they cost."""
         for b, i in zip(*np.nonzero(self._new_event), strict=True):
@@ -310,13 +325,13 @@ class BatchSimulation:
                 self.events[b].append({"t": t, "kind": "out_of_bounds", "uav": int(i),
                                        "detail": ""})
                 self.out_of_bounds[b, i] = True
-                lost = True
+                lost = self.rules.loses_uav("out_of_bounds")
             else:
                 detail = "obstacle" if code == HIT_OBSTACLE else "teammate"
                 self.events[b].append({"t": t, "kind": "collision", "uav": int(i),
                                        "detail": detail})
                 self.collided[b, i] = True
-                lost = self.lose_on_collision
+                lost = self.rules.loses_uav("collision")
             if lost:
                 self._lose(b, i, t)
 
@@ -426,8 +441,9 @@ class Simulation:
 
     _BATCHED = (
         "pos", "vel", "quat", "omega", "motor", "euler", "alive", "power", "energy",
-        "path_length", "collided", "out_of_bounds", "failed", "lost_time", "ranges", "target_pos",
-        "reports", "detected", "detect_time", "detected_by", "in_view", "coverage_bits",
+        "path_length", "collided", "out_of_bounds", "failed", "lost_time", "ranges",
+        "target_pos", "reports", "detected", "detect_time", "detected_by", "in_view",
+        "coverage_bits", "detect_pos", "seen_time", "seen_pos",
         "first_seen", "threat_exposure", "min_obstacle_distance",
     )
 

@@ -2,6 +2,10 @@
 a method receives from a running simulation (the one place that reads a simulation for a
 method).
 
+The team's own states and its detections come from the simulation's ``sensed`` view: the
+truth, or with ``disturbances.sensing`` the noisy estimates and the believed detections
+(false ones included; ``toolkit.sim.sensing``). The metrics keep reading the truth.
+
 Everything is copied into read-only arrays; the planning map is a new
 :class:`~toolkit.sim.world.World` built from the scenario's obstacles. Ground truth (true
 target positions, their motion unless the scenario declares it known) is not copied.
@@ -87,37 +91,41 @@ def batch_reports(sim: BatchSimulation) -> np.ndarray:
 def make_batch_percept(sim: BatchSimulation) -> Percept:
     """The percepts of every copy of ``sim`` at once (arrays lead with the copy axis B)."""
     B = sim.n_copies
-    quat = frozen_copy(sim.quat)
+    sensed = sim.sensed
+    quat = frozen_copy(sensed.quat)
     euler = quat_to_euler(quat)
     euler.setflags(write=False)
     return Percept(
         step=frozen_copy(np.full(B, sim.step_count, dtype=np.int64)),
         time=frozen_copy(np.full(B, sim.time, dtype=np.float64)),
-        pos=frozen_copy(sim.pos), vel=frozen_copy(sim.vel), quat=quat, euler=euler,
+        pos=frozen_copy(sensed.pos), vel=frozen_copy(sensed.vel), quat=quat, euler=euler,
         omega=frozen_copy(sim.omega), alive=frozen_copy(sim.alive),
         ranges=frozen_copy(sim.ranges), coverage_bits=frozen_copy(sim.coverage_bits),
-        detected=frozen_copy(sim.detected), detect_time=frozen_copy(sim.detect_time),
-        detect_pos=frozen_copy(sim.detect_pos), detected_by=frozen_copy(sim.detected_by),
-        in_view=frozen_copy(sim.in_view), seen_time=frozen_copy(sim.seen_time),
-        seen_pos=frozen_copy(sim.seen_pos),
+        detected=frozen_copy(sensed.detected), detect_time=frozen_copy(sensed.detect_time),
+        detect_pos=frozen_copy(sensed.detect_pos),
+        detected_by=frozen_copy(sensed.detected_by),
+        in_view=frozen_copy(sim.in_view), seen_time=frozen_copy(sensed.seen_time),
+        seen_pos=frozen_copy(sensed.seen_pos),
     )
 
 
 def make_percept(sim: Simulation | BatchSimulation, copy: int = 0) -> Percept:
     """The percept of episode copy ``copy`` of ``sim`` at its current decision step."""
     batch = getattr(sim, "batch", sim)
-    quat = frozen_copy(batch.quat[copy])
-    euler = frozen_copy(batch.euler[copy])
+    sensed = batch.sensed
+    quat = frozen_copy(sensed.quat[copy])
+    euler = quat_to_euler(quat)
+    euler.setflags(write=False)
     return Percept(
         step=int(batch.step_count), time=float(batch.time),
-        pos=frozen_copy(batch.pos[copy]), vel=frozen_copy(batch.vel[copy]), quat=quat,
+        pos=frozen_copy(sensed.pos[copy]), vel=frozen_copy(sensed.vel[copy]), quat=quat,
         euler=euler, omega=frozen_copy(batch.omega[copy]), alive=frozen_copy(batch.alive[copy]),
         ranges=frozen_copy(batch.ranges[copy]),
         coverage_bits=frozen_copy(batch.coverage_bits[copy]),
-        detected=frozen_copy(batch.detected[copy]),
-        detect_time=frozen_copy(batch.detect_time[copy]),
-        detect_pos=frozen_copy(batch.detect_pos[copy]),
-        detected_by=frozen_copy(batch.detected_by[copy]),
-        in_view=frozen_copy(batch.in_view[copy]), seen_time=frozen_copy(batch.seen_time[copy]),
-        seen_pos=frozen_copy(batch.seen_pos[copy]),
+        detected=frozen_copy(sensed.detected[copy]),
+        detect_time=frozen_copy(sensed.detect_time[copy]),
+        detect_pos=frozen_copy(sensed.detect_pos[copy]),
+        detected_by=frozen_copy(sensed.detected_by[copy]),
+        in_view=frozen_copy(batch.in_view[copy]), seen_time=frozen_copy(sensed.seen_time[copy]),
+        seen_pos=frozen_copy(sensed.seen_pos[copy]),
     )

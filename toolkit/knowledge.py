@@ -156,8 +156,11 @@ class Briefing:
 class Percept:
     """One decision step as the team senses it.
 
-    Own states are the estimates the UAVs fly on (exact today). Detections are the
-    cameras' (paper Eq. 13): a detection says which target, where and when.
+    Own states are the team's estimates: exact, or noisy where the scenario's
+    ``disturbances.sensing`` says so (the flight controller flies on the true state).
+    Detections are the cameras' (paper Eq. 13): a detection says which target, where and
+    when; with sensing errors the camera misses some and reports false ones (a false one
+    names a target and a wrong position), so these are what the team believes.
     """
 
     step: int | np.ndarray

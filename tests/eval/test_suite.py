@@ -13,7 +13,7 @@ from toolkit.eval.suite import load_suite
 SUITES = Path(__file__).resolve().parents[2] / "scenarios" / "suites"
 
 
-@pytest.mark.parametrize("name", ["quick", "full", "paper_experiment"])
+@pytest.mark.parametrize("name", ["quick", "full", "paper_experiment", "robustness"])
 def test_shipped_suites_load(name):
     suite = load_suite(SUITES / f"{name}.yaml")
     assert suite.name == name
@@ -58,6 +58,9 @@ GOOD = {"name": "s", "scenarios": ["tiny"], "methods": ["sweep"], "seeds": 2}
         ({"methods": [{"name": "vdn", "checkpoint": "a", "train": {"episodes": 3}}]},
          "methods.0", "at most one"),
         ({"keep_logs": -1}, "keep_logs", "greater than or equal"),
+        ({"axis": {"label": "wind", "points": {"tiny": 0, "paper": 2}}}, "axis.points.paper",
+         "not the name of one of the suite's scenarios"),
+        ({"axis": {"label": "wind", "points": {"tiny": 0}}}, "axis.points", "at least 2"),
     ],
 )
 def test_bad_suites_name_file_field_and_reason(tmp_path, change, field, reason):

@@ -57,7 +57,7 @@ class Camera:
                  targets: np.ndarray, gimbal: bool = False) -> None:
         update_camera(pos, q, alive, gimbal, TAN_HALF, self.grid.origin, self.grid.cell,
                       self.bits, self.first, t, targets, self.in_view, self.detected,
-                      self.detect_time, self.detected_by)
+                      self.detect_time, self.detected_by, np.ones_like(self.in_view))
 
 
 def test_footprint_width_paper_value() -> None:

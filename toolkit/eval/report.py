@@ -217,7 +217,8 @@ def render_markdown(
     cfg: BootstrapConfig | None = None,
     versions: dict[str, str] | None = None,
 ) -> str:
-    """The whole ``report.md`` text; ``figures[scenario or ALL][title]`` lists figure paths."""
+    """The whole ``report.md`` text; ``figures[scenario or ALL][title]`` lists figure paths
+    (``figures["axis"]``: the degradation curves of a suite with a disturbance axis)."""
     cfg = cfg or BootstrapConfig()
     figures = figures or {}
     suite = suite or {}
@@ -250,6 +251,14 @@ def render_markdown(
     ]
     for title, paths in figures.get(ALL, {}).items():
         out += _figure_block(title, paths)
+    axis = suite.get("axis")
+    if axis:
+        from toolkit.eval.degradation import degradation_table
+
+        out += [f"## Degradation against {axis['label']}", "",
+                *degradation_table(summary, axis["label"], axis["points"])]
+        for title, paths in figures.get("axis", {}).items():
+            out += _figure_block(title, paths)
     for scenario in scenarios:
         out += [f"## Scenario: {scenario}", "", metric_table(summary, scenario, METRICS), ""]
         for title, paths in figures.get(scenario, {}).items():
@@ -287,6 +296,12 @@ def write_report(
         from toolkit.eval.figures import draw_all
 
         figs = draw_all(run, df, summary)
+        if suite.get("axis"):
+            from toolkit.eval.degradation import degradation_figure
+
+            axis = suite["axis"]
+            figs["axis"] = {"Degradation curves (mean and 95 % interval)": [
+                degradation_figure(run, summary, axis["label"], axis["points"])]}
     versions_path = run / "versions.json"
     versions = json.loads(versions_path.read_text()) if versions_path.is_file() else {}
     text = render_markdown(df, summary, suite=suite, figures=figs, cfg=cfg, versions=versions)

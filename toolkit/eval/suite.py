@@ -17,6 +17,9 @@ A suite file (``scenarios/suites/*.yaml``)::
                                     # (checkpoint: from here, the suite's folder or the repo)
     seeds: 5                        # int n (seeds 0..n-1) or an explicit list [0, 7, 9]
     keep_logs: 1                    # episode logs kept per (scenario, method) for figures [1]
+    axis:                           # optional: scenarios as levels of one disturbance; the
+      label: mean wind (m/s)        # report draws success, time to all detected and energy
+      points: {calm: 0, windy: 4}   # against it, one line per method (by scenario name)
 
 Labels (the ``method`` column of ``results.csv``) default to the method name and must be
 unique within a suite. A bad file raises :class:`~toolkit.errors.SuiteError` naming the
@@ -78,6 +81,18 @@ class MethodEntry(BaseModel):
         return f"{self.name}={arg}" if arg else self.name
 
 
+class AxisSpec(BaseModel):
+    """A disturbance axis: some of the suite's scenarios are points along one level, and the
+    report draws each method's metrics against it (degradation curves)."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    label: str = Field(min_length=1, description="Axis label, e.g. 'mean wind (m/s)'.")
+    points: dict[str, float] = Field(
+        min_length=2, description="Level of each scenario on the axis, by scenario name."
+    )
+
+
 class Suite(BaseModel):
     """A validated suite: scenario paths, method entries and seeds."""
 
@@ -89,6 +104,9 @@ class Suite(BaseModel):
     methods: tuple[MethodEntry, ...] = Field(min_length=1, description="Methods to run.")
     seeds: tuple[int, ...] = Field(min_length=1, description="Episode seeds.")
     keep_logs: int = Field(default=1, ge=0, description="Logs kept per (scenario, method).")
+    axis: AxisSpec | None = Field(
+        default=None, description="Disturbance axis over some scenarios (degradation curves)."
+    )
 
     @field_validator("seeds", mode="before")
     @classmethod
@@ -173,6 +191,15 @@ def _relative(path: Path) -> str:
         return str(path.resolve())
 
 
+def _scenario_name(path: str) -> object:
+    """The ``name`` a scenario file declares (read without validating the file)."""
+    try:
+        data = yaml.safe_load(Path(path).read_text())
+    except (OSError, yaml.YAMLError):
+        return None
+    return data.get("name") if isinstance(data, dict) else None
+
+
 def _field_of(error: dict[str, Any]) -> str:
     """A dotted field path for a pydantic error."""
     parts = [str(p) for p in error["loc"]]
@@ -213,6 +240,12 @@ def suite_from_dict(data: Any, file: str | Path = "<suite>") -> Suite:
             raise SuiteError(file, f"scenarios.{i}", f"no scenario file found for {entry!r}")
         resolved.append(_relative(path))
 
+    if suite.axis is not None:
+        names = {_scenario_name(path) for path in resolved}
+        for key in suite.axis.points:
+            if key not in names:
+                raise SuiteError(file, f"axis.points.{key}",
+                                 f"{key!r} is not the name of one of the suite's scenarios")
     seen: set[str] = set()
     for i, method in enumerate(suite.methods):
         _check_method(method, file, i)

@@ -190,7 +190,8 @@ def update_camera(pos: np.ndarray, quat: np.ndarray, alive: np.ndarray, mount_gi
                   tan_half: float, grid_origin: np.ndarray, cell: float,
                   coverage_bits: np.ndarray, first_seen: np.ndarray, t: float,
                   target_pos: np.ndarray, in_view: np.ndarray, detected: np.ndarray,
-                  detect_time: np.ndarray, detected_by: np.ndarray) -> None:
+                  detect_time: np.ndarray, detected_by: np.ndarray,
+                  report: np.ndarray) -> None:
     """Mark coverage and detections for every alive UAV of every copy, in place.
 
     Shapes: pos (B,N,3), quat (B,N,4), alive (B,N), coverage_bits / first_seen (B,gx,gy),
@@ -198,8 +199,9 @@ def update_camera(pos: np.ndarray, quat: np.ndarray, alive: np.ndarray, mount_gi
     For UAV i, every ground cell (z = 0) whose centre is seen gets bit ``1 << i`` (N <= 63)
     and, if not seen before, ``first_seen = t``. ``in_view`` is rewritten for this instant;
     a target seen by UAV i sets ``detected_by[b,i,j]``, ``detected[b,j]`` and, the first
-    time, ``detect_time[b,j] = t`` (paper Eq. 13). Only the cells inside the footprint's
-    bounding box are tested.
+    time, ``detect_time[b,j] = t`` (paper Eq. 13). A target in view counts only where
+    ``report[b,i,j]`` (B,N,M) is set (the camera's missed detections). Only the cells inside
+    the footprint's bounding box are tested.
     """
     nb, nu = pos.shape[0], pos.shape[1]
     gx, gy = coverage_bits.shape[1], coverage_bits.shape[2]
@@ -227,7 +229,7 @@ def update_camera(pos: np.ndarray, quat: np.ndarray, alive: np.ndarray, mount_gi
                                 first_seen[b, ix, iy] = t
             for j in range(nm):
                 q = target_pos[b, j]
-                if _sees(r, p, q[0], q[1], q[2], tan_half):
+                if report[b, i, j] and _sees(r, p, q[0], q[1], q[2], tan_half):
                     in_view[b, i, j] = True
                     detected_by[b, i, j] = True
                     if not detected[b, j]:

@@ -40,6 +40,7 @@ from toolkit.sim.quadrotor import (
     quat_to_euler,
 )
 from toolkit.sim.safety import HIT_OBSTACLE, LEFT_ARENA, safety_check, yaw_ring_dirs
+from toolkit.sim.sensing import Sensed, Sensing
 from toolkit.sim.sensors import GridSpec, range_beam_dirs, teammate_ranges, update_camera
 from toolkit.sim.targets import TargetSet
 from toolkit.sim.world import World, obstacle_distance, ray_cast
@@ -95,6 +96,7 @@ class BatchSimulation:
         self._targets_static = all(t.motion.type == "static" for t in scenario.targets)
         self.disturbances = Disturbances(scenario, self.params, self.physics_dt,
                                          self._steps_per_sensor)
+        self.sensing = Sensing(scenario, self.sensor_dt)
         self._log_enabled = log
         self.reset(seeds)
 
@@ -162,6 +164,7 @@ class BatchSimulation:
         self.failed = np.zeros((B, N), dtype=np.bool_)
         self.events: list[list[dict[str, object]]] = [[] for _ in range(B)]
         self.disturbances.reset(self.seeds)
+        self.sensing.reset(self.seeds, N, M)
         self._calm = calm_rows(P)
         self._samples: list[tuple[np.ndarray, ...]] = []
         self._sensor_count = 0
@@ -220,6 +223,11 @@ class BatchSimulation:
     def path_length(self) -> np.ndarray:
         """Distance flown so far (B,N), m."""
         return self._views["path_length"]
+
+    @property
+    def sensed(self) -> Sensed:
+        """What the team senses (estimates, believed detections): the Percept's source."""
+        return self.sensing.sensed(self)
 
     # ------------------------------------------------------------------ stepping
     def step(self, commands: Commands) -> None:
@@ -280,8 +288,10 @@ class BatchSimulation:
             self.detected,
             self.detect_time,
             self.detected_by,
+            self.sensing.draw_reports(),
         )
         self._note_sightings(t)
+        self.sensing.after_camera(self, t)
         dist = obstacle_distance(self._quad.pos, self.world.boxes, self.world.cylinders)
         if safety_check(
             self.pos, self.alive, dist.reshape(B, N), self.radius, self.bounds,
@@ -348,7 +358,9 @@ class BatchSimulation:
             for b, rng in enumerate(self.rngs):
                 r[b] += rng.normal(0.0, self.range_noise, size=r[b].shape)
             np.clip(r, 0.0, self.max_range, out=r)
+        self.sensing.drop_ranges(r, self.max_range)
         self.ranges = r
+        self.sensing.estimate(self.pos, self.vel, self.quat)
 
     # ------------------------------------------------------------------ test & log helpers
     def place_uav(self, copy: int, uav: int, position: Sequence[float],

@@ -1,0 +1,25 @@
+# Robustness of every method on the paper scenario: a crosswind of 0, 2, 4 and 6 m/s with
+# Dryden turbulence (cruise is 5 m/s), a UAV failure, and noisy sensing, all with ground
+# effect and downwash. The wind levels form the report's disturbance axis (degradation
+# curves of success, time to all detected and energy, one line per method). The VDN policy
+# is the shipped paper checkpoint, trained in calm air. Committed output: reports/robustness/.
+name: robustness
+description: >-
+  The paper scenario in 0-6 m/s crosswind with turbulence, with a UAV failure and with noisy
+  sensing, for the scripted sweep, the classical pipeline and the shipped VDN policy.
+scenarios:
+  - ../robustness/paper_wind0.yaml
+  - ../robustness/paper_wind2.yaml
+  - ../robustness/paper_wind4.yaml
+  - ../robustness/paper_wind6.yaml
+  - ../robustness/paper_failure.yaml
+  - ../robustness/paper_noisy.yaml
+methods:
+  - sweep
+  - classical
+  - {name: vdn, label: vdn-paper, checkpoint: reports/checkpoints/vdn_paper_seed0.pt}
+seeds: 10
+keep_logs: 1
+axis:
+  label: mean crosswind (m/s)
+  points: {paper_wind0: 0, paper_wind2: 2, paper_wind4: 4, paper_wind6: 6}

@@ -22,13 +22,80 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+import numba as nb
 import numpy as np
 
 from toolkit.scenario import Scenario
-from toolkit.sim.disturb import stream
-from toolkit.sim.quadrotor import quat_from_euler, quat_to_euler
+from toolkit.sim.disturb import DRAW_PERIODS, stream
 
 __all__ = ["Sensed", "Sensing"]
+
+
+@nb.njit(cache=True)
+def _estimate(pos, vel, quat, noise, stds, est_pos, est_vel, est_quat):
+    """Estimates (B,N,·) = truth + stds * noise (B,N,9): position, velocity, then roll, pitch
+    and yaw (ZYX, as ``toolkit.sim.quadrotor.quat_to_euler``) turned back into quaternions."""
+    for b in range(pos.shape[0]):
+        for i in range(pos.shape[1]):
+            for a in range(3):
+                est_pos[b, i, a] = pos[b, i, a] + stds[0] * noise[b, i, a]
+                est_vel[b, i, a] = vel[b, i, a] + stds[1] * noise[b, i, 3 + a]
+            w, x, y, z = quat[b, i, 0], quat[b, i, 1], quat[b, i, 2], quat[b, i, 3]
+            roll = math.atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y))
+            pitch = math.asin(min(max(2 * (w * y - z * x), -1.0), 1.0))
+            yaw = math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
+            roll += stds[2] * noise[b, i, 6]
+            pitch += stds[2] * noise[b, i, 7]
+            yaw += stds[2] * noise[b, i, 8]
+            cr, sr = math.cos(roll / 2), math.sin(roll / 2)
+            cp, sp = math.cos(pitch / 2), math.sin(pitch / 2)
+            cy, sy = math.cos(yaw / 2), math.sin(yaw / 2)
+            est_quat[b, i, 0] = cr * cp * cy + sr * sp * sy
+            est_quat[b, i, 1] = sr * cp * cy - cr * sp * sy
+            est_quat[b, i, 2] = cr * sp * cy + sr * cp * sy
+            est_quat[b, i, 3] = cr * cp * sy - sr * sp * cy
+
+
+@nb.njit(cache=True)
+def _team_view(t, pos, alive, detected, detect_time, detect_pos, detected_by, in_view, seen_pos,
+               p_false, draws, false_count, t_detected, t_detect_time, t_detect_pos,
+               t_detected_by, t_seen_time, t_seen_pos):
+    """Fold the true reports of this sensor period into the team's view, then fire the false
+    detections: UAV i fires when ``draws[b, i, 0] < p_false`` and names target
+    ``floor(draws[b, i, 1] * M)``."""
+    nb_, nu, nm = detected_by.shape
+    for b in range(nb_):
+        for j in range(nm):
+            if detected[b, j] and not t_detected[b, j]:
+                t_detected[b, j] = True
+                t_detect_time[b, j] = detect_time[b, j]
+                for a in range(3):
+                    t_detect_pos[b, j, a] = detect_pos[b, j, a]
+            seen = False
+            for i in range(nu):
+                if detected_by[b, i, j]:
+                    t_detected_by[b, i, j] = True
+                if in_view[b, i, j]:
+                    seen = True
+            if seen:
+                t_seen_time[b, j] = t
+                for a in range(3):
+                    t_seen_pos[b, j, a] = seen_pos[b, j, a]
+        for i in range(nu):
+            if not alive[b, i] or draws[b, i, 0] >= p_false:
+                continue
+            j = min(int(draws[b, i, 1] * nm), nm - 1)
+            false_count[b, i] += 1
+            t_seen_time[b, j] = t
+            t_detected_by[b, i, j] = True
+            where = (pos[b, i, 0], pos[b, i, 1], 0.0)
+            for a in range(3):
+                t_seen_pos[b, j, a] = where[a]
+            if not t_detected[b, j]:
+                t_detected[b, j] = True
+                t_detect_time[b, j] = t
+                for a in range(3):
+                    t_detect_pos[b, j, a] = where[a]
 
 
 @dataclass(frozen=True)
@@ -86,14 +153,34 @@ class Sensing:
         self.team_detected_by = np.zeros((B, N, M), dtype=np.bool_)
         self.team_seen_time = np.full((B, M), np.nan)
         self.team_seen_pos = np.full((B, M, 3), np.nan)
+        self._stds = np.array([self.config.position_std, self.config.velocity_std,
+                               self._att_std])
+        self._state_noise = np.zeros((B, N, 9))
+        self._report_draws = np.zeros((DRAW_PERIODS, B, N, M))
+        self._false_draws = np.zeros((DRAW_PERIODS, B, N, 2))
+        self._k = DRAW_PERIODS  # draw at the first sensor period
+
+    def _camera_draws(self) -> int:
+        """The index of this sensor period's camera draws, drawing the next block (per copy,
+        :data:`~toolkit.sim.disturb.DRAW_PERIODS` periods at once) when one is used up."""
+        if self._k >= DRAW_PERIODS:
+            for b, rng in enumerate(self.rngs):
+                if self.misses:
+                    self._report_draws[:, b] = rng.random(self._report_draws[:, b].shape)
+                if self.false_on:
+                    self._false_draws[:, b] = rng.random(self._false_draws[:, b].shape)
+            self._k = 0
+        self._k += 1
+        return self._k - 1
 
     # ------------------------------------------------------------------ camera
     def draw_reports(self) -> np.ndarray:
         """(B,N,M) which UAV would report which target in view at this sensor period."""
+        if self.misses or self.false_on:
+            self._period = self._camera_draws()
         if self.misses:
-            p = self.config.detection_probability
-            for b, rng in enumerate(self.rngs):
-                self.report[b] = rng.random(self.report.shape[1:]) < p
+            np.less(self._report_draws[self._period], self.config.detection_probability,
+                    out=self.report)
         return self.report
 
     def after_camera(self, sim: object, t: float) -> None:
@@ -101,28 +188,11 @@ class Sensing:
         detections (``sim`` is the BatchSimulation, read after its camera update)."""
         if not self.false_on:
             return
-        new = sim.detected & ~self.team_detected
-        self.team_detected |= new
-        self.team_detect_time[new] = sim.detect_time[new]
-        self.team_detect_pos[new] = sim.detect_pos[new]
-        self.team_detected_by |= sim.detected_by
-        seen = sim.in_view.any(axis=1)
-        self.team_seen_time[seen] = t
-        self.team_seen_pos[seen] = sim.seen_pos[seen]
-        M = self.team_detected.shape[1]
-        for b, rng in enumerate(self.rngs):
-            fire = (rng.random(sim.alive.shape[1]) < self._false_p) & sim.alive[b]
-            for i in np.nonzero(fire)[0]:
-                j = int(rng.integers(M))
-                where = np.array([sim.pos[b, i, 0], sim.pos[b, i, 1], 0.0])
-                self.false_count[b, i] += 1
-                self.team_seen_time[b, j] = t
-                self.team_seen_pos[b, j] = where
-                self.team_detected_by[b, i, j] = True
-                if not self.team_detected[b, j]:
-                    self.team_detected[b, j] = True
-                    self.team_detect_time[b, j] = t
-                    self.team_detect_pos[b, j] = where
+        _team_view(t, sim.pos, sim.alive, sim.detected, sim.detect_time, sim.detect_pos,
+                   sim.detected_by, sim.in_view, sim.seen_pos, self._false_p,
+                   self._false_draws[self._period], self.false_count, self.team_detected,
+                   self.team_detect_time, self.team_detect_pos, self.team_detected_by,
+                   self.team_seen_time, self.team_seen_pos)
 
     # ------------------------------------------------------------------ ranges, estimates
     def drop_ranges(self, ranges: np.ndarray, max_range: float) -> None:
@@ -136,13 +206,10 @@ class Sensing:
         """Draw this decision step's state estimates from the true states (B,N,·)."""
         if not self.noisy_state:
             return
-        cfg = self.config
         for b, rng in enumerate(self.rngs):
-            n = pos.shape[1]
-            self.est_pos[b] = pos[b] + cfg.position_std * rng.standard_normal((n, 3))
-            self.est_vel[b] = vel[b] + cfg.velocity_std * rng.standard_normal((n, 3))
-            euler = quat_to_euler(quat[b]) + self._att_std * rng.standard_normal((n, 3))
-            self.est_quat[b] = quat_from_euler(euler)
+            self._state_noise[b] = rng.standard_normal(self._state_noise.shape[1:])
+        _estimate(pos, vel, quat, self._state_noise, self._stds, self.est_pos, self.est_vel,
+                  self.est_quat)
 
     def sensed(self, sim: object) -> Sensed:
         """The team's view of every copy of ``sim`` (a BatchSimulation)."""

@@ -35,6 +35,7 @@ def test_loss_rules() -> None:
     lose = EpisodeRules(max_steps=1, end_on_loss=False, lose_on_collision=True)
     assert lose.loses_uav("collision") and not keep.loses_uav("collision")
     assert lose.loses_uav("out_of_bounds") and keep.loses_uav("out_of_bounds")
+    assert lose.loses_uav("failure") and keep.loses_uav("failure")  # a failure is no touch
 
 
 def test_success_needs_every_target_every_uav_and_no_collision() -> None:

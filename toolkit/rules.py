@@ -4,7 +4,8 @@ This is the one place that decides them; the simulation (losses), recon_v0 and i
 env, the harness, the metrics and the training adapter all ask it.
 
 Loss
-    A UAV that leaves the arena is lost. A UAV that collides (with an obstacle, the ground
+    A UAV that leaves the arena is lost, and so is one that fails (the scenario's
+    ``disturbances.faults``). A UAV that collides (with an obstacle, the ground
     after take-off, or a teammate) is lost when ``env.lose_on_collision`` (the default);
     otherwise the collision is counted and it flies on. A lost UAV stops for good.
 End
@@ -28,7 +29,7 @@ from typing import Literal, Protocol
 
 import numpy as np
 
-LossEvent = Literal["collision", "out_of_bounds"]
+LossEvent = Literal["collision", "out_of_bounds", "failure"]
 """What can cost a UAV."""
 
 
@@ -68,7 +69,7 @@ class EpisodeRules:
 
     def loses_uav(self, event: LossEvent) -> bool:
         """Whether ``event`` costs the UAV it happened to."""
-        return True if event == "out_of_bounds" else self.lose_on_collision
+        return self.lose_on_collision if event == "collision" else True
 
     def terminated(self, detected: np.ndarray, alive: np.ndarray) -> np.ndarray:
         """(…,) whether the episode ends now: all detected, no UAV left, or (with

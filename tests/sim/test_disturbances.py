@@ -158,6 +158,35 @@ def test_downwash_force_matches_its_model(offset: tuple[float, float]) -> None:
     assert state.vel[0, 2] == pytest.approx(expected / p.mass * DT, rel=1e-9)
 
 
+# ---------------------------------------------------------------------------- actuation
+def test_efficiency_losses_and_motor_noise_scale_the_rotor_thrust() -> None:
+    """A loss of factor f from its start time multiplies the rotor's thrust gain; the noise
+    gains have mean f and standard deviation f * noise_std; one level step from rest with
+    every rotor at 0.8 climbs at 0.8 T / m - g."""
+    sc = _paper({"motors": {"noise_std": 0.05, "efficiency": [
+        {"uav": 1, "factor": 0.8}, {"uav": 2, "motor": 3, "factor": 0.5, "from_s": 1.0}]}})
+    dist = Disturbances(sc, airsim_generic(), DT, 10)
+    dist.reset([3])
+    pos, alive = np.zeros((1, 3, 3)), np.ones((1, 3), dtype=np.bool_)
+    early = np.concatenate([dist.period(0.05 * k, pos, alive)[0][:, :, 3:].copy()
+                            for k in range(20)], axis=1)
+    late = np.concatenate([dist.period(1.0 + 0.05 * k, pos, alive)[0][:, :, 3:].copy()
+                           for k in range(200)], axis=1)
+    expected = np.array([[1.0] * 4, [0.8] * 4, [1.0, 1.0, 1.0, 0.5]])
+    n = late.shape[1]
+    np.testing.assert_allclose(late.mean(axis=1), expected, atol=5 * 0.05 / math.sqrt(n))
+    np.testing.assert_allclose(late.std(axis=1), 0.05 * expected, rtol=0.1)
+    assert early[2, :, 3].mean() == pytest.approx(1.0, abs=0.01)  # the loss starts at 1 s
+    p = airsim_generic()
+    air, held = calm_rows(1)
+    air[:, :, 3:] = 0.8
+    state = QuadState.hover(np.array([[0.0, 0.0, 50.0]]), 0.0, p)
+    state.motor[:] = 0.6
+    _fly_motors(state, 0.6, DT, air, held)
+    assert state.vel[0, 2] == pytest.approx(DT * (0.8 * 4 * 0.6 * p.max_thrust / p.mass
+                                                  - p.gravity), rel=1e-9)
+
+
 # ------------------------------------------------------------------------------ faults
 def test_a_scheduled_failure_removes_its_uav_at_the_right_step() -> None:
     sc = _paper({"faults": {"scheduled": [{"uav": 1, "at_s": 1.23}]}})

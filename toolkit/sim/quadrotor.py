@@ -14,7 +14,9 @@ Model, per UAV and physics step ``dt``:
   with ``n_max`` in rev/s (paper Eqs. 3-4, AirSim's rotor); rotor speed ``n_i = n_max sqrt(u_i)``
   because thrust is proportional to ``n^2``; thrust and torque both use the lagged input (AirSim
   takes the torque from the unfiltered command);
-- translation: ``v' = -g e3 + (F/m) R e3 - (c/m) v`` (ENU), with a linear-in-velocity drag
+- translation: ``v' = -g e3 + (F/m) R e3 - (c/m) (v - w) + F_ext/m`` (ENU; the air velocity
+  ``w`` and the external force ``F_ext`` are zero unless ``disturbances`` say otherwise,
+  see :func:`physics_step`), with a linear-in-velocity drag
   ``c`` (AirSim's ``linear_drag_coefficient`` = 0.325 used as N·s/m on the world velocity;
   AirSim itself integrates a quadratic drag over the body-box and rotor faces) and a quadratic
   angular drag that bounds the spin of a tumbling airframe;

@@ -308,7 +308,8 @@ class BatchSimulation:
         for b, i in zip(*np.nonzero(failing), strict=True):
             self.events[b].append({"t": t, "kind": "failure", "uav": int(i), "detail": ""})
             self.failed[b, i] = True
-            self._lose(b, i, t)
+            if self.rules.loses_uav("failure"):
+                self._lose(b, i, t)
 
     def _lose(self, b: int, i: int, t: float) -> None:
         """UAV ``i`` of copy ``b`` is lost at ``t``: it stops for good."""

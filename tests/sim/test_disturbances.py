@@ -15,17 +15,14 @@ from toolkit.scenario import scenario_from_dict
 from toolkit.sim.control import CommandLevel, Commands
 from toolkit.sim.disturb import Disturbances
 from toolkit.sim.dryden import DrydenFilter, dryden_advance, scales
-from toolkit.sim.quadrotor import (
+from toolkit.sim.exogenous import (
     D_FORCE,
     D_GROUND_MIN_HEIGHT,
     D_GROUND_RADIUS,
     D_WIND,
-    QuadState,
-    airsim_generic,
     calm_rows,
-    quat_from_euler,
-    step_dynamics,
 )
+from toolkit.sim.quadrotor import QuadState, airsim_generic, quat_from_euler, step_dynamics
 from toolkit.sim.simulation import Simulation
 
 PAPER = Path(__file__).resolve().parents[2] / "scenarios" / "paper.yaml"

@@ -34,12 +34,13 @@ import numba as nb
 import numpy as np
 
 import toolkit.sim.gains as gain_settings
-from toolkit.sim import cascade, layout, quadrotor
+from toolkit.sim import cascade, exogenous, layout, quadrotor
 from toolkit.sim.cascade import CTRL_MEM, motor_commands
 from toolkit.sim.commands import CommandLevel, Commands
+from toolkit.sim.exogenous import calm_rows
 from toolkit.sim.gains import G_MAX_TILT, ControllerGains
 from toolkit.sim.jitcache import cache_depends_on
-from toolkit.sim.quadrotor import P_MOTOR_TC, QuadState, calm_rows, physics_step
+from toolkit.sim.quadrotor import P_MOTOR_TC, QuadState, physics_step
 
 _MOTORS = int(CommandLevel.MOTORS)
 
@@ -114,6 +115,7 @@ def control_and_step_arrays(
 cache_depends_on(
     control_and_step_arrays,
     cascade.__file__,
+    exogenous.__file__,
     gain_settings.__file__,
     layout.__file__,
     quadrotor.__file__,

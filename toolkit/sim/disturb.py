@@ -24,14 +24,14 @@ import numpy as np
 from toolkit.scenario import Scenario
 from toolkit.sim.downwash import downwash_forces
 from toolkit.sim.dryden import N_GUST_STATES, DrydenFilter, dryden_advance
-from toolkit.sim.quadrotor import (
+from toolkit.sim.exogenous import (
     D_FORCE,
     D_GROUND_MIN_HEIGHT,
     D_GROUND_RADIUS,
     HELD_DIST_LAYOUT,
     STEP_DIST_LAYOUT,
-    QuadrotorParams,
 )
+from toolkit.sim.quadrotor import QuadrotorParams
 
 __all__ = ["STREAMS", "Disturbances", "fill_air", "stream"]
 

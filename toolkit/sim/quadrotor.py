@@ -45,7 +45,16 @@ from dataclasses import dataclass, field
 import numba as nb
 import numpy as np
 
-from toolkit.sim import layout
+from toolkit.sim import exogenous, layout
+from toolkit.sim.exogenous import (
+    D_FORCE,
+    D_GROUND_MIN_HEIGHT,
+    D_GROUND_RADIUS,
+    D_THRUST_GAIN,
+    D_WIND,
+    calm_rows,
+    ground_effect_ratio,
+)
 from toolkit.sim.jitcache import cache_depends_on
 from toolkit.sim.layout import Layout
 
@@ -355,36 +364,6 @@ def rotor_power(motor: np.ndarray, params: QuadrotorParams) -> np.ndarray:
 
 
 # ---------------------------------------------------------------------------------------------
-#: One UAV's disturbance row for one physics step (``air`` of :func:`physics_step`).
-STEP_DIST_LAYOUT = Layout((("wind", 3), ("thrust_gain", 4)))
-#: One UAV's disturbance row held over a kernel call (``held`` of :func:`physics_step`).
-HELD_DIST_LAYOUT = Layout(
-    (("force", 3), ("ground_effect_radius", 1), ("ground_effect_min_height", 1))
-)
-D_WIND = STEP_DIST_LAYOUT["wind"]
-D_THRUST_GAIN = STEP_DIST_LAYOUT["thrust_gain"]
-D_FORCE = HELD_DIST_LAYOUT["force"]
-D_GROUND_RADIUS = HELD_DIST_LAYOUT["ground_effect_radius"]
-D_GROUND_MIN_HEIGHT = HELD_DIST_LAYOUT["ground_effect_min_height"]
-
-
-def calm_rows(n: int) -> tuple[np.ndarray, np.ndarray]:
-    """Disturbance rows that change nothing for ``n`` UAVs: ``air`` (n, 1, 7), ``held`` (n, 5)."""
-    air = np.zeros((n, 1, STEP_DIST_LAYOUT.size))
-    air[:, :, D_THRUST_GAIN:D_THRUST_GAIN + 4] = 1.0
-    return air, np.zeros((n, HELD_DIST_LAYOUT.size))
-
-
-@nb.njit(cache=True, inline="always")
-def ground_effect_ratio(z, radius, z_min):
-    """Cheeseman–Bennett in-ground-effect thrust ratio ``1 / (1 - (R / 4z)^2)`` of a rotor of
-    radius ``R`` (m) at height ``z`` (m) over the ground, with ``z`` held at ``z_min`` (m) below
-    it (the formula has a pole at z = R/4)."""
-    k = radius / (4.0 * max(z, z_min))
-    return 1.0 / (1.0 - k * k)
-
-
-# ---------------------------------------------------------------------------------------------
 # Kernels. ``physics_step`` advances one UAV by one step; both ``step_dynamics`` and the flight
 # controller's ``control_and_step`` call it, so there is one dynamics implementation.
 
@@ -412,8 +391,8 @@ def physics_step(pos, vel, quat, omega, motor, i, c0, c1, c2, c3, prm, dt, alpha
         prm: (N_PARAMS,) ``QuadrotorParams.as_array()``.
         dt: the step (s).
         alpha: ``1 - exp(-dt / tau)``, the exact motor-lag blend for the step.
-        air: (STEP_DIST_LAYOUT.size,) this step's row: wind (m/s), rotor thrust gains.
-        held: (HELD_DIST_LAYOUT.size,) the row held over the call: external force (N),
+        air: (``exogenous.STEP_DIST_LAYOUT``) this step's row: wind (m/s), rotor thrust gains.
+        held: (``exogenous.HELD_DIST_LAYOUT``) the row held over the call: external force (N),
             ground-effect propeller radius (m, 0: off) and lowest rotor height (m).
     """
     # motor lag (exact first-order discretisation), inputs in [0, 1]
@@ -577,7 +556,7 @@ def step_dynamics_arrays(
 
 
 # the offsets it reads are computed by toolkit.sim.layout
-cache_depends_on(step_dynamics_arrays, layout.__file__)
+cache_depends_on(step_dynamics_arrays, layout.__file__, exogenous.__file__)
 
 
 def step_dynamics(
@@ -605,8 +584,8 @@ def step_dynamics(
         power_out: (P,) written with the total rotor power of the last step (W).
         energy: (P,) incremented by the sum of rotor power x dt (J).
         path_length: (P,) incremented by the distance flown (m).
-        air: (P, S, STEP_DIST_LAYOUT.size) disturbance rows per physics step (step k reads
-            row ``min(k, S - 1)``); held: (P, HELD_DIST_LAYOUT.size) rows held over the call.
+        air: (P, S, 7) disturbance rows per physics step (step k reads
+            row ``min(k, S - 1)``); held: (P, 5) rows held over the call.
             None: calm (:func:`calm_rows`).
     """
     if air is None or held is None:
@@ -632,15 +611,11 @@ def step_dynamics(
 
 __all__ = [
     "AIRFRAMES",
-    "HELD_DIST_LAYOUT",
     "N_PARAMS",
     "PARAM_LAYOUT",
     "QuadState",
-    "STEP_DIST_LAYOUT",
     "QuadrotorParams",
     "airsim_flamewheel",
-    "calm_rows",
-    "ground_effect_ratio",
     "airsim_generic",
     "for_preset",
     "physics_step",

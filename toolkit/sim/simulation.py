@@ -31,14 +31,9 @@ from toolkit.rules import EpisodeRules
 from toolkit.scenario import Scenario
 from toolkit.sim.control import CTRL_MEM, Commands, ControllerGains, control_and_step
 from toolkit.sim.disturb import Disturbances
+from toolkit.sim.exogenous import calm_rows
 from toolkit.sim.log import EpisodeLog
-from toolkit.sim.quadrotor import (
-    QuadrotorParams,
-    QuadState,
-    calm_rows,
-    for_preset,
-    quat_to_euler,
-)
+from toolkit.sim.quadrotor import QuadrotorParams, QuadState, for_preset, quat_to_euler
 from toolkit.sim.safety import HIT_OBSTACLE, LEFT_ARENA, safety_check, yaw_ring_dirs
 from toolkit.sim.sensing import Sensed, Sensing
 from toolkit.sim.sensors import GridSpec, range_beam_dirs, teammate_ranges, update_camera

@@ -5,7 +5,12 @@ from __future__ import annotations
 
 from typing import Any
 
+import numpy as np
+
 from toolkit.perf import Figure
+
+PAIRS = 7
+"""Calm/disturbed episode pairs measured."""
 
 ALL_ON: dict[str, Any] = {
     "wind": {"mean": [4.0, 2.0, 0.0], "turbulence": {"enabled": True}},
@@ -35,21 +40,22 @@ def measure() -> list[Figure]:
     windy = scenario_from_dict(data, PAPER)
     _fly(1, calm)  # compile and warm caches
     _fly(1, windy)
-    calm_sim = calm_wall = windy_sim = windy_wall = 0.0
-    for _ in range(3):  # interleaved, so drifts of the machine's load hit both alike
+    calm_f, windy_f = [], []
+    for _ in range(PAIRS):  # interleaved pairs, so a burst of machine load hits both alike
         s, w = _fly(1, calm)
-        calm_sim, calm_wall = calm_sim + s, calm_wall + w
+        calm_f.append(s / w)
         s, w = _fly(1, windy)
-        windy_sim, windy_wall = windy_sim + s, windy_wall + w
-    calm_factor = calm_sim / calm_wall
-    windy_factor = windy_sim / windy_wall
-    how = ("3 paper-scenario episodes each, scripted sweep, interleaved with the calm ones; "
+        windy_f.append(s / w)
+    ratio = float(np.median(np.array(windy_f) / np.array(calm_f)))
+    calm_factor, windy_factor = float(np.median(calm_f)), float(np.median(windy_f))
+    how = (f"median of {PAIRS} paper-scenario episodes, scripted sweep, each paired with a "
+           "calm one flown just before it; "
            "every disturbance on (toolkit.perf.disturb.ALL_ON: Dryden wind, ground effect, "
            "downwash, motor noise and a loss, fault checks, sensing errors)")
     return [
         Figure("sim_realtime_factor_disturbed", windy_factor, "x real time", how),
-        Figure("disturbed_over_calm_realtime", windy_factor / calm_factor, "ratio",
-               "sim_realtime_factor with every disturbance on over the calm paper scenario's, "
-               "in the same run (the calm factor here: "
-               f"{calm_factor:.1f} x real time)"),
+        Figure("disturbed_over_calm_realtime", ratio, "ratio",
+               "median over the pairs of the disturbed episode's real-time factor over the calm "
+               f"one's, in the same run (median calm factor here: {calm_factor:.1f} x real "
+               "time)"),
     ]

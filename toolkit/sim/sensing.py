@@ -57,6 +57,20 @@ def _estimate(pos, vel, quat, noise, stds, est_pos, est_vel, est_quat):
 
 
 @nb.njit(cache=True)
+def _decision(ranges, max_range, dropout, beam_draws, noisy, pos, vel, quat, noise, stds,
+              est_pos, est_vel, est_quat):
+    """Range dropouts (a beam drops where ``beam_draws < dropout``), then the estimates."""
+    if dropout > 0.0:
+        for b in range(ranges.shape[0]):
+            for i in range(ranges.shape[1]):
+                for k in range(ranges.shape[2]):
+                    if beam_draws[b, i, k] < dropout:
+                        ranges[b, i, k] = max_range
+    if noisy:
+        _estimate(pos, vel, quat, noise, stds, est_pos, est_vel, est_quat)
+
+
+@nb.njit(cache=True)
 def _team_view(t, pos, alive, detected, detect_time, detect_pos, detected_by, in_view, seen_pos,
                p_false, draws, false_count, t_detected, t_detect_time, t_detect_pos,
                t_detected_by, t_seen_time, t_seen_pos):
@@ -155,7 +169,9 @@ class Sensing:
         self.team_seen_pos = np.full((B, M, 3), np.nan)
         self._stds = np.array([self.config.position_std, self.config.velocity_std,
                                self._att_std])
-        self._state_noise = np.zeros((B, N, 9))
+        self._state_noise = np.zeros((DRAW_PERIODS, B, N, 9))
+        self._beam_draws = np.zeros((DRAW_PERIODS, B, N, 0))
+        self._d = DRAW_PERIODS  # draw at the first decision step
         self._report_draws = np.zeros((DRAW_PERIODS, B, N, M))
         self._false_draws = np.zeros((DRAW_PERIODS, B, N, 2))
         self._k = DRAW_PERIODS  # draw at the first sensor period
@@ -195,20 +211,26 @@ class Sensing:
                    self.team_seen_time, self.team_seen_pos)
 
     # ------------------------------------------------------------------ ranges, estimates
-    def drop_ranges(self, ranges: np.ndarray, max_range: float) -> None:
-        """Set dropped-out beams of ``ranges`` (B,N,K) to ``max_range``, in place."""
-        if self.dropout <= 0.0:
+    def read(self, ranges: np.ndarray, max_range: float, pos: np.ndarray, vel: np.ndarray,
+             quat: np.ndarray) -> None:
+        """End of a decision step: drop range beams of ``ranges`` (B,N,K) out (to
+        ``max_range``, in place) and draw the state estimates from the true states (B,N,·).
+        The draws come in blocks of :data:`~toolkit.sim.disturb.DRAW_PERIODS` steps per copy."""
+        if self.dropout <= 0.0 and not self.noisy_state:
             return
-        for b, rng in enumerate(self.rngs):
-            ranges[b][rng.random(ranges.shape[1:]) < self.dropout] = max_range
-
-    def estimate(self, pos: np.ndarray, vel: np.ndarray, quat: np.ndarray) -> None:
-        """Draw this decision step's state estimates from the true states (B,N,·)."""
-        if not self.noisy_state:
-            return
-        for b, rng in enumerate(self.rngs):
-            self._state_noise[b] = rng.standard_normal(self._state_noise.shape[1:])
-        _estimate(pos, vel, quat, self._state_noise, self._stds, self.est_pos, self.est_vel,
+        if self._d >= DRAW_PERIODS:
+            if self._beam_draws.shape[-1] != ranges.shape[-1]:
+                self._beam_draws = np.zeros((*self._beam_draws.shape[:3], ranges.shape[-1]))
+            for b, rng in enumerate(self.rngs):
+                if self.dropout > 0.0:
+                    self._beam_draws[:, b] = rng.random(self._beam_draws[:, b].shape)
+                if self.noisy_state:
+                    self._state_noise[:, b] = rng.standard_normal(self._state_noise[:, b].shape)
+            self._d = 0
+        d = self._d
+        self._d += 1
+        _decision(ranges, max_range, self.dropout, self._beam_draws[d], self.noisy_state, pos,
+                  vel, quat, self._state_noise[d], self._stds, self.est_pos, self.est_vel,
                   self.est_quat)
 
     def sensed(self, sim: object) -> Sensed:

@@ -354,9 +354,8 @@ class BatchSimulation:
             for b, rng in enumerate(self.rngs):
                 r[b] += rng.normal(0.0, self.range_noise, size=r[b].shape)
             np.clip(r, 0.0, self.max_range, out=r)
-        self.sensing.drop_ranges(r, self.max_range)
+        self.sensing.read(r, self.max_range, self.pos, self.vel, self.quat)
         self.ranges = r
-        self.sensing.estimate(self.pos, self.vel, self.quat)
 
     # ------------------------------------------------------------------ test & log helpers
     def place_uav(self, copy: int, uav: int, position: Sequence[float],

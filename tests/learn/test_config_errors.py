@@ -12,7 +12,7 @@ import torch
 from learn_helpers import ROOT, TINY_OPTIONS
 
 from toolkit.errors import ConfigError
-from toolkit.learn.config import PRESETS, LearnerConfig
+from toolkit.learn.config import LEGACY_DEFAULTS, PRESETS, LearnerConfig
 from toolkit.learn.policy import LearnedPolicy
 from toolkit.learn.run import start_training
 
@@ -109,7 +109,7 @@ def test_the_shipped_checkpoint_still_loads_with_its_stored_config() -> None:
         pytest.skip("shipped checkpoint missing")
     stored = json.loads(torch.load(SHIPPED, weights_only=True)["config"])
     policy = LearnedPolicy(str(SHIPPED))
-    assert policy.cfg.to_dict() == stored
+    assert policy.cfg.to_dict() == {**LearnerConfig().to_dict(), **LEGACY_DEFAULTS, **stored}
 
 
 def test_a_mapping_value_out_of_range_names_the_source() -> None:

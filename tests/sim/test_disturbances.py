@@ -11,6 +11,7 @@ import pytest
 import yaml
 
 from tests.scenario_cases import reject, set_
+from toolkit.inform import make_percept
 from toolkit.scenario import scenario_from_dict
 from toolkit.sim.control import CommandLevel, Commands
 from toolkit.sim.disturb import Disturbances
@@ -23,7 +24,7 @@ from toolkit.sim.exogenous import (
     calm_rows,
 )
 from toolkit.sim.quadrotor import QuadState, airsim_generic, quat_from_euler, step_dynamics
-from toolkit.sim.simulation import Simulation
+from toolkit.sim.simulation import BatchSimulation, Simulation
 
 PAPER = Path(__file__).resolve().parents[2] / "scenarios" / "paper.yaml"
 DT = 0.005
@@ -313,3 +314,57 @@ def test_disturbance_fields_are_validated_with_their_location() -> None:
            "disturbances.sensing.detection_probability", "0")
     reject(set_("disturbances", {"wind": {"speed": 3.0}}), "disturbances.wind.speed",
            "unknown key")
+
+
+def test_a_restarted_copy_replays_its_disturbed_episode() -> None:
+    """With wind and turbulence, motor noise and a loss, failures and sensing errors on, a
+    copy restarted by ``reset_copies`` in the middle of its noise blocks replays the episode
+    of a fresh simulation with its seed (truth, failures, percepts), and the copy beside it
+    flies on as a simulation that was never interrupted."""
+    sc = _paper({
+        "wind": {"mean": [3.0, 1.0, 0.0], "turbulence": {"enabled": True}},
+        "motors": {"noise_std": 0.05, "efficiency": [{"uav": 2, "factor": 0.8, "from_s": 0.3}]},
+        "faults": {"scheduled": [{"uav": 1, "at_s": 0.73}], "rate_per_s": 0.2},
+        "sensing": {"position_std": 0.3, "velocity_std": 0.1, "attitude_std_deg": 1.0,
+                    "range_dropout": 0.2, "detection_probability": 0.7,
+                    "false_detection_rate": 0.5},
+    })
+    batch, alone, other = BatchSimulation(sc, [1, 2]), Simulation(sc, 9), Simulation(sc, 2)
+    over = np.zeros((3, 4))
+    over[:, 2] = 5.0
+
+    def fly(steps: int, *sims: object) -> None:
+        for _ in range(steps):
+            for sim in sims:
+                target = sim.target_pos[..., 0, :2].reshape(-1, 2)
+                values = np.tile(over, (len(target), 1, 1))
+                values[:, 0, :2] = target  # UAV 0 over target 0, the others hold at 5 m
+                values[:, 1:, :2] = sim.pos[..., 1:, :2].reshape(len(target), 2, 2)
+                level = np.full((len(target), 3), int(CommandLevel.POSITION))
+                sim.step(Commands(level.reshape(sim.alive.shape), values.reshape(
+                    (*sim.alive.shape, 4))))
+
+    fly(5, batch, other)  # 10 sensor periods: half a noise block
+    batch.reset_copies([0], [9])
+    for copy, sim in ((0, batch), (None, alone)):
+        where = (*sim.target_pos[..., 0, :2].reshape(-1, 2)[0], 5.0)
+        if copy is None:
+            sim.place_uav(0, where)
+        else:
+            sim.place_uav(copy, 0, where)
+    fly(14, batch, alone, other)
+    for copy, single in ((0, alone), (1, other)):
+        ref = single.batch
+        for name in ("pos", "vel", "quat", "ranges", "detected", "detect_time", "failed",
+                     "lost_time", "coverage_bits"):
+            np.testing.assert_array_equal(getattr(batch, name)[copy], getattr(ref, name)[0])
+        assert batch.events[copy] == ref.events[0]
+        mine, theirs = make_percept(batch, copy), make_percept(single)
+        for name in ("time", "pos", "vel", "quat", "ranges", "detected", "detect_time",
+                     "detect_pos", "detected_by", "seen_time", "seen_pos"):
+            np.testing.assert_array_equal(getattr(mine, name), getattr(theirs, name))
+    # the comparison covered every part: a failure, true and false detections, noise
+    assert batch.failed[0, 1] and any(e["kind"] == "failure" for e in batch.events[0])
+    assert batch.detected[0, 0]
+    assert batch.sensing.false_count[0].sum() > 0
+    assert not np.array_equal(make_percept(batch, 0).pos, batch.pos[0])

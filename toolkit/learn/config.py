@@ -11,6 +11,7 @@ an option, add a typed field with a default and a docstring; ``from_dict``, ``--
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from typing import Annotated, Any, Literal
 
 from pydantic import Field, model_validator
@@ -24,6 +25,11 @@ LOSSES = ("mse", "huber")
 TEAM_REWARDS = ("sum", "mean")
 SELECT_ON = ("success", "return")
 OPTIMIZERS = ("adam", "rmsprop")
+VECTOR_RESETS = ("auto", "lockstep")
+
+#: Values that a saved config (config.json, checkpoint) written before the option existed
+#: was trained with; :meth:`LearnerConfig.from_saved` fills them in instead of the defaults.
+LEGACY_DEFAULTS: dict[str, Any] = {"vector_reset": "lockstep"}
 
 PositiveInt = Annotated[int, Field(ge=1)]
 NonNegativeInt = Annotated[int, Field(ge=0)]
@@ -127,6 +133,17 @@ class LearnerConfig(Settings):
     num_envs: PositiveInt = 8
     """Episode copies stepped together by the vector env (recon only; speed, not maths)."""
 
+    vector_reset: Literal[VECTOR_RESETS] = "lockstep"
+    """When a finished episode copy starts its next episode: ``lockstep`` (all copies start
+    together, so a copy that finished waits for the slowest; every committed result was
+    trained so) or ``auto`` (per-copy auto-reset: at once, until a checkpoint or greedy
+    evaluation is due, when the running episodes finish first). Both are exactly
+    reproducible; they train on the same episode seeds in another order, so their results
+    differ. ``lockstep`` stays the default: with the ``paper`` preset learning phases take
+    about 80 % of a run's time, so ``auto`` collects 1.3-1.5x faster but trains no faster
+    (``recon perf --only autoreset``; docs/learning.md). A saved config without the option
+    loads as ``lockstep``."""
+
     checkpoint_every: PositiveInt = 50
     """Episodes between checkpoints (rounded up to a multiple of num_envs)."""
 
@@ -156,6 +173,12 @@ class LearnerConfig(Settings):
         if self.epsilon_min > self.epsilon_max:
             raise FieldRuleError("epsilon_min", "must not exceed epsilon_max")
         return self
+
+    @classmethod
+    def from_saved(cls, data: Mapping[str, Any], source: str = "config") -> LearnerConfig:
+        """Build from a saved config (config.json, checkpoint): options it lacks take
+        :data:`LEGACY_DEFAULTS` (what runs made before they existed did), then the defaults."""
+        return cls.from_dict({**LEGACY_DEFAULTS, **data}, source)
 
     @property
     def capacity_episodes(self) -> int:

@@ -28,6 +28,7 @@ PROVIDERS: dict[str, str] = {
     "disturbances": "toolkit.perf.disturb:measure",
     "env": "toolkit.perf.env:measure",
     "train": "toolkit.perf.train:measure",
+    "autoreset": "toolkit.perf.autoreset:measure",
     "baselines": "baselines.perf:measure",
     "bench": "toolkit.perf.bench:measure",
 }

@@ -127,8 +127,8 @@ class Disturbances:
         B, N = len(seeds), self.n_uavs
         P = B * N
         self.n_copies = B
-        self._wind_rngs = [stream(s, "wind") for s in seeds]
-        self._motor_rngs = [stream(s, "motors") for s in seeds]
+        self._wind_rngs: list[np.random.Generator] = [stream(s, "wind") for s in seeds]
+        self._motor_rngs: list[np.random.Generator] = [stream(s, "motors") for s in seeds]
         s_len = self.steps if self._per_step else 1
         self.air = np.zeros((P, s_len, STEP_DIST_LAYOUT.size))
         self.held = np.zeros((P, HELD_DIST_LAYOUT.size))
@@ -141,32 +141,51 @@ class Disturbances:
         self._motor_noise = np.zeros((DRAW_PERIODS, P, s_len, 4))
         self._wind_noise = np.zeros((DRAW_PERIODS, P, s_len, N_GUST_STATES))
         self._gust_state = np.zeros((P, N_GUST_STATES))
-        if self.filter is not None:
-            for b, rng in enumerate(self._wind_rngs):
-                z = rng.standard_normal((N, N_GUST_STATES))
-                self._gust_state[b * N:(b + 1) * N] = z @ self.filter.start.T
         self.eff = np.ones((P, 4))
-        self._eff_next = 0
-        self._eff_due = -math.inf
-        self._period = DRAW_PERIODS  # draw at the first period
+        self._eff_next = np.zeros(B, dtype=np.int64)
+        self._eff_due = np.full(B, -math.inf)
+        self._period = np.full(B, DRAW_PERIODS, dtype=np.int64)
         self.fail_time = np.full((B, N), np.inf)
-        for f in self._scheduled:
-            self.fail_time[:, f.uav] = np.minimum(self.fail_time[:, f.uav], f.at_s)
-        if self._rate > 0.0:
-            for b, s in enumerate(seeds):
+        self._fail_due = np.full(B, np.inf)
+        self.restart(np.arange(B), seeds)
+
+    def restart(self, copies: np.ndarray, seeds: Sequence[int]) -> None:
+        """Start copies ``copies`` anew with ``seeds`` (one each); the others fly on, each
+        copy's streams, gust filters, efficiency schedule and failure times its own."""
+        N = self.n_uavs
+        for b, s in zip(np.asarray(copies).tolist(), seeds, strict=True):
+            rows = slice(b * N, (b + 1) * N)
+            self._wind_rngs[b] = stream(s, "wind")
+            self._motor_rngs[b] = stream(s, "motors")
+            self._gusts[rows] = 0.0
+            self._gust_state[rows] = 0.0
+            if self.filter is not None:
+                z = self._wind_rngs[b].standard_normal((N, N_GUST_STATES))
+                self._gust_state[rows] = z @ self.filter.start.T
+            self.eff[rows] = 1.0
+            self._eff_next[b] = 0
+            self._eff_due[b] = -math.inf
+            self._period[b] = DRAW_PERIODS  # draw at the copy's first period
+            self.fail_time[b] = np.inf
+            for f in self._scheduled:
+                self.fail_time[b, f.uav] = min(self.fail_time[b, f.uav], f.at_s)
+            if self._rate > 0.0:
                 drawn = stream(s, "faults").exponential(1.0 / self._rate, size=N)
                 self.fail_time[b] = np.minimum(self.fail_time[b], drawn)
-        self._fail_due = float(self.fail_time.min())
+            self._fail_due[b] = float(self.fail_time[b].min())
+            if self.active:
+                self._update_efficiency(b, 0.0)
         if self.active:
-            self._update_efficiency(0.0)
+            # the gusts of a copy with turbulence and the motor noise are rewritten at every
+            # period; without them these rows are the copies' whole wind and gains
             fill_air(self.air, self._gusts, self._wind_axes, self.eff, self._motor_noise[0])
 
     # ------------------------------------------------------------------ stepping
-    def _draw(self) -> None:
-        """Draw the noise of the next :data:`DRAW_PERIODS` sensor periods, copy by copy (each
-        copy's stream yields the same numbers whatever the batch)."""
+    def _draw(self, copies: np.ndarray) -> None:
+        """Draw the noise of the next :data:`DRAW_PERIODS` sensor periods of copies
+        ``copies`` (each copy's stream yields the same numbers whatever the batch)."""
         N, S, K = self.n_uavs, self._gusts.shape[1], DRAW_PERIODS
-        for b in range(self.n_copies):
+        for b in copies.tolist():
             rows = slice(b * N, (b + 1) * N)
             if self.filter is not None:
                 noise = self._wind_rngs[b].standard_normal((K, N, S, N_GUST_STATES))
@@ -174,41 +193,62 @@ class Disturbances:
             if self.motor_std > 0.0:
                 self._motor_noise[:, rows] = self._motor_rngs[b].standard_normal((K, N, S, 4))
 
-    def _update_efficiency(self, t: float) -> None:
-        """Apply the efficiency losses that start by time ``t``."""
+    def _update_efficiency(self, b: int, t: float) -> None:
+        """Apply the efficiency losses of copy ``b`` that start by its time ``t``."""
         eff = self._efficiency
-        while self._eff_next < len(eff) and eff[self._eff_next].from_s <= t:
-            e = eff[self._eff_next]
+        n = int(self._eff_next[b])
+        while n < len(eff) and eff[n].from_s <= t:
+            e = eff[n]
             motors = slice(None) if e.motor is None else e.motor
-            for b in range(self.n_copies):
-                self.eff[b * self.n_uavs + e.uav, motors] *= e.factor
-            self._eff_next += 1
-        self._eff_due = eff[self._eff_next].from_s if self._eff_next < len(eff) else math.inf
+            self.eff[b * self.n_uavs + e.uav, motors] *= e.factor
+            n += 1
+        self._eff_next[b] = n
+        self._eff_due[b] = eff[n].from_s if n < len(eff) else math.inf
 
-    def period(self, t: float, pos: np.ndarray, alive: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """The rows ``(air, held)`` for the sensor period starting at ``t`` (s), given the
-        positions (B, N, 3) and alive flags (B, N) at its start."""
-        if self._period >= DRAW_PERIODS:
-            self._draw()
-            self._period = 0
-        j = self._period
+    def _this_period(self, block: np.ndarray, j: np.ndarray) -> np.ndarray:
+        """Each copy's rows of ``block`` (DRAW_PERIODS, P, ...) at its own period index ``j``
+        (B,): a view where every copy is at the same index."""
+        if (j == j[0]).all():
+            return block[int(j[0])]
+        return block[np.repeat(j, self.n_uavs), np.arange(block.shape[1])]
+
+    def period(self, times: np.ndarray | float, pos: np.ndarray,
+               alive: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The rows ``(air, held)`` for the sensor period starting at each copy's clock
+        ``times`` (B,) s (one float: every copy's), given the positions (B, N, 3) and alive
+        flags (B, N) at its start."""
+        times = np.broadcast_to(np.asarray(times, dtype=np.float64), (self.n_copies,))
+        due = self._period >= DRAW_PERIODS
+        if due.any():
+            self._draw(np.flatnonzero(due))
+            self._period[due] = 0
+        j = self._period.copy()
         self._period += 1
-        changed = t >= self._eff_due
-        if changed:
-            self._update_efficiency(t)
+        changed = times >= self._eff_due
+        for b in np.flatnonzero(changed).tolist():
+            self._update_efficiency(b, float(times[b]))
         f = self._filter_arrays
         _period_rows(self.filter is not None, f[0], f[1], f[2], self._gust_state,
-                     self._wind_noise[j], self._gusts, self._per_step or changed, self.air,
-                     self._wind_axes, self.eff, self._motor_noise[j], self._wake_on, pos, alive,
+                     self._this_period(self._wind_noise, j), self._gusts,
+                     self._per_step or bool(changed.any()), self.air, self._wind_axes, self.eff,
+                     self._this_period(self._motor_noise, j), self._wake_on, pos, alive,
                      self._wake, self._held_view)
         return self.air, self.held
 
-    def failing(self, t: float, alive: np.ndarray) -> np.ndarray | None:
-        """(B, N) the alive UAVs whose failure time has come by ``t`` (s); None before the
-        next failure time."""
-        if t + 1e-9 < self._fail_due:
+    def failing(self, times: np.ndarray, alive: np.ndarray,
+                rows: np.ndarray | None = None) -> np.ndarray | None:
+        """(B, N) the alive UAVs (of copies ``rows``, else all) whose failure time has come
+        by their copy's clock ``times`` (B,) s; None where none has."""
+        t = times + 1e-9
+        check = t >= self._fail_due
+        if rows is not None:
+            mask = np.zeros_like(check)
+            mask[rows] = True
+            check &= mask
+        if not check.any():
             return None
-        due = self.fail_time <= t + 1e-9
-        later = self.fail_time[~due]
-        self._fail_due = float(later.min()) if later.size else math.inf
+        due = (self.fail_time <= t[:, None]) & check[:, None]
+        for b in np.flatnonzero(check).tolist():
+            later = self.fail_time[b][self.fail_time[b] > t[b]]
+            self._fail_due[b] = float(later.min()) if later.size else math.inf
         return alive & due

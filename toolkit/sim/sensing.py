@@ -71,14 +71,15 @@ def _decision(ranges, max_range, dropout, beam_draws, noisy, pos, vel, quat, noi
 
 
 @nb.njit(cache=True)
-def _team_view(t, pos, alive, detected, detect_time, detect_pos, detected_by, in_view, seen_pos,
+def _team_view(times, pos, alive, detected, detect_time, detect_pos, detected_by, in_view, seen_pos,
                p_false, draws, false_count, t_detected, t_detect_time, t_detect_pos,
                t_detected_by, t_seen_time, t_seen_pos):
-    """Fold the true reports of this sensor period into the team's view, then fire the false
-    detections: UAV i fires when ``draws[b, i, 0] < p_false`` and names target
-    ``floor(draws[b, i, 1] * M)``."""
+    """Fold the true reports of this sensor period (copy b at its clock ``times[b]``) into the
+    team's view, then fire the false detections: UAV i fires when
+    ``draws[b, i, 0] < p_false`` and names target ``floor(draws[b, i, 1] * M)``."""
     nb_, nu, nm = detected_by.shape
     for b in range(nb_):
+        t = times[b]
         for j in range(nm):
             if detected[b, j] and not t_detected[b, j]:
                 t_detected[b, j] = True
@@ -155,7 +156,8 @@ class Sensing:
     def reset(self, seeds: Sequence[int], n_uavs: int, n_targets: int) -> None:
         """Start every copy anew (one ``sensing`` stream per copy)."""
         B, N, M = len(seeds), n_uavs, n_targets
-        self.rngs = [stream(s, "sensing") for s in seeds]
+        self.n_copies = B
+        self.rngs: list[np.random.Generator] = [stream(s, "sensing") for s in seeds]
         self.report = np.ones((B, N, M), dtype=np.bool_)
         self.false_count = np.zeros((B, N), dtype=np.int64)
         self.est_pos = np.zeros((B, N, 3))
@@ -171,67 +173,119 @@ class Sensing:
                                self._att_std])
         self._state_noise = np.zeros((DRAW_PERIODS, B, N, 9))
         self._beam_draws = np.zeros((DRAW_PERIODS, B, N, 0))
-        self._d = DRAW_PERIODS  # draw at the first decision step
+        self._d = np.full(B, DRAW_PERIODS, dtype=np.int64)  # draw at the first decision step
         self._report_draws = np.zeros((DRAW_PERIODS, B, N, M))
         self._false_draws = np.zeros((DRAW_PERIODS, B, N, 2))
-        self._k = DRAW_PERIODS  # draw at the first sensor period
+        self._k = np.full(B, DRAW_PERIODS, dtype=np.int64)  # draw at the first sensor period
+        self._period = np.zeros(B, dtype=np.int64)
 
-    def _camera_draws(self) -> int:
-        """The index of this sensor period's camera draws, drawing the next block (per copy,
-        :data:`~toolkit.sim.disturb.DRAW_PERIODS` periods at once) when one is used up."""
-        if self._k >= DRAW_PERIODS:
-            for b, rng in enumerate(self.rngs):
-                if self.misses:
-                    self._report_draws[:, b] = rng.random(self._report_draws[:, b].shape)
-                if self.false_on:
-                    self._false_draws[:, b] = rng.random(self._false_draws[:, b].shape)
-            self._k = 0
-        self._k += 1
-        return self._k - 1
+    def restart(self, copies: np.ndarray, seeds: Sequence[int]) -> None:
+        """Start copies ``copies`` anew with ``seeds`` (one each); the others fly on."""
+        for b, s in zip(np.asarray(copies).tolist(), seeds, strict=True):
+            self.rngs[b] = stream(s, "sensing")
+            self._d[b] = DRAW_PERIODS
+            self._k[b] = DRAW_PERIODS
+        for arr, value in ((self.report, True), (self.false_count, 0), (self.est_pos, 0.0),
+                           (self.est_vel, 0.0), (self.est_quat, 0.0),
+                           (self.team_detected, False), (self.team_detect_time, np.nan),
+                           (self.team_detect_pos, np.nan), (self.team_detected_by, False),
+                           (self.team_seen_time, np.nan), (self.team_seen_pos, np.nan)):
+            arr[copies] = value
+
+    @staticmethod
+    def _at(block: np.ndarray, j: np.ndarray, copies: np.ndarray | None) -> np.ndarray:
+        """Each copy's slice of ``block`` (DRAW_PERIODS, B, ...) at its own index ``j`` (of
+        copies ``copies``, else all): a view where every copy is at the same index."""
+        if copies is None and (j == j[0]).all():
+            return block[int(j[0])]
+        return block[j, np.arange(block.shape[1]) if copies is None else copies]
+
+    def _camera_draws(self, copies: np.ndarray | None) -> np.ndarray:
+        """The index of this sensor period's camera draws of each copy (of ``copies``, else
+        all), drawing a copy's next block (:data:`~toolkit.sim.disturb.DRAW_PERIODS` periods
+        at once) when its last one is used up."""
+        sel = np.arange(self.n_copies) if copies is None else copies
+        for b in sel[self._k[sel] >= DRAW_PERIODS].tolist():
+            rng = self.rngs[b]
+            if self.misses:
+                self._report_draws[:, b] = rng.random(self._report_draws[:, b].shape)
+            if self.false_on:
+                self._false_draws[:, b] = rng.random(self._false_draws[:, b].shape)
+            self._k[b] = 0
+        j = self._k[sel].copy()
+        self._k[sel] += 1
+        return j
 
     # ------------------------------------------------------------------ camera
-    def draw_reports(self) -> np.ndarray:
-        """(B,N,M) which UAV would report which target in view at this sensor period."""
+    def draw_reports(self, copies: np.ndarray | None = None) -> np.ndarray:
+        """(B,N,M) which UAV would report which target in view at this sensor period (of
+        copies ``copies`` (b,), else of all)."""
         if self.misses or self.false_on:
-            self._period = self._camera_draws()
+            j = self._camera_draws(copies)
+            if copies is None:
+                self._period[:] = j
+            else:
+                self._period[copies] = j
         if self.misses:
-            np.less(self._report_draws[self._period], self.config.detection_probability,
-                    out=self.report)
-        return self.report
+            draws = self._at(self._report_draws, self._period if copies is None
+                             else self._period[copies], copies)
+            p = self.config.detection_probability
+            if copies is None:
+                np.less(draws, p, out=self.report)
+            else:
+                self.report[copies] = draws < p
+        return self.report if copies is None else self.report[copies]
 
-    def after_camera(self, sim: object, t: float) -> None:
+    def after_camera(self, times: np.ndarray, pos: np.ndarray, alive: np.ndarray,
+                     camera: dict[str, np.ndarray], copies: np.ndarray | None = None) -> None:
         """Fold this sensor period's true reports into the team's view, then add the false
-        detections (``sim`` is the BatchSimulation, read after its camera update)."""
+        detections, for every copy or copies ``copies``: ``times`` (b,), ``pos`` (b,N,3),
+        ``alive`` (b,N) and ``camera`` (the ``detected``, ``detect_time``, ``detect_pos``,
+        ``detected_by``, ``in_view`` and ``seen_pos`` after the camera update) of those
+        copies."""
         if not self.false_on:
             return
-        _team_view(t, sim.pos, sim.alive, sim.detected, sim.detect_time, sim.detect_pos,
-                   sim.detected_by, sim.in_view, sim.seen_pos, self._false_p,
-                   self._false_draws[self._period], self.false_count, self.team_detected,
-                   self.team_detect_time, self.team_detect_pos, self.team_detected_by,
-                   self.team_seen_time, self.team_seen_pos)
+        draws = self._at(self._false_draws, self._period if copies is None
+                         else self._period[copies], copies)
+        names = ("false_count", "team_detected", "team_detect_time", "team_detect_pos",
+                 "team_detected_by", "team_seen_time", "team_seen_pos")
+        sel: slice | np.ndarray = slice(None) if copies is None else copies
+        team = [getattr(self, name)[sel] for name in names]
+        _team_view(times, pos, alive, camera["detected"], camera["detect_time"],
+                   camera["detect_pos"], camera["detected_by"], camera["in_view"],
+                   camera["seen_pos"], self._false_p, draws, *team)
+        if copies is not None:
+            for name, arr in zip(names, team, strict=True):
+                getattr(self, name)[copies] = arr
 
     # ------------------------------------------------------------------ ranges, estimates
     def read(self, ranges: np.ndarray, max_range: float, pos: np.ndarray, vel: np.ndarray,
-             quat: np.ndarray) -> None:
-        """End of a decision step: drop range beams of ``ranges`` (B,N,K) out (to
-        ``max_range``, in place) and draw the state estimates from the true states (B,N,·).
-        The draws come in blocks of :data:`~toolkit.sim.disturb.DRAW_PERIODS` steps per copy."""
+             quat: np.ndarray, copies: np.ndarray | None = None) -> None:
+        """End of a decision step of every copy (or of copies ``copies``; the arrays are
+        theirs): drop range beams of ``ranges`` (b,N,K) out (to ``max_range``, in place) and
+        draw the state estimates from the true states (b,N,·). The draws come in blocks of
+        :data:`~toolkit.sim.disturb.DRAW_PERIODS` steps per copy."""
         if self.dropout <= 0.0 and not self.noisy_state:
             return
-        if self._d >= DRAW_PERIODS:
-            if self._beam_draws.shape[-1] != ranges.shape[-1]:
-                self._beam_draws = np.zeros((*self._beam_draws.shape[:3], ranges.shape[-1]))
-            for b, rng in enumerate(self.rngs):
-                if self.dropout > 0.0:
-                    self._beam_draws[:, b] = rng.random(self._beam_draws[:, b].shape)
-                if self.noisy_state:
-                    self._state_noise[:, b] = rng.standard_normal(self._state_noise[:, b].shape)
-            self._d = 0
-        d = self._d
-        self._d += 1
-        _decision(ranges, max_range, self.dropout, self._beam_draws[d], self.noisy_state, pos,
-                  vel, quat, self._state_noise[d], self._stds, self.est_pos, self.est_vel,
-                  self.est_quat)
+        if self._beam_draws.shape[-1] != ranges.shape[-1]:
+            self._beam_draws = np.zeros((*self._beam_draws.shape[:3], ranges.shape[-1]))
+        sel = np.arange(self.n_copies) if copies is None else copies
+        for b in sel[self._d[sel] >= DRAW_PERIODS].tolist():
+            rng = self.rngs[b]
+            if self.dropout > 0.0:
+                self._beam_draws[:, b] = rng.random(self._beam_draws[:, b].shape)
+            if self.noisy_state:
+                self._state_noise[:, b] = rng.standard_normal(self._state_noise[:, b].shape)
+            self._d[b] = 0
+        d = self._d[sel].copy()
+        self._d[sel] += 1
+        part: slice | np.ndarray = slice(None) if copies is None else copies
+        est = [self.est_pos[part], self.est_vel[part], self.est_quat[part]]
+        _decision(ranges, max_range, self.dropout, self._at(self._beam_draws, d, copies),
+                  self.noisy_state, pos, vel, quat, self._at(self._state_noise, d, copies),
+                  self._stds, *est)
+        if copies is not None:
+            self.est_pos[copies], self.est_vel[copies], self.est_quat[copies] = est
 
     def sensed(self, sim: object) -> Sensed:
         """The team's view of every copy of ``sim`` (a BatchSimulation)."""

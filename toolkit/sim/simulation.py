@@ -3,13 +3,16 @@
 One decision period (``timing.decision_dt``) is split into sensor periods
 (``timing.sensor_dt``), each split into physics steps (``timing.physics_dt``):
 
+- every sensor period: the disturbances (``toolkit.sim.disturb``) give the wind and rotor
+  gains of each physics step and the downwash held over the period (calm when off);
 - every physics step: the shared flight controller turns each UAV's command into motor
   inputs and the rigid body advances (``toolkit.sim.control.control_and_step``);
 - every sensor period: targets move, the camera marks coverage and detections, and
   collisions (obstacles, teammates), arena bounds, threat exposure and separations are
   checked; a UAV that leaves the arena is lost (it stops and stays put), and so is one
   that collides unless the scenario's ``env.lose_on_collision`` is false (then the
-  collision is counted once per contact and the UAV flies on);
+  collision is counted once per contact and the UAV flies on); a UAV whose failure time
+  (``disturbances.faults``) has come is lost the same way;
 - end of the decision period: the range sensors are read.
 
 Collision and distance checks in this hot loop use the exact analytic kernels of
@@ -27,9 +30,12 @@ import numpy as np
 from toolkit.rules import EpisodeRules
 from toolkit.scenario import Scenario
 from toolkit.sim.control import CTRL_MEM, Commands, ControllerGains, control_and_step
+from toolkit.sim.disturb import Disturbances
+from toolkit.sim.exogenous import calm_rows
 from toolkit.sim.log import EpisodeLog
 from toolkit.sim.quadrotor import QuadrotorParams, QuadState, for_preset, quat_to_euler
 from toolkit.sim.safety import HIT_OBSTACLE, LEFT_ARENA, safety_check, yaw_ring_dirs
+from toolkit.sim.sensing import Sensed, Sensing
 from toolkit.sim.sensors import GridSpec, range_beam_dirs, teammate_ranges, update_camera
 from toolkit.sim.targets import TargetSet
 from toolkit.sim.world import World, obstacle_distance, ray_cast
@@ -101,6 +107,9 @@ class BatchSimulation:
         self.report_sigma = self.targets.report_sigma
         self.rules = EpisodeRules.of(scenario)
         self._targets_static = all(t.motion.type == "static" for t in scenario.targets)
+        self.disturbances = Disturbances(scenario, self.params, self.physics_dt,
+                                         self._steps_per_sensor)
+        self.sensing = Sensing(scenario, self.sensor_dt)
         self._log_enabled = log
         self.reset(seeds)
 
@@ -155,7 +164,11 @@ class BatchSimulation:
         self.min_separation = np.full(B, np.inf)
         self.min_obstacle_distance = np.full((B, N), np.inf)
         self.ranges = np.full((B, N, len(self.beam_dirs)), self.max_range)
+        self.failed = np.zeros((B, N), dtype=np.bool_)
         self.events: list[list[dict[str, object]]] = [[] for _ in range(B)]
+        self.disturbances.reset(self.seeds)
+        self.sensing.reset(self.seeds, N, M)
+        self._calm = calm_rows(P)
         self._samples: list[tuple[np.ndarray, ...]] = []
         self._start(np.arange(B))
 
@@ -175,6 +188,9 @@ class BatchSimulation:
         for b, seed in zip(rows.tolist(), seeds, strict=True):
             self.seeds[b] = int(seed)
             self.rngs[b] = np.random.default_rng(int(seed))
+        own = [self.seeds[b] for b in rows.tolist()]
+        self.disturbances.restart(rows, own)
+        self.sensing.restart(rows, own)
         self._start(rows)
 
     def _start(self, rows: np.ndarray) -> None:
@@ -198,6 +214,7 @@ class BatchSimulation:
                     self._energy_flat, self._path_flat):
             arr[flat] = 0
         self._alive_flat[flat] = True
+        self.failed[rows] = False
         self.sensor_counts[rows] = 0
         self.times[rows] = 0.0
         self.step_counts[rows] = 0
@@ -274,6 +291,11 @@ class BatchSimulation:
         """Distance flown so far (B,N), m."""
         return self._views["path_length"]
 
+    @property
+    def sensed(self) -> Sensed:
+        """What the team senses (estimates, believed detections): the Percept's source."""
+        return self.sensing.sensed(self)
+
     # ------------------------------------------------------------------ clocks
     @property
     def time(self) -> float:
@@ -304,7 +326,9 @@ class BatchSimulation:
         values = np.broadcast_to(np.asarray(commands.values, dtype=np.float64), (B, N, 4))
         self._level[:] = level.reshape(-1)
         self._cmd[:] = values.reshape(-1, 4)
+        dist = self.disturbances
         for _ in range(self._sensors_per_decision):
+            air, held = dist.period(self.times, self.pos, self.alive) if dist.active else self._calm
             control_and_step(
                 self._quad,
                 self._level,
@@ -318,6 +342,8 @@ class BatchSimulation:
                 self._power_flat,
                 self._energy_flat,
                 self._path_flat,
+                air,
+                held,
             )
             self.sensor_counts += 1
             np.multiply(self.sensor_counts, self.sensor_dt, out=self.times)
@@ -338,6 +364,8 @@ class BatchSimulation:
         targets, camera, collisions, bounds, threats, separations."""
         N = self.n_uavs
         sel: slice | np.ndarray = slice(None) if rows is None else rows
+        if self.disturbances.faults_on:
+            self._fail(rows)
         if rows is None and not self._targets_static:
             self.targets.positions_at_times(self.times, out=self.target_pos)
         # basic slicing gives views that the kernels update in place; a row subset is
@@ -360,8 +388,11 @@ class BatchSimulation:
             out["detected"],
             out["detect_time"],
             out["detected_by"],
+            self.sensing.draw_reports(rows),
         )
-        _note_sightings(out, target_pos, self.times[sel])
+        times = self.times[sel]
+        _note_sightings(out, target_pos, times)
+        self.sensing.after_camera(times, pos, alive, out, rows)
         dist = obstacle_distance(pos.reshape(-1, 3), self.world.boxes, self.world.cylinders)
         new = safety_check(
             pos, alive, dist.reshape(-1, N), self.radius, self.bounds, target_pos,
@@ -374,6 +405,26 @@ class BatchSimulation:
                 getattr(self, name)[rows] = arr
         if new:
             self._record_events(rows)
+
+    def _fail(self, rows: np.ndarray | None) -> None:
+        """Take out the UAVs (of copies ``rows``, else all) whose failure time has come by
+        their copy's clock (``disturbances.faults``)."""
+        failing = self.disturbances.failing(self.times, self.alive, rows)
+        if failing is None:
+            return
+        for b, i in zip(*np.nonzero(failing), strict=True):
+            t = float(self.times[b])
+            self.events[b].append({"t": t, "kind": "failure", "uav": int(i), "detail": ""})
+            self.failed[b, i] = True
+            if self.rules.loses_uav("failure"):
+                self._lose(b, i, t)
+
+    def _lose(self, b: int, i: int, t: float) -> None:
+        """UAV ``i`` of copy ``b`` is lost at ``t``: it stops for good."""
+        self.lost_time[b, i] = t
+        self.alive[b, i] = False
+        self.vel[b, i] = 0.0
+        self.omega[b, i] = 0.0
 
     def _record_events(self, rows: np.ndarray | None) -> None:
         """Log new contacts and exits (of copies ``rows``, else all); remove the UAVs
@@ -395,10 +446,7 @@ class BatchSimulation:
                 self.collided[b, i] = True
                 lost = self.rules.loses_uav("collision")
             if lost:
-                self.lost_time[b, i] = t
-                self.alive[b, i] = False
-                self.vel[b, i] = 0.0
-                self.omega[b, i] = 0.0
+                self._lose(b, i, t)
 
     def _read_ranges(self, rows: np.ndarray | None = None) -> None:
         """Read the ring of range beams, rotated by each UAV's yaw, against the obstacles
@@ -422,8 +470,11 @@ class BatchSimulation:
                 r[k] += self.rngs[b].normal(0.0, self.range_noise, size=r[k].shape)
             np.clip(r, 0.0, self.max_range, out=r)
         if rows is None:
+            self.sensing.read(r, self.max_range, self.pos, self.vel, self.quat)
             self.ranges = r
         else:
+            self.sensing.read(r, self.max_range, self.pos[rows], self.vel[rows],
+                              self.quat[rows], rows)
             self.ranges = self.ranges.copy()
             self.ranges[rows] = r
 
@@ -518,10 +569,10 @@ class Simulation:
 
     _BATCHED = (
         "pos", "vel", "quat", "omega", "motor", "euler", "alive", "power", "energy",
-        "path_length", "collided", "out_of_bounds", "lost_time", "ranges", "target_pos",
-        "reports", "detected", "detect_time", "detected_by", "in_view", "coverage_bits",
-        "first_seen", "threat_exposure", "min_obstacle_distance", "detect_pos", "seen_time",
-        "seen_pos",
+        "path_length", "collided", "out_of_bounds", "failed", "lost_time", "ranges",
+        "target_pos", "reports", "detected", "detect_time", "detected_by", "in_view",
+        "coverage_bits", "first_seen", "threat_exposure", "min_obstacle_distance",
+        "detect_pos", "seen_time", "seen_pos",
     )
 
     def __init__(self, scenario: Scenario, seed: int = 0, *, log: bool = True,

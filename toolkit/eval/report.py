@@ -218,7 +218,8 @@ def render_markdown(
     versions: dict[str, str] | None = None,
     statistics: list[str] | None = None,
 ) -> str:
-    """The whole ``report.md`` text; ``figures[scenario or ALL][title]`` lists figure paths;
+    """The whole ``report.md`` text; ``figures[scenario or ALL][title]`` lists figure paths
+    (``figures["axis"]``: the degradation curves of a suite with a disturbance axis);
     ``statistics``: the lines of the verdict and aggregates (:mod:`toolkit.eval.stats`)."""
     cfg = cfg or BootstrapConfig()
     figures = figures or {}
@@ -253,6 +254,14 @@ def render_markdown(
     ]
     for title, paths in figures.get(ALL, {}).items():
         out += _figure_block(title, paths)
+    axis = suite.get("axis")
+    if axis:
+        from toolkit.eval.degradation import degradation_table
+
+        out += [f"## Degradation against {axis['label']}", "",
+                *degradation_table(summary, axis["label"], axis["points"])]
+        for title, paths in figures.get("axis", {}).items():
+            out += _figure_block(title, paths)
     for scenario in scenarios:
         out += [f"## Scenario: {scenario}", "", metric_table(summary, scenario, METRICS), ""]
         for title, paths in figures.get(scenario, {}).items():
@@ -291,6 +300,12 @@ def write_report(
         from toolkit.eval.figures import draw_all
 
         figs = draw_all(run, df, summary)
+        if suite.get("axis"):
+            from toolkit.eval.degradation import degradation_figure
+
+            axis = suite["axis"]
+            figs["axis"] = {"Degradation curves (mean and 95 % interval)": [
+                degradation_figure(run, summary, axis["label"], axis["points"])]}
     from toolkit.eval.stats.section import write_statistics
 
     stats = write_statistics(run, df, suite, n_boot=cfg.n_boot, level=cfg.level, seed=cfg.seed,

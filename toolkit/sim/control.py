@@ -34,9 +34,10 @@ import numba as nb
 import numpy as np
 
 import toolkit.sim.gains as gain_settings
-from toolkit.sim import cascade, layout, quadrotor
+from toolkit.sim import cascade, exogenous, layout, quadrotor
 from toolkit.sim.cascade import CTRL_MEM, motor_commands
 from toolkit.sim.commands import CommandLevel, Commands
+from toolkit.sim.exogenous import calm_rows
 from toolkit.sim.gains import G_MAX_TILT, ControllerGains
 from toolkit.sim.jitcache import cache_depends_on
 from toolkit.sim.quadrotor import P_MOTOR_TC, QuadState, physics_step
@@ -62,10 +63,13 @@ def control_and_step_arrays(
     power_out,
     energy,
     path_length,
+    air,
+    held,
 ):
     """Array form of :func:`control_and_step` (numba kernel): the cascade, then the dynamics."""
     alpha = 1.0 - math.exp(-dt / prm[P_MOTOR_TC])
     tan_tilt = math.tan(gains[G_MAX_TILT])
+    last = air.shape[1] - 1
     for i in range(pos.shape[0]):
         if not alive[i]:
             continue
@@ -77,7 +81,7 @@ def control_and_step_arrays(
         e = 0.0
         d = 0.0
         pw = 0.0
-        for _ in range(n_steps):
+        for k in range(n_steps):
             if lev == _MOTORS:
                 c0, c1, c2, c3 = k0, k1, k2, k3
             else:
@@ -98,7 +102,8 @@ def control_and_step_arrays(
                     dt,
                     tan_tilt,
                 )
-            pw, dl = physics_step(pos, vel, quat, omega, motor, i, c0, c1, c2, c3, prm, dt, alpha)
+            pw, dl = physics_step(pos, vel, quat, omega, motor, i, c0, c1, c2, c3, prm, dt, alpha,
+                                  air[i, min(k, last)], held[i])
             e += pw * dt
             d += dl
         energy[i] += e
@@ -110,6 +115,7 @@ def control_and_step_arrays(
 cache_depends_on(
     control_and_step_arrays,
     cascade.__file__,
+    exogenous.__file__,
     gain_settings.__file__,
     layout.__file__,
     quadrotor.__file__,
@@ -129,6 +135,8 @@ def control_and_step(
     power_out: np.ndarray,
     energy: np.ndarray,
     path_length: np.ndarray,
+    air: np.ndarray | None = None,
+    held: np.ndarray | None = None,
 ) -> None:
     """Fly ``n_steps`` physics steps of ``dt`` (s): controller then dynamics at every step.
 
@@ -142,8 +150,10 @@ def control_and_step(
         dt: physics and control step (s).
         n_steps: number of steps.
         alive: (P,) bool; UAVs with False are neither controlled nor moved.
-        power_out, energy, path_length: as in ``step_dynamics``.
+        power_out, energy, path_length, air, held: as in ``step_dynamics`` (None: calm).
     """
+    if air is None or held is None:
+        air, held = calm_rows(state.n)
     control_and_step_arrays(
         state.pos,
         state.vel,
@@ -161,6 +171,8 @@ def control_and_step(
         power_out,
         energy,
         path_length,
+        air,
+        held,
     )
 
 

@@ -67,7 +67,8 @@ class Settings(BaseModel):
     def from_dict(cls, data: Mapping[str, Any], source: str = "config") -> Self:
         """Build from a mapping (a parsed file, a stored config); errors name ``source``."""
         if not isinstance(data, Mapping):
-            raise ConfigError(source, "<top level>", f"expected a mapping, got {_describe(data)}")
+            got = describe_value(data)
+            raise ConfigError(source, "<top level>", f"expected a mapping, got {got}")
         try:
             return cls.model_validate(dict(data))
         except ValidationError as exc:
@@ -155,8 +156,8 @@ def _unknown(key: str, allowed: list[str]) -> str:
     return f"unknown option (known: {', '.join(allowed)})"
 
 
-def _describe(value: Any) -> str:
-    """Short description of an input value for an error message."""
+def describe_value(value: Any) -> str:
+    """Short description of an input value for an error message (shared by every loader)."""
     if value is None:
         return "null"
     if isinstance(value, bool):
@@ -197,17 +198,17 @@ def _reason(err: Any, path: str, model: type[BaseModel], loc: tuple[Any, ...]) -
     if kind == "finite_number":
         return path, "value is NaN" if math.isnan(float(value)) else "value is infinite"
     if kind in ("float_type", "float_parsing"):
-        return path, f"expected a number, got {_describe(value)}"
+        return path, f"expected a number, got {describe_value(value)}"
     if kind in ("int_type", "int_parsing", "int_from_float"):
-        return path, f"expected a whole number, got {_describe(value)}"
+        return path, f"expected a whole number, got {describe_value(value)}"
     if kind in ("bool_type", "bool_parsing"):
-        return path, f"expected true or false, got {_describe(value)}"
+        return path, f"expected true or false, got {describe_value(value)}"
     if kind == "string_type":
-        return path, f"expected text, got {_describe(value)}"
+        return path, f"expected text, got {describe_value(value)}"
     if kind in ("list_type", "tuple_type"):
-        return path, f"expected a list, got {_describe(value)}"
+        return path, f"expected a list, got {describe_value(value)}"
     if kind in ("model_type", "model_attributes_type", "dict_type"):
-        return path, f"expected a mapping, got {_describe(value)}"
+        return path, f"expected a mapping, got {describe_value(value)}"
     if kind in ("too_short", "too_long"):
         n = len(value) if isinstance(value, (list, tuple)) else ctx.get("actual_length")
         want = ctx.get("min_length") if kind == "too_short" else ctx.get("max_length")
@@ -217,5 +218,5 @@ def _reason(err: Any, path: str, model: type[BaseModel], loc: tuple[Any, ...]) -
         shown = value if isinstance(value, str) else repr(value)
         return path, f"must be {_BOUNDS[kind]} {limit:g}, got {shown}"
     if kind == "literal_error":
-        return path, f"must be one of {ctx.get('expected')}, got {_describe(value)}"
+        return path, f"must be one of {ctx.get('expected')}, got {describe_value(value)}"
     return path, err["msg"]

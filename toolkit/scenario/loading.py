@@ -22,6 +22,7 @@ from typing import Any
 import yaml
 from pydantic import BaseModel, ValidationError
 
+from toolkit.config import describe_value
 from toolkit.errors import ScenarioError
 from toolkit.scenario.checks import check_scenario
 from toolkit.scenario.models import MEMORY_SOURCE, Scenario
@@ -162,21 +163,6 @@ def _model_at(root: type[BaseModel], loc: tuple[str | int, ...], data: Any) -> t
 
 
 # ----------------------------------------------------------------------------- reasons
-def _describe(value: Any) -> str:
-    """Short description of an input value for an error message."""
-    if value is None:
-        return "null"
-    if isinstance(value, bool):
-        return f"boolean {str(value).lower()}"
-    if isinstance(value, str):
-        return f"text {value[:40]!r}"
-    if isinstance(value, dict):
-        return "a mapping"
-    if isinstance(value, (list, tuple)):
-        return f"a list of {len(value)}"
-    return f"{type(value).__name__} {value!r}"
-
-
 def _reason(err: Any, root: type[BaseModel], data: Any) -> tuple[str, str]:
     """(field path, reason) for one pydantic error dict."""
     kind, loc, ctx, value = err["type"], tuple(err["loc"]), err.get("ctx") or {}, err["input"]
@@ -202,17 +188,17 @@ def _reason(err: Any, root: type[BaseModel], data: Any) -> tuple[str, str]:
     if kind == "finite_number":
         return path, "value is NaN" if math.isnan(value) else "value is infinite"
     if kind in ("float_type", "float_parsing"):
-        return path, f"expected a number, got {_describe(value)}"
+        return path, f"expected a number, got {describe_value(value)}"
     if kind in ("int_type", "int_parsing", "int_from_float"):
-        return path, f"expected a whole number, got {_describe(value)}"
+        return path, f"expected a whole number, got {describe_value(value)}"
     if kind in ("bool_type", "bool_parsing"):
-        return path, f"expected true or false, got {_describe(value)}"
+        return path, f"expected true or false, got {describe_value(value)}"
     if kind == "string_type":
-        return path, f"expected text, got {_describe(value)}"
+        return path, f"expected text, got {describe_value(value)}"
     if kind in ("list_type", "tuple_type"):
-        return path, f"expected a list, got {_describe(value)}"
+        return path, f"expected a list, got {describe_value(value)}"
     if kind in ("model_type", "model_attributes_type", "dict_type"):
-        return path, f"expected a mapping, got {_describe(value)}"
+        return path, f"expected a mapping, got {describe_value(value)}"
     if kind == "string_too_short":
         return path, "must not be empty"
     if kind in ("too_short", "too_long"):
@@ -235,7 +221,7 @@ def _reason(err: Any, root: type[BaseModel], data: Any) -> tuple[str, str]:
         limit = next(iter(ctx.values()))
         return path, f"must be {bounds[kind]} {limit:g}, got {value!r}"
     if kind == "literal_error":
-        return path, f"expected one of {ctx.get('expected')}, got {_describe(value)}"
+        return path, f"expected one of {ctx.get('expected')}, got {describe_value(value)}"
     if kind == "union_tag_invalid":
         return (
             f"{path}.type",

@@ -76,7 +76,10 @@ def test_greedy_evaluation_changes_nothing_in_training(tmp_path, tiny_scenario) 
         tmp_path / "without" / CURVE_CSV).read_bytes()
     assert len(pd.read_csv(tmp_path / "with" / EVAL_CSV)) == 3
     assert len(pd.read_csv(tmp_path / "without" / EVAL_CSV)) == 0
-    assert not (tmp_path / "without" / BEST_POLICY_FILE).exists()
+    # With no evaluation, policy_best.pt is the final network.
+    best = load_checkpoint(tmp_path / "without" / BEST_POLICY_FILE)["agent"]
+    final = load_checkpoint(tmp_path / "without" / POLICY_FILE)["agent"]
+    assert all(torch.equal(best[k], final[k]) for k in final)
 
 
 def test_checkpoint_loads_with_weights_only(tmp_path, tiny_scenario) -> None:

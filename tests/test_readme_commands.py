@@ -27,7 +27,7 @@ import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
 README = ROOT / "README.md"
-BASE_VENV = Path(os.environ.get("RECON_BASE_VENV", ROOT / ".venv-base"))
+BASE_VENV = ROOT / os.environ.get("RECON_BASE_VENV", ".venv-base")  # relative: to the repo
 VERBS = ("validate", "train", "bench", "compare", "report", "show", "perf")
 SMALL_EPISODES = "3"
 

@@ -93,6 +93,8 @@ class RayRunner:
         self.nodes: dict[str, dict[str, Any]] = {}
         self._files: dict[str, Any] = {}
         self._scenarios: dict[str, ScenarioData] = {}
+        self._nodes: list[str] | None = None  # the nodes tasks take in turn (_cpu_nodes)
+        self._turn = 0
 
     # ------------------------------------------------------------------------- session
     def __enter__(self) -> RayRunner:
@@ -172,8 +174,30 @@ class RayRunner:
 
     # --------------------------------------------------------------------------- tasks
     def _submit(self, remote: Any, *args: Any) -> Any:
-        """Submit one task; every task's arguments pass here."""
+        """Submit one task; every task's arguments pass here.
+
+        Tasks take the nodes with CPUs in turn, with a soft affinity: a node that is gone or
+        full lets Ray place the task elsewhere. SPREAD alone is best effort, and on a busy
+        machine it left a small suite on the first node whose worker was up.
+        """
+        from ray.util.scheduling_strategies import NodeAffinitySchedulingStrategy
+
+        nodes = self._cpu_nodes()
+        if nodes:
+            node = nodes[self._turn % len(nodes)]
+            self._turn += 1
+            remote = remote.options(
+                scheduling_strategy=NodeAffinitySchedulingStrategy(node, soft=True))
         return remote.remote(*args)
+
+    def _cpu_nodes(self) -> list[str]:
+        """Ids of the alive nodes that offer CPUs, in a fixed order (read once)."""
+        if self._nodes is None:
+            import ray
+
+            self._nodes = sorted(n["NodeID"] for n in ray.nodes()
+                                 if n.get("Alive") and n.get("Resources", {}).get("CPU", 0) > 0)
+        return self._nodes
 
     def _wait(self, pending: dict[Any, tuple[Any, Any]]) -> Iterator[tuple[Any, Any, Any]]:
         """Yield (payload, context, result) as tasks end, for ``pending``: ref → (payload,

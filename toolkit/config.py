@@ -171,6 +171,27 @@ def describe_value(value: Any) -> str:
     return f"{type(value).__name__} {value!r}"
 
 
+#: The expected kind of input, by pydantic error type, for "expected X, got Y" reasons.
+_EXPECTED: dict[str, str] = {
+    **dict.fromkeys(("float_type", "float_parsing"), "a number"),
+    **dict.fromkeys(("int_type", "int_parsing", "int_from_float"), "a whole number"),
+    **dict.fromkeys(("bool_type", "bool_parsing"), "true or false"),
+    "string_type": "text",
+    **dict.fromkeys(("list_type", "tuple_type"), "a list"),
+    **dict.fromkeys(("model_type", "model_attributes_type", "dict_type"), "a mapping"),
+}
+
+
+def type_reason(kind: str, value: Any) -> str | None:
+    """The reason for a pydantic error of a wrong or non-finite input (shared by every
+    loader), or None for other error types."""
+    if kind == "finite_number":
+        return "value is NaN" if math.isnan(float(value)) else "value is infinite"
+    if kind in _EXPECTED:
+        return f"expected {_EXPECTED[kind]}, got {describe_value(value)}"
+    return None
+
+
 _BOUNDS = {
     "greater_than": ">",
     "greater_than_equal": ">=",
@@ -195,20 +216,9 @@ def _reason(err: Any, path: str, model: type[BaseModel], loc: tuple[Any, ...]) -
     if kind == "extra_forbidden":
         parent = _model_at(model, loc[:-1])
         return path, _unknown(str(loc[-1]), list(parent.model_fields) if parent else [])
-    if kind == "finite_number":
-        return path, "value is NaN" if math.isnan(float(value)) else "value is infinite"
-    if kind in ("float_type", "float_parsing"):
-        return path, f"expected a number, got {describe_value(value)}"
-    if kind in ("int_type", "int_parsing", "int_from_float"):
-        return path, f"expected a whole number, got {describe_value(value)}"
-    if kind in ("bool_type", "bool_parsing"):
-        return path, f"expected true or false, got {describe_value(value)}"
-    if kind == "string_type":
-        return path, f"expected text, got {describe_value(value)}"
-    if kind in ("list_type", "tuple_type"):
-        return path, f"expected a list, got {describe_value(value)}"
-    if kind in ("model_type", "model_attributes_type", "dict_type"):
-        return path, f"expected a mapping, got {describe_value(value)}"
+    wrong = type_reason(kind, value)
+    if wrong is not None:
+        return path, wrong
     if kind in ("too_short", "too_long"):
         n = len(value) if isinstance(value, (list, tuple)) else ctx.get("actual_length")
         want = ctx.get("min_length") if kind == "too_short" else ctx.get("max_length")

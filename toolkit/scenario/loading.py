@@ -12,7 +12,6 @@ exponent floats such as ``5e-3`` as numbers (YAML 1.1 would read them as text).
 from __future__ import annotations
 
 import difflib
-import math
 import re
 import types
 import typing
@@ -22,7 +21,7 @@ from typing import Any
 import yaml
 from pydantic import BaseModel, ValidationError
 
-from toolkit.config import describe_value
+from toolkit.config import describe_value, type_reason
 from toolkit.errors import ScenarioError
 from toolkit.scenario.checks import check_scenario
 from toolkit.scenario.models import MEMORY_SOURCE, Scenario
@@ -185,20 +184,9 @@ def _reason(err: Any, root: type[BaseModel], data: Any) -> tuple[str, str]:
             return path, f"unknown key {key!r} (did you mean {close[0]!r}?)"
         hint = f" (allowed: {', '.join(allowed)})" if allowed else ""
         return path, f"unknown key {key!r}{hint}"
-    if kind == "finite_number":
-        return path, "value is NaN" if math.isnan(value) else "value is infinite"
-    if kind in ("float_type", "float_parsing"):
-        return path, f"expected a number, got {describe_value(value)}"
-    if kind in ("int_type", "int_parsing", "int_from_float"):
-        return path, f"expected a whole number, got {describe_value(value)}"
-    if kind in ("bool_type", "bool_parsing"):
-        return path, f"expected true or false, got {describe_value(value)}"
-    if kind == "string_type":
-        return path, f"expected text, got {describe_value(value)}"
-    if kind in ("list_type", "tuple_type"):
-        return path, f"expected a list, got {describe_value(value)}"
-    if kind in ("model_type", "model_attributes_type", "dict_type"):
-        return path, f"expected a mapping, got {describe_value(value)}"
+    wrong = type_reason(kind, value)
+    if wrong is not None:
+        return path, wrong
     if kind == "string_too_short":
         return path, "must not be empty"
     if kind in ("too_short", "too_long"):

@@ -51,6 +51,10 @@ class Builtin:
     """Whether the spec must carry ``=ARG`` (the learned policies need a checkpoint)."""
     trainer: str | None = None
     """The train hook as ``"module:function"``, where the class offers none itself."""
+    trains: str | None = None
+    """The registry name whose training run the hook performs, where it is another method's
+    (the hybrids train the bare learner): suite entries with the same trained name, scenario
+    and train section then share one run."""
 
 
 _SHIELDED = "toolkit.learn.shielded:ShieldedPolicy"
@@ -65,13 +69,15 @@ BUILTINS: dict[str, Builtin] = {
     "vdn": Builtin("toolkit.learn.policy:LearnedPolicy", True, "toolkit.learn.run:train_method"),
     "qmix": Builtin("toolkit.learn.policy:LearnedPolicy", True, "toolkit.learn.run:train_method"),
     "idqn": Builtin("toolkit.learn.policy:LearnedPolicy", True, "toolkit.learn.run:train_method"),
-    "vdn-shield": Builtin(_SHIELDED, True, _SHIELD_TRAIN),
-    "qmix-shield": Builtin(_SHIELDED, True, _SHIELD_TRAIN),
-    "idqn-shield": Builtin(_SHIELDED, True, _SHIELD_TRAIN),
-    "assign-vdn": Builtin(_ASSIGNED, True, _ASSIGN_TRAIN),
-    "assign-qmix": Builtin(_ASSIGNED, True, _ASSIGN_TRAIN),
-    "assign-idqn": Builtin(_ASSIGNED, True, _ASSIGN_TRAIN),
-    "assign-vdn-shield": Builtin("baselines.hybrid:ShieldedAssignedPolicy", True, _ASSIGN_TRAIN),
+    "vdn-shield": Builtin(_SHIELDED, True, _SHIELD_TRAIN, "vdn"),
+    "qmix-shield": Builtin(_SHIELDED, True, _SHIELD_TRAIN, "qmix"),
+    "idqn-shield": Builtin(_SHIELDED, True, _SHIELD_TRAIN, "idqn"),
+    "assign-vdn": Builtin(_ASSIGNED, True, _ASSIGN_TRAIN, "vdn"),
+    "assign-qmix": Builtin(_ASSIGNED, True, _ASSIGN_TRAIN, "qmix"),
+    "assign-idqn": Builtin(_ASSIGNED, True, _ASSIGN_TRAIN, "idqn"),
+    "assign-vdn-shield": Builtin(
+        "baselines.hybrid:ShieldedAssignedPolicy", True, _ASSIGN_TRAIN, "vdn"
+    ),
 }
 
 
@@ -185,6 +191,13 @@ def parse_spec(spec: str, source: str = "<method>") -> tuple[str, str | None]:
     else:
         method_class(name, source)
     return name, arg or None
+
+
+def trained_name(name: str) -> str:
+    """The method whose training run a suite entry of ``name`` needs: the bare learner for
+    a hybrid, else ``name`` itself."""
+    builtin = BUILTINS.get(name)
+    return builtin.trains if builtin is not None and builtin.trains else name
 
 
 def train_hook(name: str, source: str = "<method>") -> TrainHook | None:

@@ -24,8 +24,8 @@ methods:
   - {name: vdn, train: {episodes: 2000, seed: 0}}
   - {name: qmix, train: {episodes: 2000, seed: 0}}
   - {name: idqn, train: {episodes: 2000, seed: 0}}
-  # Hybrids (docs/hybrids.md): their hooks train the bare learner with the same budget and
-  # seed, so each gets the policy vdn gets.
+  # Hybrids (docs/hybrids.md): their hooks train the bare learner, so with vdn's budget and
+  # seed they share vdn's training run (one run per scenario serves all three entries).
   - {name: vdn-shield, train: {episodes: 2000, seed: 0}}
   - {name: assign-vdn, train: {episodes: 2000, seed: 0}}
 seeds: 10

@@ -8,6 +8,10 @@ and the checkpoint the method is built from): a resumed benchmark reuses a marke
 without calling the hook, and calls the hook again for an unmarked one, which the learned
 methods' hook resumes to its budget, so a killed local training run is not lost. The runs
 execute on a local process pool or, through ``runner``, elsewhere (Ray tasks).
+
+Entries whose hooks train the same thing share one run: a hybrid trains the bare learner
+(:func:`toolkit.methods.trained_name`), so ``vdn``, ``vdn-shield`` and ``assign-vdn`` with
+the same train section on the same scenario are trained once, in the folder of the first.
 """
 
 from __future__ import annotations
@@ -21,7 +25,7 @@ from typing import Any
 from toolkit.errors import ConfigError
 from toolkit.eval.suite import MethodEntry, Suite
 from toolkit.eval.workers import run_local
-from toolkit.methods import TrainRequest, train_hook
+from toolkit.methods import TrainRequest, train_hook, trained_name
 
 #: File name of the learning curve a training run writes beside its checkpoint.
 CURVE_FILE = "curve.csv"
@@ -62,11 +66,18 @@ def absolute_arg(spec: str) -> str:
 
 @dataclass(frozen=True)
 class TrainJob:
-    """One training run: a suite entry on one scenario, into one folder."""
+    """One training run: a suite entry on one scenario, into one folder; ``shared`` are the
+    further entries that are built from the same run's checkpoint."""
 
     entry: MethodEntry
     scenario_path: str
     run_dir: str
+    shared: tuple[MethodEntry, ...] = ()
+
+    @property
+    def entries(self) -> tuple[MethodEntry, ...]:
+        """Every entry this run serves, its own first."""
+        return (self.entry, *self.shared)
 
 
 def run_train_job(job: TrainJob) -> tuple[str, str]:
@@ -77,7 +88,7 @@ def run_train_job(job: TrainJob) -> tuple[str, str]:
 
 def _train_section(entry: MethodEntry) -> dict[str, Any]:
     assert entry.train is not None
-    return {"method": entry.name, "train": entry.train.model_dump(mode="json")}
+    return {"method": trained_name(entry.name), "train": entry.train.model_dump(mode="json")}
 
 
 def trained_checkpoint(run_dir: Path, entry: MethodEntry) -> Path | None:
@@ -105,12 +116,24 @@ def mark_trained(run_dir: Path, entry: MethodEntry, checkpoint: Path) -> None:
 
 
 def training_jobs(suite: Suite, out_dir: Path, names: dict[str, str]) -> list[TrainJob]:
-    """Every training run the suite asks for, in suite order."""
-    return [
-        TrainJob(entry, path, str(train_dir(out_dir, entry.column, names[path])))
-        for entry in suite.methods if entry.train is not None
-        for path in suite.scenarios if suite.runs_on(entry, path)
-    ]
+    """Every training run the suite asks for, in suite order, one per trained method,
+    scenario and train section."""
+    jobs: dict[tuple[str, str], TrainJob] = {}
+    for entry in suite.methods:
+        if entry.train is None:
+            continue
+        key_train = json.dumps(_train_section(entry), sort_keys=True)
+        for path in suite.scenarios:
+            if not suite.runs_on(entry, path):
+                continue
+            key = (key_train, path)
+            first = jobs.get(key)
+            if first is None:
+                run_dir = str(train_dir(out_dir, entry.column, names[path]))
+                jobs[key] = TrainJob(entry, path, run_dir)
+            else:
+                jobs[key] = TrainJob(first.entry, path, first.run_dir, (*first.shared, entry))
+    return list(jobs.values())
 
 
 #: Runs training jobs somewhere; yields each job with its checkpoint on the driver's disk.
@@ -159,15 +182,21 @@ def train_methods(
         if ckpt is None:
             todo.append(job)
             continue
-        specs[(job.entry.column, job.scenario_path)] = job.entry.spec(str(ckpt.resolve()))
+        for entry in job.entries:
+            specs[(entry.column, job.scenario_path)] = entry.spec(str(ckpt.resolve()))
         if say:
-            say(f"reused {job.entry.column} on {names[job.scenario_path]}: {ckpt}")
+            say(f"reused {_served(job)} on {names[job.scenario_path]}: {ckpt}")
     if todo and say:
         say(f"training {len(todo)} runs {where or f'on {min(workers, len(todo))} processes'}")
     run = runner or local_runner(workers)
     for job, ckpt in run(todo):
         mark_trained(Path(job.run_dir), job.entry, ckpt)
-        specs[(job.entry.column, job.scenario_path)] = job.entry.spec(str(ckpt.resolve()))
+        for entry in job.entries:
+            specs[(entry.column, job.scenario_path)] = entry.spec(str(ckpt.resolve()))
         if say:
-            say(f"trained {job.entry.column} on {names[job.scenario_path]}: {ckpt}")
+            say(f"trained {_served(job)} on {names[job.scenario_path]}: {ckpt}")
     return specs
+
+
+def _served(job: TrainJob) -> str:
+    return "/".join(entry.column for entry in job.entries)

@@ -150,3 +150,19 @@ def test_the_ray_backend_without_ray_says_how_to_get_it(tmp_path, monkeypatch):
     with pytest.raises(ConfigError, match=r"not installed; run pip install 'recon-uav\[ray\]'"):
         run_benchmark(_suite(1), tmp_path / "r", backend="ray", fn=fake_episode)
     assert not (tmp_path / "r").exists()
+
+
+def test_a_staged_run_gives_the_whole_suite_result(tmp_path):
+    """``only`` runs some methods now; a resumed run adds the rest, same rows as one run."""
+    suite = _suite()
+    run_benchmark(suite, tmp_path / "whole", workers=1, fn=fake_episode)
+    staged = tmp_path / "staged"
+    first = run_benchmark(suite, staged, workers=1, fn=fake_episode, only=["sweep2"])
+    assert first.ran == 3
+    assert {r["method"] for r in read_results(staged / "results.csv")} == {"sweep2"}
+    rest = run_benchmark(suite, staged, workers=1, fn=fake_episode, resume=True)
+    assert rest.ran == 3 and rest.skipped == 3
+    _same(read_results(staged / "results.csv"), read_results(tmp_path / "whole" / "results.csv"))
+    with pytest.raises(ConfigError, match="not a method of suite 't'.*sweep, sweep2"):
+        run_benchmark(suite, tmp_path / "bad", workers=1, fn=fake_episode, only=["vdn"])
+    assert not (tmp_path / "bad").exists()  # nothing written for a bad label

@@ -13,6 +13,7 @@ from toolkit.eval.results import read_results
 
 ROOT = Path(__file__).resolve().parents[2]
 TINY = ROOT / "scenarios" / "tiny.yaml"
+QUICK = ROOT / "scenarios" / "suites" / "quick.yaml"
 
 
 def _recon(monkeypatch, capsys, *args: str) -> tuple[int, str, str]:
@@ -56,6 +57,8 @@ def test_compare_report_and_show_write_their_files(monkeypatch, capsys, tmp_path
         (["show", "--scenario", str(TINY), "--method", "vdn", "--out", "x.png"],
          "vdn needs a checkpoint"),
         (["report", "no/such/dir"], "no such benchmark directory"),
+        (["bench", "--suite", str(QUICK), "--out", "x", "--only", "sweep,warp"],
+         "--only: warp: not a method of suite 'quick'"),
         (["compare", "--scenario", str(TINY), "--methods", "vdn=junk.pt", "--out", "x"],
          "junk.pt: file: corrupted, truncated or unsafe checkpoint"),
     ],

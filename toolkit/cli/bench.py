@@ -21,6 +21,10 @@ _BATCH = typer.Option(
 )
 _RESUME = typer.Option(False, "--resume", help="Keep finished episodes in DIR, run the rest.")
 _FIGURES = typer.Option(True, "--figures/--no-figures", help="Draw the report's figures.")
+_ONLY = typer.Option(
+    None, "--only", help="Train and run only these method labels of the suite (comma-separated); "
+    "a later --resume adds the rest."
+)
 
 
 class _Bar:
@@ -74,7 +78,8 @@ class _Bar:
 
 
 def _run(suite: Any, out: Path, workers: int, backend: str, address: str | None,
-         resume: bool, figures: bool, batch: int | None = None) -> None:
+         resume: bool, figures: bool, batch: int | None = None,
+         only: list[str] | None = None) -> None:
     """Run a validated suite into ``out`` with a progress bar, then write the report."""
     from toolkit.eval.benchmark import run_benchmark
     from toolkit.eval.report import write_report
@@ -82,7 +87,8 @@ def _run(suite: Any, out: Path, workers: int, backend: str, address: str | None,
     start = time.perf_counter()
     with _Bar() as bar:
         run = run_benchmark(suite, out, workers=workers, backend=backend, address=address,
-                            resume=resume, progress=bar, say=bar.say, batch=batch)
+                            resume=resume, progress=bar, say=bar.say, batch=batch,
+                            only=only)
     wall = time.perf_counter() - start
     path = write_report(out, figures=figures)
     typer.echo(
@@ -100,11 +106,13 @@ def bench(
     resume: bool = _RESUME,
     figures: bool = _FIGURES,
     batch: int | None = _BATCH,
+    only: str | None = _ONLY,
 ) -> None:
     """Run a suite: scenarios × methods × seeds into DIR/results.csv, then the report."""
     from toolkit.eval.suite import load_suite
 
-    _run(load_suite(suite), out, workers, backend, address, resume, figures, batch)
+    labels = [m.strip() for m in only.split(",") if m.strip()] if only is not None else None
+    _run(load_suite(suite), out, workers, backend, address, resume, figures, batch, labels)
 
 
 def _labelled(specs: list[str]) -> list[dict[str, str]]:

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import json
 import os
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -128,6 +128,7 @@ def run_benchmark(
     limit: int | None = None,
     say: Callable[[str], None] | None = None,
     batch: int | None = None,
+    only: Sequence[str] | None = None,
 ) -> BenchmarkRun:
     """Run ``suite`` into ``out_dir`` (see module doc).
 
@@ -137,6 +138,8 @@ def run_benchmark(
     receives one-line notes (training runs). ``address`` joins a Ray cluster
     (``backend="ray"`` only; without it a local instance of ``workers`` CPUs is started);
     ``batch`` is the number of episodes per Ray task (default: from the cluster's size).
+    ``only`` names the method labels to train and run now (:meth:`Suite.only`); the folder
+    keeps the whole suite, so a later resumed run adds the others.
     """
     check_options(workers, backend)
     if address and backend != "ray":
@@ -149,11 +152,12 @@ def run_benchmark(
 
         need_ray()
         runner = RayRunner(workers, address, batch)
+    whole, suite = suite, suite.only(only)
     given = given_specs(suite)
     if fn is run_task:  # a bad name or checkpoint stops here, before anything is written
         check_methods(given)
     out = Path(out_dir)
-    prepare_out_dir(out, suite, resume)
+    prepare_out_dir(out, whole, resume)
     names = scenario_names(suite)
     if runner is None:
         specs = train_methods(suite, out, names, workers=workers, say=say)

@@ -135,6 +135,22 @@ class Suite(BaseModel):
             raise ValueError("must be a list of method names or mappings")
         return tuple(_method_item(v) for v in value)
 
+    def only(self, labels: Sequence[str] | None) -> Suite:
+        """The suite with only the method entries labelled ``labels`` (all when None): a
+        staged run trains and runs these first, and a later ``--resume`` adds the rest."""
+        if labels is None:
+            return self
+        known = [m.column for m in self.methods]
+        for label in labels:
+            if label not in known:
+                raise ConfigError(
+                    "--only", label, f"not a method of suite {self.name!r} (it has: "
+                    f"{', '.join(known)})"
+                )
+        return self.model_copy(update={"methods": tuple(
+            m for m in self.methods if m.column in set(labels)
+        )})
+
     def runs_on(self, method: MethodEntry, scenario_path: str) -> bool:
         """Whether ``method`` runs on the suite scenario at ``scenario_path``."""
         return method.scenarios is None or scenario_path in method.scenarios

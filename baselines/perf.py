@@ -17,7 +17,10 @@ Figures (targets from the baselines' issue in brackets):
   every target of ``scenarios/paper.yaml`` with no UAV lost, over full episodes.
 * ``pipeline_swarm10_decision_ms_mean`` [≤ 50 ms] and ``…_p95``: wall time of one
   ``act`` (all 10 UAVs: task updates, re-planning, one MPC solve each) on
-  ``scenarios/swarm10.yaml``, seed 0, over its first `SWARM_STEPS` decision steps.
+  ``scenarios/swarm10.yaml``, seed 0, over its first `SWARM_STEPS` decision steps;
+  ``pipeline_swarm10_decision_cpu_ms_mean``, ``…_p95`` and ``…_max``: the CPU time of the
+  same calls (this process's, one core), which a loaded machine inflates far less than wall
+  time: wall time is CPU time plus the time other processes held the core.
 """
 
 from __future__ import annotations
@@ -174,19 +177,25 @@ def _swarm_figures() -> list[Figure]:
     sim = Simulation(scenario, seed=0, log=False)
     pipe = ClassicalPipeline()
     pipe.reset(make_briefing(sim), 0)
-    times = []
+    times, cpu = [], []
     for _ in range(SWARM_STEPS):
         percept = make_percept(sim)
-        start = time.perf_counter()
+        start, cpu_start = time.perf_counter(), time.process_time()
         commands = pipe.act(percept)
         times.append(1000.0 * (time.perf_counter() - start))
+        cpu.append(1000.0 * (time.process_time() - cpu_start))
         sim.step(commands)
     how = (f"ClassicalPipeline.act on scenarios/swarm10.yaml ({scenario.n_uavs} UAVs), seed 0, "
            f"decision steps 0-{SWARM_STEPS - 1}, one process; the decision period is "
            f"{1000.0 * scenario.timing.decision_dt:.0f} ms")
+    cpu_how = how + "; CPU time of the process (one core), not wall time"
     return [Figure("pipeline_swarm10_decision_ms_mean", float(np.mean(times)), "ms", how),
             Figure("pipeline_swarm10_decision_ms_p95", float(np.percentile(times, 95)), "ms",
-                   how)]
+                   how),
+            Figure("pipeline_swarm10_decision_cpu_ms_mean", float(np.mean(cpu)), "ms", cpu_how),
+            Figure("pipeline_swarm10_decision_cpu_ms_p95", float(np.percentile(cpu, 95)), "ms",
+                   cpu_how),
+            Figure("pipeline_swarm10_decision_cpu_ms_max", float(np.max(cpu)), "ms", cpu_how)]
 
 
 def measure() -> list[Figure]:

@@ -42,14 +42,18 @@ def degradation_figure(run: Path, summary: pd.DataFrame, label: str,
     """Draw the curves into ``run/figures/degradation.png``; return the path relative to
     ``run``. Error bars: the summary's 95 % bootstrap intervals."""
     methods = _methods(summary, points)
-    fig, axes = plt.subplots(1, len(CURVE_METRICS), figsize=(4.2 * len(CURVE_METRICS), 3.4))
+    fig, axes = plt.subplots(1, len(CURVE_METRICS), figsize=(4.2 * len(CURVE_METRICS), 3.8))
+    levels = sorted(set(points.values()))
+    gap = min(np.diff(levels)) if len(levels) > 1 else 1.0
+    # methods side by side at each level, so equal values do not hide each other
+    dodge = 0.25 * gap / max(1, len(methods) - 1)
     for ax, metric in zip(np.atleast_1d(axes), CURVE_METRICS, strict=True):
         for k, method in enumerate(methods):
             c = _curve(summary, points, method, metric)
             ok = np.isfinite(c["mean"].to_numpy(float))
             if not ok.any():
                 continue
-            x = c["level"].to_numpy(float)[ok]
+            x = c["level"].to_numpy(float)[ok] + (k - (len(methods) - 1) / 2) * dodge
             y = c["mean"].to_numpy(float)[ok]
             err = np.clip(np.vstack([y - c["ci_low"].to_numpy(float)[ok],
                                      c["ci_high"].to_numpy(float)[ok] - y]), 0.0, None)
@@ -58,8 +62,10 @@ def degradation_figure(run: Path, summary: pd.DataFrame, label: str,
         ax.set_xlabel(label, fontsize=8)
         ax.set_title(metric, fontsize=9)
         ax.grid(alpha=0.3)
-    np.atleast_1d(axes)[0].legend(fontsize=7)
-    fig.tight_layout()
+    handles, labels = np.atleast_1d(axes)[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=min(len(labels), 7), fontsize=7,
+               frameon=False)
+    fig.tight_layout(rect=(0.0, 0.09, 1.0, 1.0))
     out = run / "figures"
     out.mkdir(parents=True, exist_ok=True)
     fig.savefig(out / "degradation.png", dpi=110)

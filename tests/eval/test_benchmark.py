@@ -166,3 +166,25 @@ def test_a_staged_run_gives_the_whole_suite_result(tmp_path):
     with pytest.raises(ConfigError, match="not a method of suite 't'.*sweep, sweep2"):
         run_benchmark(suite, tmp_path / "bad", workers=1, fn=fake_episode, only=["vdn"])
     assert not (tmp_path / "bad").exists()  # nothing written for a bad label
+
+
+def test_timing_ledger_adds_up_the_invocations(tmp_path):
+    """Each invocation, resumes included, leaves one entry in timing.json; the report adds
+    them up."""
+    import json
+
+    from toolkit.eval.report import write_report
+    from toolkit.eval.timing import hours, timing_summary
+
+    run_benchmark(_suite(), tmp_path, workers=1, fn=fake_episode, limit=2)
+    run_benchmark(_suite(), tmp_path, workers=2, fn=fake_episode, resume=True)
+    entries = json.loads((tmp_path / "timing.json").read_text())
+    assert [e["episodes"] for e in entries] == [2, 4]
+    assert [e["workers"] for e in entries] == [1, 2]
+    assert all(e["wall_s"] >= e["episodes_s"] >= 0.0 for e in entries)
+    total = timing_summary(tmp_path)
+    assert total["invocations"] == 2 and total["episodes"] == 6
+    assert total["wall_s"] == sum(e["wall_s"] for e in entries)
+    text = write_report(tmp_path, figures=False).read_text()
+    assert f"Run time: {hours(total['wall_s'])} of wall time over 2 invocations" in text
+    assert hours(3725) == "1 h 02 min" and hours(75) == "1 min 15 s" and hours(4.4) == "4 s"

@@ -4,7 +4,8 @@
 :class:`~toolkit.eval.suite.Suite` into episode tasks, skips the ones already in
 ``DIR/results.csv`` (``resume``), runs the rest in parallel and appends each row as it
 arrives (:class:`~toolkit.eval.results.ResultsWriter`), then sorts the file.
-``suite.resolved.yaml`` and ``versions.json`` are written beside the results.
+``suite.resolved.yaml`` and ``versions.json`` are written beside the results, and
+``timing.json`` (:mod:`toolkit.eval.timing`) gains this invocation's wall times.
 
 On the Ray backend (:class:`~toolkit.eval.cluster.RayRunner`) training runs and episode
 batches are Ray tasks that get their inputs as data and return rows, logs and run folders
@@ -26,6 +27,7 @@ from toolkit.errors import ConfigError
 from toolkit.eval.provenance import VERSIONED, versions
 from toolkit.eval.results import ResultsWriter, read_results, row_key, write_sorted
 from toolkit.eval.suite import Suite
+from toolkit.eval.timing import RunClock
 from toolkit.eval.training import given_specs, train_methods
 from toolkit.eval.workers import Row, Task, check_options, run_task, run_tasks
 
@@ -159,24 +161,34 @@ def run_benchmark(
     out = Path(out_dir)
     prepare_out_dir(out, whole, resume)
     names = scenario_names(suite)
-    if runner is None:
-        specs = train_methods(suite, out, names, workers=workers, say=say)
-        if fn is run_task:
-            check_methods({key: spec for key, spec in specs.items() if key not in given})
-        tasks = make_tasks(suite, out, specs, names)
-        run = lambda todo: run_tasks(todo, workers=workers, fn=fn)  # noqa: E731
-        return _episodes(tasks, out / "results.csv", run, progress, limit)
-    with runner:
-        try:
-            specs = train_methods(suite, out, names, say=say, runner=runner.train,
-                                  where=f"as Ray tasks on {runner.cpus()} CPUs")
+    clock = RunClock(out, workers, backend)
+    clock.training_started()
+    try:
+        if runner is None:
+            specs = train_methods(suite, out, names, workers=workers, say=say,
+                                  on_trained=clock.trained_one)
             if fn is run_task:
                 check_methods({key: spec for key, spec in specs.items() if key not in given})
             tasks = make_tasks(suite, out, specs, names)
-            return _episodes(tasks, out / "results.csv", lambda todo: runner.episodes(todo, fn),
-                             progress, limit)
-        finally:
-            note_nodes(out, runner.summary())
+            clock.episodes_started()
+            run = lambda todo: run_tasks(todo, workers=workers, fn=fn)  # noqa: E731
+            return _episodes(tasks, out / "results.csv", run, progress, limit, clock)
+        with runner:
+            try:
+                specs = train_methods(suite, out, names, say=say, runner=runner.train,
+                                      where=f"as Ray tasks on {runner.cpus()} CPUs",
+                                      on_trained=clock.trained_one)
+                if fn is run_task:
+                    check_methods({key: spec for key, spec in specs.items()
+                                   if key not in given})
+                tasks = make_tasks(suite, out, specs, names)
+                clock.episodes_started()
+                return _episodes(tasks, out / "results.csv",
+                                 lambda todo: runner.episodes(todo, fn), progress, limit, clock)
+            finally:
+                note_nodes(out, runner.summary())
+    finally:
+        clock.save()
 
 
 def _episodes(
@@ -185,6 +197,7 @@ def _episodes(
     run: Callable[[list[Task]], Iterator[Row]],
     progress: Callable[[int, int], None] | None,
     limit: int | None,
+    clock: RunClock | None = None,
 ) -> BenchmarkRun:
     """Run the tasks not yet in ``results_path``, appending each row as it arrives."""
     done_rows = read_results(results_path)
@@ -204,6 +217,8 @@ def _episodes(
             writer.write(row)
             done.add(row_key(row))
             rows.append(row)
+            if clock:
+                clock.episode_done()
             if progress:
                 progress(len(done), total)
     if done >= wanted:

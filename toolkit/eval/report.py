@@ -190,15 +190,19 @@ def _method_line(entry: dict) -> str:
     return f"- {label}: {what}"
 
 
-def _setup_lines(suite: dict, versions: dict[str, str]) -> list[str]:
-    """The setup section: scenario files, methods as run, software versions."""
+def _setup_lines(suite: dict, versions: dict[str, str], run_time: str | None = None
+                 ) -> list[str]:
+    """The setup section: scenario files, methods as run, software versions, run time."""
     if not suite:
         return []
     out = ["## Setup", ""]
     out += ["Scenarios: " + ", ".join(f"`{p}`" for p in suite.get("scenarios", [])) + ".", ""]
     out += ["Methods:", "", *[_method_line(m) for m in suite.get("methods", [])], ""]
     if versions:
-        out += ["Software: " + ", ".join(f"{k} {v}" for k, v in versions.items()) + ".", ""]
+        out += ["Software: " + ", ".join(f"{k} {v}" for k, v in versions.items()
+                                         if not isinstance(v, dict)) + ".", ""]
+    if run_time:
+        out += [run_time, ""]
     out += [
         "Timing columns (`decision_ms_mean`, `setup_ms`) are wall-clock times on the machine "
         "that ran the suite (platform above), every worker busy; every other column is fixed "
@@ -217,10 +221,12 @@ def render_markdown(
     cfg: BootstrapConfig | None = None,
     versions: dict[str, str] | None = None,
     statistics: list[str] | None = None,
+    run_time: str | None = None,
 ) -> str:
     """The whole ``report.md`` text; ``figures[scenario or ALL][title]`` lists figure paths
     (``figures["axis"]``: the degradation curves of a suite with a disturbance axis);
-    ``statistics``: the lines of the verdict and aggregates (:mod:`toolkit.eval.stats`)."""
+    ``statistics``: the lines of the verdict and aggregates (:mod:`toolkit.eval.stats`);
+    ``run_time``: the sentence of :func:`toolkit.eval.timing.timing_line`."""
     cfg = cfg or BootstrapConfig()
     figures = figures or {}
     suite = suite or {}
@@ -243,7 +249,7 @@ def render_markdown(
         "all detected); a value in a larger share of episodes beats a better mean. Metric "
         "definitions: `toolkit/eval/metrics.py`.",
         "",
-        *_setup_lines(suite, versions or {}),
+        *_setup_lines(suite, versions or {}, run_time),
         *(statistics or []),
         "## Overall (all scenarios pooled)",
         "",
@@ -312,8 +318,10 @@ def write_report(
                              figures=figures)
     versions_path = run / "versions.json"
     versions = json.loads(versions_path.read_text()) if versions_path.is_file() else {}
+    from toolkit.eval.timing import timing_line
+
     text = render_markdown(df, summary, suite=suite, figures=figs, cfg=cfg, versions=versions,
-                           statistics=stats)
+                           statistics=stats, run_time=timing_line(run))
     path = run / "report.md"
     path.write_text(text)
     return path

@@ -169,11 +169,13 @@ def train_methods(
     say: Callable[[str], None] | None = None,
     runner: TrainRunner | None = None,
     where: str | None = None,
+    on_trained: Callable[[], None] | None = None,
 ) -> dict[tuple[str, str], str]:
     """Return the method spec for every (label, scenario path), training where asked.
 
     A run marked finished is reused; the others go to ``runner`` (default: a spawn-started
-    pool of ``workers`` processes; ``where`` says where, for the note).
+    pool of ``workers`` processes; ``where`` says where, for the note); ``on_trained`` is
+    called as each run finishes.
     """
     specs = given_specs(suite)
     todo: list[TrainJob] = []
@@ -191,6 +193,8 @@ def train_methods(
     run = runner or local_runner(workers)
     for job, ckpt in run(todo):
         mark_trained(Path(job.run_dir), job.entry, ckpt)
+        if on_trained:
+            on_trained()
         for entry in job.entries:
             specs[(entry.column, job.scenario_path)] = entry.spec(str(ckpt.resolve()))
         if say:

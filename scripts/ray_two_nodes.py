@@ -18,10 +18,8 @@ import argparse
 import json
 import math
 import os
-import shutil
 import subprocess
 import sys
-import tempfile
 import time
 from pathlib import Path
 
@@ -91,23 +89,13 @@ def main() -> int:
     local_s = bench(["--suite", str(suite), "--out", str(opts.out / "local"),
                      "--workers", str(cpus)])
 
-    from ray.cluster_utils import Cluster
+    from toolkit.eval.local_cluster import local_cluster
 
-    dirs = [tempfile.mkdtemp(prefix=f"rn{i}", dir="/tmp") for i in range(2)]
-    node = {"num_cpus": opts.cpus_per_node, "object_store_memory": 200 * 1024 * 1024}
     start = time.perf_counter()
-    cluster = Cluster(initialize_head=True, head_node_args={
-        **node, "include_dashboard": False, "temp_dir": dirs[0]})
-    try:
-        cluster.add_node(**node, temp_dir=dirs[1])
-        cluster.wait_for_nodes()
+    with local_cluster(nodes=2, cpus_per_node=opts.cpus_per_node) as (cluster, _):
         up_s = time.perf_counter() - start
         ray_s = bench(["--suite", str(suite), "--out", str(opts.out / "ray"),
                        "--backend", "ray", "--address", cluster.address])
-    finally:
-        cluster.shutdown()
-        for d in dirs:
-            shutil.rmtree(d, ignore_errors=True)
 
     n, diffs = differences(opts.out / "local" / "results.csv", opts.out / "ray" / "results.csv")
     nodes = json.loads((opts.out / "ray" / "versions.json").read_text())["ray"]["nodes"]

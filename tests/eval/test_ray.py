@@ -7,11 +7,9 @@ from __future__ import annotations
 
 import json
 import os
-import shutil
 import signal
 import subprocess
 import sys
-import tempfile
 import time
 from pathlib import Path
 
@@ -68,25 +66,15 @@ def _assert_same(rows: list[dict], reference: dict) -> None:
 @pytest.fixture(scope="module")
 def cluster():
     """A head and a second node, one CPU each, each with a temporary folder of its own."""
-    from ray.cluster_utils import Cluster
+    from toolkit.eval.local_cluster import local_cluster
 
     path = os.environ.get("PYTHONPATH", "")
     os.environ["PYTHONPATH"] = os.pathsep.join(p for p in (str(HERE), path) if p)
-    dirs = [Path(tempfile.mkdtemp(prefix=f"rn{i}", dir="/tmp")) for i in range(2)]
-    args = {"num_cpus": 1, "object_store_memory": 100 * MB}
-    c = Cluster(initialize_head=True,
-                head_node_args={**args, "include_dashboard": False, "temp_dir": str(dirs[0])})
     try:
-        c.add_node(**args, temp_dir=str(dirs[1]))
-        c.wait_for_nodes()
-        yield c, dirs
+        with local_cluster(nodes=2, cpus_per_node=1, object_store_mb=100) as (c, dirs):
+            yield c, dirs
     finally:
-        if ray.is_initialized():
-            ray.shutdown()
-        c.shutdown()
         os.environ["PYTHONPATH"] = path
-        for d in dirs:
-            shutil.rmtree(d, ignore_errors=True)
 
 
 @pytest.fixture(scope="module")

@@ -1,5 +1,6 @@
 """recon_v0 in other people's tools: pickling, PettingZoo's render / max-cycles / seed tests,
-reset infos, and the Gymnasium views (centralised team, one UAV with scripted teammates)."""
+reset infos, lost UAVs kept as black death, and the Gymnasium views (centralised team, one UAV
+with scripted teammates)."""
 
 from __future__ import annotations
 
@@ -10,11 +11,13 @@ from functools import partial
 from pathlib import Path
 
 import numpy as np
+import pytest
 from gymnasium.utils.env_checker import check_env
 from pettingzoo.test import max_cycles_test, parallel_api_test, render_test, seed_test
 
 from toolkit.envs import recon_v0
 from toolkit.envs.gym_wrappers import SingleUAVGymEnv, TeamGymEnv
+from toolkit.errors import ConfigError
 
 TINY = Path(__file__).resolve().parents[2] / "scenarios" / "tiny.yaml"
 
@@ -80,6 +83,7 @@ def test_reset_infos_carry_the_step_info_keys() -> None:
     *_, step_infos = env.step({a: 1 for a in env.agents})
     for agent in env.possible_agents:
         assert set(reset_infos[agent]) == set(step_infos[agent])
+        assert reset_infos[agent].pop("alive") is True and step_infos[agent]["alive"] is True
         assert all(v == 0.0 for v in reset_infos[agent].values())
 
 
@@ -125,3 +129,55 @@ def test_single_uav_gym_env_passes_check_env_and_holds_the_teammates() -> None:
     env.reset(seed=2)
     env.step(0)
     assert seen == [{"uav_0", "uav_1"}]
+
+
+WEST, HOLD = 5, 0  # uav_0 flies out of the arena's west side; uav_1 hovers
+
+
+def fly_out(env, steps: int, dead_actions: int = WEST) -> list:
+    """Steps of uav_0 flying west and uav_1 holding (a kept lost UAV gets ``dead_actions``)."""
+    env.reset(seed=0)
+    out = []
+    for _ in range(steps):
+        if not env.agents:
+            break
+        alive = env.sim.alive[0]
+        out.append(env.step({a: (WEST if alive[0] else dead_actions) if a == "uav_0" else HOLD
+                             for a in env.agents}))
+    return out
+
+
+def test_keep_lost_keeps_a_lost_uav_as_black_death_and_changes_nothing_else(tiny) -> None:
+    plain = fly_out(recon_v0.parallel_env(scenario=tiny, max_cycles=20), 20)
+    kept = fly_out(recon_v0.parallel_env(scenario=tiny, max_cycles=20, keep_lost=True), 20,
+                   dead_actions=3)  # flying north, if it were heard
+    assert len(plain) == len(kept) == 20
+    lost = next(t for t, step in enumerate(plain) if step[2].get("uav_0"))
+    assert 0 < lost < 19 and plain[lost][4]["uav_0"]["r_out"] < 0
+    assert plain[lost][4]["uav_0"]["alive"] is False and plain[lost][4]["uav_1"]["alive"]
+    for t, (p, k) in enumerate(zip(plain, kept, strict=True)):
+        np.testing.assert_array_equal(p[0]["uav_1"], k[0]["uav_1"])  # the teammate's episode
+        assert p[1]["uav_1"] == k[1]["uav_1"] and p[4]["uav_1"] == k[4]["uav_1"]
+        assert set(k[0]) == {"uav_0", "uav_1"}  # both present on every step
+        assert k[2] == {"uav_0": False, "uav_1": False}
+        assert k[3] == {"uav_0": t == 19, "uav_1": t == 19}  # uav_0 ends with the others
+        if t <= lost:
+            np.testing.assert_array_equal(p[0]["uav_0"], k[0]["uav_0"])
+            assert p[1]["uav_0"] == k[1]["uav_0"] and p[4]["uav_0"] == k[4]["uav_0"]
+        else:
+            assert not k[0]["uav_0"].any() and k[1]["uav_0"] == 0.0
+            info = dict(k[4]["uav_0"])
+            assert info.pop("alive") is False and info.pop("team_reward") == k[1]["uav_1"]
+            assert all(v == 0.0 for v in info.values())
+
+
+def test_keep_lost_passes_pettingzoo_and_pickles(tiny) -> None:
+    env = recon_v0.parallel_env(scenario=tiny, max_cycles=20, keep_lost=True)
+    parallel_api_test(env, num_cycles=50)
+    assert pickle.loads(pickle.dumps(env)).keep_lost is True
+
+
+def test_keep_lost_must_be_a_bool(tiny) -> None:
+    with pytest.raises(ConfigError, match="keep_lost"):
+        recon_v0.parallel_env(scenario=tiny, keep_lost="yes")
+

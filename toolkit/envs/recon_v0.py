@@ -1,6 +1,7 @@
 """recon_v0: the paper's multi-UAV reconnaissance decision problem as a PettingZoo env.
 
-``parallel_env(scenario=..., seed=None, render_mode=None, max_cycles=None)`` returns a
+``parallel_env(scenario=..., seed=None, render_mode=None, max_cycles=None, keep_lost=False)``
+returns a
 :class:`ReconParallelEnv`; ``env(...)`` its AEC form (``parallel_to_aec`` plus the
 standard out-of-bounds and order-enforcing wrappers); ``raw_env(...)`` the unwrapped AEC.
 The env adds no physics: each step maps actions to flight commands, runs one decision
@@ -32,6 +33,12 @@ Episode end (decided by :mod:`toolkit.rules`, as for the harness)
       obstacle or a teammate, unless ``env.lose_on_collision`` is false) or left the
       arena. The lost agent gets ``terminated = True`` on that step and leaves
       ``agents``; the others fly on.
+    * With ``keep_lost=True`` a lost agent stays in ``agents`` ("black death", for trainers
+      that need a fixed set of agents, such as SuperSuit's vector envs): on the step it is
+      lost it gets its final observation and reward with ``terminated`` and ``truncated``
+      False (unless the episode ends); afterwards a zero observation, reward 0, infos with
+      every term zero, ``alive`` False and the team's ``team_reward``; its actions are
+      ignored, and it ends with the others, terminated or truncated as they are.
     * The episode *terminates* for every remaining agent when every target has been
       detected, when no UAV is left, or, with ``env.end_on_loss``, on the step any UAV
       is lost.
@@ -39,7 +46,8 @@ Episode end (decided by :mod:`toolkit.rules`, as for the harness)
       decision steps (``max_cycles``, when given, replaces the scenario's value).
 
 Infos
-    ``reset`` gives every agent the keys a step gives (every term zero).
+    ``alive`` (bool): whether the UAV still flies after the step. ``reset`` gives every
+    agent the keys a step gives (every term zero, ``alive`` True).
 
 Rendering
     ``rgb_array`` returns the top-down image; ``human`` draws it in a matplotlib window and
@@ -110,9 +118,13 @@ class ReconParallelEnv(ParallelEnv):
         seed: int | None = None,
         render_mode: str | None = None,
         max_cycles: int | None = None,
+        keep_lost: bool = False,
     ) -> None:
         self._init_kwargs = {"scenario": scenario, "seed": seed, "render_mode": render_mode,
-                             "max_cycles": max_cycles}
+                             "max_cycles": max_cycles, "keep_lost": keep_lost}
+        if not isinstance(keep_lost, bool):
+            raise ConfigError("recon_v0", "keep_lost", f"must be true or false, got {keep_lost!r}")
+        self.keep_lost = keep_lost
         self.scenario = with_max_steps(as_scenario(scenario), max_cycles)
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ConfigError("recon_v0", "render_mode",
@@ -168,7 +180,7 @@ class ReconParallelEnv(ParallelEnv):
     def reset(
         self, seed: int | None = None, options: dict[str, Any] | None = None
     ) -> tuple[dict[str, np.ndarray], dict[str, dict[str, Any]]]:
-        """Start an episode; returns observations and (empty) infos of every agent."""
+        """Start an episode; returns observations and (zero) infos of every agent."""
         if seed is not None:
             self._seed_rng = np.random.default_rng(seed)
             self.episode_seed = int(seed)
@@ -178,9 +190,8 @@ class ReconParallelEnv(ParallelEnv):
         self.agents = list(self.possible_agents)
         self._reports = batch_reports(self.sim)
         obs = self.builder.observe(make_batch_percept(self.sim), self._reports)[0]
-        blank = {f"r_{k}": 0.0 for k in TERMS} | {"reward": 0.0, "team_reward": 0.0}
         return ({a: obs[i] for i, a in enumerate(self.agents)},
-                {a: dict(blank) for a in self.agents})
+                {a: blank_info(alive=True) for a in self.agents})
 
     def step(self, actions: dict[str, int]) -> tuple[
         dict[str, np.ndarray], dict[str, float], dict[str, bool], dict[str, bool],
@@ -205,16 +216,21 @@ class ReconParallelEnv(ParallelEnv):
         end = bool(self.rules.terminated(percept.detected[0], alive))
         trunc = bool(self.rules.truncated(end, self.sim.step_count))
         team = float(rewards[0].sum())
+        leave = lost & ~self.keep_lost  # an agent kept after its loss ends with the others
         out_obs, out_rew, out_term, out_trunc, out_info = {}, {}, {}, {}, {}
         for agent in self.agents:
             i = self._index[agent]
-            out_obs[agent] = obs[i]
+            out_obs[agent] = obs[i]  # zeros for an agent kept after an earlier loss
             out_rew[agent] = float(rewards[0, i])
-            out_term[agent] = bool(end or lost[i])
-            out_trunc[agent] = bool(trunc and not lost[i])
-            info = {f"r_{k}": float(terms[k][0, i]) for k in TERMS}
-            info["reward"] = out_rew[agent]
-            info["team_reward"] = team
+            out_term[agent] = bool(end or leave[i])
+            out_trunc[agent] = bool(trunc and not leave[i])
+            if prev.alive[0, i]:
+                info = {f"r_{k}": float(terms[k][0, i]) for k in TERMS}
+                info["reward"] = out_rew[agent]
+                info["team_reward"] = team
+                info["alive"] = bool(alive[i])
+            else:
+                info = blank_info(alive=False) | {"team_reward": team}
             out_info[agent] = info
         self.agents = [a for a in self.agents if not (out_term[a] or out_trunc[a])]
         return out_obs, out_rew, out_term, out_trunc, out_info
@@ -254,6 +270,12 @@ class ReconParallelEnv(ParallelEnv):
             self._figure = None
 
 
+def blank_info(alive: bool) -> dict[str, Any]:
+    """The infos of an agent that did not fly the step: every term zero."""
+    return {f"r_{k}": 0.0 for k in TERMS} | {"reward": 0.0, "team_reward": 0.0,
+                                            "alive": alive}
+
+
 def with_max_steps(scenario: Scenario, max_steps: int | None) -> Scenario:
     """``scenario`` with ``timing.max_steps`` replaced (unchanged for None)."""
     if max_steps is None:
@@ -275,10 +297,11 @@ def parallel_env(
     seed: int | None = None,
     render_mode: str | None = None,
     max_cycles: int | None = None,
+    keep_lost: bool = False,
 ) -> ReconParallelEnv:
     """The recon_v0 parallel environment."""
     return ReconParallelEnv(scenario=scenario, seed=seed, render_mode=render_mode,
-                            max_cycles=max_cycles)
+                            max_cycles=max_cycles, keep_lost=keep_lost)
 
 
 def raw_env(**kwargs: Any) -> Any:

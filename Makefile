@@ -1,6 +1,7 @@
 # Two entry points, each creating or reusing the virtual environment in .venv:
 #   make quick   the main job: validate the scenarios and run the quick benchmark suite
-#   make test    install what the tests need, lint, and run the test suite
+#   make test    install what the tests need (the test and interop extras), lint, and run
+#                the test suite
 VENV ?= .venv
 # A second venv with the base install alone (no test extras): the README's commands are run
 # in it by tests/test_readme_commands.py, so a dependency missing from pyproject.toml fails.
@@ -20,7 +21,7 @@ $(VENV)/.base: $(VENV)/bin/python pyproject.toml constraints.txt
 	touch $@
 
 $(VENV)/.test: $(VENV)/.base
-	$(PIP) install -q -c constraints.txt -e ".[test]"
+	$(PIP) install -q -c constraints.txt -e ".[test,interop]"
 	touch $@
 
 $(BASE_VENV)/.base: pyproject.toml constraints.txt

@@ -181,3 +181,15 @@ def test_keep_lost_must_be_a_bool(tiny) -> None:
     with pytest.raises(ConfigError, match="keep_lost"):
         recon_v0.parallel_env(scenario=tiny, keep_lost="yes")
 
+
+
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
+LEARNING = Path(__file__).resolve().parents[2] / "docs" / "learning.md"
+
+
+def test_the_docs_show_the_example_recipes_as_they_are() -> None:
+    docs = LEARNING.read_text(encoding="utf-8")
+    for name in ("sb3_recon_v0.py", "torchrl_recon_v0.py"):
+        text = (EXAMPLES / name).read_text(encoding="utf-8")
+        assert f"`examples/{name}`" in docs, name
+        assert f"```python\n{text}```\n" in docs, f"docs/learning.md differs from {name}"

@@ -65,3 +65,35 @@ def test_the_allocation_hybrids_are_deterministic_for_a_seed(name: str) -> None:
     a, b = ({k: v for k, v in r.items() if k not in TIMING_COLUMNS} for r in rows)
     assert a == b and a["method"] == name
     assert (a["interventions"] > 0) == name.endswith("-shield")
+
+
+def test_training_env_copies_observe_what_the_policy_flies_with() -> None:
+    """Copy 1 of a vector env with the MILP allocator (episode seed 8) sees, step for step,
+    the observations (task flags included) AssignedPolicy builds flying seed 8 in the
+    harness's simulation, through a loss that makes both solve again and change a flag."""
+    from toolkit.envs.actions import HOLD
+    from toolkit.envs.vector import ReconVectorEnv
+
+    scenario = load_scenario(PAPER)
+    env = ReconVectorEnv(scenario, 2, seed=7, allocator=MilpAllocator())
+    obs, _, _ = env.reset()
+    sim = Simulation(scenario, seed=8, log=False)
+    policy = AssignedPolicy(CHECKPOINT)
+    policy.reset(make_briefing(sim), 8)
+    np.testing.assert_array_equal(env.allocation.target_of[1], policy.target_of)
+    first = policy._builder.task.copy()
+    lost = int(np.flatnonzero(policy.target_of == 0)[0])  # a UAV flying to the depot
+    for t in range(25):
+        percept = make_percept(sim)
+        commands = policy.act(percept)
+        np.testing.assert_array_equal(obs[1], policy._builder.observe(percept, sim.reports))
+        np.testing.assert_array_equal(env.allocation.flags[1], policy._builder.task)
+        if t == 10:  # it leaves the arena in both
+            sim.place_uav(lost, [-5.0, 20.0, 5.0])
+            env.sim.place_uav(1, lost, [-5.0, 20.0, 5.0])
+        sim.step(commands)
+        obs, *_ = env.step(np.stack([np.full(3, HOLD), policy._last[0]]))
+    assert policy.allocations == env.allocation.calls[1] == 2
+    assert env.allocation.calls[0] == 1
+    # the depot needs two UAVs: the one that flew to the vehicle joins the high-value group
+    assert first.tolist() != policy._builder.task.tolist()

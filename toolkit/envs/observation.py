@@ -16,7 +16,8 @@ teammates  7·(N−1)             per other UAV in index order: relative positio
                                relative velocity / (2·cruise speed) (3), alive flag (1);
                                a lost teammate's seven values are all 0
 task       1                   Eq. 23 flag: 1 = high-value group (fixed allocation of
-                               :func:`toolkit.envs.reward.task_flags`)
+                               :func:`toolkit.envs.reward.task_flags`, or per copy
+                               from an allocator: ``observe(..., task=...)``)
 ranges     K                   range readings / max range (1 = nothing within reach;
                                obstacles and, with ``sees_uavs``, the other UAVs)
 targets    4·M                 per target: (reported centre − position) / arena extent (3)
@@ -142,8 +143,9 @@ def _observe_kernel(
 ) -> None:
     """Every part except the coverage window, clipped, for the UAVs with ``rows`` True.
 
-    ``alive`` decides which teammates are shown; ``offsets`` = start of teammates, task,
-    ranges, targets (see ``layout``). Rows left out are not written.
+    ``task`` (B, N) are the copies' Eq. 23 flags; ``alive`` decides which teammates are
+    shown; ``offsets`` = start of teammates, task, ranges, targets (see ``layout``). Rows
+    left out are not written.
     """
     B, N = alive.shape
     M, K = reports.shape[1], ranges.shape[2]
@@ -173,7 +175,7 @@ def _observe_kernel(
                     for a in range(7):
                         row[o + a] = 0.0
                 o += 7
-            row[tk] = 1.0 if task[i] else 0.0
+            row[tk] = 1.0 if task[b, i] else 0.0
             for k in range(K):
                 row[tr + k] = ranges[b, i, k] / max_range
             for j in range(M):
@@ -192,7 +194,8 @@ def _state_kernel(
     speed: float, rate: float, clip: float, elapsed: np.ndarray, out: np.ndarray,
 ) -> None:
     """Fill the global states ``out`` (B, state_dim) (layout in the module docstring);
-    ``elapsed`` (B,) is each copy's fraction of the step limit flown."""
+    ``task`` (B, N) are the copies' Eq. 23 flags, ``elapsed`` (B,) each copy's fraction of
+    the step limit flown."""
     B, N = alive.shape
     M = reports.shape[1]
     gx, gy = bits.shape[1], bits.shape[2]
@@ -205,7 +208,7 @@ def _state_kernel(
             else:
                 row[:12] = 0.0
             row[12] = 1.0 if alive[b, i] else 0.0
-            row[13] = 1.0 if task[i] else 0.0
+            row[13] = 1.0 if task[b, i] else 0.0
             for k in range(14):
                 out[b, o + k] = min(clip, max(-clip, row[k]))
             o += 14
@@ -282,15 +285,25 @@ class ObservationBuilder:
                                   L["targets"].start], dtype=np.int64)
 
     # ------------------------------------------------------------------ building
+    def copy_task(self, task: np.ndarray | None, B: int) -> np.ndarray:
+        """The Eq. 23 flags (B, N) of ``B`` copies: ``task`` given per copy (B, N), shared
+        (N,), or None for :attr:`task`."""
+        flags = np.asarray(self.task if task is None else task, dtype=np.bool_)
+        if flags.shape not in ((self.n_uavs,), (B, self.n_uavs)):
+            raise ValueError(f"task must have shape {(self.n_uavs,)} or {(B, self.n_uavs)}, "
+                             f"got {flags.shape}")
+        return np.ascontiguousarray(np.broadcast_to(flags, (B, self.n_uavs)))
+
     def observe(self, percept: Percept, reports: np.ndarray,
-                rows: np.ndarray | None = None) -> np.ndarray:
+                rows: np.ndarray | None = None, task: np.ndarray | None = None) -> np.ndarray:
         """Observations (B, N, obs_dim) float32 of every UAV (``(N, obs_dim)`` for an
         unbatched percept).
 
         ``reports`` (B, M, 3) or (M, 3) are the briefed report centres. ``rows`` (B, N) or
         (N,) bool picks the UAVs to observe (default: the alive ones); the others get zeros.
         A UAV lost this step can be included to get its final observation (teammates are
-        always shown by their current alive flag).
+        always shown by their current alive flag). ``task`` replaces :attr:`task` with
+        flags per copy (B, N) (an allocator's) or shared (N,).
         """
         single = percept.pos.ndim == 2
         lead = (lambda a: np.asarray(a)[None]) if single else np.asarray
@@ -301,7 +314,7 @@ class ObservationBuilder:
         obs = np.zeros((B, N, self.obs_dim), dtype=np.float32)
         _observe_kernel(pos, lead(percept.vel), lead(percept.quat), lead(percept.omega), alive,
                         rows, lead(percept.ranges), lead(reports), lead(percept.detected),
-                        self.task, self.centre, self.half_extent, self.extent,
+                        self.copy_task(task, B), self.centre, self.half_extent, self.extent,
                         self.cruise_speed, self.rate_scale, self.max_range, self.clip,
                         self.teammate_near, self._offsets, obs)
         cov = self.layout["coverage"]
@@ -311,12 +324,12 @@ class ObservationBuilder:
         np.clip(win, -self.clip, self.clip, out=win)
         return obs[0] if single else obs
 
-    def state(self, sim: BatchSimulation) -> np.ndarray:
-        """Global states (B, state_dim) float32."""
+    def state(self, sim: BatchSimulation, task: np.ndarray | None = None) -> np.ndarray:
+        """Global states (B, state_dim) float32; ``task`` as for :meth:`observe`."""
         B = sim.alive.shape[0]
         out = np.empty((B, self.state_dim), dtype=np.float32)
-        _state_kernel(sim.pos, sim.vel, sim.quat, sim.omega, sim.alive, self.task,
-                      sim.target_pos, sim.reports, sim.detected, sim.coverage_bits,
-                      self.centre, self.half_extent, self.cruise_speed, self.rate_scale,
-                      self.clip, sim.step_counts / self.max_steps, out)
+        _state_kernel(sim.pos, sim.vel, sim.quat, sim.omega, sim.alive,
+                      self.copy_task(task, B), sim.target_pos, sim.reports, sim.detected,
+                      sim.coverage_bits, self.centre, self.half_extent, self.cruise_speed,
+                      self.rate_scale, self.clip, sim.step_counts / self.max_steps, out)
         return out

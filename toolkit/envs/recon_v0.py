@@ -1,6 +1,7 @@
 """recon_v0: the paper's multi-UAV reconnaissance decision problem as a PettingZoo env.
 
-``parallel_env(scenario=..., seed=None, render_mode=None, max_cycles=None)`` returns a
+``parallel_env(scenario=..., seed=None, render_mode=None, max_cycles=None, allocator=None)``
+returns a
 :class:`ReconParallelEnv`; ``env(...)`` its AEC form (``parallel_to_aec`` plus the
 standard out-of-bounds and order-enforcing wrappers); ``raw_env(...)`` the unwrapped AEC.
 The env adds no physics: each step maps actions to flight commands, runs one decision
@@ -13,7 +14,10 @@ Agents
 
 Observation
     A flat float32 ``Box`` per agent (paper Eq. 22); layout and scaling in
-    :mod:`toolkit.envs.observation` (the previous action is left to the learner). An agent
+    :mod:`toolkit.envs.observation` (the previous action is left to the learner). The
+    ``task`` input is the fixed Eq. 23 split, or, given an ``allocator``
+    (:class:`toolkit.allocation.Allocator`), the flags it sets as for a policy flown with it
+    (:mod:`toolkit.envs.allocated`; they shape r_priority too). An agent
     lost on a step receives its final observation on that step. ``state()`` returns the
     global state (``state_space``) for centralised mixers.
 
@@ -66,7 +70,9 @@ from gymnasium import spaces
 from pettingzoo import ParallelEnv
 from pettingzoo.utils import parallel_to_aec, wrappers
 
+from toolkit.allocation import Allocator
 from toolkit.envs.actions import HOLD, N_ACTIONS, action_commands
+from toolkit.envs.allocated import CopyTasks
 from toolkit.envs.observation import ObservationBuilder
 from toolkit.envs.reward import TERMS, RewardContext, compute_rewards, snapshot
 from toolkit.errors import ConfigError
@@ -110,9 +116,10 @@ class ReconParallelEnv(ParallelEnv):
         seed: int | None = None,
         render_mode: str | None = None,
         max_cycles: int | None = None,
+        allocator: Allocator | None = None,
     ) -> None:
         self._init_kwargs = {"scenario": scenario, "seed": seed, "render_mode": render_mode,
-                             "max_cycles": max_cycles}
+                             "max_cycles": max_cycles, "allocator": allocator}
         self.scenario = with_max_steps(as_scenario(scenario), max_cycles)
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ConfigError("recon_v0", "render_mode",
@@ -125,6 +132,10 @@ class ReconParallelEnv(ParallelEnv):
         self.rules = EpisodeRules.of(sc)
         self._reports = batch_reports(self.sim)
         self.reward_ctx = RewardContext.from_scenario(sc, task=self.builder.task)
+        self._fixed_ctx = self.reward_ctx
+        self.allocation = None if allocator is None else CopyTasks(
+            allocator, self.builder.task, 1, sc.n_targets)
+        """The allocated task flags (``allocation.flags`` (1, N)); None without allocator."""
         self.possible_agents = agent_names(sc.n_uavs)
         self.agents: list[str] = []
         self._index = {a: i for i, a in enumerate(self.possible_agents)}
@@ -175,9 +186,13 @@ class ReconParallelEnv(ParallelEnv):
         else:
             self.episode_seed = next_seed(self._seed_rng)
         self.sim.reset([self.episode_seed])
+        if self.allocation is not None:
+            self.allocation.begin(self.sim, [0], [self.episode_seed])
+            self.reward_ctx = self._fixed_ctx.with_task(self.allocation.flags)
         self.agents = list(self.possible_agents)
         self._reports = batch_reports(self.sim)
-        obs = self.builder.observe(make_batch_percept(self.sim), self._reports)[0]
+        obs = self.builder.observe(make_batch_percept(self.sim), self._reports,
+                                   task=self._task())[0]
         blank = {f"r_{k}": 0.0 for k in TERMS} | {"reward": 0.0, "team_reward": 0.0}
         return ({a: obs[i] for i, a in enumerate(self.agents)},
                 {a: dict(blank) for a in self.agents})
@@ -199,7 +214,10 @@ class ReconParallelEnv(ParallelEnv):
         self.sim.step(action_commands(acts[None], sc.uavs.cruise_speed, sc.uavs.cruise_altitude))
         rewards, terms = compute_rewards(self.sim, prev, ctx=self.reward_ctx)
         percept = make_batch_percept(self.sim)
-        obs = self.builder.observe(percept, self._reports, rows=prev.alive)[0]  # final obs
+        if self.allocation is not None and self.allocation.update(self.sim, percept, [True]):
+            self.reward_ctx = self._fixed_ctx.with_task(self.allocation.flags)
+        obs = self.builder.observe(percept, self._reports, rows=prev.alive,
+                                   task=self._task())[0]  # final obs
         alive = percept.alive[0]
         lost = prev.alive[0] & ~alive
         end = bool(self.rules.terminated(percept.detected[0], alive))
@@ -219,9 +237,13 @@ class ReconParallelEnv(ParallelEnv):
         self.agents = [a for a in self.agents if not (out_term[a] or out_trunc[a])]
         return out_obs, out_rew, out_term, out_trunc, out_info
 
+    def _task(self) -> np.ndarray | None:
+        """The allocated task flags (1, N), or None for the fixed split."""
+        return None if self.allocation is None else self.allocation.flags
+
     def state(self) -> np.ndarray:
         """The global state vector (``state_space``)."""
-        return self.builder.state(self.sim)[0]
+        return self.builder.state(self.sim, task=self._task())[0]
 
     def render(self) -> np.ndarray | None:
         """Top-down RGB image (``rgb_array`` mode) of coverage, obstacles, targets, UAVs;
@@ -275,10 +297,11 @@ def parallel_env(
     seed: int | None = None,
     render_mode: str | None = None,
     max_cycles: int | None = None,
+    allocator: Allocator | None = None,
 ) -> ReconParallelEnv:
-    """The recon_v0 parallel environment."""
+    """The recon_v0 parallel environment (``allocator``: see the module docstring)."""
     return ReconParallelEnv(scenario=scenario, seed=seed, render_mode=render_mode,
-                            max_cycles=max_cycles)
+                            max_cycles=max_cycles, allocator=allocator)
 
 
 def raw_env(**kwargs: Any) -> Any:

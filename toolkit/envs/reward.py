@@ -71,7 +71,7 @@ from __future__ import annotations
 
 import itertools
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -141,13 +141,22 @@ def _allocate(starts: np.ndarray, targets: np.ndarray, high: np.ndarray, require
     return flags
 
 
+def task_groups(task: np.ndarray, high: np.ndarray) -> np.ndarray:
+    """The targets (…, N, M) of each UAV's task group, from its Eq. 23 flags ``task``
+    (…, N) and the targets' value classes ``high`` (M,); a group without targets of its
+    class works on all targets."""
+    group = np.asarray(task, dtype=np.bool_)[..., None] == np.asarray(high, dtype=np.bool_)
+    group[~group.any(axis=-1)] = True
+    return group
+
+
 @dataclass(frozen=True)
 class RewardContext:
     """Per-scenario constants of the reward, computed once (see :meth:`from_scenario`)."""
 
     cfg: RewardConfig
-    task: np.ndarray  #: (N,) bool, Eq. 23 flag (True = high-value group)
-    group: np.ndarray  #: (N, M) bool, targets of each UAV's task group
+    task: np.ndarray  #: (N,) or per copy (B, N) bool, Eq. 23 flag (True = high-value group)
+    group: np.ndarray  #: (N, M) or per copy (B, N, M) bool, targets of each UAV's task group
     finish_share: np.ndarray  #: (M,) multiplier of finish_reward per target (finish_split)
     priority_share: np.ndarray  #: (M,) multiplier of priority_gain per target (priority_split)
     teammate_distance: float  #: m, teammate_distance_factor · safety_distance
@@ -156,6 +165,7 @@ class RewardContext:
     threat_radius: np.ndarray  #: (M,) m
     geodesic: GeodesicField | None = None  #: r_priority's path lengths (priority_distance)
     constants: np.ndarray = field(default_factory=lambda: np.zeros(0))  #: packed numbers
+    high: np.ndarray = field(default_factory=lambda: np.zeros(0, np.bool_))  #: (M,) high value
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "constants", _constants(self))
@@ -169,13 +179,11 @@ class RewardContext:
         task = task_flags(scenario) if task is None else np.asarray(task, dtype=np.bool_)
         high = np.array([t.value_class == "high" for t in scenario.targets], dtype=np.bool_)
         value = np.array([t.value for t in scenario.targets], dtype=np.float64)
-        group = task[:, None] == high[None, :]
-        empty = ~group.any(axis=1)
-        group[empty] = True  # a group without targets of its class works on all targets
         return cls(
             cfg=cfg,
             task=task,
-            group=group,
+            group=task_groups(task, high),
+            high=high,
             finish_share=value / value.sum() if cfg.finish_split == "value_share"
             else np.ones_like(value),
             priority_share=value / value.max() if cfg.priority_split == "value"
@@ -188,6 +196,18 @@ class RewardContext:
                                    if cfg.priority_clearance is None else cfg.priority_clearance)
             if cfg.priority_distance == "geodesic" else None,
         )
+
+    def with_task(self, task: np.ndarray) -> RewardContext:
+        """The same context with Eq. 23 flags ``task``: (N,) shared or (B, N) per copy."""
+        task = np.array(task, dtype=np.bool_)
+        return replace(self, task=task, group=task_groups(task, self.high))
+
+    def copy_groups(self, B: int) -> np.ndarray:
+        """The task groups (B, N, M) of ``B`` copies (shared ones repeated)."""
+        n, m = self.group.shape[-2:]
+        if self.group.ndim == 3 and self.group.shape[0] != B:
+            raise ValueError(f"the context holds groups of {self.group.shape[0]} copies, not {B}")
+        return np.ascontiguousarray(np.broadcast_to(self.group, (B, n, m)))
 
     def report_distances(self, pos: np.ndarray, reports: np.ndarray) -> np.ndarray:
         """r_priority's distances (B, N, M) from positions (B, N, 3) to reports (B, M, 3)."""
@@ -263,8 +283,8 @@ def _reward_kernel(
 ) -> None:
     """Fill ``out`` (10, B, N) with the terms in :data:`TERMS` order, then the total.
 
-    ``dist_prev`` / ``dist_now`` (B, N, M): r_priority's distances to the reports at the
-    start and the end of the step."""
+    ``group`` (B, N, M): the targets of each UAV's task group. ``dist_prev`` / ``dist_now``
+    (B, N, M): r_priority's distances to the reports at the start and the end of the step."""
     B, N = alive.shape
     M = target_pos.shape[1]
     out[:] = 0.0
@@ -333,7 +353,7 @@ def _reward_kernel(
             for j in range(M):
                 rx, ry = reports[b, j, 0], reports[b, j, 1]
                 total_d += math.sqrt((px - rx) ** 2 + (py - ry) ** 2)
-                if group[i, j] and not prev_detected[b, j] and dist_prev[b, i, j] < best_prev:
+                if group[b, i, j] and not prev_detected[b, j] and dist_prev[b, i, j] < best_prev:
                     best_prev = dist_prev[b, i, j]
                     best_j = j
             if best_j < 0 and c[19] > 0.0:  # the group's work is done: help with the rest
@@ -390,7 +410,7 @@ def compute_rewards(
     _reward_kernel(
         prev.pos, pos, b.vel, prev.alive, b.alive, prev.collided, b.collided,
         prev.out_of_bounds, b.out_of_bounds, h_obs, b.target_pos, b.reports, prev.detected,
-        b.detected, prev.detected_by, b.detected_by, ctx.group, ctx.finish_share,
+        b.detected, prev.detected_by, b.detected_by, ctx.copy_groups(B), ctx.finish_share,
         ctx.priority_share, ctx.threat_radius, ctx.bounds,
         ctx.report_distances(prev.pos, b.reports), ctx.report_distances(pos, b.reports),
         ctx.constants, out,

@@ -10,7 +10,7 @@ Shapes: ``B = num_envs``, ``N`` UAVs, ``D = obs_dim``, ``S = state_dim``, ``A = 
     ``info``: ``avail_actions (B,N,A) bool``, ``alive (B,N) bool``, ``active (B,) bool``
     (all True after a reset).
 
-``ReconVectorEnv(scenario, num_envs, seed=0, reset_mode="lockstep")``
+``ReconVectorEnv(scenario, num_envs, seed=0, reset_mode="lockstep", allocator=None)``
 
 ``step(actions (B,N) int, restart=None) -> (obs, state, rewards (B,N) float64,
 terminated (B,) bool, truncated (B,) bool, info)``
@@ -67,6 +67,15 @@ only the hold action available (``avail_actions[..., 0]``); the action sent for 
 ignored. On the step a UAV is lost, ``next_obs`` holds its final observation (as the
 single env returns it) while ``obs`` already shows zeros.
 
+Task flags: without an ``allocator`` every copy flies the fixed Eq. 23 split of
+:func:`toolkit.envs.reward.task_flags`. With one (a :class:`toolkit.allocation.Allocator`),
+each copy's flags come from it, exactly as a policy flown by the harness with that
+allocator gets them (:mod:`toolkit.envs.allocated`): solved at each copy's episode start
+and again after a step in which that copy lost a UAV or detected a target; the
+observations' ``task`` input, the state's task flags and r_priority's groups are then per
+copy. ``env.allocation.flags`` (B, N) are the current flags and ``env.allocation.calls``
+(B,) the allocations solved in each copy's episode.
+
 Seeding: copy ``b`` uses the seed stream of a single env seeded ``seed + b``: its first
 episode has seed ``seed + b`` and each later one draws
 :func:`toolkit.envs.recon_v0.next_seed` from ``np.random.default_rng(seed + b)``, so copy
@@ -83,7 +92,9 @@ from pathlib import Path
 import numpy as np
 from gymnasium import spaces
 
+from toolkit.allocation import Allocator
 from toolkit.envs.actions import HOLD, N_ACTIONS, action_commands
+from toolkit.envs.allocated import CopyTasks
 from toolkit.envs.observation import ObservationBuilder
 from toolkit.envs.recon_v0 import agent_names, as_scenario, next_seed
 from toolkit.envs.reward import TERMS, RewardContext, compute_rewards, snapshot
@@ -106,7 +117,7 @@ class ReconVectorEnv:
     """``num_envs`` copies of recon_v0 on one simulation (see the module docstring)."""
 
     def __init__(self, scenario: str | Path | Scenario, num_envs: int, seed: int = 0,
-                 reset_mode: str = "lockstep") -> None:
+                 reset_mode: str = "lockstep", allocator: Allocator | None = None) -> None:
         if int(num_envs) < 1:
             raise ConfigError("ReconVectorEnv", "num_envs", f"must be >= 1, got {num_envs}")
         if reset_mode not in RESET_MODES:
@@ -122,6 +133,9 @@ class ReconVectorEnv:
         self.builder = ObservationBuilder(sc)
         self.rules = EpisodeRules.of(sc)
         self.reward_ctx = RewardContext.from_scenario(sc, task=self.builder.task)
+        self._fixed_ctx = self.reward_ctx
+        self.allocation = None if allocator is None else CopyTasks(
+            allocator, self.builder.task, int(num_envs), sc.n_targets)
         self.obs_dim = self.builder.obs_dim
         self.state_dim = self.builder.state_dim
         clip = np.float32(sc.env.obs_clip)
@@ -152,16 +166,28 @@ class ReconVectorEnv:
         avail[..., HOLD] = True
         return avail
 
+    def _task(self) -> np.ndarray | None:
+        """The copies' task flags (B, N) when an allocator sets them, else None (fixed)."""
+        return None if self.allocation is None else self.allocation.flags
+
+    def _allocate(self, rows: list[int], seeds: list[int]) -> None:
+        """Solve the first allocation of the copies ``rows`` that just started."""
+        if self.allocation is not None:
+            self.allocation.begin(self.sim, rows, seeds)
+            self.reward_ctx = self._fixed_ctx.with_task(self.allocation.flags)
+
     def _begin(self, seeds: list[int]) -> tuple[np.ndarray, np.ndarray, Info]:
         """Reset every copy with ``seeds`` and return the first observations."""
         self.episode_seeds = list(seeds)
         self.sim.reset(seeds)
+        self._allocate(list(range(self.num_envs)), self.episode_seeds)
         self.active[:] = True
         self._return[:] = 0.0
         self._length[:] = 0
         self._reports = batch_reports(self.sim)
-        obs = self.builder.observe(make_batch_percept(self.sim), self._reports)
-        state = self.builder.state(self.sim)
+        task = self._task()
+        obs = self.builder.observe(make_batch_percept(self.sim), self._reports, task=task)
+        state = self.builder.state(self.sim, task=task)
         alive = self.sim.alive.copy()
         self._last = (obs, state, alive)
         info = {"avail_actions": self.avail_from_alive(alive), "alive": alive,
@@ -178,14 +204,17 @@ class ReconVectorEnv:
         self.sim.reset_copies(rows, seeds)
         for b, seed in zip(rows.tolist(), seeds, strict=True):
             self.episode_seeds[b] = int(seed)
+        self._allocate(rows.tolist(), [int(s) for s in seeds])
         self.active[rows] = True
         self._return[rows] = 0.0
         self._length[rows] = 0
         reports = np.array(self._reports)
         reports[rows] = self.sim.reports[rows]
         self._reports = frozen_copy(reports)
-        obs[rows] = self.builder.observe(make_batch_percept(self.sim), self._reports)[rows]
-        state[rows] = self.builder.state(self.sim)[rows]
+        task = self._task()
+        obs[rows] = self.builder.observe(make_batch_percept(self.sim), self._reports,
+                                         task=task)[rows]
+        state[rows] = self.builder.state(self.sim, task=task)[rows]
         alive[rows] = self.sim.alive[rows]
 
     def _next_seeds(self) -> list[int]:
@@ -245,8 +274,12 @@ class ReconVectorEnv:
         rewards, terms = compute_rewards(self.sim, prev, ctx=self.reward_ctx)
         rewards = np.where(was_active[:, None], rewards, 0.0)
         percept = make_batch_percept(self.sim)
-        obs = self.builder.observe(percept, self._reports, rows=prev.alive)  # final obs
-        state = self.builder.state(self.sim)
+        if self.allocation is not None and self.allocation.update(self.sim, percept, was_active):
+            self.reward_ctx = self._fixed_ctx.with_task(self.allocation.flags)
+        task = self._task()
+        obs = self.builder.observe(percept, self._reports, rows=prev.alive,
+                                   task=task)  # final obs
+        state = self.builder.state(self.sim, task=task)
         alive = percept.alive.copy()
         lost = prev.alive & ~alive
         end = self.rules.terminated(percept.detected, alive)

@@ -9,7 +9,9 @@ from them, and the exact MILP over the scenario's objective. :class:`AssignedPol
 ``task`` input: which value group a UAV serves) comes from that allocation instead of the
 env's fixed start-distance split; it solves again when a UAV is lost or a target detected.
 The observation is the policy's own (the same size for the same team), so any checkpoint
-trained on the scenario flies it. :class:`ShieldedAssignedPolicy` adds the safety filter of
+trained on the scenario flies it; ``assign-<learner>`` trains its own, with the same
+allocation in the training env's loop (:func:`train_assigned`), so that the flags it learns
+from are the ones it flies with. :class:`ShieldedAssignedPolicy` adds the safety filter of
 :mod:`toolkit.shield` on top (``assign-vdn-shield``).
 """
 
@@ -25,7 +27,7 @@ from baselines.assignment import AssignmentProblem, solve_assignment
 from baselines.coverage import SearchConfig
 from baselines.gains import GainInputs, compute_gains
 from baselines.paths import PlannerConfig, PlanningSpace
-from toolkit.allocation import AllocationEvents, allocation_flags
+from toolkit.allocation import AllocationEvents, Allocator, allocation_flags, load_allocator
 from toolkit.errors import PlanningError
 from toolkit.learn.policy import LearnedPolicy
 from toolkit.learn.shielded import SUFFIX as SHIELD_SUFFIX
@@ -34,10 +36,13 @@ from toolkit.sim.sensors import footprint_width
 
 if TYPE_CHECKING:
     from toolkit.knowledge import Briefing, Percept
+    from toolkit.methods import TrainRequest
     from toolkit.sim.control import Commands
 
 #: Prefix of an allocation hybrid's registry name (``assign-vdn``).
 PREFIX = "assign-"
+#: The learner option naming the allocator that ``assign-<learner>`` trains with.
+TRAIN_ALLOCATOR = "baselines.hybrid:MilpAllocator"
 
 
 @dataclass
@@ -113,11 +118,15 @@ class MilpAllocator:
 
 
 class AssignedPolicy(LearnedPolicy):
-    """A trained policy whose task flags come from :class:`MilpAllocator` (module doc)."""
+    """A trained policy whose task flags come from an allocator (module doc): ``allocator``,
+    else the one the checkpoint trained with (its ``allocator`` option), else
+    :class:`MilpAllocator`."""
 
-    def __init__(self, checkpoint: str | Path, allocator: MilpAllocator | None = None) -> None:
+    def __init__(self, checkpoint: str | Path, allocator: Allocator | None = None) -> None:
         super().__init__(checkpoint)
         self.name = f"{PREFIX}{self.cfg.method}"
+        if allocator is None and self.cfg.allocator is not None:
+            allocator = load_allocator(self.cfg.allocator, str(self.path))
         self.allocator = allocator or MilpAllocator()
         self.allocations = 0
         self.target_of = np.zeros(0, dtype=np.int64)
@@ -151,22 +160,25 @@ class AssignedPolicy(LearnedPolicy):
         return {"allocations": float(self.allocations)}
 
 
-def train_assigned(request: object) -> Path:
-    """Train hook of ``assign-<learner>``: trains the bare learner on the env's fixed split
-    (the allocation is not in the training loop) and returns its checkpoint."""
+def train_assigned(request: TrainRequest) -> Path:
+    """Train hook of ``assign-<learner>`` (and ``-shield``): trains the learner with
+    :class:`MilpAllocator` setting the training env's task flags (the learner option
+    ``allocator``, unless the suite's train options name another) and returns its
+    checkpoint."""
     from dataclasses import replace
 
     from toolkit.learn.run import train_method
 
-    base = request.method.removeprefix(PREFIX).removesuffix(SHIELD_SUFFIX)  # type: ignore[attr-defined]
-    return train_method(replace(request, method=base))  # type: ignore[type-var]
+    base = request.method.removeprefix(PREFIX).removesuffix(SHIELD_SUFFIX)
+    options = {"allocator": TRAIN_ALLOCATOR, **request.options}
+    return train_method(replace(request, method=base, options=options))
 
 
 class ShieldedAssignedPolicy(AssignedPolicy):
     """Both hybrids at once: the exact allocation sets the task flags, the trained policy
     flies, and the safety filter (:mod:`toolkit.shield`) checks every command."""
 
-    def __init__(self, checkpoint: str | Path, allocator: MilpAllocator | None = None,
+    def __init__(self, checkpoint: str | Path, allocator: Allocator | None = None,
                  shield: ShieldConfig | None = None) -> None:
         super().__init__(checkpoint, allocator)
         self.name = f"{PREFIX}{self.cfg.method}{SHIELD_SUFFIX}"

@@ -53,8 +53,9 @@ class Builtin:
     """The train hook as ``"module:function"``, where the class offers none itself."""
     trains: str | None = None
     """The registry name whose training run the hook performs, where it is another method's
-    (the hybrids train the bare learner): suite entries with the same trained name, scenario
-    and train section then share one run."""
+    (the shielded learners train the bare learner, ``assign-vdn-shield`` trains
+    ``assign-vdn``): suite entries with the same trained name, scenario and train section
+    then share one run."""
 
 
 _SHIELDED = "toolkit.learn.shielded:ShieldedPolicy"
@@ -72,11 +73,12 @@ BUILTINS: dict[str, Builtin] = {
     "vdn-shield": Builtin(_SHIELDED, True, _SHIELD_TRAIN, "vdn"),
     "qmix-shield": Builtin(_SHIELDED, True, _SHIELD_TRAIN, "qmix"),
     "idqn-shield": Builtin(_SHIELDED, True, _SHIELD_TRAIN, "idqn"),
-    "assign-vdn": Builtin(_ASSIGNED, True, _ASSIGN_TRAIN, "vdn"),
-    "assign-qmix": Builtin(_ASSIGNED, True, _ASSIGN_TRAIN, "qmix"),
-    "assign-idqn": Builtin(_ASSIGNED, True, _ASSIGN_TRAIN, "idqn"),
+    # trained with the allocation in the loop: their own runs, not the bare learner's
+    "assign-vdn": Builtin(_ASSIGNED, True, _ASSIGN_TRAIN),
+    "assign-qmix": Builtin(_ASSIGNED, True, _ASSIGN_TRAIN),
+    "assign-idqn": Builtin(_ASSIGNED, True, _ASSIGN_TRAIN),
     "assign-vdn-shield": Builtin(
-        "baselines.hybrid:ShieldedAssignedPolicy", True, _ASSIGN_TRAIN, "vdn"
+        "baselines.hybrid:ShieldedAssignedPolicy", True, _ASSIGN_TRAIN, "assign-vdn"
     ),
 }
 
@@ -195,7 +197,7 @@ def parse_spec(spec: str, source: str = "<method>") -> tuple[str, str | None]:
 
 def trained_name(name: str) -> str:
     """The method whose training run a suite entry of ``name`` needs: the bare learner for
-    a hybrid, else ``name`` itself."""
+    a shielded learner, ``assign-vdn`` for ``assign-vdn-shield``, else ``name`` itself."""
     builtin = BUILTINS.get(name)
     return builtin.trains if builtin is not None and builtin.trains else name
 

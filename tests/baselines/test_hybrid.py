@@ -97,3 +97,17 @@ def test_training_env_copies_observe_what_the_policy_flies_with() -> None:
     assert env.allocation.calls[0] == 1
     # the depot needs two UAVs: the one that flew to the vehicle joins the high-value group
     assert first.tolist() != policy._builder.task.tolist()
+
+
+@pytest.mark.parametrize("name", ["assign-vdn", "assign-vdn-shield"])
+def test_the_train_hook_trains_the_learner_with_the_milp_allocator(monkeypatch, name) -> None:
+    import toolkit.learn.run as run
+    from baselines.hybrid import TRAIN_ALLOCATOR, train_assigned
+    from toolkit.methods import TrainRequest
+
+    seen = []
+    monkeypatch.setattr(run, "train_method", lambda request: seen.append(request) or Path("x"))
+    train_assigned(TrainRequest(name, "s.yaml", Path("out"), 5, 0, {"preset": "fast"}))
+    assert seen[0].method == "vdn"
+    assert seen[0].options == {"allocator": TRAIN_ALLOCATOR, "preset": "fast"}
+    assert TRAIN_ALLOCATOR == "baselines.hybrid:MilpAllocator"

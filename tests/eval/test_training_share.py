@@ -1,5 +1,7 @@
-"""Suite entries that train the same thing share one training run (the hybrids train the
-bare learner), and a resumed benchmark reuses that run for all of them."""
+"""Suite entries that train the same thing share one training run (a shielded learner trains
+the bare learner; the allocation hybrids train with the allocation in the loop, a run of
+their own that ``assign-vdn-shield`` shares with ``assign-vdn``), and a resumed benchmark
+reuses that run for all of them."""
 
 from __future__ import annotations
 
@@ -23,8 +25,9 @@ def _suite():
                 "sweep",
                 {"name": "vdn", "train": train},
                 {"name": "vdn-shield", "train": train},
-                {"name": "assign-vdn", "train": {"episodes": 5, "seed": 1}},  # another seed
+                {"name": "assign-vdn", "train": train},
                 {"name": "assign-vdn-shield", "train": train},
+                {"name": "assign-qmix", "train": {"episodes": 5, "seed": 1}},  # another seed
                 {"name": "qmix", "train": train},
             ],
             "seeds": 1,
@@ -33,10 +36,11 @@ def _suite():
     )
 
 
-def test_hybrids_name_the_bare_learner_as_what_they_train():
+def test_shielded_learners_train_the_bare_learner_and_allocation_hybrids_their_own():
     assert trained_name("vdn-shield") == "vdn"
-    assert trained_name("assign-qmix") == "qmix"
-    assert trained_name("assign-vdn-shield") == "vdn"
+    assert trained_name("assign-qmix") == "assign-qmix"
+    assert trained_name("assign-vdn") == "assign-vdn"
+    assert trained_name("assign-vdn-shield") == "assign-vdn"
     assert trained_name("vdn") == "vdn" and trained_name("classical") == "classical"
 
 
@@ -51,8 +55,9 @@ def test_one_run_per_trained_method_scenario_and_train_section(tmp_path: Path):
     expected = []
     for s in SCENARIOS:
         expected += [
-            (s, ("vdn", "vdn-shield", "assign-vdn-shield"), "vdn"),
-            (s, ("assign-vdn",), "assign-vdn"),
+            (s, ("vdn", "vdn-shield"), "vdn"),
+            (s, ("assign-vdn", "assign-vdn-shield"), "assign-vdn"),
+            (s, ("assign-qmix",), "assign-qmix"),
             (s, ("qmix",), "qmix"),
         ]
     assert served == sorted(expected)
@@ -73,17 +78,20 @@ def test_shared_entries_get_the_same_checkpoint_and_resume_reuses_it(tmp_path: P
             yield job, ckpt
 
     specs = train_methods(suite, tmp_path, names, runner=runner)
-    assert len(calls) == 6
+    assert len(calls) == 8
     for path in suite.scenarios:
-        shared = {specs[(label, path)].split("=", 1)[1]
-                  for label in ("vdn", "vdn-shield", "assign-vdn-shield")}
-        assert shared == {str((tmp_path / "train" / "vdn" / names[path] / "policy_best.pt")
-                              .resolve())}
+        for run, labels in (("vdn", ("vdn", "vdn-shield")),
+                            ("assign-vdn", ("assign-vdn", "assign-vdn-shield"))):
+            shared = {specs[(label, path)].split("=", 1)[1] for label in labels}
+            assert shared == {str((tmp_path / "train" / run / names[path] / "policy_best.pt")
+                                  .resolve())}
+            marker = json.loads((tmp_path / "train" / run / names[path] / "trained.json")
+                                .read_text())
+            assert marker["method"] == run
         assert specs[("vdn-shield", path)].startswith("vdn-shield=")
+        assert specs[("assign-vdn-shield", path)].startswith("assign-vdn-shield=")
         assert specs[("assign-vdn", path)] != specs[("vdn", path)]
-        marker = json.loads((tmp_path / "train" / "vdn" / names[path] / "trained.json")
-                            .read_text())
-        assert marker["method"] == "vdn"
+        assert specs[("assign-qmix", path)] != specs[("qmix", path)]
     calls.clear()
     again = train_methods(suite, tmp_path, names, runner=runner)
     assert calls == [] and again == specs

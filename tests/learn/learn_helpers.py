@@ -28,3 +28,36 @@ def assert_same_segments(a: Path, b: Path) -> None:
         for key, value in sa.items():
             if isinstance(value, torch.Tensor):
                 assert torch.equal(value, sb[key]), (name, key)
+
+
+class NearestAllocator:
+    """A stand-in allocator for training tests, importable as
+    ``learn_helpers:NearestAllocator``: every alive UAV serves the undetected target whose
+    report is nearest to it (−1 when none is left)."""
+
+    def allocate(self, briefing, percept, seed: int):
+        import numpy as np
+
+        out = np.full(briefing.n_uavs, -1, dtype=np.int64)
+        open_t = np.flatnonzero(~np.asarray(percept.detected))
+        if len(open_t) == 0:
+            return out
+        d = np.linalg.norm(np.asarray(percept.pos)[:, None, :2]
+                           - np.asarray(briefing.reports)[None, open_t, :2], axis=2)
+        alive = np.asarray(percept.alive)
+        out[alive] = open_t[d.argmin(axis=1)][alive]
+        return out
+
+
+def two_target_tiny(folder: Path) -> Path:
+    """tiny.yaml with a second, high-value target near the UAVs' start, written into
+    ``folder``: an allocation then splits the team."""
+    import yaml
+
+    data = yaml.safe_load(TINY.read_text())
+    data["targets"].append({"id": "post", "value_class": "high", "value": 5.0,
+                            "position": [4.0, 12.0, 0.0], "threat_radius": 1.0,
+                            "report": {"position": None, "sigma": 0.5}})
+    path = Path(folder) / "tiny2.yaml"
+    path.write_text(yaml.safe_dump(data))
+    return path

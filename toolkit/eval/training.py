@@ -9,9 +9,11 @@ without calling the hook, and calls the hook again for an unmarked one, which th
 methods' hook resumes to its budget, so a killed local training run is not lost. The runs
 execute on a local process pool or, through ``runner``, elsewhere (Ray tasks).
 
-Entries whose hooks train the same thing share one run: a hybrid trains the bare learner
-(:func:`toolkit.methods.trained_name`), so ``vdn``, ``vdn-shield`` and ``assign-vdn`` with
-the same train section on the same scenario are trained once, in the folder of the first.
+Entries whose hooks train the same thing share one run (:func:`toolkit.methods.trained_name`):
+a shielded learner trains the bare learner, so ``vdn`` and ``vdn-shield`` with the same train
+section on the same scenario are trained once, in the folder of the first; ``assign-vdn``
+trains with the allocation in the loop, a run of its own, which ``assign-vdn-shield``
+shares.
 """
 
 from __future__ import annotations

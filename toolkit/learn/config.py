@@ -29,7 +29,7 @@ VECTOR_RESETS = ("auto", "lockstep")
 
 #: Values that a saved config (config.json, checkpoint) written before the option existed
 #: was trained with; :meth:`LearnerConfig.from_saved` fills them in instead of the defaults.
-LEGACY_DEFAULTS: dict[str, Any] = {"vector_reset": "lockstep"}
+LEGACY_DEFAULTS: dict[str, Any] = {"vector_reset": "lockstep", "allocator": None}
 
 PositiveInt = Annotated[int, Field(ge=1)]
 NonNegativeInt = Annotated[int, Field(ge=0)]
@@ -195,6 +195,14 @@ class LearnerConfig(Settings):
     rounding (so a near-tie may break the other way: runs are reproducible, but not bit for
     bit equal to runs with ``false``)."""
 
+    allocator: str | None = None
+    """Train with an allocation in the loop (recon only): ``module:Class`` of a
+    :class:`toolkit.allocation.Allocator`, imported when the env is built, that sets every
+    episode copy's Eq. 23 task flags as a policy flown with it gets them
+    (:mod:`toolkit.envs.allocated`); ``assign-<learner>`` trains with
+    ``baselines.hybrid:MilpAllocator``. None: the scenario's fixed split
+    (``env.task_allocation``)."""
+
     torch_threads: PositiveInt = 1
     """torch intra-op threads during training (1: this machine has 2 shared cores)."""
 
@@ -205,6 +213,11 @@ class LearnerConfig(Settings):
     def _rules(self) -> LearnerConfig:
         if self.epsilon_min > self.epsilon_max:
             raise FieldRuleError("epsilon_min", "must not exceed epsilon_max")
+        if self.allocator is not None:
+            module, sep, attr = self.allocator.partition(":")
+            if not sep or not module.strip() or not attr.strip():
+                raise FieldRuleError("allocator",
+                                     f"expected module:Class, got {self.allocator!r}")
         return self
 
     @classmethod

@@ -15,12 +15,14 @@ BOOKKEEPING = frozenset({
     "checkpoint_every", "eval_every", "eval_episodes", "select_on", "torch_threads",
     "smoothing", "num_envs", "method", "numpy_acting", "vector_reset",
 })
+#: Options only a recon scenario reads (another env refuses them when set).
+RECON_ONLY = frozenset({"allocator"})
 
 
 def recon_tuned(name: str, sources: Mapping[str, str]) -> bool:
     """Whether option ``name`` holds a value chosen for recon_v0 (a default, or a value of
     a preset other than the generic ones) rather than for the env at hand."""
-    if name in BOOKKEEPING:
+    if name in BOOKKEEPING or name in RECON_ONLY:
         return False
     source = sources.get(name, "default")
     if source == "default":

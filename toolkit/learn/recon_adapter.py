@@ -4,28 +4,36 @@ Transitions use the env's ``info["next_obs"/"next_state"/"next_alive"]`` (the ob
 each copy reached, before the env's automatic reset). The curve's reward terms are the
 env's unweighted ``r_<term>`` values summed over UAVs; success (:func:`toolkit.rules.success`,
 the notion the metrics score), targets detected and coverage (covered fraction of the grid)
-are the env's ``info`` fields.
+are the env's ``info`` fields. With an ``allocator`` the copies' task flags come from it
+(:mod:`toolkit.envs.allocated`); the spec's ``task`` stays the fixed split the allocated
+flags start from.
 """
 
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from toolkit.learn.adapters import StepResult
 from toolkit.learn.learner import EnvSpec
 
+if TYPE_CHECKING:
+    from toolkit.allocation import Allocator
+
 
 class ReconAdapter:
     """``num_envs`` recon_v0 copies of one scenario; a finished copy waits (idle) until the
     trainer resets it (``reset`` or ``reset_copies``)."""
 
-    def __init__(self, scenario: str | Path, num_envs: int) -> None:
+    def __init__(self, scenario: str | Path, num_envs: int,
+                 allocator: Allocator | None = None) -> None:
         from toolkit.envs.reward import TERMS
         from toolkit.envs.vector import ReconVectorEnv
 
-        self.env = ReconVectorEnv(scenario, num_envs, seed=0, reset_mode="auto")
+        self.env = ReconVectorEnv(scenario, num_envs, seed=0, reset_mode="auto",
+                                  allocator=allocator)
         self._hold = np.zeros(self.env.num_envs, np.bool_)
         self.num_envs = self.env.num_envs
         self.terms = tuple(TERMS)

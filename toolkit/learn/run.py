@@ -56,12 +56,14 @@ def env_info(
 
 def make_env(
     info: Mapping[str, Any], cfg: LearnerConfig, check_hash: bool = False,
-    explicit_max_steps: bool = True,
+    explicit_max_steps: bool = True, source: str = "config",
 ) -> BatchEnv:
     """Build the BatchEnv that ``info`` (a config.json ``env`` section) describes. A
     PettingZoo env's declared episode limit replaces ``cfg.max_steps`` unless that was
-    given explicitly."""
+    given explicitly. ``cfg.allocator`` is imported here (errors name ``source``)."""
     kind = info.get("kind")
+    if cfg.allocator is not None and kind != "recon":
+        raise ConfigError(source, "allocator", "only a recon scenario takes an allocator")
     if kind == "pettingzoo":
         factory = str(info["factory"])
         env = build_env(factory, info.get("args") or {})
@@ -73,9 +75,11 @@ def make_env(
         if check_hash and path.is_file() and file_sha256(path) != info.get("scenario_sha256"):
             raise ConfigError(str(path), "scenario_sha256",
                               "scenario file changed since the run started; resume refused")
+        from toolkit.allocation import load_allocator
         from toolkit.learn.recon_adapter import ReconAdapter
 
-        return ReconAdapter(path, cfg.num_envs)
+        allocator = None if cfg.allocator is None else load_allocator(cfg.allocator, source)
+        return ReconAdapter(path, cfg.num_envs, allocator)
     raise ConfigError(CONFIG_FILE, "env.kind", f"unknown environment kind {kind!r}")
 
 
@@ -137,7 +141,8 @@ def start_training(
     cfg = resolve_config(method, preset_name, overrides, options)
     sources = config_sources(method, preset_name, overrides, options)
     info = env_info(scenario, env_factory, env_args)
-    env = make_env(info, cfg, explicit_max_steps="max_steps" in sources)
+    env = make_env(info, cfg, explicit_max_steps="max_steps" in sources,
+                   source=sources.get("allocator", "config"))
     if env.spec.max_steps != cfg.max_steps or getattr(env, "limit_source", "").startswith("env"):
         sources["max_steps"] = getattr(env, "limit_source", "env")
     trainer = Trainer(cfg, env, out_dir, seed,
@@ -164,7 +169,7 @@ def resume_training(
         total = int(episodes if episodes is not None else data["episodes"])
     except KeyError as exc:
         raise ConfigError(source, str(exc.args[0]), "missing from config.json") from None
-    env = make_env(info, cfg, check_hash=True)
+    env = make_env(info, cfg, check_hash=True, source=source)
     trainer = Trainer(cfg, env, out_dir, seed,
                       run_info={"env": info, "preset": data.get("preset", "paper"),
                                 "sources": data.get("sources", {})})

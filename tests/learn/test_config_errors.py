@@ -41,6 +41,10 @@ def recon(monkeypatch, capsys, *args: str) -> tuple[int, str]:
         ("hiden=32", "--set: hiden: unknown option (did you mean 'hidden'?)"),
         ("epsilon_min=1.0", "--set: epsilon_min: must not exceed epsilon_max"),
         ("gamma", "--set: gamma: expected key=value"),
+        ("allocator=milp", "--set: allocator: expected module:Class, got 'milp'"),
+        ("allocator=no_such_pkg_xyz:A",
+         "--set: allocator: cannot import module 'no_such_pkg_xyz' "
+         "(No module named 'no_such_pkg_xyz')"),
     ],
 )
 def test_bad_set_flag_is_one_located_line_with_exit_2(

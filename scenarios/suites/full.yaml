@@ -24,8 +24,9 @@ methods:
   - {name: vdn, train: {episodes: 2000, seed: 0}}
   - {name: qmix, train: {episodes: 2000, seed: 0}}
   - {name: idqn, train: {episodes: 2000, seed: 0}}
-  # Hybrids (docs/hybrids.md): their hooks train the bare learner, so with vdn's budget and
-  # seed they share vdn's training run (one run per scenario serves all three entries).
+  # Hybrids (docs/hybrids.md): vdn-shield's hook trains the bare learner, so with vdn's
+  # budget and seed it shares vdn's training run; assign-vdn trains with the allocation in
+  # the loop, a run of its own.
   - {name: vdn-shield, train: {episodes: 2000, seed: 0}}
   - {name: assign-vdn, train: {episodes: 2000, seed: 0}}
 seeds: 10

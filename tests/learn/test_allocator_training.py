@@ -97,6 +97,9 @@ def test_a_short_run_with_the_milp_allocator_trains_the_assigned_policy(tmp_path
 
     scenario = two_target_tiny(tmp_path)
     run(tmp_path / "milp", scenario, allocator=MILP, episodes=2)
+    run(tmp_path / "again", scenario, allocator=MILP, episodes=2)
+    curves = ((tmp_path / n / CURVE_CSV).read_bytes() for n in ("milp", "again"))
+    assert next(curves) == next(curves)  # the MILP allocation is one for its seed
     ckpt = tmp_path / "milp" / POLICY_FILE
     policy = AssignedPolicy(ckpt)
     assert isinstance(policy.allocator, MilpAllocator) and policy.cfg.allocator == MILP

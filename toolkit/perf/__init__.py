@@ -35,6 +35,7 @@ PROVIDERS: dict[str, str] = {
     "bench": "toolkit.perf.bench:measure",
     "bench_ray": "toolkit.perf.bench_ray:measure",
     "shield": "toolkit.perf.shield:measure",
+    "train_alloc": "baselines.alloc_perf:measure",
 }
 
 

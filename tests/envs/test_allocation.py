@@ -121,6 +121,21 @@ def test_solved_again_per_copy_after_a_loss_or_a_detection_and_not_otherwise(pap
     assert len(stub.calls) == 4
 
 
+def test_the_single_env_solves_again_after_a_loss(paper):
+    stub = ToHigh()
+    env = recon_v0.parallel_env(scenario=paper, allocator=stub)
+    env.reset(seed=9)
+    hold = {a: HOLD for a in env.possible_agents}
+    env.step(hold)
+    assert env.allocation.calls.tolist() == [1] and stub.calls[0][:2] == (9, 0)
+    env.sim.place_uav(0, 1, (-5.0, 20.0, 5.0))
+    obs, *_ = env.step(hold)
+    assert env.allocation.calls.tolist() == [2] and stub.calls[1][2].tolist() == [
+        True, False, True]
+    task = env.builder.layout["task"].start
+    assert obs["uav_0"][task] == obs["uav_2"][task] == 1.0 and env.state()[13 + 14 * 2] == 1.0
+
+
 def test_a_new_episode_solves_its_first_allocation(tiny_random):
     stub = ToHigh()
     env = ReconVectorEnv(tiny_random, 2, seed=0, reset_mode="auto", allocator=stub)

@@ -22,8 +22,8 @@ MILP = "baselines.hybrid:MilpAllocator"
 
 
 def run(out: Path, scenario: Path, *, allocator: str | None = STUB, episodes: int = 4,
-        stop_after: int | None = None) -> None:
-    extra = () if allocator is None else (f"allocator={allocator}",)
+        stop_after: int | None = None, mode: str = "lockstep") -> None:
+    extra = (f"vector_reset={mode}",) + (() if allocator is None else (f"allocator={allocator}",))
     start_training("vdn", out, scenario=scenario, episodes=episodes, seed=3,
                    overrides=TINY_OPTIONS + extra, progress=False, stop_after=stop_after)
 
@@ -49,13 +49,16 @@ def test_the_env_of_a_run_takes_its_flags_from_the_allocator(tmp_path) -> None:
     assert env.spec == fixed.spec  # the spec keeps the fixed split the flags start from
 
 
-def test_training_with_an_allocator_is_reproducible_resumable_and_recorded(tmp_path) -> None:
+@pytest.mark.parametrize("mode", ["lockstep", "auto"])
+def test_training_with_an_allocator_is_reproducible_resumable_and_recorded(
+    tmp_path, mode
+) -> None:
     scenario = two_target_tiny(tmp_path)
-    run(tmp_path / "a", scenario)
-    run(tmp_path / "b", scenario)
-    run(tmp_path / "c", scenario, stop_after=4)  # killed at 4: the checkpoint is at 2
+    run(tmp_path / "a", scenario, mode=mode)
+    run(tmp_path / "b", scenario, mode=mode)
+    run(tmp_path / "c", scenario, stop_after=4, mode=mode)  # killed at 4: checkpoint at 2
     resume_training(tmp_path / "c", progress=False)
-    run(tmp_path / "fixed", scenario, allocator=None)
+    run(tmp_path / "fixed", scenario, allocator=None, mode=mode)
     a, b, c, fixed = ((tmp_path / n / CURVE_CSV).read_bytes() for n in ("a", "b", "c", "fixed"))
     assert a == b == c
     assert a != fixed  # the allocated flags change what the learner sees

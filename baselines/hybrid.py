@@ -41,7 +41,7 @@ if TYPE_CHECKING:
 
 #: Prefix of an allocation hybrid's registry name (``assign-vdn``).
 PREFIX = "assign-"
-#: The learner option naming the allocator that ``assign-<learner>`` trains with.
+#: The value of the learner option ``allocator`` that ``assign-<learner>`` trains with.
 TRAIN_ALLOCATOR = "baselines.hybrid:MilpAllocator"
 
 

@@ -1,9 +1,9 @@
 """recon_v0: the paper's multi-UAV reconnaissance decision problem as a PettingZoo env.
 
-``parallel_env(scenario=..., seed=None, render_mode=None, max_cycles=None, allocator=None)``
-returns a
-:class:`ReconParallelEnv`; ``env(...)`` its AEC form (``parallel_to_aec`` plus the
-standard out-of-bounds and order-enforcing wrappers); ``raw_env(...)`` the unwrapped AEC.
+``parallel_env(scenario=..., seed=None, render_mode=None, max_cycles=None,
+allocator=None)`` returns a :class:`ReconParallelEnv`; ``env(...)`` its AEC form
+(``parallel_to_aec`` plus the standard out-of-bounds and order-enforcing wrappers);
+``raw_env(...)`` the unwrapped AEC.
 The env adds no physics: each step maps actions to flight commands, runs one decision
 period of the shared :class:`~toolkit.sim.simulation.Simulation`, and builds the agents'
 observations from its :class:`~toolkit.knowledge.Percept` (:mod:`toolkit.inform`), as the

@@ -7,7 +7,9 @@ reward and reward term, the learning curves and the final networks (observations
 as SHA-256 digests of their bytes, :func:`digested`, to keep the file small).
 ``tests/data/no_allocator_golden.npz`` holds what it returned before the envs took an
 allocator; ``python tests/learn/no_allocator_golden.py`` rewrites it (only for an intended
-change of the env or the learner).
+change of the env or the learner). The numbers are exact for one CPU and library build (the
+numba kernels' last bits can differ elsewhere): on another machine, rewrite it from a
+checkout of the code before the change under test, then run the test on the change.
 """
 
 from __future__ import annotations

@@ -1,9 +1,9 @@
 """recon_v0: the paper's multi-UAV reconnaissance decision problem as a PettingZoo env.
 
-``parallel_env(scenario=..., seed=None, render_mode=None, max_cycles=None, keep_lost=False)``
-returns a
-:class:`ReconParallelEnv`; ``env(...)`` its AEC form (``parallel_to_aec`` plus the
-standard out-of-bounds and order-enforcing wrappers); ``raw_env(...)`` the unwrapped AEC.
+``parallel_env(scenario=..., seed=None, render_mode=None, max_cycles=None, keep_lost=False,
+allocator=None)`` returns a :class:`ReconParallelEnv`; ``env(...)`` its AEC form
+(``parallel_to_aec`` plus the standard out-of-bounds and order-enforcing wrappers);
+``raw_env(...)`` the unwrapped AEC.
 The env adds no physics: each step maps actions to flight commands, runs one decision
 period of the shared :class:`~toolkit.sim.simulation.Simulation`, and builds the agents'
 observations from its :class:`~toolkit.knowledge.Percept` (:mod:`toolkit.inform`), as the
@@ -14,7 +14,10 @@ Agents
 
 Observation
     A flat float32 ``Box`` per agent (paper Eq. 22); layout and scaling in
-    :mod:`toolkit.envs.observation` (the previous action is left to the learner). An agent
+    :mod:`toolkit.envs.observation` (the previous action is left to the learner). The
+    ``task`` input is the fixed Eq. 23 split, or, given an ``allocator``
+    (:class:`toolkit.allocation.Allocator`), the flags it sets as for a policy flown with it
+    (:mod:`toolkit.envs.allocated`; they shape r_priority too). An agent
     lost on a step receives its final observation on that step. ``state()`` returns the
     global state (``state_space``) for centralised mixers.
 
@@ -74,7 +77,9 @@ from gymnasium import spaces
 from pettingzoo import ParallelEnv
 from pettingzoo.utils import parallel_to_aec, wrappers
 
+from toolkit.allocation import Allocator
 from toolkit.envs.actions import HOLD, N_ACTIONS, action_commands
+from toolkit.envs.allocated import CopyTasks
 from toolkit.envs.observation import ObservationBuilder
 from toolkit.envs.reward import TERMS, RewardContext, compute_rewards, snapshot
 from toolkit.errors import ConfigError
@@ -119,9 +124,11 @@ class ReconParallelEnv(ParallelEnv):
         render_mode: str | None = None,
         max_cycles: int | None = None,
         keep_lost: bool = False,
+        allocator: Allocator | None = None,
     ) -> None:
         self._init_kwargs = {"scenario": scenario, "seed": seed, "render_mode": render_mode,
-                             "max_cycles": max_cycles, "keep_lost": keep_lost}
+                             "max_cycles": max_cycles, "keep_lost": keep_lost,
+                             "allocator": allocator}
         if not isinstance(keep_lost, bool):
             raise ConfigError("recon_v0", "keep_lost", f"must be true or false, got {keep_lost!r}")
         self.keep_lost = keep_lost
@@ -137,6 +144,10 @@ class ReconParallelEnv(ParallelEnv):
         self.rules = EpisodeRules.of(sc)
         self._reports = batch_reports(self.sim)
         self.reward_ctx = RewardContext.from_scenario(sc, task=self.builder.task)
+        self._fixed_ctx = self.reward_ctx
+        self.allocation = None if allocator is None else CopyTasks(
+            allocator, self.builder.task, 1, sc.n_targets)
+        """The allocated task flags (``allocation.flags`` (1, N)); None without allocator."""
         self.possible_agents = agent_names(sc.n_uavs)
         self.agents: list[str] = []
         self._index = {a: i for i, a in enumerate(self.possible_agents)}
@@ -187,9 +198,13 @@ class ReconParallelEnv(ParallelEnv):
         else:
             self.episode_seed = next_seed(self._seed_rng)
         self.sim.reset([self.episode_seed])
+        if self.allocation is not None:
+            self.allocation.begin(self.sim, [0], [self.episode_seed])
+            self.reward_ctx = self._fixed_ctx.with_task(self.allocation.flags)
         self.agents = list(self.possible_agents)
         self._reports = batch_reports(self.sim)
-        obs = self.builder.observe(make_batch_percept(self.sim), self._reports)[0]
+        obs = self.builder.observe(make_batch_percept(self.sim), self._reports,
+                                   task=self._task())[0]
         return ({a: obs[i] for i, a in enumerate(self.agents)},
                 {a: blank_info(alive=True) for a in self.agents})
 
@@ -210,7 +225,10 @@ class ReconParallelEnv(ParallelEnv):
         self.sim.step(action_commands(acts[None], sc.uavs.cruise_speed, sc.uavs.cruise_altitude))
         rewards, terms = compute_rewards(self.sim, prev, ctx=self.reward_ctx)
         percept = make_batch_percept(self.sim)
-        obs = self.builder.observe(percept, self._reports, rows=prev.alive)[0]  # final obs
+        if self.allocation is not None and self.allocation.update(self.sim, percept, [True]):
+            self.reward_ctx = self._fixed_ctx.with_task(self.allocation.flags)
+        obs = self.builder.observe(percept, self._reports, rows=prev.alive,
+                                   task=self._task())[0]  # final obs
         alive = percept.alive[0]
         lost = prev.alive[0] & ~alive
         end = bool(self.rules.terminated(percept.detected[0], alive))
@@ -235,9 +253,13 @@ class ReconParallelEnv(ParallelEnv):
         self.agents = [a for a in self.agents if not (out_term[a] or out_trunc[a])]
         return out_obs, out_rew, out_term, out_trunc, out_info
 
+    def _task(self) -> np.ndarray | None:
+        """The allocated task flags (1, N), or None for the fixed split."""
+        return None if self.allocation is None else self.allocation.flags
+
     def state(self) -> np.ndarray:
         """The global state vector (``state_space``)."""
-        return self.builder.state(self.sim)[0]
+        return self.builder.state(self.sim, task=self._task())[0]
 
     def render(self) -> np.ndarray | None:
         """Top-down RGB image (``rgb_array`` mode) of coverage, obstacles, targets, UAVs;
@@ -298,10 +320,11 @@ def parallel_env(
     render_mode: str | None = None,
     max_cycles: int | None = None,
     keep_lost: bool = False,
+    allocator: Allocator | None = None,
 ) -> ReconParallelEnv:
-    """The recon_v0 parallel environment."""
+    """The recon_v0 parallel environment (``allocator``: see the module docstring)."""
     return ReconParallelEnv(scenario=scenario, seed=seed, render_mode=render_mode,
-                            max_cycles=max_cycles, keep_lost=keep_lost)
+                            max_cycles=max_cycles, keep_lost=keep_lost, allocator=allocator)
 
 
 def raw_env(**kwargs: Any) -> Any:

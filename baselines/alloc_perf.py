@@ -34,13 +34,11 @@ import numpy as np
 
 from baselines.hybrid import MilpAllocator
 from toolkit.perf import Figure
+from toolkit.perf.autoreset import PAPER, POLICY
 
 if TYPE_CHECKING:
     from toolkit.knowledge import Briefing, Percept
 
-ROOT = Path(__file__).resolve().parents[1]
-PAPER = ROOT / "scenarios" / "paper.yaml"
-POLICY = ROOT / "reports" / "checkpoints" / "vdn_paper_seed0.pt"
 #: ε of the ``late`` case.
 LATE_EPSILON = 0.1
 #: Training episodes per run (4 lock-step rounds of the preset's 8 copies).

@@ -43,20 +43,18 @@ def allocation_flags(target_of: np.ndarray, high: np.ndarray, previous: np.ndarr
 
 
 class AllocationEvents:
-    """Watches the percepts for the events that call for a new allocation."""
+    """Watches the percepts for the events that call for a new allocation (one episode:
+    :class:`CopyAllocationEvents` with one copy)."""
 
     def __init__(self, percept: Percept) -> None:
-        self._alive = np.array(percept.alive, dtype=np.bool_)
-        self._detected = np.array(percept.detected, dtype=np.bool_)
+        self._copies = CopyAllocationEvents(np.asarray(percept.alive)[None],
+                                            np.asarray(percept.detected)[None])
 
     def changed(self, percept: Percept) -> bool:
         """Whether a UAV was lost or a target detected since the last call (or creation)."""
-        alive = np.asarray(percept.alive, dtype=np.bool_)
-        detected = np.asarray(percept.detected, dtype=np.bool_)
-        event = bool((self._alive & ~alive).any() or (detected & ~self._detected).any())
-        self._alive = alive.copy()
-        self._detected = detected.copy()
-        return event
+        event = self._copies.changed(np.asarray(percept.alive)[None],
+                                     np.asarray(percept.detected)[None])
+        return bool(event[0])
 
 
 class CopyAllocationEvents:

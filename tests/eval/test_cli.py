@@ -59,6 +59,8 @@ def test_compare_report_and_show_write_their_files(monkeypatch, capsys, tmp_path
         (["report", "no/such/dir"], "no such benchmark directory"),
         (["bench", "--suite", str(QUICK), "--out", "x", "--only", "sweep,warp"],
          "--only: warp: not a method of suite 'quick'"),
+        (["bench", "--suite", str(QUICK), "--out", "x", "--only", ","],
+         "--only: labels: names no method label"),
         (["compare", "--scenario", str(TINY), "--methods", "vdn=junk.pt", "--out", "x"],
          "junk.pt: file: corrupted, truncated or unsafe checkpoint"),
     ],

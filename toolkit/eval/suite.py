@@ -141,6 +141,10 @@ class Suite(BaseModel):
         if labels is None:
             return self
         known = [m.column for m in self.methods]
+        if not labels:
+            raise ConfigError("--only", "labels",
+                              f"names no method label (suite {self.name!r} has: "
+                              f"{', '.join(known)})")
         for label in labels:
             if label not in known:
                 raise ConfigError(

@@ -352,7 +352,9 @@ def test_a_restarted_copy_replays_its_disturbed_episode() -> None:
             sim.place_uav(0, where)
         else:
             sim.place_uav(copy, 0, where)
-    fly(14, batch, alone, other)
+    # on past the end of every noise block (20 sensor periods, 20 decision steps), so the
+    # copies draw their next blocks at different periods
+    fly(24, batch, alone, other)
     for copy, single in ((0, alone), (1, other)):
         ref = single.batch
         for name in ("pos", "vel", "quat", "ranges", "detected", "detect_time", "failed",

@@ -22,6 +22,7 @@ import numba as nb
 import numpy as np
 
 from toolkit.scenario import Scenario
+from toolkit.sim import downwash, dryden
 from toolkit.sim.downwash import downwash_forces
 from toolkit.sim.dryden import N_GUST_STATES, DrydenFilter, dryden_advance
 from toolkit.sim.exogenous import (
@@ -31,6 +32,7 @@ from toolkit.sim.exogenous import (
     HELD_DIST_LAYOUT,
     STEP_DIST_LAYOUT,
 )
+from toolkit.sim.jitcache import cache_depends_on
 from toolkit.sim.quadrotor import QuadrotorParams
 
 __all__ = ["STREAMS", "Disturbances", "fill_air", "stream"]
@@ -69,15 +71,27 @@ def fill_air(air, gusts, axes, eff, motor_noise):
 
 
 @nb.njit(cache=True)
-def _period_rows(turbulent, phi, gain, out, gust_state, wind_noise, gusts, fill, air, axes, eff,
-                 motor_noise, wake_on, pos, alive, wake, force):
-    """One sensor period's rows in one call: gusts, then ``air``, then the downwash force."""
-    if turbulent:
-        dryden_advance(gust_state, phi, gain, out, wind_noise, gusts)
-    if fill:
-        fill_air(air, gusts, axes, eff, motor_noise)
+def _period_rows(n_uavs, period, turbulent, phi, gain, out, gust_state, wind_noise, gusts, fill,
+                 air, axes, eff, motor_noise, wake_on, pos, alive, wake, force):
+    """One sensor period's rows in one call: gusts, then ``air``, then the downwash force.
+
+    Copy b reads its noise at its own index ``period[b]`` of the blocks ``wind_noise`` and
+    ``motor_noise`` (DRAW_PERIODS, P, S, ·), which then moves on by one.
+    """
+    for b in range(period.shape[0]):
+        k = period[b]
+        rows = slice(b * n_uavs, (b + 1) * n_uavs)
+        if turbulent:
+            dryden_advance(gust_state[rows], phi, gain, out, wind_noise[k, rows], gusts[rows])
+        if fill:
+            fill_air(air[rows], gusts[rows], axes, eff[rows], motor_noise[k, rows])
+        period[b] = k + 1
     if wake_on:
         downwash_forces(pos, alive, wake[0], wake[1], wake[2], wake[3], wake[4], force)
+
+
+# The kernel compiles in the gust filter and the wake model of these modules.
+cache_depends_on(_period_rows, dryden.__file__, downwash.__file__)
 
 
 class Disturbances:
@@ -166,6 +180,7 @@ class Disturbances:
             self._eff_next[b] = 0
             self._eff_due[b] = -math.inf
             self._period[b] = DRAW_PERIODS  # draw at the copy's first period
+            self._draw_in = 0
             self.fail_time[b] = np.inf
             for f in self._scheduled:
                 self.fail_time[b, f.uav] = min(self.fail_time[b, f.uav], f.at_s)
@@ -175,6 +190,8 @@ class Disturbances:
             self._fail_due[b] = float(self.fail_time[b].min())
             if self.active:
                 self._update_efficiency(b, 0.0)
+        self._eff_soonest = float(self._eff_due.min())
+        self._fail_soonest = float(self._fail_due.min())
         if self.active:
             # the gusts of a copy with turbulence and the motor noise are rewritten at every
             # period; without them these rows are the copies' whole wind and gains
@@ -205,40 +222,46 @@ class Disturbances:
         self._eff_next[b] = n
         self._eff_due[b] = eff[n].from_s if n < len(eff) else math.inf
 
-    def _this_period(self, block: np.ndarray, j: np.ndarray) -> np.ndarray:
-        """Each copy's rows of ``block`` (DRAW_PERIODS, P, ...) at its own period index ``j``
-        (B,): a view where every copy is at the same index."""
-        if (j == j[0]).all():
-            return block[int(j[0])]
-        return block[np.repeat(j, self.n_uavs), np.arange(block.shape[1])]
-
     def period(self, times: np.ndarray | float, pos: np.ndarray,
                alive: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """The rows ``(air, held)`` for the sensor period starting at each copy's clock
         ``times`` (B,) s (one float: every copy's), given the positions (B, N, 3) and alive
         flags (B, N) at its start."""
-        times = np.broadcast_to(np.asarray(times, dtype=np.float64), (self.n_copies,))
-        due = self._period >= DRAW_PERIODS
-        if due.any():
-            self._draw(np.flatnonzero(due))
+        if not isinstance(times, np.ndarray):
+            times = np.full(self.n_copies, float(times))
+        # this runs every sensor period: the cheap scalar tests keep numpy calls off the
+        # common path (no draw due, no efficiency change)
+        if self._draw_in <= 0:
+            due = np.flatnonzero(self._period >= DRAW_PERIODS)
+            self._draw(due)
             self._period[due] = 0
-        j = self._period.copy()
-        self._period += 1
-        changed = times >= self._eff_due
-        for b in np.flatnonzero(changed).tolist():
-            self._update_efficiency(b, float(times[b]))
+            # every copy moves on one period per call: the fullest block runs out first
+            self._draw_in = DRAW_PERIODS - int(self._period.max())
+        self._draw_in -= 1
+        changed = False
+        if self._eff_soonest < math.inf and self._eff_soonest <= np.maximum.reduce(times):
+            for b in np.flatnonzero(times >= self._eff_due).tolist():
+                self._update_efficiency(b, float(times[b]))
+                changed = True
+            self._eff_soonest = float(self._eff_due.min())
         f = self._filter_arrays
-        _period_rows(self.filter is not None, f[0], f[1], f[2], self._gust_state,
-                     self._this_period(self._wind_noise, j), self._gusts,
-                     self._per_step or bool(changed.any()), self.air, self._wind_axes, self.eff,
-                     self._this_period(self._motor_noise, j), self._wake_on, pos, alive,
-                     self._wake, self._held_view)
+        _period_rows(self.n_uavs, self._period, self.filter is not None, f[0], f[1], f[2],
+                     self._gust_state, self._wind_noise, self._gusts,
+                     self._per_step or changed, self.air, self._wind_axes, self.eff,
+                     self._motor_noise, self._wake_on, pos, alive, self._wake, self._held_view)
         return self.air, self.held
+
+    @property
+    def next_failure(self) -> float:
+        """The earliest failure time (s) still to come in any copy (inf where none)."""
+        return self._fail_soonest
 
     def failing(self, times: np.ndarray, alive: np.ndarray,
                 rows: np.ndarray | None = None) -> np.ndarray | None:
         """(B, N) the alive UAVs (of copies ``rows``, else all) whose failure time has come
         by their copy's clock ``times`` (B,) s; None where none has."""
+        if self._fail_soonest > np.maximum.reduce(times) + 1e-9:
+            return None
         t = times + 1e-9
         check = t >= self._fail_due
         if rows is not None:
@@ -251,4 +274,5 @@ class Disturbances:
         for b in np.flatnonzero(check).tolist():
             later = self.fail_time[b][self.fail_time[b] > t[b]]
             self._fail_due[b] = float(later.min()) if later.size else math.inf
+        self._fail_soonest = float(self._fail_due.min())
         return alive & due

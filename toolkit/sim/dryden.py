@@ -122,22 +122,27 @@ def dryden_advance(state, phi, gain, out, noise, gusts):
 
     Shapes: state (P, 5); phi, gain (5, 5); out (3, 5); noise (P, S, 5) standard normals;
     gusts (P, S, 3) written with (u, v, w) after each of the S steps.
+
+    The matrices are block-diagonal over the states (u), (v, v'), (w, w') as
+    :meth:`DrydenFilter.design` builds them, so only the blocks are multiplied: the sums
+    are those of the full products without their zero terms, in the same order.
     """
-    n = state.shape[1]
-    x = np.empty(n)
+    p00 = phi[0, 0]
+    p11, p12, p21, p22 = phi[1, 1], phi[1, 2], phi[2, 1], phi[2, 2]
+    p33, p34, p43, p44 = phi[3, 3], phi[3, 4], phi[4, 3], phi[4, 4]
+    g00, g11, g21, g22 = gain[0, 0], gain[1, 1], gain[2, 1], gain[2, 2]
+    g33, g43, g44 = gain[3, 3], gain[4, 3], gain[4, 4]
+    o00, o11, o12, o23, o24 = out[0, 0], out[1, 1], out[1, 2], out[2, 3], out[2, 4]
     for i in range(state.shape[0]):
+        s0, s1, s2, s3, s4 = state[i, 0], state[i, 1], state[i, 2], state[i, 3], state[i, 4]
         for k in range(noise.shape[1]):
-            for r in range(n):
-                acc = 0.0
-                for c in range(n):
-                    acc += phi[r, c] * state[i, c]
-                for c in range(r + 1):
-                    acc += gain[r, c] * noise[i, k, c]
-                x[r] = acc
-            for r in range(n):
-                state[i, r] = x[r]
-            for a in range(3):
-                acc = 0.0
-                for c in range(n):
-                    acc += out[a, c] * x[c]
-                gusts[i, k, a] = acc
+            x0 = p00 * s0 + g00 * noise[i, k, 0]
+            x1 = p11 * s1 + p12 * s2 + g11 * noise[i, k, 1]
+            x2 = p21 * s1 + p22 * s2 + g21 * noise[i, k, 1] + g22 * noise[i, k, 2]
+            x3 = p33 * s3 + p34 * s4 + g33 * noise[i, k, 3]
+            x4 = p43 * s3 + p44 * s4 + g43 * noise[i, k, 3] + g44 * noise[i, k, 4]
+            s0, s1, s2, s3, s4 = x0, x1, x2, x3, x4
+            gusts[i, k, 0] = o00 * x0
+            gusts[i, k, 1] = o11 * x1 + o12 * x2
+            gusts[i, k, 2] = o23 * x3 + o24 * x4
+        state[i, 0], state[i, 1], state[i, 2], state[i, 3], state[i, 4] = s0, s1, s2, s3, s4

@@ -33,53 +33,77 @@ __all__ = ["Sensed", "Sensing"]
 
 @nb.njit(cache=True)
 def _estimate(pos, vel, quat, noise, stds, est_pos, est_vel, est_quat):
-    """Estimates (B,N,·) = truth + stds * noise (B,N,9): position, velocity, then roll, pitch
-    and yaw (ZYX, as ``toolkit.sim.quadrotor.quat_to_euler``) turned back into quaternions."""
-    for b in range(pos.shape[0]):
-        for i in range(pos.shape[1]):
-            for a in range(3):
-                est_pos[b, i, a] = pos[b, i, a] + stds[0] * noise[b, i, a]
-                est_vel[b, i, a] = vel[b, i, a] + stds[1] * noise[b, i, 3 + a]
-            w, x, y, z = quat[b, i, 0], quat[b, i, 1], quat[b, i, 2], quat[b, i, 3]
-            roll = math.atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y))
-            pitch = math.asin(min(max(2 * (w * y - z * x), -1.0), 1.0))
-            yaw = math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
-            roll += stds[2] * noise[b, i, 6]
-            pitch += stds[2] * noise[b, i, 7]
-            yaw += stds[2] * noise[b, i, 8]
-            cr, sr = math.cos(roll / 2), math.sin(roll / 2)
-            cp, sp = math.cos(pitch / 2), math.sin(pitch / 2)
-            cy, sy = math.cos(yaw / 2), math.sin(yaw / 2)
-            est_quat[b, i, 0] = cr * cp * cy + sr * sp * sy
-            est_quat[b, i, 1] = sr * cp * cy - cr * sp * sy
-            est_quat[b, i, 2] = cr * sp * cy + sr * cp * sy
-            est_quat[b, i, 3] = cr * cp * sy - sr * sp * cy
+    """Estimates (N,·) of one copy = truth + stds * noise (N,9): position, velocity, then roll,
+    pitch and yaw (ZYX, as ``toolkit.sim.quadrotor.quat_to_euler``) turned back into
+    quaternions."""
+    for i in range(pos.shape[0]):
+        for a in range(3):
+            est_pos[i, a] = pos[i, a] + stds[0] * noise[i, a]
+            est_vel[i, a] = vel[i, a] + stds[1] * noise[i, 3 + a]
+        w, x, y, z = quat[i, 0], quat[i, 1], quat[i, 2], quat[i, 3]
+        roll = math.atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y))
+        pitch = math.asin(min(max(2 * (w * y - z * x), -1.0), 1.0))
+        yaw = math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
+        roll += stds[2] * noise[i, 6]
+        pitch += stds[2] * noise[i, 7]
+        yaw += stds[2] * noise[i, 8]
+        cr, sr = math.cos(roll / 2), math.sin(roll / 2)
+        cp, sp = math.cos(pitch / 2), math.sin(pitch / 2)
+        cy, sy = math.cos(yaw / 2), math.sin(yaw / 2)
+        est_quat[i, 0] = cr * cp * cy + sr * sp * sy
+        est_quat[i, 1] = sr * cp * cy - cr * sp * sy
+        est_quat[i, 2] = cr * sp * cy + sr * cp * sy
+        est_quat[i, 3] = cr * cp * sy - sr * sp * cy
 
 
 @nb.njit(cache=True)
-def _decision(ranges, max_range, dropout, beam_draws, noisy, pos, vel, quat, noise, stds,
-              est_pos, est_vel, est_quat):
-    """Range dropouts (a beam drops where ``beam_draws < dropout``), then the estimates."""
-    if dropout > 0.0:
-        for b in range(ranges.shape[0]):
+def _decision(copies, index, ranges, max_range, dropout, beam_draws, noisy, pos, vel, quat,
+              noise, stds, est_pos, est_vel, est_quat):
+    """Range dropouts (a beam drops where its draw ``< dropout``), then the estimates, of the
+    copies ``copies`` (c,): row c of the other arrays is copy ``copies[c]``, whose draws are at
+    its own index ``index[copies[c]]`` of the blocks ``beam_draws`` and ``noise``
+    (DRAW_PERIODS, B, N, ·); that index then moves on by one."""
+    for c in range(copies.shape[0]):
+        b = copies[c]
+        k = index[b]
+        if dropout > 0.0:
             for i in range(ranges.shape[1]):
-                for k in range(ranges.shape[2]):
-                    if beam_draws[b, i, k] < dropout:
-                        ranges[b, i, k] = max_range
-    if noisy:
-        _estimate(pos, vel, quat, noise, stds, est_pos, est_vel, est_quat)
+                for r in range(ranges.shape[2]):
+                    if beam_draws[k, b, i, r] < dropout:
+                        ranges[c, i, r] = max_range
+        if noisy:
+            _estimate(pos[c], vel[c], quat[c], noise[k, b], stds, est_pos[c], est_vel[c],
+                      est_quat[c])
+        index[b] = k + 1
 
 
 @nb.njit(cache=True)
-def _team_view(times, pos, alive, detected, detect_time, detect_pos, detected_by, in_view, seen_pos,
-               p_false, draws, false_count, t_detected, t_detect_time, t_detect_pos,
-               t_detected_by, t_seen_time, t_seen_pos):
-    """Fold the true reports of this sensor period (copy b at its clock ``times[b]``) into the
-    team's view, then fire the false detections: UAV i fires when
-    ``draws[b, i, 0] < p_false`` and names target ``floor(draws[b, i, 1] * M)``."""
+def _camera_reports(copies, index, report_draws, misses, p_detect, report):
+    """The camera draws of this sensor period of copies ``copies`` (c,): each copy's index
+    ``index[b]`` into the blocks moves on by one, and with ``misses`` copy b's UAV i reports
+    target j where ``report_draws[k, b, i, j] < p_detect`` (``report`` (B, N, M))."""
+    for c in range(copies.shape[0]):
+        b = copies[c]
+        k = index[b] + 1
+        index[b] = k
+        if misses:
+            for i in range(report.shape[1]):
+                for j in range(report.shape[2]):
+                    report[b, i, j] = report_draws[k, b, i, j] < p_detect
+
+
+@nb.njit(cache=True)
+def _team_view(copies, index, times, pos, alive, detected, detect_time, detect_pos, detected_by,
+               in_view, seen_pos, p_false, false_draws, false_count, t_detected, t_detect_time,
+               t_detect_pos, t_detected_by, t_seen_time, t_seen_pos):
+    """Fold the true reports of this sensor period (row b: copy ``copies[b]`` at its clock
+    ``times[b]``) into the team's view, then fire the false detections: UAV i fires when
+    ``draws[i, 0] < p_false`` and names target ``floor(draws[i, 1] * M)``, with ``draws`` the
+    copy's period ``index[copies[b]]`` of the block ``false_draws`` (DRAW_PERIODS, B, N, 2)."""
     nb_, nu, nm = detected_by.shape
     for b in range(nb_):
         t = times[b]
+        draws = false_draws[index[copies[b]], copies[b]]
         for j in range(nm):
             if detected[b, j] and not t_detected[b, j]:
                 t_detected[b, j] = True
@@ -97,9 +121,9 @@ def _team_view(times, pos, alive, detected, detect_time, detect_pos, detected_by
                 for a in range(3):
                     t_seen_pos[b, j, a] = seen_pos[b, j, a]
         for i in range(nu):
-            if not alive[b, i] or draws[b, i, 0] >= p_false:
+            if not alive[b, i] or draws[i, 0] >= p_false:
                 continue
-            j = min(int(draws[b, i, 1] * nm), nm - 1)
+            j = min(int(draws[i, 1] * nm), nm - 1)
             false_count[b, i] += 1
             t_seen_time[b, j] = t
             t_detected_by[b, i, j] = True
@@ -111,6 +135,11 @@ def _team_view(times, pos, alive, detected, detect_time, detect_pos, detected_by
                 t_detect_time[b, j] = t
                 for a in range(3):
                     t_detect_pos[b, j, a] = where[a]
+
+
+_TEAM_VIEW = ("false_count", "team_detected", "team_detect_time", "team_detect_pos",
+              "team_detected_by", "team_seen_time", "team_seen_pos")
+"""The team-view arrays that :func:`_team_view` updates, in its argument order."""
 
 
 @dataclass(frozen=True)
@@ -152,6 +181,7 @@ class Sensing:
         self.dropout = float(cfg.range_dropout)
         self._false_p = -math.expm1(-cfg.false_detection_rate * sensor_dt)
         self._att_std = math.radians(cfg.attitude_std_deg)
+        self._p_detect = float(cfg.detection_probability)
 
     def reset(self, seeds: Sequence[int], n_uavs: int, n_targets: int) -> None:
         """Start every copy anew (one ``sensing`` stream per copy)."""
@@ -176,15 +206,19 @@ class Sensing:
         self._d = np.full(B, DRAW_PERIODS, dtype=np.int64)  # draw at the first decision step
         self._report_draws = np.zeros((DRAW_PERIODS, B, N, M))
         self._false_draws = np.zeros((DRAW_PERIODS, B, N, 2))
-        self._k = np.full(B, DRAW_PERIODS, dtype=np.int64)  # draw at the first sensor period
-        self._period = np.zeros(B, dtype=np.int64)
+        # each copy's index of the current sensor period's camera draws in their block
+        self._k = np.full(B, DRAW_PERIODS - 1, dtype=np.int64)  # draw at the first period
+        self._all = np.arange(B)
+        self._camera_in = self._read_in = 0  # periods / steps before a copy's draws run out
+        self._team = [getattr(self, name) for name in _TEAM_VIEW]
 
     def restart(self, copies: np.ndarray, seeds: Sequence[int]) -> None:
         """Start copies ``copies`` anew with ``seeds`` (one each); the others fly on."""
         for b, s in zip(np.asarray(copies).tolist(), seeds, strict=True):
             self.rngs[b] = stream(s, "sensing")
             self._d[b] = DRAW_PERIODS
-            self._k[b] = DRAW_PERIODS
+            self._k[b] = DRAW_PERIODS - 1
+            self._camera_in = self._read_in = 0
         for arr, value in ((self.report, True), (self.false_count, 0), (self.est_pos, 0.0),
                            (self.est_vel, 0.0), (self.est_quat, 0.0),
                            (self.team_detected, False), (self.team_detect_time, np.nan),
@@ -192,48 +226,32 @@ class Sensing:
                            (self.team_seen_time, np.nan), (self.team_seen_pos, np.nan)):
             arr[copies] = value
 
-    @staticmethod
-    def _at(block: np.ndarray, j: np.ndarray, copies: np.ndarray | None) -> np.ndarray:
-        """Each copy's slice of ``block`` (DRAW_PERIODS, B, ...) at its own index ``j`` (of
-        copies ``copies``, else all): a view where every copy is at the same index."""
-        if copies is None and (j == j[0]).all():
-            return block[int(j[0])]
-        return block[j, np.arange(block.shape[1]) if copies is None else copies]
-
-    def _camera_draws(self, copies: np.ndarray | None) -> np.ndarray:
-        """The index of this sensor period's camera draws of each copy (of ``copies``, else
-        all), drawing a copy's next block (:data:`~toolkit.sim.disturb.DRAW_PERIODS` periods
-        at once) when its last one is used up."""
-        sel = np.arange(self.n_copies) if copies is None else copies
-        for b in sel[self._k[sel] >= DRAW_PERIODS].tolist():
+    def _draw_camera(self, copies: np.ndarray) -> None:
+        """Draw the next :data:`~toolkit.sim.disturb.DRAW_PERIODS` sensor periods of camera
+        draws of the copies among ``copies`` whose last block is used up."""
+        for b in copies[self._k[copies] + 1 >= DRAW_PERIODS].tolist():
             rng = self.rngs[b]
             if self.misses:
                 self._report_draws[:, b] = rng.random(self._report_draws[:, b].shape)
             if self.false_on:
                 self._false_draws[:, b] = rng.random(self._false_draws[:, b].shape)
-            self._k[b] = 0
-        j = self._k[sel].copy()
-        self._k[sel] += 1
-        return j
+            self._k[b] = -1
+        self._camera_in = DRAW_PERIODS - 1 - int(self._k.max())
 
     # ------------------------------------------------------------------ camera
     def draw_reports(self, copies: np.ndarray | None = None) -> np.ndarray:
         """(B,N,M) which UAV would report which target in view at this sensor period (of
         copies ``copies`` (b,), else of all)."""
         if self.misses or self.false_on:
-            j = self._camera_draws(copies)
-            if copies is None:
-                self._period[:] = j
-            else:
-                self._period[copies] = j
-        if self.misses:
-            draws = self._at(self._report_draws, self._period if copies is None
-                             else self._period[copies], copies)
-            p = self.config.detection_probability
-            if copies is None:
-                np.less(draws, p, out=self.report)
-            else:
-                self.report[copies] = draws < p
+            sel = self._all if copies is None else copies
+            # every sensor period passes here: a countdown (every copy moves on one period
+            # per call) keeps the array test off the common path
+            if copies is not None or self._camera_in <= 0:
+                self._draw_camera(sel)
+            _camera_reports(sel, self._k, self._report_draws, self.misses, self._p_detect,
+                            self.report)
+            self._camera_in = DRAW_PERIODS - 1 - int(self._k.max()) if copies is not None \
+                else self._camera_in - 1
         return self.report if copies is None else self.report[copies]
 
     def after_camera(self, times: np.ndarray, pos: np.ndarray, alive: np.ndarray,
@@ -245,17 +263,14 @@ class Sensing:
         copies."""
         if not self.false_on:
             return
-        draws = self._at(self._false_draws, self._period if copies is None
-                         else self._period[copies], copies)
-        names = ("false_count", "team_detected", "team_detect_time", "team_detect_pos",
-                 "team_detected_by", "team_seen_time", "team_seen_pos")
-        sel: slice | np.ndarray = slice(None) if copies is None else copies
-        team = [getattr(self, name)[sel] for name in names]
-        _team_view(times, pos, alive, camera["detected"], camera["detect_time"],
-                   camera["detect_pos"], camera["detected_by"], camera["in_view"],
-                   camera["seen_pos"], self._false_p, draws, *team)
+        team = self._team if copies is None else [getattr(self, name)[copies]
+                                                  for name in _TEAM_VIEW]
+        _team_view(self._all if copies is None else copies, self._k, times, pos, alive,
+                   camera["detected"], camera["detect_time"], camera["detect_pos"],
+                   camera["detected_by"], camera["in_view"], camera["seen_pos"], self._false_p,
+                   self._false_draws, *team)
         if copies is not None:
-            for name, arr in zip(names, team, strict=True):
+            for name, arr in zip(_TEAM_VIEW, team, strict=True):
                 getattr(self, name)[copies] = arr
 
     # ------------------------------------------------------------------ ranges, estimates
@@ -269,21 +284,22 @@ class Sensing:
             return
         if self._beam_draws.shape[-1] != ranges.shape[-1]:
             self._beam_draws = np.zeros((*self._beam_draws.shape[:3], ranges.shape[-1]))
-        sel = np.arange(self.n_copies) if copies is None else copies
-        for b in sel[self._d[sel] >= DRAW_PERIODS].tolist():
-            rng = self.rngs[b]
-            if self.dropout > 0.0:
-                self._beam_draws[:, b] = rng.random(self._beam_draws[:, b].shape)
-            if self.noisy_state:
-                self._state_noise[:, b] = rng.standard_normal(self._state_noise[:, b].shape)
-            self._d[b] = 0
-        d = self._d[sel].copy()
-        self._d[sel] += 1
+        sel = self._all if copies is None else copies
+        if copies is not None or self._read_in <= 0:
+            for b in sel[self._d[sel] >= DRAW_PERIODS].tolist():
+                rng = self.rngs[b]
+                if self.dropout > 0.0:
+                    self._beam_draws[:, b] = rng.random(self._beam_draws[:, b].shape)
+                if self.noisy_state:
+                    self._state_noise[:, b] = rng.standard_normal(self._state_noise[:, b].shape)
+                self._d[b] = 0
+            self._read_in = DRAW_PERIODS - int(self._d.max())
         part: slice | np.ndarray = slice(None) if copies is None else copies
         est = [self.est_pos[part], self.est_vel[part], self.est_quat[part]]
-        _decision(ranges, max_range, self.dropout, self._at(self._beam_draws, d, copies),
-                  self.noisy_state, pos, vel, quat, self._at(self._state_noise, d, copies),
-                  self._stds, *est)
+        _decision(sel, self._d, ranges, max_range, self.dropout, self._beam_draws,
+                  self.noisy_state, pos, vel, quat, self._state_noise, self._stds, *est)
+        self._read_in = DRAW_PERIODS - int(self._d.max()) if copies is not None \
+            else self._read_in - 1
         if copies is not None:
             self.est_pos[copies], self.est_vel[copies], self.est_quat[copies] = est
 

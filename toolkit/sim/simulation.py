@@ -216,6 +216,8 @@ class BatchSimulation:
         self._alive_flat[flat] = True
         self.failed[rows] = False
         self.sensor_counts[rows] = 0
+        # the largest sensor-period count of any copy, a Python int read every period
+        self._latest_count = int(self.sensor_counts.max())
         self.times[rows] = 0.0
         self.step_counts[rows] = 0
         self.target_pos[rows] = self.targets.positions_at(0.0)
@@ -346,6 +348,7 @@ class BatchSimulation:
                 held,
             )
             self.sensor_counts += 1
+            self._latest_count += 1
             np.multiply(self.sensor_counts, self.sensor_dt, out=self.times)
             self._sense()
             if self._log_enabled and self.sensor_counts[0] % self._log_every == 0:
@@ -364,7 +367,9 @@ class BatchSimulation:
         targets, camera, collisions, bounds, threats, separations."""
         N = self.n_uavs
         sel: slice | np.ndarray = slice(None) if rows is None else rows
-        if self.disturbances.faults_on:
+        dist = self.disturbances
+        # the latest clock bounds every copy's: most periods no failure can be due
+        if dist.faults_on and dist.next_failure <= self._latest_count * self.sensor_dt + 1e-9:
             self._fail(rows)
         if rows is None and not self._targets_static:
             self.targets.positions_at_times(self.times, out=self.target_pos)

@@ -1,5 +1,12 @@
 """Perf provider: the cost of the disturbances, as the real-time factor on the paper scenario
-with every part on over the same factor without them, measured in one run."""
+with every part on over the same factor without them, measured in one run.
+
+The ratio is taken on the CPU time of the simulating thread: on a shared machine another
+process's load stretches wall time by whatever it happens to be while each episode runs, and
+pairing calm and disturbed episodes does not cancel that: beside a two-process training run
+on two cores, two runs gave wall-time ratios of 1.02 and 0.75 where their CPU-time ratios
+were 0.80 and 0.82. The wall-time ratio is reported beside it.
+"""
 
 from __future__ import annotations
 
@@ -40,22 +47,26 @@ def measure() -> list[Figure]:
     windy = scenario_from_dict(data, PAPER)
     _fly(1, calm)  # compile and warm caches
     _fly(1, windy)
-    calm_f, windy_f = [], []
+    cpu: dict[str, list[float]] = {"calm": [], "windy": []}
+    wall: dict[str, list[float]] = {"calm": [], "windy": []}
     for _ in range(PAIRS):  # interleaved pairs, so a burst of machine load hits both alike
-        s, w = _fly(1, calm)
-        calm_f.append(s / w)
-        s, w = _fly(1, windy)
-        windy_f.append(s / w)
-    ratio = float(np.median(np.array(windy_f) / np.array(calm_f)))
-    calm_factor, windy_factor = float(np.median(calm_f)), float(np.median(windy_f))
+        for name, scenario in (("calm", calm), ("windy", windy)):
+            sim_s, wall_s, cpu_s = _fly(1, scenario)
+            cpu[name].append(sim_s / cpu_s)
+            wall[name].append(sim_s / wall_s)
+    ratio = float(np.median(np.array(cpu["windy"]) / np.array(cpu["calm"])))
+    wall_ratio = float(np.median(np.array(wall["windy"]) / np.array(wall["calm"])))
+    calm_factor, windy_factor = float(np.median(cpu["calm"])), float(np.median(cpu["windy"]))
     how = (f"median of {PAIRS} paper-scenario episodes, scripted sweep, each paired with a "
-           "calm one flown just before it; "
+           "calm one flown just before it; simulated s / CPU s of the simulating thread; "
            "every disturbance on (toolkit.perf.disturb.ALL_ON: Dryden wind, ground effect, "
            "downwash, motor noise and a loss, fault checks, sensing errors)")
     return [
         Figure("sim_realtime_factor_disturbed", windy_factor, "x real time", how),
         Figure("disturbed_over_calm_realtime", ratio, "ratio",
                "median over the pairs of the disturbed episode's real-time factor over the calm "
-               f"one's, in the same run (median calm factor here: {calm_factor:.1f} x real "
-               "time)"),
+               f"one's, on CPU time, in the same run (median calm factor here: "
+               f"{calm_factor:.1f} x real time per CPU second)"),
+        Figure("disturbed_over_calm_realtime_wall", wall_ratio, "ratio",
+               "the same ratio on wall time, which other load on the machine moves"),
     ]

@@ -12,29 +12,30 @@ from toolkit.perf import Figure
 PAPER = Path(__file__).resolve().parents[2] / "scenarios" / "paper.yaml"
 
 
-def _fly(episodes: int, scenario: object = None) -> tuple[float, float]:
+def _fly(episodes: int, scenario: object = None) -> tuple[float, float, float]:
     """Fly ``episodes`` paper episodes (or of ``scenario``) with the scripted sweep; return
-    (sim s, wall s)."""
+    (sim s, wall s, CPU s of this thread) spent stepping and deciding."""
     from toolkit.inform import make_briefing, make_percept
     from toolkit.scenario import load_scenario
     from toolkit.scripted import ScriptedSweep
     from toolkit.sim.simulation import Simulation
 
     scenario = load_scenario(PAPER) if scenario is None else scenario
-    sim_time = wall = 0.0
+    sim_time = wall = cpu = 0.0
     for seed in range(episodes):
         sim = Simulation(scenario, seed=seed, log=False)
         ctrl = ScriptedSweep()
         ctrl.reset(make_briefing(sim), seed)
         commands = ctrl.act(make_percept(sim))
-        start = time.perf_counter()
+        start, start_cpu = time.perf_counter(), time.thread_time()
         for step in range(scenario.timing.max_steps):
             sim.step(commands)
             if step % 5 == 0:
                 commands = ctrl.act(make_percept(sim))
         wall += time.perf_counter() - start
+        cpu += time.thread_time() - start_cpu
         sim_time += sim.time
-    return sim_time, wall
+    return sim_time, wall, cpu
 
 
 def _physics_only(episodes: int) -> tuple[float, float]:
@@ -69,7 +70,7 @@ def _physics_only(episodes: int) -> tuple[float, float]:
 def measure() -> list[Figure]:
     """Return ``sim_realtime_factor`` and the physics share of a simulated episode."""
     _fly(1)  # compile and warm caches
-    sim_s, wall_s = _fly(3)
+    sim_s, wall_s, _ = _fly(3)
     phys_sim_s, phys_wall = _physics_only(3)
     factor = sim_s / wall_s
     share = (phys_wall / phys_sim_s) / (wall_s / sim_s)

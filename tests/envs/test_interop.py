@@ -193,3 +193,25 @@ def test_the_docs_show_the_example_recipes_as_they_are() -> None:
         text = (EXAMPLES / name).read_text(encoding="utf-8")
         assert f"`examples/{name}`" in docs, name
         assert f"```python\n{text}```\n" in docs, f"docs/learning.md differs from {name}"
+
+
+class _AllOnHigh:
+    """Every alive UAV serves the first high-value target (its task input is then 1)."""
+
+    def allocate(self, briefing, percept, seed: int) -> np.ndarray:
+        out = np.full(briefing.n_uavs, -1, dtype=np.int64)
+        out[np.asarray(percept.alive)] = int(np.flatnonzero(briefing.target_high)[0])
+        return out
+
+
+def test_team_gym_env_takes_an_allocator_as_recon_v0_does() -> None:
+    team = TeamGymEnv(allocator=_AllOnHigh())  # paper.yaml: a high-value depot
+    par = recon_v0.parallel_env(allocator=_AllOnHigh())
+    obs, _ = team.reset(seed=3)
+    p_obs, _ = par.reset(seed=3)
+    np.testing.assert_array_equal(obs, np.concatenate([p_obs[a] for a in par.agents]))
+    fixed, _ = TeamGymEnv().reset(seed=3)
+    d = len(obs) // len(par.agents)
+    task = np.arange(len(obs)) % d == par.builder.layout["task"].start
+    assert obs[task].tolist() == [1.0] * 3 and fixed[task].tolist() != [1.0] * 3
+    np.testing.assert_array_equal(obs[~task], fixed[~task])  # and nothing else changed

@@ -27,8 +27,11 @@ Episode end
     When the UAV is lost (``terminated``) or the team's episode ends (terminated or
     truncated as recon_v0 says).
 
-Both take the arguments of :func:`toolkit.envs.recon_v0.parallel_env` and seed as recon_v0
-does: ``reset(seed=s)`` runs episode ``s``; a later ``reset()`` draws the next seed.
+Both take the ``scenario``, ``seed``, ``render_mode``, ``max_cycles`` and ``allocator``
+arguments of :func:`toolkit.envs.recon_v0.parallel_env` (an allocator sets the task inputs
+and r_priority's groups, as in recon_v0) and seed as recon_v0 does: ``reset(seed=s)`` runs
+episode ``s``; a later ``reset()`` draws the next seed. A lost UAV leaves recon_v0's agents
+(its part of the team observation is zeros), so recon_v0's ``keep_lost`` is not offered.
 """
 
 from __future__ import annotations
@@ -41,6 +44,7 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
+from toolkit.allocation import Allocator
 from toolkit.envs.actions import HOLD, N_ACTIONS
 from toolkit.envs.recon_v0 import PAPER_SCENARIO, ReconParallelEnv
 from toolkit.errors import ConfigError
@@ -55,9 +59,10 @@ class _ReconGym(gym.Env):
     metadata = {"render_modes": ReconParallelEnv.metadata["render_modes"]}
 
     def __init__(self, scenario: str | Path | Scenario, seed: int | None,
-                 render_mode: str | None, max_cycles: int | None) -> None:
+                 render_mode: str | None, max_cycles: int | None,
+                 allocator: Allocator | None) -> None:
         self.par = ReconParallelEnv(scenario=scenario, seed=seed, render_mode=render_mode,
-                                    max_cycles=max_cycles)
+                                    max_cycles=max_cycles, allocator=allocator)
         self.render_mode = render_mode
         self.agents = list(self.par.possible_agents)
         self._obs_space = self.par.observation_space(self.agents[0])
@@ -75,8 +80,9 @@ class TeamGymEnv(_ReconGym):
     """The whole team as one Gymnasium agent (see the module docstring)."""
 
     def __init__(self, scenario: str | Path | Scenario = PAPER_SCENARIO, seed: int | None = None,
-                 render_mode: str | None = None, max_cycles: int | None = None) -> None:
-        super().__init__(scenario, seed, render_mode, max_cycles)
+                 render_mode: str | None = None, max_cycles: int | None = None,
+                 allocator: Allocator | None = None) -> None:
+        super().__init__(scenario, seed, render_mode, max_cycles, allocator)
         n, d = len(self.agents), self._obs_space.shape[0]
         low = np.tile(self._obs_space.low, n)
         high = np.tile(self._obs_space.high, n)
@@ -119,8 +125,8 @@ class SingleUAVGymEnv(_ReconGym):
     def __init__(self, scenario: str | Path | Scenario = PAPER_SCENARIO, uav: int = 0,
                  teammates: str | Teammates = "hold", reward: str = "own",
                  seed: int | None = None, render_mode: str | None = None,
-                 max_cycles: int | None = None) -> None:
-        super().__init__(scenario, seed, render_mode, max_cycles)
+                 max_cycles: int | None = None, allocator: Allocator | None = None) -> None:
+        super().__init__(scenario, seed, render_mode, max_cycles, allocator)
         if not 0 <= uav < len(self.agents):
             raise ConfigError("SingleUAVGymEnv", "uav", f"must lie in 0..{len(self.agents) - 1}")
         if reward not in ("own", "team"):

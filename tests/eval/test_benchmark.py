@@ -188,3 +188,21 @@ def test_timing_ledger_adds_up_the_invocations(tmp_path):
     text = write_report(tmp_path, figures=False).read_text()
     assert f"Run time: {hours(total['wall_s'])} of wall time over 2 invocations" in text
     assert hours(3725) == "1 h 02 min" and hours(75) == "1 min 15 s" and hours(4.4) == "4 s"
+
+
+def test_timing_ledger_keeps_the_time_of_a_run_still_training(tmp_path, monkeypatch):
+    """The heartbeat saves training and wall time while a training run goes on, so an
+    invocation killed before any run finishes still leaves its time."""
+    import json
+    import time
+
+    from toolkit.eval import timing
+
+    monkeypatch.setattr(timing, "SAVE_EVERY_S", 0.05)
+    clock = timing.RunClock(tmp_path, 2, "local")
+    clock.training_started()
+    time.sleep(0.4)  # no run finishes, nothing calls save
+    entry = json.loads((tmp_path / "timing.json").read_text())[-1]
+    assert entry["trained"] == 0 and 0.2 <= entry["training_s"] <= entry["wall_s"]
+    clock.close()
+    assert not clock._beat.is_alive()

@@ -188,7 +188,7 @@ def run_benchmark(
             finally:
                 note_nodes(out, runner.summary())
     finally:
-        clock.save()
+        clock.close()
 
 
 def _episodes(

@@ -6,11 +6,17 @@ episodes it ran and their wall time, and its whole wall time. The entry is rewri
 invocation goes (after each training run, and at most every :data:`SAVE_EVERY_S` seconds
 of episodes), so a killed invocation still leaves what it had done. The report adds the
 entries up (:func:`timing_summary`).
+
+While training runs the main process only waits for its workers, so a heartbeat thread
+saves the entry every :data:`SAVE_EVERY_S` seconds: an invocation killed in the middle of a
+long training run (a session that ends, a machine that is shut down) loses at most that
+much of its wall and training time, not everything since the last run that finished.
 """
 
 from __future__ import annotations
 
 import json
+import threading
 import time
 from datetime import UTC, datetime
 from pathlib import Path
@@ -18,7 +24,7 @@ from typing import Any
 
 #: The ledger's file name in the benchmark folder.
 TIMING_FILE = "timing.json"
-#: Longest wait between two saves while episodes run, s.
+#: Longest wait between two saves, s.
 SAVE_EVERY_S = 30.0
 
 
@@ -37,42 +43,68 @@ class RunClock:
         self._start = time.perf_counter()
         self._phase = self._start
         self._saved = self._start
+        self._training = False
+        self._lock = threading.Lock()
+        self._stop = threading.Event()
         self.save()
+        self._beat = threading.Thread(target=self._heartbeat, name="recon-timing", daemon=True)
+        self._beat.start()
+
+    def _heartbeat(self) -> None:
+        """Save every :data:`SAVE_EVERY_S` s until :meth:`close`, training time included."""
+        while not self._stop.wait(SAVE_EVERY_S):
+            with self._lock:
+                if self._training:
+                    self.entry["training_s"] = time.perf_counter() - self._phase
+            self.save()
 
     def training_started(self) -> None:
         """The training phase begins now."""
-        self._phase = time.perf_counter()
+        with self._lock:
+            self._phase = time.perf_counter()
+            self._training = True
 
     def trained_one(self) -> None:
         """A training run finished."""
-        self.entry["trained"] += 1
-        self.entry["training_s"] = time.perf_counter() - self._phase
+        with self._lock:
+            self.entry["trained"] += 1
+            self.entry["training_s"] = time.perf_counter() - self._phase
         self.save()
 
     def episodes_started(self) -> None:
         """The training phase is over (its time is final) and the episodes begin."""
-        now = time.perf_counter()
-        if self.entry["trained"]:
-            self.entry["training_s"] = now - self._phase
-        self._phase = now
+        with self._lock:
+            now = time.perf_counter()
+            if self.entry["trained"]:
+                self.entry["training_s"] = now - self._phase
+            else:  # nothing trained: waiting for reused runs is not training time
+                self.entry["training_s"] = 0.0
+            self._phase = now
+            self._training = False
         self.save()
 
     def episode_done(self) -> None:
         """An episode's row arrived."""
-        self.entry["episodes"] += 1
-        now = time.perf_counter()
-        self.entry["episodes_s"] = now - self._phase
-        if now - self._saved >= SAVE_EVERY_S:
-            self.save()
+        with self._lock:
+            self.entry["episodes"] += 1
+            self.entry["episodes_s"] = time.perf_counter() - self._phase
 
     def save(self) -> None:
         """Write the ledger (atomically: a kill never leaves half a file)."""
-        now = time.perf_counter()
-        self.entry["wall_s"] = now - self._start
-        self._saved = now
-        tmp = self.path.with_name(self.path.name + ".tmp")
-        tmp.write_text(json.dumps(self.entries, indent=2) + "\n")
-        tmp.replace(self.path)
+        with self._lock:
+            now = time.perf_counter()
+            self.entry["wall_s"] = now - self._start
+            self._saved = now
+            text = json.dumps(self.entries, indent=2) + "\n"
+            tmp = self.path.with_name(self.path.name + ".tmp")
+            tmp.write_text(text)
+            tmp.replace(self.path)
+
+    def close(self) -> None:
+        """Stop the heartbeat and write the final entry."""
+        self._stop.set()
+        self._beat.join()
+        self.save()
 
 
 def read_timing(run_dir: Path) -> list[dict[str, Any]]:

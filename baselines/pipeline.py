@@ -315,7 +315,10 @@ class ClassicalPipeline:
         first = legs[int(np.argmax(lengths > 1e-6))] / max(float(lengths.max()), 1e-9)
         first = first / max(float(np.linalg.norm(first)), 1e-9)
         v0 = max(0.0, float(np.asarray(pc.vel[i]) @ first))
-        ref = build_reference(pts, speed, shape, valid=space.obstacle_free, start_speed=v0)
+        # as plan_path does: a keep-out disc the UAV is in (it searched there) or that holds
+        # the goal does not bound the corners, else every arc near the start is "invalid"
+        free = space.without_discs_containing(pos, pts[-1])
+        ref = build_reference(pts, speed, shape, valid=free.obstacle_free, start_speed=v0)
         body_camera = b.uavs.camera.mount == "body"
         if phase == "search" and self.cfg.camera_compensation and body_camera:
             prm = b.params

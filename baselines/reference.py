@@ -215,7 +215,12 @@ def build_reference(
     s = np.r_[0.0, np.cumsum(step[step > 1e-9])]
     v = _speed_profile(s, kappa, speed, cfg, start_speed, end_speed)
     ds = np.diff(s)
-    dt = 2.0 * ds / np.maximum(v[:-1] + v[1:], 1e-9)
+    pair = v[:-1] + v[1:]
+    # constant acceleration between samples: dt = 2 ds / (v_a + v_b); where both ends are
+    # at rest (a sharp corner right after a standing start) that formula has no answer, and
+    # the stretch takes the accelerate-then-brake time 2 sqrt(ds / a)
+    dt = np.where(pair > 1e-6, 2.0 * ds / np.maximum(pair, 1e-6),
+                  2.0 * np.sqrt(ds / cfg.max_accel))
     t = np.r_[0.0, np.cumsum(dt)]
     tangent = np.gradient(dense, s, axis=0) if len(s) > 2 else np.diff(dense, axis=0)[[0, 0]]
     tangent /= np.maximum(np.linalg.norm(tangent, axis=1, keepdims=True), 1e-12)

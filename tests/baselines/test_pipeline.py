@@ -157,3 +157,28 @@ def test_unknown_motion_is_not_predicted() -> None:
     np.testing.assert_array_equal(pipe.estimates(20.0), np.asarray(sim.reports))
     lone = next(i for i, t in enumerate(pipe.tasks) if t.target == 1)
     assert np.linalg.norm(pipe.tasks[lone].goal[:2] - sim.reports[1, :2]) < 1e-9
+
+
+def test_a_uav_in_a_threat_zone_flies_out_of_it_to_its_next_target() -> None:
+    """A UAV that found a target stands inside that target's keep-out zone when it is sent
+    on: its transit is timed for the route (cruise speed plus acceleration and corners),
+    not stalled by corners that the zone it is leaving makes "invalid" (it waited for
+    10^7 s)."""
+    scenario = load_scenario(PAPER.parent / "threat_heavy.yaml")
+    sim = Simulation(scenario, seed=0, log=False)
+    pipe = ClassicalPipeline()
+    pipe.reset(make_briefing(sim), seed=0)
+    radar = 1
+    report = make_briefing(sim).reports[radar]
+    # a few centimetres off its layer, as a UAV holding a search point is: the route starts
+    # with a short climb and a corner
+    sim.place_uav(0, [report[0] + 0.5, report[1] - 0.4, float(pipe.altitudes[0]) + 0.04])
+    pipe.act(make_percept(sim))
+    pipe._detected[radar] = True  # as if UAV 0 had just reported it
+    pipe._next_target(0)
+    task = pipe.tasks[0]
+    assert task.phase == "transit" and task.target != radar
+    length = float(np.linalg.norm(np.diff(task.ref.pos, axis=0), axis=1).sum())
+    assert length > 5.0
+    bound = length / pipe.speed + 2.0 * pipe.speed / pipe.cfg.transit.max_accel + 5.0
+    assert task.ref.duration < bound, (task.ref.duration, bound)

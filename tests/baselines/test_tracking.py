@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 import yaml
 
-from baselines.reference import build_reference
+from baselines.reference import ReferenceConfig, build_reference
 from baselines.tracking import MPCTracker
 from baselines.tracking_run import fly_reference
 from toolkit.scenario import scenario_from_dict
@@ -105,3 +105,20 @@ def test_separation_term_steers_round_a_teammate(open_scenario) -> None:  # noqa
     # without the term the same references run the UAVs into each other
     closest0, collided0 = head_on(open_scenario, weight=0.0)
     assert collided0 or closest0 < 0.5
+
+
+def test_a_sharp_corner_after_a_standing_start_takes_the_accelerate_brake_time() -> None:
+    """Both ends of the first stretch at rest (a standing start, then a corner no arc may
+    round): the stretch takes 2 sqrt(ds / a), the time of accelerating half of it and
+    braking the other half, not 2 ds / 0."""
+    cfg = ReferenceConfig()
+    ds = 0.04
+    pts = np.array([[0.0, 0.0, 5.0], [ds, 0.0, 5.0], [ds, 10.0, 5.0]])
+    ref = build_reference(pts, 5.0, cfg, valid=lambda p: False, start_speed=0.0)
+    stop = int(np.argmin(np.abs(ref.s - ds)))
+    assert ref.s[stop] == pytest.approx(ds) and np.linalg.norm(ref.vel[stop]) == 0.0
+    assert ref.t[stop] == pytest.approx(2.0 * np.sqrt(ds / cfg.max_accel), rel=1e-9)
+    # the 10 m leg from rest to rest: accelerate to 5 m/s at 2 m/s^2 and brake (6.25 m),
+    # 3.75 m at cruise; sampled, so within a sample's time
+    leg = 2.0 * 5.0 / cfg.max_accel + (10.0 - 2 * 5.0**2 / (2 * cfg.max_accel)) / 5.0
+    assert ref.duration - ref.t[stop] == pytest.approx(leg, abs=0.05)

@@ -21,7 +21,7 @@ predicted paths):
 2. ``search``: an expanding square around the estimate (k-th UAV of a target turned by
    k·360°/n), out to ``search_sigmas`` report sigmas, carried along with a moving target,
    shifted so the body-fixed camera (not the UAV) follows the pattern in steady flight;
-   reports with sigma ≥ ``wide_search_sigma`` use a faster profile;
+   reports with sigma ≥ ``wide_search_sigma`` use a faster profile flown at the top layers;
 3. ``sweep``: a boustrophedon over its strip of the arena.
 
 A search that ends without its target detected is flown again, wider (radius times
@@ -89,13 +89,18 @@ class PipelineConfig(Settings):
     """Search-pattern settings."""
     search_speed: Annotated[float, Field(gt=0.0)] = 3.5
     """Speed of the local search, m/s."""
-    wide_search_sigma: float = 2.0
-    """Report sigma (m) from which the search uses the faster ``wide`` profile: it covers
-    more ground per second but sees the pattern's centre less reliably."""
+    wide_search_sigma: float = 0.5
+    """Report sigma (m) from which the search uses the faster ``wide`` profile, flown high
+    (``high_search``): it covers more ground per second but sees the pattern's centre less
+    reliably. 0.5 m: on the shipped 1 m-sigma scenarios the cruise-layer searches (camera
+    footprints 0.36-0.70 m wide) took longer than the episodes had left (classical success
+    with 2.0 against 0.5: threat_heavy 0.6 / 1.0, urban 0.5 / 0.9, narrow_gap 0.9 / 1.0,
+    open_field 0.9 / 1.0, the others equal; docs/learning.md)."""
     wide_searching: ReferenceConfig = ReferenceConfig(
         corner_radius=0.5, max_lateral_accel=1.5, max_accel=4.0
     )
-    """Reference shaping for wide searches (uncertain reports)."""
+    """Reference shaping for wide searches (reports from ``wide_search_sigma``, and every
+    widened search)."""
     wide_search_speed: Annotated[float, Field(gt=0.0)] = 5.0
     """Speed of a wide search, m/s."""
     camera_compensation: bool = True

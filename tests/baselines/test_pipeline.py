@@ -5,6 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
+import pytest
 import yaml
 
 from baselines.pipeline import ClassicalPipeline
@@ -182,3 +183,33 @@ def test_a_uav_in_a_threat_zone_flies_out_of_it_to_its_next_target() -> None:
     assert length > 5.0
     bound = length / pipe.speed + 2.0 * pipe.speed / pipe.cfg.transit.max_accel + 5.0
     assert task.ref.duration < bound, (task.ref.duration, bound)
+
+
+def test_a_one_metre_report_is_searched_high_and_fast() -> None:
+    """Reports from ``wide_search_sigma`` (0.5 m) are searched at the top layers, where the
+    camera's footprint is widest, at the wide search speed; paper.yaml's 0.2 m reports at
+    the cruise layers."""
+    scenario = load_scenario(PAPER.parent / "threat_heavy.yaml")  # 1 m report sigmas
+    sim = Simulation(scenario, seed=1, log=False)
+    pipe = ClassicalPipeline()
+    pipe.reset(make_briefing(sim), seed=1)
+    cfg, top = pipe.cfg, float(scenario.arena.z[1])
+    for _ in range(scenario.timing.max_steps):
+        sim.step(pipe.act(make_percept(sim)))
+        searching = [i for i, t in enumerate(pipe.tasks) if t.phase == "search"]
+        if searching:
+            break
+    i = searching[0]
+    layer = i % max(1, cfg.layers)
+    assert pipe.tasks[i].goal[2] == pytest.approx(
+        top - cfg.search_ceiling_margin - cfg.layer_step * layer)
+    speed = np.linalg.norm(pipe.tasks[i].ref.vel, axis=1).max()
+    assert speed > cfg.search_speed + 1.0  # the wide profile (the camera shift adds to it)
+    paper = Simulation(load_scenario(PAPER), seed=1, log=False)
+    pipe = ClassicalPipeline()
+    pipe.reset(make_briefing(paper), seed=1)
+    pipe.act(make_percept(paper))
+    pipe._start_search(0)  # paper's reports are found in transit: start one by hand
+    assert pipe.tasks[0].goal[2] == pytest.approx(float(pipe.altitudes[0]))
+    speed = np.linalg.norm(pipe.tasks[0].ref.vel, axis=1).max()
+    assert speed < cfg.search_speed + 0.5

@@ -206,3 +206,21 @@ def test_timing_ledger_keeps_the_time_of_a_run_still_training(tmp_path, monkeypa
     assert entry["trained"] == 0 and 0.2 <= entry["training_s"] <= entry["wall_s"]
     clock.close()
     assert not clock._beat.is_alive()
+
+
+def test_resume_into_an_older_versions_folder_writes_nothing(tmp_path):
+    """A folder whose results.csv has another version's columns is refused before the run
+    writes anything there: its versions.json, suite file and rows stay as they were, and no
+    timing.json appears."""
+    run_benchmark(_suite(), tmp_path, workers=1, fn=fake_episode, limit=1)
+    (tmp_path / "timing.json").unlink()
+    results = tmp_path / "results.csv"
+    lines = results.read_text().splitlines()
+    old_header = lines[0].replace(",brakes", "")  # a column this version added
+    results.write_text("\n".join([old_header, *lines[1:]]) + "\n")
+    (tmp_path / "versions.json").write_text('{"recon": "older"}\n')
+    before = {p.name: p.read_bytes() for p in tmp_path.iterdir() if p.is_file()}
+    with pytest.raises(ConfigError, match="header: columns differ"):
+        run_benchmark(_suite(), tmp_path, workers=1, fn=fake_episode, resume=True)
+    after = {p.name: p.read_bytes() for p in tmp_path.iterdir() if p.is_file()}
+    assert after == before

@@ -25,7 +25,13 @@ import yaml
 
 from toolkit.errors import ConfigError
 from toolkit.eval.provenance import VERSIONED, versions
-from toolkit.eval.results import ResultsWriter, read_results, row_key, write_sorted
+from toolkit.eval.results import (
+    ResultsWriter,
+    check_header,
+    read_results,
+    row_key,
+    write_sorted,
+)
 from toolkit.eval.suite import Suite
 from toolkit.eval.timing import RunClock
 from toolkit.eval.training import given_specs, train_methods
@@ -92,6 +98,8 @@ def prepare_out_dir(out_dir: Path, suite: Suite, resume: bool) -> None:
                 raise ConfigError(
                     str(out_dir), "--resume", "the suite differs from the one run there"
                 )
+        # rows of another version are refused before this run writes anything there
+        check_header(out_dir / "results.csv")
     out_dir.mkdir(parents=True, exist_ok=True)
     resolved.write_text(yaml.safe_dump(suite.to_dict(), sort_keys=False))
     (out_dir / "versions.json").write_text(json.dumps(versions(), indent=2) + "\n")

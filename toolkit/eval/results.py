@@ -82,6 +82,20 @@ def read_results(path: str | os.PathLike[str]) -> list[dict[str, Any]]:
     return rows
 
 
+def check_header(path: str | os.PathLike[str], columns: tuple[str, ...] = COLUMNS) -> None:
+    """Raise ConfigError when ``path`` holds rows with other columns than ``columns`` (a
+    results file of another version); a missing or empty file passes."""
+    path = Path(path)
+    if not path.is_file() or path.stat().st_size == 0:
+        return
+    with open(path, newline="") as fh:
+        header = next(csv.reader(fh), [])
+    if tuple(header) != tuple(columns):
+        raise ConfigError(
+            str(path), "header", "columns differ from this version's; use a new --out directory"
+        )
+
+
 class ResultsWriter:
     """Appends rows to ``results.csv``, each durable on disk before ``write`` returns."""
 
@@ -94,14 +108,7 @@ class ResultsWriter:
                 with open(self.path, "r+") as fh:
                     fh.truncate(len(whole.encode()))
         new = not self.path.is_file() or self.path.stat().st_size == 0
-        if not new:
-            with open(self.path, newline="") as fh:
-                header = next(csv.reader(fh), [])
-            if tuple(header) != tuple(columns):
-                raise ConfigError(
-                    str(self.path), "header", "columns differ from this version's; "
-                    "use a new --out directory"
-                )
+        check_header(self.path, columns)
         self._fh = open(self.path, "a", newline="")
         if new:
             self._write(",".join(columns) + "\n")

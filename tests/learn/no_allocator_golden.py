@@ -1,20 +1,23 @@
-"""Recorded outputs of the env and of training without an allocator, for the bit-for-bit check.
+"""Recorded outputs of the env and of training without an allocator, for the regression check.
 
 ``record(tmp)`` steps the vector env (both reset modes) and the single env with fixed random
 actions on tiny.yaml (start jitter, drawn reports) and paper.yaml, and trains VDN and QMIX
 for a few episodes on tiny.yaml in both reset modes, returning every observation, state,
 reward and reward term, the learning curves and the final networks (observations and states
-as SHA-256 digests of their bytes, :func:`digested`, to keep the file small).
-``tests/data/no_allocator_golden.npz`` holds what it returned before the envs took an
-allocator; ``python tests/learn/no_allocator_golden.py`` rewrites it (only for an intended
-change of the env or the learner). The numbers are exact for one CPU and library build (the
-numba kernels' last bits can differ elsewhere): on another machine, rewrite it from a
-checkout of the code before the change under test, then run the test on the change.
+as sketches, :func:`sketched`, to keep the file small).
+``tests/data/no_allocator_golden.npz`` holds what the code before the envs took an allocator
+returned (commit d87861d); ``python tests/learn/no_allocator_golden.py`` rewrites it (only
+for an intended change of the env or the learner).
+
+Another CPU rounds the numba kernels' last bits differently (up to 2e-13 relative in the
+rewards between two machines here), which flips the last bit of some float32 observations:
+digests of the bytes cannot survive that, so each observation and state array is kept as a
+sketch, its rows projected on :data:`SKETCH_DIM` fixed random directions, which the test
+compares with a tolerance far below what any change of the env moves them by.
 """
 
 from __future__ import annotations
 
-import hashlib
 import tempfile
 from pathlib import Path
 
@@ -42,20 +45,27 @@ TRAIN_CASES = {
     "qmix_lockstep": ("qmix", "lockstep"),
 }
 TRAIN_EPISODES = 4
-#: Fields kept as digests: ``field#sha256``.
-DIGESTED = ("obs", "next_obs", "state")
+#: Fields kept as sketches: ``field#sketch``.
+SKETCHED = ("obs", "next_obs", "state")
+#: Random directions per sketch row.
+SKETCH_DIM = 8
 
 
-def digested(out: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
-    """``out`` with the :data:`DIGESTED` fields replaced by the SHA-256 of their bytes."""
-    res = {}
-    for key, value in out.items():
-        if key.rpartition("/")[2] in DIGESTED:
-            raw = hashlib.sha256(np.ascontiguousarray(value).tobytes()).digest()
-            res[f"{key}#sha256"] = np.frombuffer(raw, np.uint8).copy()
-        else:
-            res[key] = value
-    return res
+def sketch(value: np.ndarray) -> np.ndarray:
+    """(T, SKETCH_DIM) float64: each leading-axis row of ``value`` flattened and projected on
+    fixed standard-normal directions (seeded by the row length, so the same for a field
+    on every run)."""
+    rows = np.asarray(value, dtype=np.float64).reshape(len(value), -1)
+    directions = np.random.default_rng(rows.shape[1]).standard_normal((rows.shape[1],
+                                                                      SKETCH_DIM))
+    return rows @ directions
+
+
+def sketched(out: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+    """``out`` with the :data:`SKETCHED` fields replaced by their :func:`sketch`."""
+    return {(f"{key}#sketch" if key.rpartition("/")[2] in SKETCHED else key):
+            (sketch(value) if key.rpartition("/")[2] in SKETCHED else value)
+            for key, value in out.items()}
 
 
 def vector_rollout(scenario: Path, copies: int, mode: str, steps: int) -> dict[str, np.ndarray]:
@@ -131,7 +141,7 @@ def record() -> dict[str, np.ndarray]:
         for case, (method, mode) in TRAIN_CASES.items():
             got = train_outputs(method, mode, Path(tmp) / case)
             out.update({f"train_{case}/{k}": v for k, v in got.items()})
-    return digested(out)
+    return sketched(out)
 
 
 if __name__ == "__main__":

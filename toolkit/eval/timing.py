@@ -42,7 +42,6 @@ class RunClock:
         self.entries.append(self.entry)
         self._start = time.perf_counter()
         self._phase = self._start
-        self._saved = self._start
         self._training = False
         self._lock = threading.Lock()
         self._stop = threading.Event()
@@ -94,7 +93,6 @@ class RunClock:
         with self._lock:
             now = time.perf_counter()
             self.entry["wall_s"] = now - self._start
-            self._saved = now
             text = json.dumps(self.entries, indent=2) + "\n"
             tmp = self.path.with_name(self.path.name + ".tmp")
             tmp.write_text(text)

@@ -260,8 +260,6 @@ class Disturbances:
                 rows: np.ndarray | None = None) -> np.ndarray | None:
         """(B, N) the alive UAVs (of copies ``rows``, else all) whose failure time has come
         by their copy's clock ``times`` (B,) s; None where none has."""
-        if self._fail_soonest > np.maximum.reduce(times) + 1e-9:
-            return None
         t = times + 1e-9
         check = t >= self._fail_due
         if rows is not None:

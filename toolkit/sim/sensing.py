@@ -236,7 +236,6 @@ class Sensing:
             if self.false_on:
                 self._false_draws[:, b] = rng.random(self._false_draws[:, b].shape)
             self._k[b] = -1
-        self._camera_in = DRAW_PERIODS - 1 - int(self._k.max())
 
     # ------------------------------------------------------------------ camera
     def draw_reports(self, copies: np.ndarray | None = None) -> np.ndarray:
@@ -246,12 +245,13 @@ class Sensing:
             sel = self._all if copies is None else copies
             # every sensor period passes here: a countdown (every copy moves on one period
             # per call) keeps the array test off the common path
-            if copies is not None or self._camera_in <= 0:
+            drew = copies is not None or self._camera_in <= 0
+            if drew:
                 self._draw_camera(sel)
             _camera_reports(sel, self._k, self._report_draws, self.misses, self._p_detect,
                             self.report)
-            self._camera_in = DRAW_PERIODS - 1 - int(self._k.max()) if copies is not None \
-                else self._camera_in - 1
+            self._camera_in = (DRAW_PERIODS - 1 - int(self._k.max()) if drew
+                               else self._camera_in - 1)
         return self.report if copies is None else self.report[copies]
 
     def after_camera(self, times: np.ndarray, pos: np.ndarray, alive: np.ndarray,
@@ -285,7 +285,8 @@ class Sensing:
         if self._beam_draws.shape[-1] != ranges.shape[-1]:
             self._beam_draws = np.zeros((*self._beam_draws.shape[:3], ranges.shape[-1]))
         sel = self._all if copies is None else copies
-        if copies is not None or self._read_in <= 0:
+        drew = copies is not None or self._read_in <= 0
+        if drew:
             for b in sel[self._d[sel] >= DRAW_PERIODS].tolist():
                 rng = self.rngs[b]
                 if self.dropout > 0.0:
@@ -293,13 +294,11 @@ class Sensing:
                 if self.noisy_state:
                     self._state_noise[:, b] = rng.standard_normal(self._state_noise[:, b].shape)
                 self._d[b] = 0
-            self._read_in = DRAW_PERIODS - int(self._d.max())
         part: slice | np.ndarray = slice(None) if copies is None else copies
         est = [self.est_pos[part], self.est_vel[part], self.est_quat[part]]
         _decision(sel, self._d, ranges, max_range, self.dropout, self._beam_draws,
                   self.noisy_state, pos, vel, quat, self._state_noise, self._stds, *est)
-        self._read_in = DRAW_PERIODS - int(self._d.max()) if copies is not None \
-            else self._read_in - 1
+        self._read_in = DRAW_PERIODS - int(self._d.max()) if drew else self._read_in - 1
         if copies is not None:
             self.est_pos[copies], self.est_vel[copies], self.est_quat[copies] = est
 

@@ -79,6 +79,10 @@ def test_shared_entries_get_the_same_checkpoint_and_resume_reuses_it(tmp_path: P
 
     specs = train_methods(suite, tmp_path, names, runner=runner)
     assert len(calls) == 8
+    # largest first: paper's 3 UAVs before tiny's 2, the 5-episode runs in suite order
+    assert [(names[j.scenario_path], j.entry.column) for j in calls] == [
+        ("paper", "vdn"), ("paper", "assign-vdn"), ("paper", "assign-qmix"), ("paper", "qmix"),
+        ("tiny", "vdn"), ("tiny", "assign-vdn"), ("tiny", "assign-qmix"), ("tiny", "qmix")]
     for path in suite.scenarios:
         for run, labels in (("vdn", ("vdn", "vdn-shield")),
                             ("assign-vdn", ("assign-vdn", "assign-vdn-shield"))):

@@ -162,6 +162,23 @@ def given_specs(suite: Suite) -> dict[tuple[str, str], str]:
     }
 
 
+def job_size(job: TrainJob) -> int:
+    """A training run's size for ordering: episodes × team size (the learners' cost grows
+    with both; one run's cost is not known before it runs)."""
+    from toolkit.scenario import load_scenario
+
+    assert job.entry.train is not None
+    return job.entry.train.episodes * load_scenario(job.scenario_path).n_uavs
+
+
+def largest_first(jobs: Sequence[TrainJob]) -> list[TrainJob]:
+    """``jobs`` by :func:`job_size`, largest first, suite order among equals: a pool with
+    fewer workers than runs then does not start its longest runs last. No run's result
+    depends on the order."""
+    sizes = {job.run_dir: job_size(job) for job in jobs}
+    return sorted(jobs, key=lambda job: -sizes[job.run_dir])
+
+
 def train_methods(
     suite: Suite,
     out_dir: Path,
@@ -176,8 +193,8 @@ def train_methods(
     """Return the method spec for every (label, scenario path), training where asked.
 
     A run marked finished is reused; the others go to ``runner`` (default: a spawn-started
-    pool of ``workers`` processes; ``where`` says where, for the note); ``on_trained`` is
-    called as each run finishes.
+    pool of ``workers`` processes; ``where`` says where, for the note), largest first
+    (:func:`largest_first`); ``on_trained`` is called as each run finishes.
     """
     specs = given_specs(suite)
     todo: list[TrainJob] = []
@@ -193,7 +210,7 @@ def train_methods(
     if todo and say:
         say(f"training {len(todo)} runs {where or f'on {min(workers, len(todo))} processes'}")
     run = runner or local_runner(workers)
-    for job, ckpt in run(todo):
+    for job, ckpt in run(largest_first(todo)):
         mark_trained(Path(job.run_dir), job.entry, ckpt)
         if on_trained:
             on_trained()

@@ -149,6 +149,7 @@ class PlanningSpace:
         self._lo = [float(v) for v in self.bounds[:, 0] - 1e-9]
         self._hi = [float(v) for v in self.bounds[:, 1] + 1e-9]
         self._discs = [(float(cx), float(cy), float(r)) for cx, cy, r in self.keepouts]
+        self._bounds = obstacle_bounds(self.world)
 
     def point_valid(self, p: np.ndarray) -> bool:
         """Whether the point lies in bounds, outside inflated obstacles and keep-outs."""
@@ -162,7 +163,7 @@ class PlanningSpace:
         for cx, cy, r in self._discs:
             if (p[0] - cx) ** 2 + (p[1] - cy) ** 2 <= r * r:
                 return False
-        return not _sphere_collides(self.world, p)
+        return not _sphere_collides(self.world, self._bounds, p)
 
     def segment_valid(self, a: np.ndarray, b: np.ndarray) -> bool:
         """Whether the straight segment a → b stays in free space (bounds are convex)."""
@@ -174,7 +175,7 @@ class PlanningSpace:
             t = min(1.0, max(0.0, t))
             if (ax + t * abx - cx) ** 2 + (ay + t * aby - cy) ** 2 <= r * r:
                 return False
-        return not _capsule_collides(self.world, a, b)
+        return not _capsule_collides(self.world, self._bounds, a, b)
 
     def polyline_valid(self, points: np.ndarray) -> bool:
         """Whether every vertex and segment of the polyline is valid."""
@@ -184,24 +185,81 @@ class PlanningSpace:
         return all(self.segment_valid(pts[k], pts[k + 1]) for k in range(len(pts) - 1))
 
 
-def _sphere_collides(world: World, p: np.ndarray) -> bool:
-    """fcl check of a tiny sphere at p against the world's broad-phase manager."""
-    if not world.fcl_objects:
-        return False
-    centre = np.array([p[0], p[1], p[2]], dtype=float)
-    obj = fcl.CollisionObject(fcl.Sphere(_SEGMENT_RADIUS), fcl.Transform(centre))
-    data = fcl.CollisionData(fcl.CollisionRequest())
-    world.manager.collide(obj, data, fcl.defaultCollisionCallback)
-    return bool(data.result.is_collision)
+#: Padding (m) of the obstacle bounds that decide which pairs fcl tests: wider than fcl's
+#: own bounding volumes, so that every pair its broad phase would test is tested.
+_BOUNDS_PAD = 1e-6
 
 
-def _capsule_collides(world: World, a: np.ndarray, b: np.ndarray) -> bool:
-    """fcl check of a thin capsule from a to b against the world's broad-phase manager."""
-    if not world.fcl_objects:
-        return False
-    dx, dy, dz = float(b[0] - a[0]), float(b[1] - a[1]), float(b[2] - a[2])
+def obstacle_bounds(world: World) -> list[tuple[float, float, float, float, float, float]]:
+    """Axis-aligned bounds ``(x0, x1, y0, y1, z0, z1)`` of each of ``world.fcl_objects``
+    (boxes first, yawed boxes by their rotated extents), padded by :data:`_BOUNDS_PAD`."""
+    out = []
+    for cx, cy, cz, hx, hy, hz, yaw, _ in world.boxes:
+        c, s = abs(math.cos(yaw)), abs(math.sin(yaw))
+        ex, ey = c * hx + s * hy, s * hx + c * hy
+        out.append((cx - ex, cx + ex, cy - ey, cy + ey, cz - hz, cz + hz))
+    for cx, cy, r, z0, z1 in world.cylinders:
+        out.append((cx - r, cx + r, cy - r, cy + r, z0, z1))
+    pad = _BOUNDS_PAD
+    return [(float(x0) - pad, float(x1) + pad, float(y0) - pad, float(y1) + pad,
+             float(z0) - pad, float(z1) + pad) for x0, x1, y0, y1, z0, z1 in out]
+
+
+def _narrow_collides(world: World, k: int, obj: fcl.CollisionObject) -> bool:
+    """fcl's narrow-phase test of ``obj`` against obstacle ``k`` of ``world``."""
+    result = fcl.CollisionResult()
+    fcl.collide(obj, world.fcl_objects[k], _REQUEST, result)
+    return bool(result.is_collision)
+
+
+#: The request of every narrow-phase test (a yes/no answer, as the broad phase asks).
+_REQUEST = fcl.CollisionRequest()
+
+
+def _sphere_collides(world: World, bounds: list, p: np.ndarray) -> bool:
+    """fcl check of a tiny sphere at p against the world's obstacles.
+
+    Only the obstacles whose ``bounds`` (:func:`obstacle_bounds`) reach the sphere go to
+    fcl's narrow phase, as a broad-phase manager would send them, without its Python
+    callback per query.
+    """
+    x, y, z = float(p[0]), float(p[1]), float(p[2])
+    r = _SEGMENT_RADIUS
+    obj = None
+    for k, (x0, x1, y0, y1, z0, z1) in enumerate(bounds):
+        if x0 - r <= x <= x1 + r and y0 - r <= y <= y1 + r and z0 - r <= z <= z1 + r:
+            if obj is None:
+                obj = fcl.CollisionObject(fcl.Sphere(r), fcl.Transform(np.array([x, y, z])))
+            if _narrow_collides(world, k, obj):
+                return True
+    return False
+
+
+def _capsule_collides(world: World, bounds: list, a: np.ndarray, b: np.ndarray) -> bool:
+    """fcl check of a thin capsule from a to b against the world's obstacles (only those
+    whose ``bounds`` reach the capsule's, as in :func:`_sphere_collides`)."""
+    ax, ay, az = float(a[0]), float(a[1]), float(a[2])
+    bx, by, bz = float(b[0]), float(b[1]), float(b[2])
+    r = _SEGMENT_RADIUS
+    lx, hx = min(ax, bx) - r, max(ax, bx) + r
+    ly, hy = min(ay, by) - r, max(ay, by) + r
+    lz, hz = min(az, bz) - r, max(az, bz) + r
+    obj = None
+    for k, (x0, x1, y0, y1, z0, z1) in enumerate(bounds):
+        if lx <= x1 and x0 <= hx and ly <= y1 and y0 <= hy and lz <= z1 and z0 <= hz:
+            if obj is None:
+                obj = _capsule(ax, ay, az, bx, by, bz)
+            if _narrow_collides(world, k, obj):
+                return True
+    return False
+
+
+def _capsule(ax: float, ay: float, az: float, bx: float, by: float,
+             bz: float) -> fcl.CollisionObject:
+    """The fcl object of a thin capsule from a to b (a sphere when they coincide)."""
+    dx, dy, dz = bx - ax, by - ay, bz - az
     length = math.sqrt(dx * dx + dy * dy + dz * dz)
-    centre = np.array([(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2])
+    centre = np.array([(ax + bx) / 2, (ay + by) / 2, (az + bz) / 2])
     if length < 1e-9:
         geom: fcl.CollisionGeometry = fcl.Sphere(_SEGMENT_RADIUS)
         quat = np.array([1.0, 0.0, 0.0, 0.0])
@@ -215,10 +273,7 @@ def _capsule_collides(world: World, a: np.ndarray, b: np.ndarray) -> bool:
         else:
             quat = np.array([w, -uy, ux, 0.0])
             quat /= math.sqrt(float(quat @ quat))
-    obj = fcl.CollisionObject(geom, fcl.Transform(quat, centre))
-    data = fcl.CollisionData(fcl.CollisionRequest())
-    world.manager.collide(obj, data, fcl.defaultCollisionCallback)
-    return bool(data.result.is_collision)
+    return fcl.CollisionObject(geom, fcl.Transform(quat, centre))
 
 
 class _Counter:

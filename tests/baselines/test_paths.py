@@ -142,3 +142,36 @@ def test_reference_respects_limits() -> None:
     assert ref.length == pytest.approx(60.0 - 2 * r * (2 - math.pi / 2), abs=0.05)
     # flight time at least length / cruise speed
     assert ref.duration > ref.length / 5.0
+
+
+def test_filtered_checks_equal_the_broad_phase(world: World) -> None:
+    """The planner's checks send fcl only the obstacles whose padded bounds reach the query;
+    their answers equal the broad-phase manager's (`World.collides`,
+    `World.capsule_collides`) on random queries, half of them within 0.1 mm of an obstacle's
+    bounds, where the yawed boxes' corners leave their bounds partly empty."""
+    from baselines.paths import (
+        _SEGMENT_RADIUS,
+        _capsule_collides,
+        _sphere_collides,
+        obstacle_bounds,
+    )
+
+    inflated = world.inflated(RADIUS)
+    bounds = obstacle_bounds(inflated)
+    rng = np.random.default_rng(3)
+    lo, hi = BOUNDS[:, 0], BOUNDS[:, 1]
+    hits = [0, 0]
+    for i in range(2000):
+        a = lo + rng.random(3) * (hi - lo)
+        if i % 2:
+            x0, x1, y0, y1, z0, z1 = bounds[rng.integers(len(bounds))]
+            a = np.array([rng.choice([x0, x1]) + rng.normal(0.0, 1e-4), rng.uniform(y0, y1),
+                          rng.uniform(z0, z1)])
+        b = a + rng.normal(0.0, 3.0, 3)
+        point = bool(inflated.collides(a[None], _SEGMENT_RADIUS)[0])
+        segment = inflated.capsule_collides(a, b, _SEGMENT_RADIUS)
+        assert _sphere_collides(inflated, bounds, a) == point
+        assert _capsule_collides(inflated, bounds, a, b) == segment
+        hits[0] += point
+        hits[1] += segment
+    assert min(hits) > 50 and max(hits) < 1950  # both answers well represented

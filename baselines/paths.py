@@ -190,7 +190,11 @@ class PlanningSpace:
 _BOUNDS_PAD = 1e-6
 
 
-def obstacle_bounds(world: World) -> list[tuple[float, float, float, float, float, float]]:
+#: Axis-aligned bounds of one obstacle: ``(x0, x1, y0, y1, z0, z1)``, m.
+Bounds = tuple[float, float, float, float, float, float]
+
+
+def obstacle_bounds(world: World) -> list[Bounds]:
     """Axis-aligned bounds ``(x0, x1, y0, y1, z0, z1)`` of each of ``world.fcl_objects``
     (boxes first, yawed boxes by their rotated extents), padded by :data:`_BOUNDS_PAD`."""
     out = []
@@ -216,7 +220,7 @@ def _narrow_collides(world: World, k: int, obj: fcl.CollisionObject) -> bool:
 _REQUEST = fcl.CollisionRequest()
 
 
-def _sphere_collides(world: World, bounds: list, p: np.ndarray) -> bool:
+def _sphere_collides(world: World, bounds: list[Bounds], p: np.ndarray) -> bool:
     """fcl check of a tiny sphere at p against the world's obstacles.
 
     Only the obstacles whose ``bounds`` (:func:`obstacle_bounds`) reach the sphere go to
@@ -235,7 +239,8 @@ def _sphere_collides(world: World, bounds: list, p: np.ndarray) -> bool:
     return False
 
 
-def _capsule_collides(world: World, bounds: list, a: np.ndarray, b: np.ndarray) -> bool:
+def _capsule_collides(world: World, bounds: list[Bounds], a: np.ndarray,
+                      b: np.ndarray) -> bool:
     """fcl check of a thin capsule from a to b against the world's obstacles (only those
     whose ``bounds`` reach the capsule's, as in :func:`_sphere_collides`)."""
     ax, ay, az = float(a[0]), float(a[1]), float(a[2])

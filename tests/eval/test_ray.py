@@ -149,9 +149,10 @@ def test_a_killed_driver_resumes_without_losing_or_repeating_rows(cluster, refer
     driver = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.DEVNULL,
                               stderr=subprocess.DEVNULL)
     try:
-        deadline = time.monotonic() + 240
+        # a guard against a hang, not a speed limit: a loaded machine needs minutes
+        deadline = time.monotonic() + 900
         while _rows_in(out / "results.csv") == 0 and driver.poll() is None:
-            assert time.monotonic() < deadline, "no row within 240 s"
+            assert time.monotonic() < deadline, "no row within 900 s"
             time.sleep(0.05)
         driver.send_signal(signal.SIGKILL)
     finally:

@@ -36,6 +36,7 @@ from __future__ import annotations
 
 import math
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Annotated, Literal
 
@@ -209,54 +210,47 @@ def obstacle_bounds(world: World) -> list[Bounds]:
              float(z0) - pad, float(z1) + pad) for x0, x1, y0, y1, z0, z1 in out]
 
 
-def _narrow_collides(world: World, k: int, obj: fcl.CollisionObject) -> bool:
-    """fcl's narrow-phase test of ``obj`` against obstacle ``k`` of ``world``."""
-    result = fcl.CollisionResult()
-    fcl.collide(obj, world.fcl_objects[k], _REQUEST, result)
-    return bool(result.is_collision)
-
-
 #: The request of every narrow-phase test (a yes/no answer, as the broad phase asks).
 _REQUEST = fcl.CollisionRequest()
 
 
-def _sphere_collides(world: World, bounds: list[Bounds], p: np.ndarray) -> bool:
-    """fcl check of a tiny sphere at p against the world's obstacles.
-
-    Only the obstacles whose ``bounds`` (:func:`obstacle_bounds`) reach the sphere go to
-    fcl's narrow phase, as a broad-phase manager would send them, without its Python
-    callback per query.
-    """
-    x, y, z = float(p[0]), float(p[1]), float(p[2])
-    r = _SEGMENT_RADIUS
+def _any_collides(world: World, bounds: list[Bounds], query: Bounds,
+                  make: Callable[[], fcl.CollisionObject]) -> bool:
+    """Whether the fcl object ``make()`` touches an obstacle of ``world``: only obstacles whose
+    ``bounds`` (:func:`obstacle_bounds`) overlap the object's own bounds ``query`` go to fcl's
+    narrow phase, as a broad-phase manager would send them, without its Python callback per
+    query; the object is built for the first of them."""
+    lx, hx, ly, hy, lz, hz = query
     obj = None
     for k, (x0, x1, y0, y1, z0, z1) in enumerate(bounds):
-        if x0 - r <= x <= x1 + r and y0 - r <= y <= y1 + r and z0 - r <= z <= z1 + r:
-            if obj is None:
-                obj = fcl.CollisionObject(fcl.Sphere(r), fcl.Transform(np.array([x, y, z])))
-            if _narrow_collides(world, k, obj):
+        if lx <= x1 and x0 <= hx and ly <= y1 and y0 <= hy and lz <= z1 and z0 <= hz:
+            obj = make() if obj is None else obj
+            result = fcl.CollisionResult()
+            fcl.collide(obj, world.fcl_objects[k], _REQUEST, result)
+            if result.is_collision:
                 return True
     return False
+
+
+def _sphere_collides(world: World, bounds: list[Bounds], p: np.ndarray) -> bool:
+    """fcl check of a tiny sphere at p against the world's obstacles (:func:`_any_collides`)."""
+    x, y, z = float(p[0]), float(p[1]), float(p[2])
+    r = _SEGMENT_RADIUS
+    return _any_collides(world, bounds, (x - r, x + r, y - r, y + r, z - r, z + r),
+                         lambda: fcl.CollisionObject(fcl.Sphere(r),
+                                                     fcl.Transform(np.array([x, y, z]))))
 
 
 def _capsule_collides(world: World, bounds: list[Bounds], a: np.ndarray,
                       b: np.ndarray) -> bool:
-    """fcl check of a thin capsule from a to b against the world's obstacles (only those
-    whose ``bounds`` reach the capsule's, as in :func:`_sphere_collides`)."""
+    """fcl check of a thin capsule from a to b against the world's obstacles
+    (:func:`_any_collides`)."""
     ax, ay, az = float(a[0]), float(a[1]), float(a[2])
     bx, by, bz = float(b[0]), float(b[1]), float(b[2])
     r = _SEGMENT_RADIUS
-    lx, hx = min(ax, bx) - r, max(ax, bx) + r
-    ly, hy = min(ay, by) - r, max(ay, by) + r
-    lz, hz = min(az, bz) - r, max(az, bz) + r
-    obj = None
-    for k, (x0, x1, y0, y1, z0, z1) in enumerate(bounds):
-        if lx <= x1 and x0 <= hx and ly <= y1 and y0 <= hy and lz <= z1 and z0 <= hz:
-            if obj is None:
-                obj = _capsule(ax, ay, az, bx, by, bz)
-            if _narrow_collides(world, k, obj):
-                return True
-    return False
+    query = (min(ax, bx) - r, max(ax, bx) + r, min(ay, by) - r, max(ay, by) + r,
+             min(az, bz) - r, max(az, bz) + r)
+    return _any_collides(world, bounds, query, lambda: _capsule(ax, ay, az, bx, by, bz))
 
 
 def _capsule(ax: float, ay: float, az: float, bx: float, by: float,

@@ -162,21 +162,20 @@ def given_specs(suite: Suite) -> dict[tuple[str, str], str]:
     }
 
 
-def job_size(job: TrainJob) -> int:
-    """A training run's size for ordering: episodes × team size (the learners' cost grows
-    with both; one run's cost is not known before it runs)."""
+def largest_first(jobs: Sequence[TrainJob]) -> list[TrainJob]:
+    """``jobs`` largest first by episodes × team size (the learners' cost grows with both;
+    a run's cost is not known before it runs), suite order among equals: a pool with fewer
+    workers than runs then does not start its longest runs last. No run's result depends on
+    the order. Each scenario file is read once."""
     from toolkit.scenario import load_scenario
 
-    assert job.entry.train is not None
-    return job.entry.train.episodes * load_scenario(job.scenario_path).n_uavs
+    team = {path: load_scenario(path).n_uavs for path in {job.scenario_path for job in jobs}}
 
+    def size(job: TrainJob) -> int:
+        assert job.entry.train is not None
+        return job.entry.train.episodes * team[job.scenario_path]
 
-def largest_first(jobs: Sequence[TrainJob]) -> list[TrainJob]:
-    """``jobs`` by :func:`job_size`, largest first, suite order among equals: a pool with
-    fewer workers than runs then does not start its longest runs last. No run's result
-    depends on the order."""
-    sizes = {job.run_dir: job_size(job) for job in jobs}
-    return sorted(jobs, key=lambda job: -sizes[job.run_dir])
+    return sorted(jobs, key=lambda job: -size(job))
 
 
 def train_methods(

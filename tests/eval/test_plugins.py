@@ -14,14 +14,16 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from test_benchmark import fake_episode
 
 from toolkit.cli.app import main
 from toolkit.errors import ConfigError, SuiteError
 from toolkit.eval.benchmark import run_benchmark
 from toolkit.eval.harness import run_episode
 from toolkit.eval.metrics import TIMING_COLUMNS
-from toolkit.eval.results import read_results
+from toolkit.eval.results import read_results, row_key
 from toolkit.eval.suite import suite_from_dict
+from toolkit.eval.workers import Task
 from toolkit.methods import ENTRY_POINT_GROUP, known_names, make_method, plugins, train_hook
 from toolkit.sim.log import EpisodeLog
 
@@ -62,6 +64,21 @@ PLUGIN = textwrap.dedent(
         def act(self, percept):
             hold = (0.0, 0.0, self.altitude, math.nan)
             return Commands.full(self.n, CommandLevel.VELOCITY_ALTITUDE, hold)
+
+
+    class Gated(HoverInPlace):
+        """Trains only once an episode of the same benchmark has run (its ``gate`` file)."""
+
+        @staticmethod
+        def train(request):
+            import time
+
+            gate = Path(request.out_dir).parents[2] / "gate"
+            for _ in range(600):
+                if gate.exists():
+                    return HoverInPlace.train(request)
+                time.sleep(0.1)
+            raise RuntimeError("no episode ran beside the training run")
 
 
     class Still(HoverInPlace):
@@ -129,6 +146,36 @@ def test_module_class_spec_benchmarks_on_the_process_pool(plugin_dir: Path, tmp_
         final_z = log.pos[-1, :, 2]
         assert np.allclose(final_z, altitude, atol=0.15), (label, final_z)
         assert np.allclose(log.pos[-1, :, :2], log.pos[0, :, :2], atol=0.2)
+
+
+def gate_episode(task: Task) -> dict:
+    """A stand-in episode that opens the ``Gated`` method's gate in its benchmark folder."""
+    assert task.log_path is not None
+    (Path(task.log_path).parents[1] / "gate").touch()
+    return fake_episode(task)
+
+
+def test_episodes_run_beside_a_training_run(plugin_dir: Path, tmp_path: Path):
+    """On the local pool a worker that no training run needs runs the episodes whose method
+    is known: the training run here waits for one of them, and would fail after 60 s if the
+    episodes waited for it. The trained method's own episodes follow it; the ledger counts
+    the overlap."""
+    suite = suite_from_dict(
+        {"name": "g", "scenarios": [str(TINY)], "methods": ["sweep", {"name":
+         f"{MODULE}:Gated", "label": "gated", "train": {"episodes": 1, "seed": 1}}],
+         "seeds": 2, "keep_logs": 2},
+        "g.yaml",
+    )
+    out = tmp_path / "run"
+    run = run_benchmark(suite, out, workers=2, fn=gate_episode)
+    assert run.ran == 4
+    assert sorted(row_key(r) for r in read_results(out / "results.csv")) == [
+        ("tiny", "gated", 0), ("tiny", "gated", 1), ("tiny", "sweep", 0), ("tiny", "sweep", 1)
+    ]
+    assert (out / "train" / "gated" / "tiny" / "trained.json").is_file()
+    entry = json.loads((out / "timing.json").read_text())[-1]
+    assert entry["trained"] == 1 and entry["episodes"] == 4
+    assert 0.0 < entry["overlap_s"] <= entry["training_s"] <= entry["wall_s"]
 
 
 def test_an_entry_point_names_an_installed_method(plugin_dir: Path, tmp_path: Path):
@@ -228,3 +275,26 @@ def test_module_class_spec_runs_on_ray(plugin_dir: Path, tmp_path: Path):
     for x, y in zip(a, b, strict=True):
         for k in x:
             assert x[k] == y[k] or (np.isnan(x[k]) and np.isnan(y[k])), k
+
+
+def failing_episode(task: Task) -> dict:
+    """A stand-in episode that fails."""
+    raise ValueError(f"episode {task.seed} failed")
+
+
+def test_a_failed_episode_stops_the_training_runs_beside_it(plugin_dir: Path, tmp_path: Path):
+    """An episode that fails stops the benchmark at once: the training run beside it (which
+    would wait 60 s for a gate no episode opens) is stopped, not waited for."""
+    import time
+
+    suite = suite_from_dict(
+        {"name": "f", "scenarios": [str(TINY)], "methods": ["sweep", {"name":
+         f"{MODULE}:Gated", "label": "gated", "train": {"episodes": 1, "seed": 1}}],
+         "seeds": 1, "keep_logs": 0},
+        "f.yaml",
+    )
+    start = time.perf_counter()
+    with pytest.raises(ValueError, match="episode 0 failed"):
+        run_benchmark(suite, tmp_path / "run", workers=2, fn=failing_episode)
+    assert time.perf_counter() - start < 45.0
+    assert not (tmp_path / "run" / "train" / "gated" / "tiny" / "trained.json").exists()

@@ -7,6 +7,12 @@ arrives (:class:`~toolkit.eval.results.ResultsWriter`), then sorts the file.
 ``suite.resolved.yaml`` and ``versions.json`` are written beside the results, and
 ``timing.json`` (:mod:`toolkit.eval.timing`) gains this invocation's wall times.
 
+On the local backend training runs and episodes share one process pool: the training runs
+are queued first, largest first, then every episode whose method is already known, and each
+finished run queues its own episodes. A worker that no training run needs runs episodes,
+so a suite's wall time is about its longest training run plus that run's episodes, not all
+training and then all episodes.
+
 On the Ray backend (:class:`~toolkit.eval.cluster.RayRunner`) training runs and episode
 batches are Ray tasks that get their inputs as data and return rows, logs and run folders
 as data: only this process writes ``DIR``, so the nodes need no shared file system.
@@ -16,7 +22,7 @@ from __future__ import annotations
 
 import json
 import os
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Callable, Collection, Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -26,6 +32,7 @@ import yaml
 from toolkit.errors import ConfigError
 from toolkit.eval.provenance import VERSIONED, versions
 from toolkit.eval.results import (
+    Key,
     ResultsWriter,
     check_header,
     read_results,
@@ -34,8 +41,15 @@ from toolkit.eval.results import (
 )
 from toolkit.eval.suite import Suite
 from toolkit.eval.timing import RunClock
-from toolkit.eval.training import given_specs, train_methods
-from toolkit.eval.workers import Row, Task, check_options, run_task, run_tasks
+from toolkit.eval.training import (
+    TrainingPlan,
+    given_specs,
+    plan_training,
+    record_trained,
+    run_train_job,
+    train_methods,
+)
+from toolkit.eval.workers import Row, Task, Work, check_options, run_local_growing, run_task
 
 __all__ = ["VERSIONED", "BenchmarkRun", "run_benchmark", "versions"]
 
@@ -53,9 +67,11 @@ def scenario_names(suite: Suite) -> dict[str, str]:
 
 
 def make_tasks(
-    suite: Suite, out_dir: Path, specs: dict[tuple[str, str], str], names: dict[str, str]
+    suite: Suite, out_dir: Path, specs: dict[tuple[str, str], str], names: dict[str, str],
+    only: Collection[tuple[str, str]] | None = None,
 ) -> list[Task]:
-    """Expand the suite into tasks; ``specs[(label, scenario_path)]`` is the method spec.
+    """Expand the suite into tasks, in suite order; ``specs[(label, scenario_path)]`` is the
+    method spec. ``only`` keeps the (label, scenario path) pairs it names.
 
     Paths in tasks are absolute: a Ray worker need not share the driver's directory.
     """
@@ -64,6 +80,8 @@ def make_tasks(
     for path in suite.scenarios:
         for method in suite.methods:
             if not suite.runs_on(method, path):
+                continue
+            if only is not None and (method.column, path) not in only:
                 continue
             for k, seed in enumerate(suite.seeds):
                 keep = k < suite.keep_logs
@@ -173,19 +191,17 @@ def run_benchmark(
     clock.training_started()
     try:
         if runner is None:
-            specs = train_methods(suite, out, names, workers=workers, say=say,
-                                  on_trained=clock.trained_one)
+            plan = plan_training(suite, out, names, say=say)
             if fn is run_task:
-                check_methods({key: spec for key, spec in specs.items() if key not in given})
-            tasks = make_tasks(suite, out, specs, names)
-            clock.episodes_started()
-            run = lambda todo: run_tasks(todo, workers=workers, fn=fn)  # noqa: E731
-            return _episodes(tasks, out / "results.csv", run, progress, limit, clock)
+                check_methods({key: spec for key, spec in plan.specs.items()
+                               if key not in given})
+            return _local(suite, out, names, plan, workers, fn, progress, limit, clock, say)
         with runner:
             try:
                 specs = train_methods(suite, out, names, say=say, runner=runner.train,
                                       where=f"as Ray tasks on {runner.cpus()} CPUs",
                                       on_trained=clock.trained_one)
+                clock.training_done()
                 if fn is run_task:
                     check_methods({key: spec for key, spec in specs.items()
                                    if key not in given})
@@ -197,6 +213,69 @@ def run_benchmark(
                 note_nodes(out, runner.summary())
     finally:
         clock.close()
+
+
+def _local(
+    suite: Suite,
+    out: Path,
+    names: dict[str, str],
+    plan: TrainingPlan,
+    workers: int,
+    fn: Callable[[Task], Row],
+    progress: Callable[[int, int], None] | None,
+    limit: int | None,
+    clock: RunClock,
+    say: Callable[[str], None] | None,
+) -> BenchmarkRun:
+    """Training runs and episodes on one local pool: the training runs are queued first,
+    largest first, then the episodes whose method is known; each finished run queues its
+    own. So a worker that no training run needs runs episodes, and a long run delays only
+    its own episodes. No row depends on where or when it ran."""
+    results_path = out / "results.csv"
+    wanted = {task.key for task in make_tasks(suite, out, dict.fromkeys(_pairs(suite), ""),
+                                              names)}
+    done_rows = read_results(results_path)
+    done = {row_key(r) for r in done_rows} & wanted
+    budget = [len(wanted) if limit is None else limit]
+    left = [len(plan.todo)]
+
+    def episodes(pairs: Collection[tuple[str, str]]) -> list[Work]:
+        todo = [t for t in make_tasks(suite, out, plan.specs, names, only=pairs)
+                if t.key not in done][:budget[0]]
+        budget[0] -= len(todo)
+        if todo:
+            clock.episodes_started()
+        return [(fn, t) for t in todo]
+
+    def more(piece: Work, result: Any) -> list[Work]:
+        if piece[0] is not run_train_job:
+            return []
+        _, ckpt = result
+        keys = record_trained(piece[1], Path(ckpt), plan.specs, names, say=say)
+        clock.trained_one()
+        left[0] -= 1
+        if not left[0]:
+            clock.training_done()
+        if fn is run_task:
+            check_methods({key: plan.specs[key] for key in keys})
+        return episodes(keys)
+
+    if plan.todo and say:
+        say(f"training {len(plan.todo)} runs on {min(workers, len(plan.todo))} processes; "
+            "episodes alongside")
+    work: list[Work] = [(run_train_job, job) for job in plan.todo]
+    work += episodes(list(plan.specs))
+    if not plan.todo:
+        clock.training_done()
+    ended = run_local_growing(work, workers, more) if work else iter(())
+    rows = (row for piece_fn, _, row in ended if piece_fn is not run_train_job)
+    return _write_rows(rows, results_path, wanted, done_rows, progress, clock)
+
+
+def _pairs(suite: Suite) -> list[tuple[str, str]]:
+    """Every (label, scenario path) the suite runs."""
+    return [(entry.column, path) for path in suite.scenarios for entry in suite.methods
+            if suite.runs_on(entry, path)]
 
 
 def _episodes(
@@ -214,21 +293,38 @@ def _episodes(
     todo = [t for t in tasks if t.key not in done]
     if limit is not None:
         todo = todo[:limit]
-    total = len(tasks)
+    return _write_rows(run(todo) if todo else iter(()), results_path, wanted, done_rows,
+                       progress, clock)
+
+
+def _write_rows(
+    new_rows: Iterator[Row],
+    results_path: Path,
+    wanted: set[Key],
+    done_rows: list[Row],
+    progress: Callable[[int, int], None] | None,
+    clock: RunClock | None,
+) -> BenchmarkRun:
+    """Append each of ``new_rows`` to ``results_path`` as it arrives (never one episode
+    twice); sort the file once every wanted episode is in it."""
+    done = {row_key(r) for r in done_rows} & wanted
+    total = len(wanted)
     if progress:
         progress(len(done), total)
     rows = list(done_rows)
+    ran = 0
     with ResultsWriter(results_path) as writer:
-        for row in run(todo) if todo else iter(()):
-            if row_key(row) in done:  # never write one episode twice
+        for row in new_rows:
+            if row_key(row) in done:
                 continue
             writer.write(row)
             done.add(row_key(row))
             rows.append(row)
+            ran += 1
             if clock:
                 clock.episode_done()
             if progress:
                 progress(len(done), total)
     if done >= wanted:
         write_sorted(results_path, rows)
-    return BenchmarkRun(rows=sorted(rows, key=row_key), ran=len(todo), skipped=total - len(todo))
+    return BenchmarkRun(rows=sorted(rows, key=row_key), ran=ran, skipped=total - ran)

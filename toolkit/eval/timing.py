@@ -2,7 +2,9 @@
 
 Every ``recon bench`` invocation on a folder appends one entry: when it started, its
 workers and backend, the training runs it finished and the wall time they took, the
-episodes it ran and their wall time, and its whole wall time. The entry is rewritten as the
+episodes it ran and their wall time (from the first episode handed to a worker to the last
+row), how long the two overlapped (``overlap_s``: the local backend runs episodes on
+workers that no training run needs), and its whole wall time. The entry is rewritten as the
 invocation goes (after each training run, and at most every :data:`SAVE_EVERY_S` seconds
 of episodes), so a killed invocation still leaves what it had done. The report adds the
 entries up (:func:`timing_summary`).
@@ -37,12 +39,14 @@ class RunClock:
         self.entry: dict[str, Any] = {
             "started": datetime.now(UTC).isoformat(timespec="seconds"),
             "workers": int(workers), "backend": backend,
-            "trained": 0, "training_s": 0.0, "episodes": 0, "episodes_s": 0.0, "wall_s": 0.0,
+            "trained": 0, "training_s": 0.0, "episodes": 0, "episodes_s": 0.0, "overlap_s": 0.0,
+            "wall_s": 0.0,
         }
         self.entries.append(self.entry)
         self._start = time.perf_counter()
         self._phase = self._start
         self._training = False
+        self._episodes_from: float | None = None
         self._lock = threading.Lock()
         self._stop = threading.Event()
         self.save()
@@ -70,23 +74,32 @@ class RunClock:
             self.entry["training_s"] = time.perf_counter() - self._phase
         self.save()
 
-    def episodes_started(self) -> None:
-        """The training phase is over (its time is final) and the episodes begin."""
+    def training_done(self) -> None:
+        """The last training run ended (its time is final). Nothing trained: waiting for
+        reused runs is not training time. Episodes that began before now overlapped it."""
         with self._lock:
+            if not self._training:
+                return
             now = time.perf_counter()
-            if self.entry["trained"]:
-                self.entry["training_s"] = now - self._phase
-            else:  # nothing trained: waiting for reused runs is not training time
-                self.entry["training_s"] = 0.0
-            self._phase = now
+            self.entry["training_s"] = now - self._phase if self.entry["trained"] else 0.0
+            if self._episodes_from is not None and self.entry["trained"]:
+                self.entry["overlap_s"] = now - max(self._episodes_from, self._phase)
             self._training = False
+        self.save()
+
+    def episodes_started(self) -> None:
+        """The first episode is handed to a worker now (later calls change nothing)."""
+        with self._lock:
+            if self._episodes_from is None:
+                self._episodes_from = time.perf_counter()
         self.save()
 
     def episode_done(self) -> None:
         """An episode's row arrived."""
         with self._lock:
             self.entry["episodes"] += 1
-            self.entry["episodes_s"] = time.perf_counter() - self._phase
+            assert self._episodes_from is not None, "episodes_started() comes first"
+            self.entry["episodes_s"] = time.perf_counter() - self._episodes_from
 
     def save(self) -> None:
         """Write the ledger (atomically: a kill never leaves half a file)."""
@@ -126,6 +139,7 @@ def timing_summary(run_dir: Path) -> dict[str, float] | None:
 
     return {"invocations": float(len(entries)), "wall_s": total("wall_s"),
             "training_s": total("training_s"), "episodes_s": total("episodes_s"),
+            "overlap_s": total("overlap_s"),
             "trained": total("trained"), "episodes": total("episodes")}
 
 
@@ -149,5 +163,7 @@ def timing_line(run_dir: Path) -> str | None:
         f"Run time: {hours(t['wall_s'])} of wall time over {n} invocation"
         f"{'s' if n != 1 else ''} of `recon bench` (`timing.json`): {int(t['trained'])} "
         f"training runs in {hours(t['training_s'])}, {int(t['episodes'])} episodes in "
-        f"{hours(t['episodes_s'])}."
+        f"{hours(t['episodes_s'])}"
+        + (f", {hours(t['overlap_s'])} of them beside the training runs" if t["overlap_s"] else "")
+        + "."
     )

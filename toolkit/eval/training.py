@@ -178,6 +178,53 @@ def largest_first(jobs: Sequence[TrainJob]) -> list[TrainJob]:
     return sorted(jobs, key=lambda job: -size(job))
 
 
+@dataclass
+class TrainingPlan:
+    """What a suite's training stands at: the method spec of every (label, scenario path)
+    already known (no training asked for, or a finished run reused) and the runs still to
+    train, largest first."""
+
+    specs: dict[tuple[str, str], str]
+    todo: list[TrainJob]
+
+
+def plan_training(
+    suite: Suite, out_dir: Path, names: dict[str, str], *,
+    say: Callable[[str], None] | None = None,
+) -> TrainingPlan:
+    """Reuse every run marked finished in ``out_dir``; list the others largest first
+    (:func:`largest_first`)."""
+    specs = given_specs(suite)
+    todo: list[TrainJob] = []
+    for job in training_jobs(suite, out_dir, names):
+        ckpt = trained_checkpoint(Path(job.run_dir), job.entry)
+        if ckpt is None:
+            todo.append(job)
+            continue
+        for entry in job.entries:
+            specs[(entry.column, job.scenario_path)] = entry.spec(str(ckpt.resolve()))
+        if say:
+            say(f"reused {_served(job)} on {names[job.scenario_path]}: {ckpt}")
+    return TrainingPlan(specs, largest_first(todo))
+
+
+def record_trained(
+    job: TrainJob, ckpt: Path, specs: dict[tuple[str, str], str], names: dict[str, str], *,
+    say: Callable[[str], None] | None = None,
+) -> list[tuple[str, str]]:
+    """Mark ``job``'s run finished with ``ckpt`` and add the specs of the entries it serves
+    to ``specs``; return their (label, scenario path) keys."""
+    mark_trained(Path(job.run_dir), job.entry, ckpt)
+    keys = []
+    for entry in job.entries:
+        key = (entry.column, job.scenario_path)
+        specs[key] = entry.spec(str(ckpt.resolve()))
+        keys.append(key)
+    if say:
+        say(f"trained {_served(job)} on {names[job.scenario_path]}: {ckpt}")
+    return keys
+
+
 def train_methods(
     suite: Suite,
     out_dir: Path,
@@ -195,29 +242,16 @@ def train_methods(
     pool of ``workers`` processes; ``where`` says where, for the note), largest first
     (:func:`largest_first`); ``on_trained`` is called as each run finishes.
     """
-    specs = given_specs(suite)
-    todo: list[TrainJob] = []
-    for job in training_jobs(suite, out_dir, names):
-        ckpt = trained_checkpoint(Path(job.run_dir), job.entry)
-        if ckpt is None:
-            todo.append(job)
-            continue
-        for entry in job.entries:
-            specs[(entry.column, job.scenario_path)] = entry.spec(str(ckpt.resolve()))
-        if say:
-            say(f"reused {_served(job)} on {names[job.scenario_path]}: {ckpt}")
+    plan = plan_training(suite, out_dir, names, say=say)
+    todo = plan.todo
     if todo and say:
         say(f"training {len(todo)} runs {where or f'on {min(workers, len(todo))} processes'}")
     run = runner or local_runner(workers)
-    for job, ckpt in run(largest_first(todo)):
-        mark_trained(Path(job.run_dir), job.entry, ckpt)
+    for job, ckpt in run(todo):
+        record_trained(job, ckpt, plan.specs, names, say=say)
         if on_trained:
             on_trained()
-        for entry in job.entries:
-            specs[(entry.column, job.scenario_path)] = entry.spec(str(ckpt.resolve()))
-        if say:
-            say(f"trained {_served(job)} on {names[job.scenario_path]}: {ckpt}")
-    return specs
+    return plan.specs
 
 
 def _served(job: TrainJob) -> str:

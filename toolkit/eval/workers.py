@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import importlib.util
 import os
+import signal
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -67,26 +68,69 @@ def run_task(task: Task) -> Row:
     return result.row
 
 
-def run_local(fn: Callable[[T], R], tasks: Sequence[T], workers: int) -> Iterator[R]:
-    """Run ``fn`` over tasks on a spawn-started process pool, yielding results as they end."""
+def _pool(workers: int) -> Any:
+    """A spawn-started process pool of ``workers`` single-threaded workers."""
     import multiprocessing
-    from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+    from concurrent.futures import ProcessPoolExecutor
 
     os.environ.setdefault("OMP_NUM_THREADS", "1")
     os.environ.setdefault("MKL_NUM_THREADS", "1")
-    ctx = multiprocessing.get_context("spawn")
-    pool = ProcessPoolExecutor(max_workers=workers, mp_context=ctx)
+    return ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn"))
+
+
+def _close(pool: Any, finished: bool) -> None:
+    """Shut ``pool`` down; after an error or Ctrl-C drop what is queued and stop the workers
+    still running (a long training run would otherwise hold the process until it ends; a
+    learner's run resumes from its last checkpoint)."""
+    if finished:
+        pool.shutdown(wait=True)
+        return
+    processes = list(getattr(pool, "_processes", None) or {})  # pid -> process, CPython's
+    pool.shutdown(wait=False, cancel_futures=True)
+    for pid in processes:
+        try:
+            os.kill(pid, signal.SIGTERM)
+        except (ProcessLookupError, PermissionError):
+            pass
+
+
+def run_local(fn: Callable[[T], R], tasks: Sequence[T], workers: int) -> Iterator[R]:
+    """Run ``fn`` over tasks on a spawn-started process pool, yielding results as they end."""
+    for _, _, result in run_local_growing([(fn, t) for t in tasks], workers):
+        yield result
+
+
+#: One piece of work for :func:`run_local_growing`: a picklable function and its argument.
+Work = tuple[Callable[[Any], Any], Any]
+
+
+def run_local_growing(
+    work: Sequence[Work],
+    workers: int,
+    more: Callable[[Work, Any], Sequence[Work]] | None = None,
+) -> Iterator[tuple[Callable[[Any], Any], Any, Any]]:
+    """Run ``work`` on a spawn-started pool, yielding ``(fn, arg, result)`` as each ends.
+
+    ``more(piece, result)``, called in this process as each piece ends, returns further work,
+    queued behind what is already queued (the pool starts work in the order it was given).
+    """
+    from concurrent.futures import FIRST_COMPLETED, wait
+
+    pool = _pool(workers)
     finished = False
     try:
-        pending = {pool.submit(fn, t) for t in tasks}
+        pending = {pool.submit(fn, arg): (fn, arg) for fn, arg in work}
         while pending:
-            done, pending = wait(pending, return_when=FIRST_COMPLETED)
+            done, _ = wait(pending, return_when=FIRST_COMPLETED)
             for fut in done:
-                yield fut.result()
+                fn, arg = pending.pop(fut)
+                result = fut.result()
+                for new_fn, new_arg in more((fn, arg), result) if more else ():
+                    pending[pool.submit(new_fn, new_arg)] = (new_fn, new_arg)
+                yield fn, arg, result
         finished = True
     finally:
-        # on an error or Ctrl-C drop the queued episodes instead of waiting for them
-        pool.shutdown(wait=finished, cancel_futures=True)
+        _close(pool, finished)
 
 
 def worker_pythonpath() -> str:

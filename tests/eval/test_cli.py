@@ -63,11 +63,17 @@ def test_compare_report_and_show_write_their_files(monkeypatch, capsys, tmp_path
          "--only: labels: names no method label"),
         (["compare", "--scenario", str(TINY), "--methods", "vdn=junk.pt", "--out", "x"],
          "junk.pt: file: corrupted, truncated or unsafe checkpoint"),
+        (["bench", "--suite", "broken_suite.yaml", "--out", "x"],
+         "broken.yaml: line 2, column 1: malformed YAML"),
     ],
 )
 def test_bad_input_exits_2_with_one_line(monkeypatch, capsys, tmp_path, args, message):
     monkeypatch.chdir(tmp_path)
     (tmp_path / "junk.pt").write_text("not a checkpoint")
+    (tmp_path / "broken.yaml").write_text("name: [broken\n:\n")
+    (tmp_path / "broken_suite.yaml").write_text(
+        "name: b\nscenarios: [broken.yaml]\nmethods: [sweep]\nseeds: 1\n"
+    )
     code, _, err = _recon(monkeypatch, capsys, *args)
     assert code == 2
     assert message in err

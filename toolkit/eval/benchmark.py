@@ -185,8 +185,8 @@ def run_benchmark(
     if fn is run_task:  # a bad name or checkpoint stops here, before anything is written
         check_methods(given)
     out = Path(out_dir)
+    names = scenario_names(suite)  # a broken scenario file stops here, before the folder
     prepare_out_dir(out, whole, resume)
-    names = scenario_names(suite)
     clock = RunClock(out, workers, backend)
     clock.training_started()
     try:

@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import json
 import os
+from collections import defaultdict
 from collections.abc import Callable, Collection, Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -232,8 +233,8 @@ def _local(
     own. So a worker that no training run needs runs episodes, and a long run delays only
     its own episodes. No row depends on where or when it ran."""
     results_path = out / "results.csv"
-    wanted = {task.key for task in make_tasks(suite, out, dict.fromkeys(_pairs(suite), ""),
-                                              names)}
+    # a task's key does not depend on its spec, so any spec does here
+    wanted = {task.key for task in make_tasks(suite, out, defaultdict(str), names)}
     done_rows = read_results(results_path)
     done = {row_key(r) for r in done_rows} & wanted
     budget = [len(wanted) if limit is None else limit]
@@ -270,12 +271,6 @@ def _local(
     ended = run_local_growing(work, workers, more) if work else iter(())
     rows = (row for piece_fn, _, row in ended if piece_fn is not run_train_job)
     return _write_rows(rows, results_path, wanted, done_rows, progress, clock)
-
-
-def _pairs(suite: Suite) -> list[tuple[str, str]]:
-    """Every (label, scenario path) the suite runs."""
-    return [(entry.column, path) for path in suite.scenarios for entry in suite.methods
-            if suite.runs_on(entry, path)]
 
 
 def _episodes(

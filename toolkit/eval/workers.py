@@ -1,8 +1,9 @@
 """Where episodes and training runs execute: the local process pool.
 
 :class:`Task` is one episode (scenario, method spec, seed) and :func:`run_task` runs it in a
-worker. :func:`run_local` and :func:`run_tasks` run any picklable function over a list of
-jobs on ``workers`` spawn-started processes, yielding results as they finish. A method
+worker. :func:`run_local` runs any picklable function over a list of jobs on ``workers``
+spawn-started processes, yielding results as they finish; :func:`run_local_growing` also
+takes further work from each finished piece (a training run queues its episodes). A method
 travels as its spec string and is built in the worker. The Ray backend's tasks are in
 :mod:`toolkit.eval.remote` (worker side) and :mod:`toolkit.eval.cluster` (driver side).
 """
@@ -141,17 +142,6 @@ def worker_pythonpath() -> str:
     """
     extra = [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p]
     return os.pathsep.join(dict.fromkeys([str(ROOT), *extra]))
-
-
-def run_tasks(
-    tasks: Sequence[Task], *, workers: int = 1, fn: Callable[[Task], Row] = run_task
-) -> Iterator[Row]:
-    """Run episode tasks on the local process pool and yield rows as they finish (the Ray
-    backend is :class:`toolkit.eval.cluster.RayRunner`)."""
-    check_options(workers, "local")
-    if not tasks:
-        return iter(())
-    return run_local(fn, tasks, workers)
 
 
 def check_options(workers: int, backend: str) -> None:

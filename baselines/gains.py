@@ -33,7 +33,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from baselines.coverage import SearchConfig, detection_probability, lane_spacing, search_radius
-from baselines.paths import PlannedPath, PlannerConfig, PlanningSpace, plan_path
+from baselines.paths import ClockStops, PlannedPath, PlannerConfig, PlanningSpace, plan_path
 from toolkit.errors import PlanningError
 from toolkit.sim.quadrotor import QuadrotorParams, rotor_power
 from toolkit.sim.sensors import GridSpec
@@ -123,11 +123,13 @@ def compute_gains(
     planner: PlannerConfig,
     search: SearchConfig,
     seed: int,
+    stops: ClockStops | None = None,
 ) -> GainCost:
     """Plan every UAV-target route and build Ê, E_U, E_S and the two cost matrices.
 
     ``space_for(i, j)`` is the planning space of UAV i flying to target j (at UAV i's
-    altitude, with target j's own threat zone left out).
+    altitude, with target j's own threat zone left out); real-time cap firings of the
+    planner are added to ``stops``.
     """
     n, m = len(inputs.starts), len(inputs.reports)
     e_u = np.zeros((n, m))
@@ -143,7 +145,8 @@ def compute_gains(
         for j in range(m):
             goal = np.array([*inputs.reports[j, :2], alt])
             try:
-                path = plan_path(space_for(i, j), start, goal, planner, seed + 97 * i + 13 * j)
+                path = plan_path(space_for(i, j), start, goal, planner, seed + 97 * i + 13 * j,
+                                 stops)
             except PlanningError:
                 continue
             paths[(i, j)] = path

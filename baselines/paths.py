@@ -19,10 +19,13 @@ see it). A zone that contains the start or goal is dropped for that query.
 A query first tries the straight segment. Otherwise the selected planner (RRT*,
 informed RRT*, BIT* or RRT-Connect) runs with an optimisation objective of path length
 until it has spent `PlannerConfig.check_budget` validity checks: a work budget instead of a
-time budget, so that `ompl.util.RNG.setSeed(seed)` fixes the path on any machine (a
-wall-clock cap stays as a safety net). OMPL's `PathSimplifier` then shortens the path
-(vertex reduction and partial shortcutting) and a greedy visibility pass jumps from each
-kept vertex to the furthest one it sees. A start or goal in collision raises
+time budget, so that `ompl.util.RNG.setSeed(seed)` fixes the path on any machine whatever its
+load. A wall-clock cap per attempt (`PlannerConfig.time_limit_s`) is an opt-in real-time
+mode, off by default: when it ends an attempt before its budget is spent, the path depends on
+the machine's load, and the attempt is counted in `PlannedPath.clock_stops` and in the
+caller's `ClockStops` tally (the episode's ``clock_stops`` column). OMPL's `PathSimplifier`
+then shortens the path (vertex reduction and partial shortcutting) and a greedy visibility
+pass jumps from each kept vertex to the furthest one it sees. A start or goal in collision raises
 `PlanningError` at once; no exact path after ``1 + retries`` attempts raises it too, so a
 query always ends. `baselines.reference` turns the polyline into a time-parameterised
 reference.
@@ -75,8 +78,10 @@ class PlannerConfig(Settings):
     check_budget: Annotated[int, Field(ge=1)] = 1000
     """Validity checks (states plus motions) the planner may spend; counting work instead
     of wall time makes a seed fix the path whatever the machine's load."""
-    time_limit_s: Annotated[float, Field(gt=0.0)] = 0.5
-    """Wall-clock cap per attempt, s (a safety net; when it bites, determinism is lost)."""
+    time_limit_s: Annotated[float, Field(gt=0.0)] | None = None
+    """Real-time mode: a wall-clock cap per attempt, s; null (the default): none, the check
+    budget alone ends a query. When the cap ends an attempt first, the path depends on the
+    machine's load; each such attempt is counted (`ClockStops`)."""
     margin: float = 0.3
     """Clearance added to the UAV's collision radius when inflating obstacles, m."""
     wall_margin: float = 0.5
@@ -101,6 +106,17 @@ class PlannedPath:
     """Planner that found it."""
     solve_s: float
     """Wall time of planning plus simplification, s."""
+    clock_stops: int = 0
+    """Attempts the real-time cap ended before their check budget (0 unless it is on)."""
+
+
+@dataclass
+class ClockStops:
+    """A tally of planner attempts the real-time cap (`PlannerConfig.time_limit_s`) ended
+    before their check budget was spent: 0 means every path of the run was fixed by its seed."""
+
+    count: int = 0
+    """Attempts ended by the wall clock so far."""
 
 
 @dataclass
@@ -278,11 +294,12 @@ def _capsule(ax: float, ay: float, az: float, bx: float, by: float,
 class _Counter:
     """Validity checks done by one OMPL query, and when it should stop."""
 
-    def __init__(self, space: PlanningSpace, budget: int, time_limit_s: float) -> None:
+    def __init__(self, space: PlanningSpace, budget: int, time_limit_s: float | None) -> None:
         self.space = space
         self.checks = 0
         self.budget = budget
-        self.deadline = time.perf_counter() + time_limit_s
+        self.deadline = None if time_limit_s is None else time.perf_counter() + time_limit_s
+        self.clock_stopped = False
 
     def state(self, s: object) -> bool:
         """OMPL state validity callback."""
@@ -295,8 +312,13 @@ class _Counter:
         return self.space.segment_valid(_to_array(s1), _to_array(s2))
 
     def done(self) -> bool:
-        """Planner termination: check budget spent or wall-clock cap reached."""
-        return self.checks >= self.budget or time.perf_counter() > self.deadline
+        """Planner termination: check budget spent or (real-time mode) wall-clock cap reached."""
+        if self.checks >= self.budget:
+            return True
+        if self.deadline is not None and time.perf_counter() > self.deadline:
+            self.clock_stopped = True
+            return True
+        return False
 
 
 class _MotionValidator(ob.MotionValidator):
@@ -320,8 +342,9 @@ def _to_array(state: object) -> tuple[float, float, float]:
 
 def _solve_once(
     space: PlanningSpace, start: np.ndarray, goal: np.ndarray, cfg: PlannerConfig, seed: int
-) -> np.ndarray | None:
-    """One OMPL query; returns the simplified waypoints or None. Frees every OMPL object."""
+) -> tuple[np.ndarray | None, bool]:
+    """One OMPL query: the simplified waypoints (or None) and whether the real-time cap ended
+    it. Frees every OMPL object."""
     ou.RNG.setSeed(max(1, int(seed)))
     ss_space = ob.RealVectorStateSpace(3)
     bounds = ob.RealVectorBounds(3)
@@ -361,7 +384,7 @@ def _solve_once(
     finally:
         motion.counter = None
         del ptc, planner, objective, s_state, g_state, setup, si, motion, bounds, ss_space
-    return result
+    return result, counter.clock_stopped
 
 
 def _shortcut(space: PlanningSpace, points: np.ndarray) -> np.ndarray:
@@ -384,11 +407,13 @@ def plan_path(
     goal: np.ndarray,
     cfg: PlannerConfig = PlannerConfig(),
     seed: int = 1,
+    stops: ClockStops | None = None,
 ) -> PlannedPath:
     """Plan a collision-free polyline from ``start`` to ``goal`` (both (3,), m).
 
     The same seed gives the same path. Raises PlanningError when the start or goal is not
-    valid or no exact path is found within ``1 + cfg.retries`` attempts of the time budget.
+    valid or no exact path is found within ``1 + cfg.retries`` attempts of the check budget.
+    Attempts the real-time cap ended are added to ``stops`` (also when none succeeds).
     """
     t0 = time.perf_counter()
     start = np.asarray(start, dtype=float)
@@ -403,11 +428,16 @@ def plan_path(
     if local.segment_valid(start, goal):
         pts = np.array([start, goal])
         return PlannedPath(pts, _polyline_length(pts), "straight", time.perf_counter() - t0)
+    clock_stops = 0
     for attempt in range(1 + max(0, cfg.retries)):
-        pts = _solve_once(local, start, goal, cfg, seed + attempt)
+        pts, clocked = _solve_once(local, start, goal, cfg, seed + attempt)
+        clock_stops += int(clocked)
+        if stops is not None:
+            stops.count += int(clocked)
         if pts is not None:
             pts = _shortcut(local, pts)
-            return PlannedPath(pts, _polyline_length(pts), cfg.planner, time.perf_counter() - t0)
+            return PlannedPath(pts, _polyline_length(pts), cfg.planner,
+                               time.perf_counter() - t0, clock_stops)
     raise PlanningError(
         f"path planning: no path from {np.round(start, 2).tolist()} to "
         f"{np.round(goal, 2).tolist()} in {1 + cfg.retries} attempts of {cfg.check_budget} "
@@ -416,11 +446,13 @@ def plan_path(
 
 
 def connect_waypoints(
-    space: PlanningSpace, points: np.ndarray, cfg: PlannerConfig, seed: int
+    space: PlanningSpace, points: np.ndarray, cfg: PlannerConfig, seed: int,
+    stops: ClockStops | None = None,
 ) -> np.ndarray:
     """Drop invalid waypoints and join the rest, straight where free, else through OMPL.
 
     A waypoint that cannot be reached is skipped; the result (K, 3) is collision-free.
+    Real-time cap firings are added to ``stops`` (:func:`plan_path`).
     """
     keep = [p for p in np.asarray(points, dtype=float) if space.point_valid(p)]
     if not keep:
@@ -431,7 +463,7 @@ def connect_waypoints(
             out.append(p)
             continue
         try:
-            path = plan_path(space, out[-1], p, cfg, seed)
+            path = plan_path(space, out[-1], p, cfg, seed, stops)
         except PlanningError:
             continue
         out.extend(path.points[1:])

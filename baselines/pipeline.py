@@ -57,7 +57,13 @@ from baselines.coverage import (
 )
 from baselines.estimates import TargetEstimator, TrackConfig
 from baselines.gains import GainCost, GainInputs, compute_gains
-from baselines.paths import PlannerConfig, PlanningSpace, connect_waypoints, plan_path
+from baselines.paths import (
+    ClockStops,
+    PlannerConfig,
+    PlanningSpace,
+    connect_waypoints,
+    plan_path,
+)
 from baselines.reference import (
     Reference,
     ReferenceConfig,
@@ -195,6 +201,7 @@ class ClassicalPipeline:
                                   cfg.mpc, n_uavs=n)
         self.tasks = [_Task() for _ in range(n)]
         self.replans = 0
+        self.clock_stops = ClockStops()
         self.assign_failures = 0
         self.widened = 0
         self._alive = np.array(briefing.initial.alive, dtype=bool)
@@ -263,6 +270,7 @@ class ClassicalPipeline:
             self.cfg.planner,
             self.cfg.search,
             self.seed,
+            self.clock_stops,
         )
         walled = ~np.isfinite(self.gains.length).any(axis=0)
         if walled.any():  # no UAV has a route: leave these targets out and assign again
@@ -359,7 +367,8 @@ class ClassicalPipeline:
         alt = float(self.altitudes[i])
         start = np.array([*np.asarray(self.percept.pos[i])[:2], alt])
         try:
-            path = plan_path(self._space(alt, target), start, goal, self.cfg.planner, self.seed + i)
+            path = plan_path(self._space(alt, target), start, goal, self.cfg.planner, self.seed + i,
+                             self.clock_stops)
             return path.points
         except PlanningError:
             return None
@@ -386,7 +395,7 @@ class ClassicalPipeline:
         turn = 2.0 * math.pi * task.rank / max(1, task.team)
         pattern = expanding_square(centre, spacing, radius, turn)
         space = self._space(alt, j)
-        pts = connect_waypoints(space, pattern, cfg.planner, self.seed + 31 * i)
+        pts = connect_waypoints(space, pattern, cfg.planner, self.seed + 31 * i, self.clock_stops)
         speed = self.cfg.wide_search_speed if wide else self.cfg.search_speed
         shape = self.cfg.wide_searching if wide else self.cfg.searching
         self._set(i, "search", j, pts, speed, shape, space)
@@ -414,7 +423,8 @@ class ClassicalPipeline:
         if first is None:  # its strip cannot be reached from here: hold the position
             first = here[None]
         pts = connect_waypoints(
-            space, np.vstack([first, lanes]), self.cfg.planner, self.seed + 31 * i
+            space, np.vstack([first, lanes]), self.cfg.planner, self.seed + 31 * i,
+            self.clock_stops,
         )
         self._set(i, "sweep", -1, pts, self.speed, self.cfg.transit, space)
 
@@ -489,8 +499,10 @@ class ClassicalPipeline:
         return {
             "mpc_solves": float(tr.solves.sum()),
             "mpc_rescues": float(tr.rescues.sum()),
+            "rescues": float(tr.rescues.sum()),
             "mpc_fallbacks": float(tr.failures.sum()),
             "fallbacks": float(tr.failures.sum()),
+            "clock_stops": float(self.clock_stops.count),
             "replans": float(self.replans),
             "assignment_relaxed": float(self.assign_failures),
             "searches_widened": float(self.widened),

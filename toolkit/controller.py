@@ -38,5 +38,6 @@ class Controller(Protocol):
 # A controller may also offer ``stats() -> dict[str, float]``: counters of the episode so far.
 # The harness records its ``"fallbacks"`` entry (decisions on which the method fell back to a
 # safe command because its own computation failed) in the ``fallbacks`` metric, and a safety
-# filter's ``"interventions"`` and ``"brakes"`` in the metrics of those names
+# filter's ``"interventions"`` and ``"brakes"``, an MPC's ``"rescues"`` and a planner's
+# real-time ``"clock_stops"`` in the metrics of those names
 # (``toolkit.eval.metrics.STAT_COLUMNS``).

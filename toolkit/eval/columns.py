@@ -32,10 +32,13 @@ OVERALL: tuple[str, ...] = (
     "threat_exposure_s",
     "team_return",
     "decision_ms_mean",
+    "decision_cpu_ms_max",
     "setup_ms",
     "fallbacks",
     "interventions",
     "brakes",
+    "rescues",
+    "clock_stops",
 )
 
 #: The ``scenario`` of a summary row that pools every scenario.

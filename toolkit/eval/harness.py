@@ -3,7 +3,8 @@
 The harness is the same loop for every method: build the simulation, ``reset`` the
 controller with the episode's :class:`~toolkit.knowledge.Briefing`, then ``act`` on each
 step's :class:`~toolkit.knowledge.Percept` → ``sim.step`` until :mod:`toolkit.rules` says
-the episode is over, timing each decision and summing the shared team reward, and finally
+the episode is over, timing each decision (wall time, and the CPU time of the slowest
+one) and summing the shared team reward, and finally
 score the log with :func:`toolkit.eval.metrics.episode_metrics`. A method never receives
 the simulation itself.
 """
@@ -98,12 +99,14 @@ def run_episode(
     setup_s = time.perf_counter() - start
     team = TeamReturn(sim)
     decision_s = 0.0
+    decision_cpu_max = 0.0
     steps = 0
     while not episode_over(sim):
         percept = make_percept(sim)
-        start = time.perf_counter()
+        start, cpu_start = time.perf_counter(), time.process_time()
         commands = controller.act(percept)
         decision_s += time.perf_counter() - start
+        decision_cpu_max = max(decision_cpu_max, time.process_time() - cpu_start)
         sim.step(commands)
         steps += 1
         team.update(sim)
@@ -118,6 +121,7 @@ def run_episode(
         steps=steps,
         team_return=team.total,
         decision_ms_mean=1000.0 * decision_s / steps if steps else float("nan"),
+        decision_cpu_ms_max=1000.0 * decision_cpu_max if steps else float("nan"),
         setup_ms=1000.0 * setup_s,
         **{c: int(counts.get(c, 0)) for c in STAT_COLUMNS},
     )

@@ -1,9 +1,9 @@
 """Episode metrics: the only place that scores, identical for every method.
 
 Every number comes from the :class:`~toolkit.sim.log.EpisodeLog` the simulation wrote (its
-final summaries and its decimated trajectories), plus three numbers only the harness knows
-(decision steps taken, team return, mean decision time). A method cannot influence how it
-is scored.
+final summaries and its decimated trajectories), plus what only the harness knows (decision
+steps taken, team return, decision times, the controller's counters). A method cannot
+influence how it is scored.
 
 Definitions (one row of ``results.csv`` per episode):
 
@@ -27,6 +27,9 @@ Definitions (one row of ``results.csv`` per episode):
 - ``team_return``: undiscounted sum over decision steps and UAVs of the shared reward
   (``toolkit.envs.reward.compute_rewards``), the same scale for learned and classical methods.
 - ``decision_ms_mean``: mean wall time of one ``Controller.act`` call (ms), all UAVs at once.
+- ``decision_cpu_ms_max``: the most CPU time (``time.process_time``, ms) one ``act`` call
+  took: a diagnostic of the slowest decision that a loaded machine does not inflate (a
+  method's budgets are counted in work, never in time).
 - ``setup_ms``: wall time of ``Controller.reset`` (ms): a planner's allocation and path
   planning before take-off (building the method, e.g. loading a network, is not counted).
 - ``fallbacks``: decisions on which the method fell back to a safe command because its own
@@ -36,6 +39,11 @@ Definitions (one row of ``results.csv`` per episode):
   the method's command, from ``stats()["interventions"]``; 0 for methods without one.
 - ``brakes``: UAV-decisions on which the safety filter found no safe command (its QP was
   infeasible) and braked, from ``stats()["brakes"]``; 0 for methods without one.
+- ``rescues``: solves of the classical pipeline's MPC that needed its longer, cold-started
+  rescue solve (``stats()["rescues"]``); 0 for methods without one.
+- ``clock_stops``: planner attempts a wall-clock cap ended before their work budget
+  (``stats()["clock_stops"]``): always 0 unless a real-time mode is switched on; above 0 the
+  episode depends on the machine's load and the report warns.
 - ``success``: 1 when every target was detected **and** no UAV collided, left the bounds or
   was lost (not alive at the end of the episode); else 0 (:func:`toolkit.rules.success`,
   the notion model selection in training uses too).
@@ -76,21 +84,25 @@ COLUMNS: tuple[str, ...] = (
     "threat_exposure_s",
     "team_return",
     "decision_ms_mean",
+    "decision_cpu_ms_max",
     "setup_ms",
     "fallbacks",
     "interventions",
     "brakes",
+    "rescues",
+    "clock_stops",
     "success",
 )
 
 #: Columns read from the controller's optional ``stats()`` (0 where it has no such entry).
-STAT_COLUMNS: tuple[str, ...] = ("fallbacks", "interventions", "brakes")
+STAT_COLUMNS: tuple[str, ...] = ("fallbacks", "interventions", "brakes", "rescues",
+                                 "clock_stops")
 
 #: Columns that identify an episode rather than score it.
 KEY_COLUMNS: tuple[str, ...] = ("scenario", "method", "seed")
 
 #: Columns that depend on wall-clock time and so differ between otherwise identical runs.
-TIMING_COLUMNS: tuple[str, ...] = ("decision_ms_mean", "setup_ms")
+TIMING_COLUMNS: tuple[str, ...] = ("decision_ms_mean", "decision_cpu_ms_max", "setup_ms")
 
 Direction = Literal["higher", "lower", "none"]
 
@@ -117,10 +129,13 @@ DIRECTIONS: dict[str, Direction] = {
     "threat_exposure_s": "lower",
     "team_return": "higher",
     "decision_ms_mean": "lower",
+    "decision_cpu_ms_max": "lower",
     "setup_ms": "lower",
     "fallbacks": "lower",
     "interventions": "lower",
     "brakes": "lower",
+    "rescues": "lower",
+    "clock_stops": "lower",
     "success": "higher",
 }
 
@@ -140,6 +155,8 @@ INTEGER_COLUMNS: frozenset[str] = frozenset(
         "fallbacks",
         "interventions",
         "brakes",
+        "rescues",
+        "clock_stops",
         "success",
     }
 )
@@ -192,14 +209,18 @@ def episode_metrics(
     steps: int,
     team_return: float,
     decision_ms_mean: float,
+    decision_cpu_ms_max: float = math.nan,
     setup_ms: float = math.nan,
     fallbacks: int = 0,
     interventions: int = 0,
     brakes: int = 0,
+    rescues: int = 0,
+    clock_stops: int = 0,
 ) -> dict[str, Any]:
     """Score one episode: a dict with exactly :data:`COLUMNS` as keys (module doc defines each).
 
-    ``steps``, ``team_return``, ``decision_ms_mean``, ``setup_ms`` and the
+    ``steps``, ``team_return``, ``decision_ms_mean``, ``decision_cpu_ms_max``, ``setup_ms``
+    and the
     :data:`STAT_COLUMNS` come from the harness;
     all else is read from ``log``. Missing values (no detection, one UAV) are NaN.
     """
@@ -250,9 +271,12 @@ def episode_metrics(
         "threat_exposure_s": float(np.sum(log.threat_exposure)),
         "team_return": float(team_return),
         "decision_ms_mean": float(decision_ms_mean),
+        "decision_cpu_ms_max": _optional(float(decision_cpu_ms_max)),
         "setup_ms": float(setup_ms),
         "fallbacks": int(fallbacks),
         "interventions": int(interventions),
         "brakes": int(brakes),
+        "rescues": int(rescues),
+        "clock_stops": int(clock_stops),
         "success": int(success),
     }

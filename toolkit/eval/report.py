@@ -205,11 +205,28 @@ def _setup_lines(suite: dict, versions: dict[str, str], run_time: str | None = N
         out += [run_time, ""]
     out += [
         "Timing columns (`decision_ms_mean`, `setup_ms`) are wall-clock times on the machine "
-        "that ran the suite (platform above), every worker busy; every other column is fixed "
-        "by the seeds (identical across processes and backends on one machine).",
+        "that ran the suite (platform above), every worker busy, and `decision_cpu_ms_max` "
+        "the CPU time of the slowest decision; every other column is fixed by the seeds "
+        "(identical across processes and backends on one machine, whatever its load).",
         "",
     ]
     return out
+
+
+def clock_warning(df: pd.DataFrame) -> list[str]:
+    """A warning when a real-time mode's wall-clock cap ended some planning (``clock_stops``):
+    those episodes depend on the machine's load, not on their seeds alone."""
+    if "clock_stops" not in df or not (df["clock_stops"].fillna(0) > 0).any():
+        return []
+    hit = df[df["clock_stops"].fillna(0) > 0]
+    cells = ", ".join(f"{m} on {s}" for (s, m), _ in hit.groupby(["scenario", "method"]))
+    return [
+        f"> **Warning: real-time mode.** In {len(hit)} of {len(df)} episodes ({cells}) a "
+        "wall-clock cap ended planning before its work budget (`clock_stops` "
+        f"{int(hit['clock_stops'].sum())} in all): those rows depend on the machine's load and "
+        "a rerun need not reproduce them.",
+        "",
+    ]
 
 
 def render_markdown(
@@ -249,6 +266,7 @@ def render_markdown(
         "all detected); a value in a larger share of episodes beats a better mean. Metric "
         "definitions: `toolkit/eval/metrics.py`.",
         "",
+        *clock_warning(df),
         *_setup_lines(suite, versions or {}, run_time),
         *(statistics or []),
         "## Overall (all scenarios pooled)",

@@ -20,7 +20,8 @@ Choices made here (the schema leaves them open):
   below the ceiling.
 - Starts closer than ``uavs.safety_distance`` (plus twice the worst-case jitter) are rejected.
 - Ids are unique across targets and obstacles together, so one id names one object.
-- Scheduled failures and motor-efficiency losses must name a UAV of the team (0-based).
+- Scheduled failures and motor-efficiency losses must name a UAV of the team (0-based) and
+  start within the episode (a later one would never happen).
 - ``required_uavs`` above the team size is allowed: the assignment reports the shortfall.
 """
 
@@ -293,7 +294,7 @@ def _check_sizes(scenario: Scenario) -> None:
 
 
 def _check_disturbances(scenario: Scenario) -> None:
-    """Failures and efficiency losses name UAVs of the team."""
+    """Failures and efficiency losses name UAVs of the team and start within the episode."""
     d = scenario.disturbances
     named = [(f"disturbances.faults.scheduled[{k}].uav", f.uav)
              for k, f in enumerate(d.faults.scheduled)]
@@ -303,6 +304,17 @@ def _check_disturbances(scenario: Scenario) -> None:
         if uav >= scenario.n_uavs:
             raise ScenarioCheckError(
                 where, f"UAV {uav} does not exist: the team has {scenario.n_uavs} (0-based)"
+            )
+    end = scenario.timing.episode_duration
+    timed = [(f"disturbances.faults.scheduled[{k}].at_s", f.at_s)
+             for k, f in enumerate(d.faults.scheduled)]
+    timed += [(f"disturbances.motors.efficiency[{k}].from_s", e.from_s)
+              for k, e in enumerate(d.motors.efficiency)]
+    for where, t in timed:
+        if t > end:
+            raise ScenarioCheckError(
+                where, f"{_fmt(t)} s is after the episode ends ({_fmt(end)} s: "
+                "timing.max_steps × decision_dt), so it would never happen"
             )
 
 

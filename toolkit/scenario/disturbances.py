@@ -9,9 +9,10 @@ was.
 
 from __future__ import annotations
 
+import math
 from typing import Annotated
 
-from pydantic import Field, StrictBool
+from pydantic import Field, StrictBool, field_validator
 
 from toolkit.scenario.types import (
     NonNegative,
@@ -20,6 +21,7 @@ from toolkit.scenario.types import (
     Real,
     ScenarioModel,
     Vec3,
+    at_most,
 )
 
 __all__ = [
@@ -40,6 +42,13 @@ Probability = Annotated[float, Field(strict=True, allow_inf_nan=False, ge=0.0, l
 Factor = Annotated[float, Field(strict=True, allow_inf_nan=False, gt=0.0, le=1.0)]
 """A finite float in (0, 1]."""
 
+MAX_HORIZONTAL_WIND = 30.0
+"""Largest mean horizontal wind, m/s: a storm (Beaufort 11); small multirotors are rated for
+12-15 m/s, so beyond 30 m/s no multirotor of this class flies and the value is a typo."""
+MAX_VERTICAL_WIND = 10.0
+"""Largest mean vertical wind, m/s: stronger up- or downdrafts are thunderstorm cells and
+microbursts, not weather a low-altitude reconnaissance flight is planned in."""
+
 
 class TurbulenceConfig(ScenarioModel):
     """Dryden turbulence, MIL-F-8785C low-altitude form (h < 1000 ft), per UAV.
@@ -52,12 +61,17 @@ class TurbulenceConfig(ScenarioModel):
 
     enabled: StrictBool = False
     """Whether gusts are added to the mean wind."""
-    w20: NonNegative | None = None
+    w20: Annotated[NonNegative, *at_most(
+        MAX_HORIZONTAL_WIND, "MIL-F-8785C's severe turbulence is W20 = 45 kt = 23 m/s, and "
+        "30 m/s is the storm limit of the mean wind")] | None = None
     """Wind speed 20 ft (6.1 m) above ground, m/s; null: the mean wind's horizontal speed."""
-    altitude: Positive | None = None
+    altitude: Annotated[Positive, *at_most(
+        304.8, "the low-altitude form this model implements holds below 1000 ft = 304.8 m")
+    ] | None = None
     """Reference altitude h of the scale lengths and intensities, m; null:
     ``uavs.cruise_altitude`` (held at 3.05 m = 10 ft at least, the form's lower limit)."""
-    airspeed: Positive | None = None
+    airspeed: Annotated[Positive, *at_most(
+        50.0, "no multirotor of this class flies faster than 50 m/s")] | None = None
     """Reference airspeed V of the shaping filters, m/s; null: ``uavs.cruise_speed``."""
 
 
@@ -65,9 +79,27 @@ class WindConfig(ScenarioModel):
     """Air velocity; it acts through the airframe's linear drag on the velocity relative to it."""
 
     mean: Vec3 = (0.0, 0.0, 0.0)
-    """Mean wind velocity ``[x, y, z]`` in the world frame (the direction it blows to), m/s."""
+    """Mean wind velocity ``[x, y, z]`` in the world frame (the direction it blows to), m/s.
+    Upper bounds: horizontal speed 30 m/s (a storm, Beaufort 11; small multirotors are rated
+    for 12-15 m/s, so beyond it no multirotor of this class flies), vertical speed 10 m/s
+    (stronger drafts are thunderstorm cells and microbursts)."""
     turbulence: TurbulenceConfig = TurbulenceConfig()
     """Dryden gusts on top of the mean."""
+
+    @field_validator("mean")
+    @classmethod
+    def _physical(cls, mean: tuple[float, ...]) -> tuple[float, ...]:
+        """Refuse a mean wind no multirotor of this class flies in (the docstring's bounds)."""
+        horizontal = float(math.hypot(mean[0], mean[1]))
+        if horizontal > MAX_HORIZONTAL_WIND:
+            raise ValueError(
+                f"horizontal speed {horizontal:g} m/s, at most {MAX_HORIZONTAL_WIND:g} (a storm: "
+                "beyond it no multirotor of this class flies)")
+        if abs(mean[2]) > MAX_VERTICAL_WIND:
+            raise ValueError(
+                f"vertical speed {abs(mean[2]):g} m/s, at most {MAX_VERTICAL_WIND:g} (stronger "
+                "drafts are thunderstorm cells and microbursts)")
+        return mean
 
 
 class GroundEffectConfig(ScenarioModel):
@@ -75,7 +107,9 @@ class GroundEffectConfig(ScenarioModel):
 
     enabled: StrictBool = False
     """Whether rotor thrust rises near the ground."""
-    min_height_ratio: Annotated[float, Field(strict=True, allow_inf_nan=False, gt=0.25)] = 0.5
+    min_height_ratio: Annotated[float, Field(strict=True, allow_inf_nan=False, gt=0.25),
+                                *at_most(10.0, "above z/R = 10 the gain is below 0.07 %: "
+                                         "the effect is off")] = 0.5
     """Rotor height over propeller radius ``z/R`` below which the ratio is held (the formula
     has a pole at z/R = 1/4 and is fitted for z/R > 1/2): at 0.5 the ratio is 4/3."""
 
@@ -91,13 +125,18 @@ class DownwashConfig(ScenarioModel):
 
     enabled: StrictBool = False
     """Whether a UAV inside another's wake is pushed down."""
-    k1: Positive = 2267.18
+    k1: Annotated[Positive, *at_most(
+        1.0e5, "44 times the published constant; a larger one pushes a UAV of this class to "
+        "the ground from any height")] = 2267.18
     """Force coefficient, N."""
-    k2: Real = 0.16
+    k2: Annotated[Real, Field(ge=-10.0), *at_most(
+        10.0, "a wake spreading more than 10 m per metre of fall is a sheet, not a wake")] = 0.16
     """Wake spread per metre of height difference (-)."""
-    k3: Real = -0.11
+    k3: Annotated[Real, Field(ge=-10.0), *at_most(
+        10.0, "an offset beyond 10 m is wider than the arenas' height")] = -0.11
     """Wake width offset, m (the wake has no width above ``dz = -k3/k2``)."""
-    max_horizontal: Positive = 10.0
+    max_horizontal: Annotated[Positive, *at_most(
+        100.0, "no rotor wake reaches 100 m")] = 10.0
     """Horizontal distance beyond which the wake is ignored, m."""
 
 
@@ -117,7 +156,9 @@ class MotorEfficiency(ScenarioModel):
 class MotorConfig(ScenarioModel):
     """Actuation: thrust noise and losses of efficiency."""
 
-    noise_std: NonNegative = 0.0
+    noise_std: Annotated[NonNegative, *at_most(
+        0.5, "at 0.5 a rotor's thrust factor is negative in 2.3 % of the draws: the "
+        "multiplicative model says nothing beyond")] = 0.0
     """Standard deviation of the multiplicative Gaussian on each rotor's thrust, drawn anew at
     every physics step (0.05: 5 % of the thrust)."""
     efficiency: list[MotorEfficiency] = []
@@ -138,25 +179,32 @@ class FaultConfig(ScenarioModel):
 
     scheduled: list[FailureAt] = []
     """Failures at fixed times."""
-    rate_per_s: NonNegative = 0.0
+    rate_per_s: Annotated[NonNegative, *at_most(
+        1.0, "one failure per UAV and second loses the team in its first seconds; a larger "
+        "rate says nothing more")] = 0.0
     """Random failures per UAV per flight second (a Poisson process: exponential times)."""
 
 
 class SensingConfig(ScenarioModel):
     """What the methods are told is an estimate; the metrics keep scoring the truth."""
 
-    position_std: NonNegative = 0.0
+    position_std: Annotated[NonNegative, *at_most(
+        10.0, "twice an uncorrected GNSS fix's worst error; noisier, no UAV keeps clear of "
+        "its teammates")] = 0.0
     """Standard deviation of the position estimate per axis, m."""
-    velocity_std: NonNegative = 0.0
+    velocity_std: Annotated[NonNegative, *at_most(
+        10.0, "twice the shipped cruise speed: the estimate would carry no information")] = 0.0
     """Standard deviation of the velocity estimate per axis, m/s."""
-    attitude_std_deg: NonNegative = 0.0
+    attitude_std_deg: Annotated[NonNegative, *at_most(
+        45.0, "beyond the flight controller's tilt range the estimate says nothing")] = 0.0
     """Standard deviation of the roll, pitch and yaw estimates, deg."""
     range_dropout: Probability = 0.0
     """Probability that a range beam returns nothing (reads its maximum range) at a reading;
     the reading noise is ``uavs.range_sensors.noise_std``."""
     detection_probability: Probability = 1.0
     """Probability that the camera reports a target in its view at one sensor period."""
-    false_detection_rate: NonNegative = 0.0
+    false_detection_rate: Annotated[NonNegative, *at_most(
+        20.0, "one false report at every 50 ms camera reading is 20 per second")] = 0.0
     """False detections per UAV per flight second; each names an undetected target and reports
     the point under the UAV's camera, a wrong position."""
 

@@ -48,8 +48,18 @@ def _type_name(prop: dict[str, Any]) -> str:
     return str(kind)
 
 
+def _bounded(prop: dict[str, Any]) -> dict[str, Any]:
+    """The part of a property that states its bounds: itself, or the number member of an
+    optional (``number or null``) field."""
+    for member in prop.get("anyOf", []):
+        if member.get("type") == "number":
+            return member
+    return prop
+
+
 def _limits(prop: dict[str, Any]) -> str:
     """Bounds stated by the schema, e.g. ``> 0``."""
+    prop = _bounded(prop)
     parts = []
     for key, sign in (("exclusiveMinimum", ">"), ("minimum", "≥"),
                       ("exclusiveMaximum", "<"), ("maximum", "≤")):
@@ -58,6 +68,15 @@ def _limits(prop: dict[str, Any]) -> str:
     if "minItems" in prop:
         parts.append(f"≥ {prop['minItems']} items")
     return ", ".join(parts)
+
+
+def _meaning(prop: dict[str, Any]) -> str:
+    """The field's docstring, and the reason of its physical upper bound where it has one."""
+    text = " ".join(prop.get("description", "").split())
+    reason = _bounded(prop).get("bound_reason")
+    if reason:
+        text += f" Upper bound {_bounded(prop)['maximum']:g}: {reason}."
+    return text.replace("|", "\\|")
 
 
 def _default(prop: dict[str, Any], required: bool) -> str:
@@ -109,7 +128,7 @@ def render(model: type[BaseModel] = Scenario) -> str:
         lines.append("|---|---|---|---|---|")
         required = set(sub.get("required", []))
         for field, prop in props.items():
-            meaning = " ".join(prop.get("description", "").split()).replace("|", "\\|")
+            meaning = _meaning(prop)
             lines.append(
                 f"| `{field}` | {_type_name(prop)} | {_default(prop, field in required)} | "
                 f"{_limits(prop)} | {meaning} |"

@@ -3,9 +3,9 @@ the error a cross-field check raises."""
 
 from __future__ import annotations
 
-from typing import Annotated
+from typing import Annotated, Any
 
-from pydantic import BaseModel, ConfigDict, Field, StrictStr
+from pydantic import AfterValidator, BaseModel, ConfigDict, Field, StrictStr
 
 __all__ = [
     "Ident",
@@ -20,6 +20,7 @@ __all__ = [
     "ScenarioModel",
     "Vec2",
     "Vec3",
+    "at_most",
     "ordered",
 ]
 
@@ -67,3 +68,18 @@ def ordered(value: tuple[float, ...]) -> tuple[float, ...]:
     if not value[0] < value[1]:
         raise ValueError(f"min must be < max, got [{value[0]}, {value[1]}]")
     return value
+
+
+def at_most(limit: float, reason: str) -> tuple[Any, Any]:
+    """Annotated metadata of a physical upper bound: the schema shows ``maximum: limit`` and
+    ``bound_reason: reason`` (the field reference prints both) and a larger value is refused
+    with ``reason``, e.g.
+    ``Annotated[NonNegative, *at_most(30.0, "beyond it no multirotor of this class flies")]``."""
+
+    def check(value: float) -> float:
+        if value > limit:
+            raise ValueError(f"must be <= {limit:g} ({reason}), got {value!r}")
+        return value
+
+    schema = {"maximum": limit, "bound_reason": reason}
+    return Field(json_schema_extra=schema), AfterValidator(check)

@@ -1,0 +1,109 @@
+"""Planner budgets are counted in work: a clock that jumps by seconds per call changes no row
+of the classical pipeline; the opt-in real-time cap is counted when it fires."""
+
+from __future__ import annotations
+
+import itertools
+import time
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+import yaml
+
+from baselines.paths import ClockStops, PlannerConfig, PlanningSpace, plan_path
+from baselines.pipeline import ClassicalPipeline
+from toolkit.errors import PlanningError
+from toolkit.eval.harness import run_episode
+from toolkit.eval.metrics import TIMING_COLUMNS
+from toolkit.eval.report import clock_warning
+from toolkit.scenario import scenario_from_dict
+from toolkit.sim.world import World
+
+SCENARIOS = Path(__file__).resolve().parents[2] / "scenarios"
+#: Seconds every reading of the patched clocks moves on: any wall-clock cap fires at once.
+JUMP_S = 7.0
+
+
+def jumping_clock(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Make ``time.perf_counter``, ``time.monotonic`` and ``time.time`` advance by
+    :data:`JUMP_S` per call, as a process that loses the CPU between any two readings."""
+    ticks = itertools.count()
+    base = time.time()
+
+    def reading() -> float:
+        return base + JUMP_S * next(ticks)
+
+    for name in ("perf_counter", "monotonic", "time"):
+        monkeypatch.setattr(time, name, reading)
+
+
+def short_threat_heavy(steps: int = 25) -> object:
+    """threat_heavy (walls and threat zones: OMPL plans most routes) cut to ``steps``."""
+    data = yaml.safe_load((SCENARIOS / "threat_heavy.yaml").read_text())
+    data["timing"]["max_steps"] = steps
+    return scenario_from_dict(data)
+
+
+def scored(row: dict) -> dict:
+    """A results row without its wall-clock columns."""
+    return {k: v for k, v in row.items() if k not in TIMING_COLUMNS}
+
+
+def test_jumping_clock_leaves_the_pipeline_rows_identical(
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    scenario = short_threat_heavy()
+    quiet = run_episode(scenario, "classical", 1)
+    jumping_clock(monkeypatch)
+    jumped = run_episode(scenario, "classical", 1)
+    # the episode is bit for bit the same (NaN cells compare equal through pandas)
+    pd.testing.assert_frame_equal(pd.DataFrame([scored(quiet.row)]),
+                                  pd.DataFrame([scored(jumped.row)]), check_exact=True)
+    np.testing.assert_array_equal(quiet.log.pos, jumped.log.pos)
+    assert jumped.row["clock_stops"] == 0
+
+
+def _walled_space() -> tuple[PlanningSpace, np.ndarray, np.ndarray]:
+    """A wall between start and goal: no straight segment, OMPL must search."""
+    world = World.from_arrays(np.array([[0.0, 20.0], [0.0, 20.0], [0.0, 6.0]]),
+                              np.array([[10.0, 8.0, 3.0, 0.5, 6.0, 3.0, 0.0, 0.0]]),
+                              np.zeros((0, 5)))
+    space = PlanningSpace.build(world, 0.2, 3.0, PlannerConfig())
+    return space, np.array([3.0, 8.0, 3.0]), np.array([17.0, 8.0, 3.0])
+
+
+def test_jumping_clock_changes_no_path_and_counts_no_stop(
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    space, start, goal = _walled_space()
+    calm = plan_path(space, start, goal, PlannerConfig(), seed=3)
+    jumping_clock(monkeypatch)
+    stops = ClockStops()
+    jumped = plan_path(space, start, goal, PlannerConfig(), seed=3, stops=stops)
+    np.testing.assert_array_equal(calm.points, jumped.points)
+    assert calm.planner == "bitstar" and stops.count == jumped.clock_stops == 0
+
+
+def test_real_time_cap_is_counted_whenever_it_ends_an_attempt(
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    space, start, goal = _walled_space()
+    jumping_clock(monkeypatch)
+    cfg = PlannerConfig(time_limit_s=1.0, retries=2)
+    stops = ClockStops()
+    # the cap ends every attempt at its first check: no path, three attempts, three stops
+    with pytest.raises(PlanningError):
+        plan_path(space, start, goal, cfg, seed=3, stops=stops)
+    assert stops.count == 3
+
+
+def test_real_time_mode_shows_in_the_row_and_the_report(
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    scenario = short_threat_heavy(steps=3)
+    jumping_clock(monkeypatch)
+    pipe = ClassicalPipeline(planner=PlannerConfig(time_limit_s=0.5))
+    row = run_episode(scenario, pipe, 1).row
+    assert row["clock_stops"] > 0
+    df = pd.DataFrame([row, {**row, "seed": 2, "clock_stops": 0}])
+    warning = "\n".join(clock_warning(df))
+    assert "1 of 2 episodes" in warning and "classical on threat_heavy" in warning
+    assert clock_warning(df.assign(clock_stops=0)) == []

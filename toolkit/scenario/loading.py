@@ -220,8 +220,10 @@ def _reason(err: Any, root: type[BaseModel], data: Any) -> tuple[str, str]:
     return path, err["msg"]
 
 
-def located_error(exc: ValidationError, data: Any, source: str) -> ScenarioError:
-    """Turn a pydantic ValidationError into one ScenarioError naming file, field and reason."""
+def located_error(exc: ValidationError, data: Any, source: str,
+                  root: type[BaseModel] = Scenario) -> ScenarioError:
+    """Turn a pydantic ValidationError of model ``root`` into one ScenarioError naming file,
+    field and reason."""
     errors = exc.errors()
     # A vector with a bad element also fails its length check (pydantic counts only the
     # valid elements); the element's error is the one that explains it.
@@ -233,7 +235,7 @@ def located_error(exc: ValidationError, data: Any, source: str) -> ScenarioError
     ] or errors
     # A misspelt key also shows up as a missing field; the unknown key explains both.
     errors.sort(key=lambda e: e["type"] not in ("extra_forbidden", "invalid_key"))
-    path, reason = _reason(errors[0], Scenario, data)
+    path, reason = _reason(errors[0], root, data)
     if len(errors) > 1:
         more = len(errors) - 1
         reason += f" (and {more} more problem{'s' if more > 1 else ''})"

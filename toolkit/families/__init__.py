@@ -1,0 +1,44 @@
+"""Scenario families: worlds drawn from distributions, valid by construction.
+
+A family file names a base scenario and a distribution for each quantity that varies
+(:mod:`~toolkit.families.model`); a draw is ``family + index``, a concrete
+:class:`~toolkit.scenario.Scenario` built from its own random stream
+(:mod:`~toolkit.families.draw`, with the placements of :mod:`~toolkit.families.layout`) and
+accepted only when the scenario checks pass and every target is reachable with the planner's
+clearance in time (:mod:`~toolkit.families.reachability`).
+
+The package sits above :mod:`toolkit.sim` (its reachability check uses the simulation's
+``World`` geometry, the one the planner inflates), so it lives beside ``toolkit.scenario``
+rather than inside it: the scenario schema imports no physics.
+"""
+
+from toolkit.families.draw import Draw, DrawStats, draw, draw_many, draw_name, draw_rng
+from toolkit.families.loading import (
+    FAMILY_DIR,
+    LoadedFamily,
+    family_from_dict,
+    is_family_file,
+    load_family,
+    resolve_family,
+)
+from toolkit.families.model import PARAMETERS, Family
+from toolkit.families.reachability import Reach, reach
+
+__all__ = [
+    "FAMILY_DIR",
+    "PARAMETERS",
+    "Draw",
+    "DrawStats",
+    "Family",
+    "LoadedFamily",
+    "Reach",
+    "draw",
+    "draw_many",
+    "draw_name",
+    "draw_rng",
+    "family_from_dict",
+    "is_family_file",
+    "load_family",
+    "reach",
+    "resolve_family",
+]

@@ -1,0 +1,101 @@
+"""Reading a family file: YAML, the typed model, and its base scenario, with located errors.
+
+``load_family(path_or_name)`` accepts a path or the name of a shipped family
+(``scenarios/families/NAME.yaml``). The base scenario is read and fully checked too, so a
+broken base is reported in its own file; draws then start from its raw mapping.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from pydantic import ValidationError
+
+from toolkit.errors import ScenarioError
+from toolkit.families.model import Family
+from toolkit.scenario import load_scenario, scenario_from_dict
+from toolkit.scenario.loading import located_error, read_yaml
+
+__all__ = ["FAMILY_DIR", "SCENARIO_DIR", "LoadedFamily", "family_from_dict", "is_family_file",
+           "load_family", "resolve_family"]
+
+#: The shipped scenarios, which a family's bare ``base`` name refers to.
+SCENARIO_DIR = Path(__file__).resolve().parents[2] / "scenarios"
+#: The shipped families, which a bare family name refers to.
+FAMILY_DIR = SCENARIO_DIR / "families"
+
+
+@dataclass(frozen=True)
+class LoadedFamily:
+    """A validated family, the file it came from and its base scenario's mapping."""
+
+    model: Family
+    """The validated family."""
+    source: str
+    """The family file (or ``<memory>``)."""
+    base: dict[str, Any]
+    """The base scenario's sections, as written."""
+
+    @property
+    def name(self) -> str:
+        """The family name."""
+        return self.model.name
+
+
+def _base(model: Family, folder: Path, source: str) -> dict[str, Any]:
+    """The base scenario's mapping, checked as a scenario."""
+    if isinstance(model.base, dict):
+        scenario_from_dict(model.base, f"{source} (base)")
+        return dict(model.base)
+    raw = Path(model.base)
+    if raw.suffix in (".yaml", ".yml"):
+        candidates = [raw] if raw.is_absolute() else [folder / raw, SCENARIO_DIR / raw]
+    else:  # a bare name: a shipped scenario, else one beside the family file
+        candidates = [SCENARIO_DIR / f"{model.base}.yaml", folder / f"{model.base}.yaml"]
+    for path in candidates:
+        if path.is_file() and path.resolve() != Path(source).resolve():
+            load_scenario(path)
+            return read_yaml(path)
+    raise ScenarioError(source, "base", f"no scenario file found for {model.base!r}")
+
+
+def family_from_dict(data: Any, source: str = "<memory>", folder: Path | None = None
+                     ) -> LoadedFamily:
+    """Validate a family mapping (base paths resolve from ``folder``); one located
+    ScenarioError on any problem."""
+    if not isinstance(data, dict):
+        got = "an empty document" if data is None else type(data).__name__
+        raise ScenarioError(source, "<top level>", f"expected a mapping of sections, got {got}")
+    try:
+        model = Family.model_validate(data)
+    except ValidationError as exc:
+        raise located_error(exc, data, source, root=Family) from None
+    return LoadedFamily(model, source, _base(model, folder or Path.cwd(), source))
+
+
+def resolve_family(entry: str | Path, folder: Path | None = None) -> Path | None:
+    """The file of a family entry: a path (from here or ``folder``) or a shipped name."""
+    raw = Path(entry)
+    candidates = [raw] + ([folder / raw] if folder is not None else [])
+    if raw.suffix not in (".yaml", ".yml"):
+        candidates.append(FAMILY_DIR / f"{entry}.yaml")
+    return next((p for p in candidates if p.is_file()), None)
+
+
+def load_family(entry: str | Path, folder: Path | None = None) -> LoadedFamily:
+    """Read and validate a family file or shipped family name."""
+    path = resolve_family(entry, folder)
+    if path is None:
+        raise ScenarioError(str(entry), "<file>", "no such family file or shipped family")
+    return family_from_dict(read_yaml(path), str(path), path.parent)
+
+
+def is_family_file(path: str | Path) -> bool:
+    """Whether a YAML file is a family file (it has a top-level ``base`` key)."""
+    try:
+        data = read_yaml(path)
+    except ScenarioError:
+        return False
+    return isinstance(data, dict) and "base" in data

@@ -25,8 +25,8 @@ from typing import Any
 import numpy as np
 import yaml
 
+import toolkit.families.layout as layout
 from toolkit.errors import ScenarioError
-from toolkit.families import layout
 from toolkit.families.layout import DrawRejectedError, draw_value, mm
 from toolkit.families.loading import LoadedFamily
 from toolkit.families.model import PER_OBSTACLE, Distribution

@@ -26,7 +26,6 @@ Figures (targets from the baselines' issue in brackets):
 from __future__ import annotations
 
 import time
-from pathlib import Path
 
 import numpy as np
 import yaml
@@ -38,12 +37,13 @@ from baselines.tracking_run import fly_reference
 from baselines.visgraph import band_is_prismatic, shortest_path_2d, world_polygons
 from toolkit.inform import make_briefing, make_percept
 from toolkit.perf import Figure
+from toolkit.resources import shipped_path
 from toolkit.scenario import Scenario, load_scenario, scenario_from_dict
 from toolkit.sim.quadrotor import for_preset
 from toolkit.sim.simulation import Simulation
 from toolkit.sim.world import World
 
-PAPER = Path(__file__).resolve().parents[1] / "scenarios" / "paper.yaml"
+PAPER = shipped_path("scenarios/paper.yaml")
 #: Seeds per planning query.
 PLAN_SEEDS = 10
 #: Random assignment instances timed.

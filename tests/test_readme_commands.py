@@ -1,14 +1,16 @@
-"""Every ``recon`` command the README shows, run as written in a venv of the base install.
+"""Every ``recon`` command the README shows, run as written in a venv of the built wheel.
 
-The venv holds only what ``pip install -c constraints.txt -e .`` installs (no test extras, so
-no ray and no click), which is what a user gets from the README's set-up. A module that the
-code imports but ``pyproject.toml`` does not declare fails here, and so does a usage error
-that ends in a traceback. The commands are the README's own, read from its verb table; the
-only edits are smaller counts (episodes, seeds, and suites cut to their first two
-scenarios) and a stand-in for the README's placeholder module ``mypkg.envs:make_env``.
+The venv holds the wheel, installed non-editable, and what it pulls in with
+``constraints.txt`` (no test extras, so no ray and no click), which is what a user gets from
+``pip install``; the commands run in a folder outside the checkout, laid out by
+``recon init``. A module that the code imports but ``pyproject.toml`` does not declare fails
+here, and so does a file the wheel lacks or a usage error that ends in a traceback. The
+commands are the README's own, read from its verb table; the only edits are smaller counts
+(episodes, seeds, and suites cut to their first two scenarios) and a stand-in for the
+README's placeholder module ``mypkg.envs:make_env``.
 
-The venv is ``$RECON_BASE_VENV`` or ``.venv-base`` in the repository (``make test`` builds
-it; this module builds it when it is missing).
+The venv is ``$RECON_BASE_VENV`` (``make test`` builds it, outside the checkout, with the
+wheel of this checkout) or ``.venv-base`` in the repository (built here when missing).
 """
 
 from __future__ import annotations
@@ -17,7 +19,6 @@ import ast
 import os
 import re
 import shlex
-import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -44,9 +45,12 @@ def base_python() -> Path:
     python = BASE_VENV / "bin" / "python"
     if not (BASE_VENV / "bin" / "recon").exists():
         subprocess.run([sys.executable, "-m", "venv", str(BASE_VENV)], check=True)
+        dist = BASE_VENV / "dist"
+        subprocess.run([str(python), "-m", "pip", "wheel", "-q", "--no-deps", "-w", str(dist),
+                        str(ROOT)], check=True)
         subprocess.run(
             [str(python), "-m", "pip", "install", "-q", "-c", str(ROOT / "constraints.txt"),
-             "-e", str(ROOT)],
+             *map(str, dist.glob("*.whl"))],
             check=True,
         )
     return python
@@ -59,12 +63,14 @@ def base_venv() -> Path:
 
 
 @pytest.fixture(scope="module")
-def workdir(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    """A folder laid out like the repository for the commands' relative paths, with every
-    suite cut to one seed, its first two scenarios and small training budgets."""
+def workdir(base_venv: Path, tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A folder laid out like the repository for the commands' relative paths, written by
+    the wheel's ``recon init``, with every suite cut to one seed, its first two scenarios and
+    small training budgets."""
     work = tmp_path_factory.mktemp("readme")
-    shutil.copytree(ROOT / "scenarios", work / "scenarios")
-    shutil.copytree(ROOT / "reports" / "checkpoints", work / "reports" / "checkpoints")
+    made = run(base_venv, ["recon", "init", "."], work)
+    assert made.returncode == 0, made.stderr[-2000:]
+    assert (work / "reports" / "checkpoints" / "vdn_paper_seed0.pt").is_file()
     for suite in (work / "scenarios" / "suites").glob("*.yaml"):
         data = yaml.safe_load(suite.read_text())
         data["seeds"] = 1

@@ -22,6 +22,7 @@ _VERB_MODULES = (
     "toolkit.cli.perf",
     "toolkit.cli.train",
     "toolkit.cli.bench",
+    "toolkit.cli.shipped",
 )
 
 for _module_name in _VERB_MODULES:

@@ -9,17 +9,20 @@ import typer
 __all__ = ["register", "validate"]
 
 
-def _count(n: int, word: str) -> str:
+def count_of(n: int, word: str) -> str:
     """``3 UAVs``, ``1 target``."""
     return f"{n} {word}{'' if n == 1 else 's'}"
 
 
 def validate(
-    files: list[Path] = typer.Argument(..., metavar="FILE", help="Scenario YAML files to check."),
+    files: list[Path] = typer.Argument(
+        ..., metavar="FILE", help="Scenario YAML files, or shipped names (recon scenarios)."
+    ),
 ) -> None:
     """Check scenario files; print one line per file, exit 2 if any is invalid."""
     from toolkit.errors import ScenarioError
     from toolkit.scenario import load_scenario
+    from toolkit.scenario.loading import resolve_scenario_file
 
     failed = 0
     for path in files:
@@ -30,14 +33,16 @@ def validate(
             failed += 1
             continue
         counts = ", ".join(
-            _count(n, word)
+            count_of(n, word)
             for n, word in (
                 (scenario.n_uavs, "UAV"),
                 (scenario.n_targets, "target"),
                 (scenario.n_obstacles, "obstacle"),
             )
         )
-        typer.echo(f"ok  {path}  ({counts})")
+        found = resolve_scenario_file(path)
+        shipped = "" if found == path else f", shipped: {found}"
+        typer.echo(f"ok  {path}  ({counts}{shipped})")
     if failed:
         raise typer.Exit(2)
 

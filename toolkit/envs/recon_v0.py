@@ -84,11 +84,12 @@ from toolkit.envs.observation import ObservationBuilder
 from toolkit.envs.reward import TERMS, RewardContext, compute_rewards, snapshot
 from toolkit.errors import ConfigError
 from toolkit.inform import batch_reports, make_batch_percept
+from toolkit.resources import shipped_path
 from toolkit.rules import EpisodeRules
 from toolkit.scenario import Scenario, load_scenario
 from toolkit.sim.simulation import BatchSimulation
 
-PAPER_SCENARIO = Path(__file__).resolve().parents[2] / "scenarios" / "paper.yaml"
+PAPER_SCENARIO = shipped_path("scenarios/paper.yaml")
 """The default scenario: the paper's experiment."""
 SEED_BOUND = 2**31 - 1
 """Episode seeds drawn from a seed stream lie in ``[0, SEED_BOUND)``."""

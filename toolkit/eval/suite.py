@@ -36,9 +36,7 @@ import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
 
 from toolkit.errors import ConfigError, SuiteError
-
-#: Directory holding the scenario files that bare names in a suite refer to.
-SCENARIO_DIR = Path(__file__).resolve().parents[2] / "scenarios"
+from toolkit.resources import data_root, find_shipped
 
 
 class TrainSpec(BaseModel):
@@ -184,11 +182,11 @@ def _resolve_scenario(entry: str, suite_dir: Path) -> Path | None:
         candidates += [raw if raw.is_absolute() else suite_dir / raw, Path.cwd() / raw]
     else:
         candidates += [suite_dir / f"{entry}.yaml", suite_dir.parent / f"{entry}.yaml"]
-        candidates += [SCENARIO_DIR / f"{entry}.yaml"]
     for path in candidates:
         if path.is_file():
             return path.resolve()
-    return None
+    shipped = find_shipped(entry, "scenarios")
+    return shipped.resolve() if shipped is not None else None
 
 
 def _find_file(entry: str, suite_dir: Path) -> str:
@@ -197,7 +195,7 @@ def _find_file(entry: str, suite_dir: Path) -> str:
     raw = Path(entry)
     if raw.is_absolute() or raw.exists():
         return entry
-    for base in (suite_dir, SCENARIO_DIR.parent):
+    for base in (suite_dir, data_root()):
         if (base / raw).exists():
             return _relative(base / raw)
     return entry
@@ -302,6 +300,8 @@ def suite_from_dict(data: Any, file: str | Path = "<suite>") -> Suite:
 def load_suite(path: str | Path) -> Suite:
     """Load and validate a suite file (raises :class:`SuiteError`)."""
     path = Path(path)
+    if not path.exists():
+        path = find_shipped(path, "scenarios/suites") or path  # a shipped suite's name
     if not path.is_file():
         raise SuiteError(str(path), "<file>", "no such file")
     try:

@@ -17,6 +17,7 @@ from typing import Any
 import torch
 
 from toolkit.errors import CheckpointError
+from toolkit.resources import find_shipped
 
 #: Value of the ``format`` key that marks a recon learner checkpoint.
 FORMAT = "recon-learner"
@@ -44,8 +45,11 @@ def save_atomic(payload: dict[str, Any], path: Path) -> None:
 
 def load_checkpoint(path: Path, kinds: tuple[str, ...] = (KIND_TRAINING, KIND_POLICY)) -> dict:
     """Load and check a checkpoint; raise CheckpointError for a missing, corrupted,
-    truncated or foreign file, or one of a kind not in ``kinds``."""
+    truncated or foreign file, or one of a kind not in ``kinds``. A shipped checkpoint's
+    repository path (``reports/checkpoints/vdn_paper_seed0.pt``) works from any directory."""
     path = Path(path)
+    if not path.exists():
+        path = find_shipped(path, "reports/checkpoints", suffix=".pt") or path
     if not path.is_file():
         raise CheckpointError(str(path), "file", "no such checkpoint file")
     try:

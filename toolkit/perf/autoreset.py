@@ -36,14 +36,14 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from toolkit.perf import Figure
+from toolkit.resources import shipped_path
 
 if TYPE_CHECKING:
     from toolkit.envs.vector import ReconVectorEnv
 
-ROOT = Path(__file__).resolve().parents[2]
-PAPER = ROOT / "scenarios" / "paper.yaml"
+PAPER = shipped_path("scenarios/paper.yaml")
 """The scenario every figure runs on."""
-POLICY = ROOT / "reports" / "checkpoints" / "vdn_paper_seed0.pt"
+POLICY = shipped_path("reports/checkpoints/vdn_paper_seed0.pt")
 """The shipped network that plays the ``policy`` case."""
 EPSILON = 0.1
 """Exploration of the ``policy`` case."""

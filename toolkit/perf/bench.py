@@ -13,11 +13,11 @@ import math
 import os
 import time
 from dataclasses import dataclass
-from pathlib import Path
 
 from toolkit.perf import Figure
+from toolkit.resources import shipped_path
 
-PAPER = Path(__file__).resolve().parents[2] / "scenarios" / "paper.yaml"
+PAPER = shipped_path("scenarios/paper.yaml")
 
 #: Episodes per measurement (each ~0.2 s of work on one core).
 EPISODES = 40

@@ -26,8 +26,9 @@ from typing import Any
 import ray  # at the top: without the [ray] extra `recon perf` skips this provider
 
 from toolkit.perf import Figure
+from toolkit.resources import shipped_path
 
-PAPER = Path(__file__).resolve().parents[2] / "scenarios" / "paper.yaml"
+PAPER = shipped_path("scenarios/paper.yaml")
 #: Episodes per measurement.
 EPISODES = 40
 #: Workers of both backends (the local pool's processes; the Ray instance's CPUs).

@@ -26,8 +26,9 @@ from pathlib import Path
 import numpy as np
 
 from toolkit.perf import Figure
+from toolkit.resources import shipped_path
 
-PAPER = Path(__file__).resolve().parents[2] / "scenarios" / "paper.yaml"
+PAPER = shipped_path("scenarios/paper.yaml")
 TIMED_ROUNDS = 2
 """Training rounds timed to price the rounds between two checkpoints."""
 SAVES = 3

@@ -22,15 +22,15 @@ from __future__ import annotations
 import time
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
-from pathlib import Path
 from typing import Any
 
 import numba
 import numpy as np
 
 from toolkit.perf import Figure
+from toolkit.resources import shipped_path
 
-PAPER = Path(__file__).resolve().parents[2] / "scenarios" / "paper.yaml"
+PAPER = shipped_path("scenarios/paper.yaml")
 """The scenario every figure runs on."""
 VECTOR_COPIES = 64
 """Copies of the vector env."""

@@ -17,15 +17,14 @@ time other processes hold the core) and in wall time.
 from __future__ import annotations
 
 import time
-from pathlib import Path
 
 import numpy as np
 
 from toolkit.perf import Figure
+from toolkit.resources import shipped_path
 
-ROOT = Path(__file__).resolve().parents[2]
-PAPER = ROOT / "scenarios" / "paper.yaml"
-CHECKPOINT = ROOT / "reports" / "checkpoints" / "vdn_paper_seed0.pt"
+PAPER = shipped_path("scenarios/paper.yaml")
+CHECKPOINT = shipped_path("reports/checkpoints/vdn_paper_seed0.pt")
 #: Episodes flown (seeds 0..EPISODES-1).
 EPISODES = 5
 

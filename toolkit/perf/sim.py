@@ -3,13 +3,13 @@
 from __future__ import annotations
 
 import time
-from pathlib import Path
 
 import numpy as np
 
 from toolkit.perf import Figure
+from toolkit.resources import shipped_path
 
-PAPER = Path(__file__).resolve().parents[2] / "scenarios" / "paper.yaml"
+PAPER = shipped_path("scenarios/paper.yaml")
 
 
 def _fly(episodes: int, scenario: object = None) -> tuple[float, float, float]:

@@ -13,8 +13,9 @@ import time
 from pathlib import Path
 
 from toolkit.perf import Figure
+from toolkit.resources import shipped_path
 
-PAPER = Path(__file__).resolve().parents[2] / "scenarios" / "paper.yaml"
+PAPER = shipped_path("scenarios/paper.yaml")
 """The scenario the figure runs on."""
 TIMED_ROUNDS = 4
 """Rounds of ``num_envs`` episodes timed after the warm-up round."""

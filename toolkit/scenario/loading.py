@@ -23,11 +23,15 @@ from pydantic import BaseModel, ValidationError
 
 from toolkit.config import describe_value, type_reason
 from toolkit.errors import ScenarioError
+from toolkit.resources import find_shipped
 from toolkit.scenario.checks import check_scenario
 from toolkit.scenario.models import MEMORY_SOURCE, Scenario
 from toolkit.scenario.types import ScenarioCheckError
 
-__all__ = ["field_path", "load_scenario", "located_error", "read_yaml", "scenario_from_dict"]
+__all__ = [
+    "field_path", "load_scenario", "located_error", "read_yaml", "resolve_scenario_file",
+    "scenario_from_dict",
+]
 
 
 # ---------------------------------------------------------------------------------- YAML
@@ -261,6 +265,18 @@ def scenario_from_dict(data: Any, source: str | Path = MEMORY_SOURCE) -> Scenari
     return scenario
 
 
+def resolve_scenario_file(path: str | Path) -> Path:
+    """``path`` where it exists; else the shipped scenario it names (``paper``,
+    ``scenarios/robustness/paper_wind2.yaml``: :func:`toolkit.resources.find_shipped`), so a
+    shipped name works from any directory; else ``path`` unchanged (the loader says so)."""
+    given = Path(path)
+    if given.exists():
+        return given
+    return find_shipped(given, "scenarios") or given
+
+
 def load_scenario(path: str | Path) -> Scenario:
-    """Read and validate a YAML scenario file; raise one located ScenarioError on any problem."""
-    return scenario_from_dict(read_yaml(path), str(path))
+    """Read and validate a YAML scenario file (a shipped scenario's name or repository path
+    also works from any directory); raise one located ScenarioError on any problem."""
+    file = resolve_scenario_file(path)
+    return scenario_from_dict(read_yaml(file), str(path) if file == Path(path) else str(file))

@@ -79,8 +79,9 @@ def test_bare_names_and_repository_paths_resolve_to_the_shipped_files() -> None:
     scen = resources.shipped_path("scenarios")
     assert resources.find_shipped("paper") == scen / "paper.yaml"
     assert resources.find_shipped("paper.yaml") == scen / "paper.yaml"
-    assert resources.find_shipped("paper_wind2") == scen / "robustness" / "paper_wind2.yaml"
-    assert resources.find_shipped("robustness/paper_wind2") == scen / "robustness" / "paper_wind2.yaml"
+    wind2 = scen / "robustness" / "paper_wind2.yaml"
+    assert resources.find_shipped("paper_wind2") == wind2
+    assert resources.find_shipped("robustness/paper_wind2") == wind2
     assert resources.find_shipped("scenarios/tiny.yaml") == scen / "tiny.yaml"
     assert resources.find_shipped("quick", "scenarios/suites") == scen / "suites" / "quick.yaml"
     for missing in ("nope", "/abs/paper.yaml", "../scenarios/paper.yaml", "suites/nope"):

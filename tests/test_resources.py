@@ -86,6 +86,8 @@ def test_bare_names_and_repository_paths_resolve_to_the_shipped_files() -> None:
     assert resources.find_shipped("quick", "scenarios/suites") == scen / "suites" / "quick.yaml"
     for missing in ("nope", "/abs/paper.yaml", "../scenarios/paper.yaml", "suites/nope"):
         assert resources.find_shipped(missing) is None, missing
+    with pytest.raises(ScenarioError, match="no such file"):
+        load_scenario("quick")  # a suite's name is no scenario's
 
 
 def test_in_the_wheel_layout_scenarios_suites_and_checkpoints_load_from_anywhere(

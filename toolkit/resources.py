@@ -19,6 +19,7 @@ import importlib.resources
 from pathlib import Path
 
 __all__ = [
+    "NOT_SCENARIOS",
     "SHIPPED_FOLDERS",
     "data_root",
     "find_shipped",
@@ -34,6 +35,9 @@ SHIPPED_FOLDERS: dict[str, tuple[str, ...]] = {
 }
 """Repository folders whose files the wheel carries, with the file patterns it takes
 (``scenarios`` recursively: suites/, robustness/, hybrids/ and families/ come along)."""
+
+NOT_SCENARIOS = ("suites", "families")
+"""Sub-folders of ``scenarios/`` whose files are not scenarios (suite and family files)."""
 
 _CHECKOUT = Path(__file__).resolve().parents[1]
 
@@ -68,13 +72,14 @@ def shipped_files(folder: str, pattern: str = "*.yaml", recursive: bool = False)
     return sorted(p for p in found if p.is_file())
 
 
-def find_shipped(entry: str | Path, folder: str = "scenarios",
-                 suffix: str = ".yaml") -> Path | None:
+def find_shipped(entry: str | Path, folder: str = "scenarios", suffix: str = ".yaml",
+                 skip: tuple[str, ...] = ()) -> Path | None:
     """The shipped file that ``entry`` names, or None.
 
     ``entry`` may be a repository path (``scenarios/paper.yaml``), a file name or a bare
     name (``paper``, ``paper.yaml``), looked up in ``folder`` and then, when exactly one
-    matches, in its sub-folders (``paper_wind2`` is ``scenarios/robustness/paper_wind2.yaml``).
+    matches, in its sub-folders (``paper_wind2`` is ``scenarios/robustness/paper_wind2.yaml``)
+    other than those named in ``skip``.
     """
     raw = Path(entry)
     if raw.is_absolute() or not raw.parts or ".." in raw.parts:
@@ -88,5 +93,7 @@ def find_shipped(entry: str | Path, folder: str = "scenarios",
     top = shipped_path(folder) / named
     if top.is_file():
         return top
-    below = [p for p in shipped_files(folder, named.name, recursive=True) if p != top]
+    base = shipped_path(folder)
+    below = [p for p in shipped_files(folder, named.name, recursive=True)
+             if p != top and p.relative_to(base).parts[0] not in skip]
     return below[0] if len(below) == 1 else None

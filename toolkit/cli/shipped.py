@@ -17,8 +17,6 @@ __all__ = ["init", "list_scenarios", "register"]
 
 #: What ``recon init`` copies: repository paths, folders copied whole.
 INIT_PATHS = ("scenarios", "reports/checkpoints", "docs/scenario-reference.md")
-#: Shipped folders of scenario files that are not scenarios themselves.
-NOT_SCENARIOS = ("suites", "families")
 
 
 def _counts(path: Path) -> str:
@@ -34,7 +32,7 @@ def _counts(path: Path) -> str:
 def list_scenarios() -> None:
     """List the shipped scenarios, suites and scenario families, each with the name that
     ``--scenario``, ``--suite`` and ``recon validate`` accept from any directory."""
-    from toolkit.resources import shipped_files, shipped_path
+    from toolkit.resources import NOT_SCENARIOS, shipped_files, shipped_path
 
     base = shipped_path("scenarios")
     scenarios = [p for p in shipped_files("scenarios", recursive=True)

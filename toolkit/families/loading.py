@@ -15,6 +15,7 @@ from pydantic import ValidationError
 
 from toolkit.errors import ScenarioError
 from toolkit.families.model import Family
+from toolkit.resources import shipped_path
 from toolkit.scenario import load_scenario, scenario_from_dict
 from toolkit.scenario.loading import located_error, read_yaml
 
@@ -22,7 +23,7 @@ __all__ = ["FAMILY_DIR", "SCENARIO_DIR", "LoadedFamily", "family_from_dict", "is
            "load_family", "resolve_family"]
 
 #: The shipped scenarios, which a family's bare ``base`` name refers to.
-SCENARIO_DIR = Path(__file__).resolve().parents[2] / "scenarios"
+SCENARIO_DIR = shipped_path("scenarios")
 #: The shipped families, which a bare family name refers to.
 FAMILY_DIR = SCENARIO_DIR / "families"
 

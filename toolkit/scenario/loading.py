@@ -23,7 +23,7 @@ from pydantic import BaseModel, ValidationError
 
 from toolkit.config import describe_value, type_reason
 from toolkit.errors import ScenarioError
-from toolkit.resources import find_shipped
+from toolkit.resources import NOT_SCENARIOS, find_shipped
 from toolkit.scenario.checks import check_scenario
 from toolkit.scenario.models import MEMORY_SOURCE, Scenario
 from toolkit.scenario.types import ScenarioCheckError
@@ -272,7 +272,7 @@ def resolve_scenario_file(path: str | Path) -> Path:
     given = Path(path)
     if given.exists():
         return given
-    return find_shipped(given, "scenarios") or given
+    return find_shipped(given, "scenarios", skip=NOT_SCENARIOS) or given
 
 
 def load_scenario(path: str | Path) -> Scenario:

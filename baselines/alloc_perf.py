@@ -82,11 +82,11 @@ def _train(allocator: TimedAllocator | None, weights: dict | None) -> tuple[floa
         with tempfile.TemporaryDirectory() as tmp:
             trainer = Trainer(cfg, env, Path(tmp), seed=0)
             if weights is not None:
-                trainer.learner.agent.load_state_dict(weights)
-                trainer.learner.target_agent.load_state_dict(weights)
+                trainer.learner.core.agent.load_state_dict(weights)
+                trainer.learner.core.target_agent.load_state_dict(weights)
             start = time.process_time()
             while trainer.episodes < EPISODES:
-                trainer.run_round()
+                trainer.collect(trainer.episodes + env.num_envs)
             cpu = time.process_time() - start
     finally:
         torch.set_num_threads(threads)

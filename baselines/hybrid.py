@@ -31,6 +31,7 @@ from toolkit.allocation import AllocationEvents, Allocator, allocation_flags, lo
 from toolkit.errors import PlanningError
 from toolkit.learn.policy import LearnedPolicy
 from toolkit.learn.shielded import SUFFIX as SHIELD_SUFFIX
+from toolkit.methods import ASSIGN_PREFIX
 from toolkit.shield import SafetyFilter, ShieldConfig
 from toolkit.sim.sensors import footprint_width
 
@@ -40,7 +41,7 @@ if TYPE_CHECKING:
     from toolkit.sim.control import Commands
 
 #: Prefix of an allocation hybrid's registry name (``assign-vdn``).
-PREFIX = "assign-"
+PREFIX = ASSIGN_PREFIX
 #: The value of the learner option ``allocator`` that ``assign-<learner>`` trains with.
 TRAIN_ALLOCATOR = "baselines.hybrid:MilpAllocator"
 

@@ -4,7 +4,11 @@ A method spec is ``NAME`` or ``NAME=ARG``; ``ARG`` (a string, e.g. a checkpoint 
 class's only constructor argument, and a plain ``NAME`` calls the class with no argument.
 ``NAME`` is looked up in this order:
 
-1. a built-in method of :data:`BUILTINS`;
+1. a built-in method: one of :data:`BUILTINS`, or one composed from a learner of the learner
+   registry (:mod:`toolkit.learn.protocol`; its name or a plug-in's ``module:Class``): the
+   learner ``L`` flown as trained (``L``), inside the safety filter (``L-shield``), with the
+   exact assignment setting its task flags (``assign-L``) or both (``assign-L-shield``),
+   each with its train hook (:func:`builtin`);
 2. ``module:Class``, any importable class (``mypkg.mine:MyController``), so a user's method
    needs no edit of this package;
 3. an installed plug-in: an entry point of the group :data:`ENTRY_POINT_GROUP`
@@ -58,29 +62,64 @@ class Builtin:
     then share one run."""
 
 
+_LEARNED = "toolkit.learn.policy:LearnedPolicy"
+_LEARNED_TRAIN = "toolkit.learn.run:train_method"
 _SHIELDED = "toolkit.learn.shielded:ShieldedPolicy"
 _SHIELD_TRAIN = "toolkit.learn.shielded:train_shielded"
 _ASSIGNED = "baselines.hybrid:AssignedPolicy"
+_SHIELDED_ASSIGNED = "baselines.hybrid:ShieldedAssignedPolicy"
 _ASSIGN_TRAIN = "baselines.hybrid:train_assigned"
 
-#: The methods that ship with recon: name → where its class (and train hook) live.
+#: Suffix of a learner flown inside the safety filter (``vdn-shield``).
+SHIELD_SUFFIX = "-shield"
+#: Prefix of a learner whose task flags the exact assignment sets (``assign-vdn``).
+ASSIGN_PREFIX = "assign-"
+
+#: The methods that ship with recon and are no learner: name → where its class lives.
 BUILTINS: dict[str, Builtin] = {
     "sweep": Builtin("toolkit.scripted:ScriptedSweep"),
     "classical": Builtin("baselines.pipeline:ClassicalPipeline"),
-    "vdn": Builtin("toolkit.learn.policy:LearnedPolicy", True, "toolkit.learn.run:train_method"),
-    "qmix": Builtin("toolkit.learn.policy:LearnedPolicy", True, "toolkit.learn.run:train_method"),
-    "idqn": Builtin("toolkit.learn.policy:LearnedPolicy", True, "toolkit.learn.run:train_method"),
-    "vdn-shield": Builtin(_SHIELDED, True, _SHIELD_TRAIN, "vdn"),
-    "qmix-shield": Builtin(_SHIELDED, True, _SHIELD_TRAIN, "qmix"),
-    "idqn-shield": Builtin(_SHIELDED, True, _SHIELD_TRAIN, "idqn"),
-    # trained with the allocation in the loop: their own runs, not the bare learner's
-    "assign-vdn": Builtin(_ASSIGNED, True, _ASSIGN_TRAIN),
-    "assign-qmix": Builtin(_ASSIGNED, True, _ASSIGN_TRAIN),
-    "assign-idqn": Builtin(_ASSIGNED, True, _ASSIGN_TRAIN),
-    "assign-vdn-shield": Builtin(
-        "baselines.hybrid:ShieldedAssignedPolicy", True, _ASSIGN_TRAIN, "assign-vdn"
-    ),
 }
+
+
+def learned_parts(name: str) -> tuple[str, bool, bool] | None:
+    """``(learner, assign, shield)`` of a method composed from a learner (``assign-qmix-shield``
+    → ``("qmix", True, True)``), or None when ``name`` names no learner."""
+    from toolkit.learn.protocol import is_learner
+
+    shield = name.endswith(SHIELD_SUFFIX)
+    base = name.removesuffix(SHIELD_SUFFIX) if shield else name
+    assign = base.startswith(ASSIGN_PREFIX)
+    learner = base.removeprefix(ASSIGN_PREFIX) if assign else base
+    return (learner, assign, shield) if learner and is_learner(learner) else None
+
+
+def builtin(name: str) -> Builtin | None:
+    """The built-in entry of ``name``: one of :data:`BUILTINS`, or the composition of a
+    learner with the hybrids (the module doc); None for any other name."""
+    if name in BUILTINS:
+        return BUILTINS[name]
+    parts = learned_parts(name)
+    if parts is None:
+        return None
+    learner, assign, shield = parts
+    if assign and shield:
+        # trained with the allocation in the loop, flown through the filter too
+        return Builtin(_SHIELDED_ASSIGNED, True, _ASSIGN_TRAIN, f"{ASSIGN_PREFIX}{learner}")
+    if assign:  # its own run: trained with the allocation in the loop
+        return Builtin(_ASSIGNED, True, _ASSIGN_TRAIN)
+    if shield:  # the filter has nothing to learn: the bare learner's run
+        return Builtin(_SHIELDED, True, _SHIELD_TRAIN, learner)
+    return Builtin(_LEARNED, True, _LEARNED_TRAIN)
+
+
+def builtin_names() -> list[str]:
+    """Every built-in name: :data:`BUILTINS` and each registered learner's compositions."""
+    from toolkit.learn.protocol import LEARNERS
+
+    learned = [f"{a}{name}{s}" for name in LEARNERS for a in ("", ASSIGN_PREFIX)
+               for s in ("", SHIELD_SUFFIX)]
+    return sorted(set(BUILTINS) | set(learned))
 
 
 @dataclass(frozen=True)
@@ -115,13 +154,14 @@ def plugins() -> dict[str, str]:
 
 def known_names() -> list[str]:
     """Every method name that resolves without ``module:Class``: built-ins and plug-ins."""
-    return sorted(set(BUILTINS) | set(plugins()))
+    return sorted(set(builtin_names()) | set(plugins()))
 
 
 def target_of(name: str, source: str = "<method>") -> str:
     """The ``"module:Class"`` that ``name`` stands for; ConfigError for an unknown name."""
-    if name in BUILTINS:
-        return BUILTINS[name].target
+    entry = builtin(name)
+    if entry is not None:
+        return entry.target
     if ":" in name:
         module, _, attr = name.partition(":")
         if not module.strip() or not attr.strip():
@@ -187,8 +227,9 @@ def parse_spec(spec: str, source: str = "<method>") -> tuple[str, str | None]:
     name, sep, arg = spec.strip().partition("=")
     name = name.strip()
     arg = arg.strip() if sep else None
-    if name in BUILTINS:
-        if BUILTINS[name].needs_arg and not arg:
+    entry = builtin(name)
+    if entry is not None:
+        if entry.needs_arg and not arg:
             raise ConfigError(source, "method", f"{name} needs a checkpoint: {name}=PATH")
     else:
         method_class(name, source)
@@ -198,15 +239,15 @@ def parse_spec(spec: str, source: str = "<method>") -> tuple[str, str | None]:
 def trained_name(name: str) -> str:
     """The method whose training run a suite entry of ``name`` needs: the bare learner for
     a shielded learner, ``assign-vdn`` for ``assign-vdn-shield``, else ``name`` itself."""
-    builtin = BUILTINS.get(name)
-    return builtin.trains if builtin is not None and builtin.trains else name
+    entry = builtin(name)
+    return entry.trains if entry is not None and entry.trains else name
 
 
 def train_hook(name: str, source: str = "<method>") -> TrainHook | None:
     """The train hook of method ``name``, or None when it cannot be trained by a suite."""
-    builtin = BUILTINS.get(name)
-    if builtin is not None and builtin.trainer is not None:
-        module_name, _, func = builtin.trainer.partition(":")
+    entry = builtin(name)
+    if entry is not None and entry.trainer is not None:
+        module_name, _, func = entry.trainer.partition(":")
         return getattr(importlib.import_module(module_name), func)
     hook = getattr(method_class(name, source), "train", None)
     return hook if callable(hook) else None
@@ -217,7 +258,7 @@ def make_method(spec: str, source: str = "<method>") -> Controller:
     name, arg = parse_spec(spec, source)
     cls = method_class(name, source)
     args = (arg,) if arg is not None else ()
-    if name not in BUILTINS:
+    if builtin(name) is None:
         try:
             inspect.signature(cls).bind(*args)
         except TypeError:

@@ -6,15 +6,15 @@ import pytest
 
 from toolkit.controller import Controller
 from toolkit.errors import ConfigError
-from toolkit.methods import BUILTINS, make_method, method_class, parse_spec
+from toolkit.methods import builtin, builtin_names, make_method, method_class, parse_spec
 
 
-@pytest.mark.parametrize("name", sorted(BUILTINS))
+@pytest.mark.parametrize("name", builtin_names())
 def test_every_entry_imports_a_controller_class(name):
     cls = method_class(name)
     for attr in ("reset", "act"):
         assert callable(getattr(cls, attr))
-    if not BUILTINS[name].needs_arg:
+    if not builtin(name).needs_arg:
         method = make_method(name)
         assert isinstance(method, Controller)
         assert method.name == name

@@ -10,9 +10,11 @@ from foreign_envs import MASKED_BEST, countdown_aec, masked_game
 from toolkit.learn.adapters import PettingZooAdapter
 from toolkit.learn.buffer import Batch
 from toolkit.learn.config import LearnerConfig, preset
-from toolkit.learn.learner import EnvSpec, ValueDecompositionLearner
+from toolkit.learn.learner import ValueDecompositionLearner
 from toolkit.learn.normalise import RunningMeanStd
-from toolkit.learn.train import Trainer, epsilon_at
+from toolkit.learn.schedule import epsilon_at
+from toolkit.learn.spec import EnvSpec
+from toolkit.learn.train import Trainer
 
 
 def test_linear_epsilon_over_t_steps() -> None:
@@ -126,6 +128,6 @@ def test_epymarl_preset_learns_the_masked_game(tmp_path) -> None:
     trainer = Trainer(cfg, env, tmp_path, seed=0)
     trainer.run(episodes=600, progress=False)
     obs, _, _ = env.reset(0)
-    acts, _ = trainer.learner.act(obs, np.full((1, 2), -1), trainer.learner.initial_hidden(1),
-                                  0.0, np.random.default_rng(0), env.action_mask())
+    policy = trainer.learner.policy()
+    acts, _ = policy.act(obs, np.full((1, 2), -1), policy.initial_hidden(1), env.action_mask())
     assert tuple(acts[0]) == MASKED_BEST

@@ -37,9 +37,8 @@ def quick_config(**changes: object) -> LearnerConfig:
 def greedy_first_actions(trainer: Trainer, avail: np.ndarray | None) -> tuple[int, ...]:
     """The greedy joint action at the first observation."""
     obs, _, _ = trainer.env.reset(0)
-    unused = np.random.default_rng(0)
-    acts, _ = trainer.learner.act(obs, np.full((1, obs.shape[1]), -1), trainer.learner
-                                  .initial_hidden(1), 0.0, unused, avail)
+    policy = trainer.learner.policy()
+    acts, _ = policy.act(obs, np.full((1, obs.shape[1]), -1), policy.initial_hidden(1), avail)
     return tuple(int(a) for a in acts[0])
 
 
@@ -84,7 +83,8 @@ def test_masked_next_action_max_in_the_td_target() -> None:
     """A two-step masked episode: the target of step 0 uses the best *available* action at
     step 1 (hand computation), under plain max and double-Q."""
     from toolkit.learn.buffer import EpisodeReplay
-    from toolkit.learn.learner import EnvSpec, ValueDecompositionLearner
+    from toolkit.learn.learner import ValueDecompositionLearner
+    from toolkit.learn.spec import EnvSpec
 
     spec = EnvSpec(n_agents=1, obs_dim=2, state_dim=2, n_actions=3, max_steps=2, masked=True)
     for double_q in (False, True):

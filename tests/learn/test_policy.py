@@ -70,13 +70,13 @@ def test_each_uav_acts_on_its_own_observation_only(trained) -> None:
     alive = np.ones(n, bool)
     for _ in range(20):
         obs = rng.normal(size=(n, d)).astype(np.float32)
-        policy._hidden = policy.agent.initial_hidden(1)
+        policy._hidden = policy.policy.initial_hidden(1)
         policy._last = np.full((1, n), -1, np.int64)
         base = policy.greedy_actions(obs, alive)
         for i in range(n):
             other = rng.normal(size=(n, d)).astype(np.float32)
             other[i] = obs[i]
-            policy._hidden = policy.agent.initial_hidden(1)
+            policy._hidden = policy.policy.initial_hidden(1)
             policy._last = np.full((1, n), -1, np.int64)
             assert policy.greedy_actions(other, alive)[i] == base[i]
 

@@ -9,7 +9,8 @@ import torch
 
 from toolkit.learn.buffer import EpisodeReplay
 from toolkit.learn.config import LearnerConfig
-from toolkit.learn.learner import EnvSpec, ValueDecompositionLearner
+from toolkit.learn.learner import ValueDecompositionLearner
+from toolkit.learn.spec import EnvSpec
 
 SPEC = EnvSpec(n_agents=2, obs_dim=3, state_dim=2, n_actions=4, max_steps=3)
 

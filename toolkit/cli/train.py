@@ -1,4 +1,5 @@
-"""``recon train``: train VDN, QMIX or IDQN on a scenario or on any PettingZoo env."""
+"""``recon train``: train a registered learner (VDN, QMIX, IDQN, or a plug-in's module:Class)
+on a scenario or on any PettingZoo env."""
 
 from __future__ import annotations
 
@@ -10,6 +11,7 @@ import typer
 
 from toolkit.errors import ConfigError
 from toolkit.learn.config import PRESETS
+from toolkit.learn.protocol import LEARNERS
 
 
 def register(app: typer.Typer) -> None:
@@ -17,7 +19,8 @@ def register(app: typer.Typer) -> None:
 
     @app.command("train")
     def train(
-        method: Annotated[str, typer.Option(help="vdn | qmix | idqn.")] = "vdn",
+        method: Annotated[str, typer.Option(
+            help="Learner: " + " | ".join(LEARNERS) + ", or a plug-in's module:Class.")] = "vdn",
         scenario: Annotated[
             Path | None, typer.Option(help="Scenario file (recon_v0 vector env).")
         ] = None,

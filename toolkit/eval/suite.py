@@ -226,10 +226,10 @@ def _field_of(error: dict[str, Any]) -> str:
 
 def _check_method(method: MethodEntry, file: str, i: int) -> None:
     """The entry's name resolves to a Controller class, and a ``train`` section to a hook."""
-    from toolkit.methods import BUILTINS, method_class, train_hook
+    from toolkit.methods import builtin, method_class, train_hook
 
     try:
-        if method.name not in BUILTINS:
+        if builtin(method.name) is None:
             method_class(method.name, file)
         if method.train is not None and train_hook(method.name, file) is None:
             raise SuiteError(

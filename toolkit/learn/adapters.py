@@ -17,7 +17,7 @@ from typing import Any, Protocol
 import numpy as np
 
 from toolkit.errors import ConfigError
-from toolkit.learn.learner import EnvSpec
+from toolkit.learn.spec import EnvSpec
 
 
 @dataclass

@@ -18,8 +18,8 @@ from pydantic import Field, model_validator
 
 from toolkit.config import FieldRuleError, Settings
 from toolkit.errors import ConfigError
+from toolkit.learn.protocol import learner_target
 
-METHODS = ("vdn", "qmix", "idqn")
 NETWORKS = ("mlp", "gru")
 LOSSES = ("mse", "huber")
 TEAM_REWARDS = ("sum", "mean")
@@ -44,8 +44,10 @@ class LearnerConfig(Settings):
     (a vector env with B copies advances B environment steps per call).
     """
 
-    method: Literal[METHODS] = "vdn"
-    """Mixer: ``vdn`` (Q_tot = sum Q_i), ``qmix`` (monotonic mixer on the state), ``idqn``."""
+    method: str = "vdn"
+    """The learner, a name of the learner registry (:mod:`toolkit.learn.protocol`) or a
+    plug-in's ``module:Class``: ``vdn`` (Q_tot = sum Q_i), ``qmix`` (monotonic mixer on the
+    state), ``idqn`` (independent Q-learners)."""
 
     network: Literal[NETWORKS] = "mlp"
     """Agent network: ``mlp`` (observation + previous action) or ``gru`` (recurrent history)."""
@@ -211,6 +213,10 @@ class LearnerConfig(Settings):
 
     @model_validator(mode="after")
     def _rules(self) -> LearnerConfig:
+        try:
+            learner_target(self.method)
+        except ConfigError as exc:
+            raise FieldRuleError("method", exc.reason) from None
         if self.epsilon_min > self.epsilon_max:
             raise FieldRuleError("epsilon_min", "must not exceed epsilon_max")
         if self.allocator is not None:

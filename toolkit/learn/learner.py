@@ -9,7 +9,6 @@ Dead agents (``alive`` False) contribute nothing to Q_tot and get no IDQN loss.
 from __future__ import annotations
 
 import copy
-from dataclasses import dataclass
 
 import numpy as np
 import torch
@@ -20,48 +19,7 @@ from toolkit.learn.config import LearnerConfig
 from toolkit.learn.mixers import make_mixer
 from toolkit.learn.networks import AgentNetwork
 from toolkit.learn.normalise import RunningMeanStd
-
-
-@dataclass(frozen=True)
-class EnvSpec:
-    """Shapes of a multi-agent environment, as the learner needs them."""
-
-    n_agents: int
-    obs_dim: int
-    state_dim: int
-    n_actions: int
-    max_steps: int
-    reward_terms: tuple[str, ...] = ()
-    task: tuple[bool, ...] = ()
-    """Fixed per-agent role flags the env put into the observations it trained on (recon's
-    Eq. 23 task flag; empty where the env has none): a trained policy flies with them."""
-    masked: bool = False
-    """Some actions can be unavailable (action masks, padded action ranges)."""
-
-    def to_dict(self) -> dict[str, object]:
-        """Plain dict (JSON / checkpoint)."""
-        out: dict[str, object] = {
-            "n_agents": self.n_agents, "obs_dim": self.obs_dim, "state_dim": self.state_dim,
-            "n_actions": self.n_actions, "max_steps": self.max_steps,
-            "reward_terms": list(self.reward_terms),
-        }
-        if self.task:
-            out["task"] = list(self.task)
-        if self.masked:  # absent when False, so that earlier files read the same
-            out["masked"] = True
-        return out
-
-    @classmethod
-    def from_dict(cls, data: dict[str, object]) -> EnvSpec:
-        """Inverse of :meth:`to_dict`."""
-        return cls(
-            n_agents=int(data["n_agents"]), obs_dim=int(data["obs_dim"]),
-            state_dim=int(data["state_dim"]), n_actions=int(data["n_actions"]),
-            max_steps=int(data["max_steps"]),
-            reward_terms=tuple(str(t) for t in data.get("reward_terms", ())),
-            task=tuple(bool(t) for t in data.get("task", ())),
-            masked=bool(data.get("masked", False)),
-        )
+from toolkit.learn.spec import EnvSpec
 
 
 def build_agent(cfg: LearnerConfig, spec: EnvSpec) -> AgentNetwork:

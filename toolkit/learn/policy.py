@@ -5,10 +5,11 @@
 At every decision step each UAV's own observation is built from the percept and the
 briefed reports with recon_v0's observation builder (paper Eq. 22: own state, teammates'
 shared state, task flag, ranges, reports, local coverage window), the very numbers the env
-gave in training; the shared agent network picks the greedy action from it (and, as
-in training, from the UAV's previous action and its own recurrent state), and the action
+gave in training; the learner's deterministic policy (:meth:`Learner.load_policy`, found
+through the learner registry by the checkpoint's ``method``) picks the action from it (and,
+as in training, from the UAV's previous action and its own recurrent state), and the action
 maps to a velocity-and-altitude command with recon_v0's action table. No UAV sees another
-UAV's Q-values, and no mixer runs at execution.
+UAV's values, and nothing centralised (a mixer, a critic) runs at execution.
 """
 
 from __future__ import annotations
@@ -23,7 +24,8 @@ import torch
 from toolkit.errors import CheckpointError
 from toolkit.learn.checkpoint import load_checkpoint
 from toolkit.learn.config import LearnerConfig
-from toolkit.learn.learner import EnvSpec, build_agent
+from toolkit.learn.protocol import ActingPolicy, learner_class
+from toolkit.learn.spec import EnvSpec
 
 if TYPE_CHECKING:
     from toolkit.knowledge import Briefing, Percept
@@ -31,7 +33,7 @@ if TYPE_CHECKING:
 
 
 class LearnedPolicy:
-    """Greedy decentralised execution of a trained agent network."""
+    """Decentralised execution of a trained learner's deterministic policy."""
 
     def __init__(self, checkpoint: str | Path) -> None:
         self.path = Path(checkpoint)
@@ -39,17 +41,16 @@ class LearnedPolicy:
         try:
             self.cfg = LearnerConfig.from_saved(json.loads(data["config"]), str(self.path))
             self.spec = EnvSpec.from_dict(json.loads(data["spec"]))
-            self.agent = build_agent(self.cfg, self.spec)
-            self.agent.load_state_dict(data["agent"])
+            cls = learner_class(self.cfg.method, str(self.path))
+            self.policy: ActingPolicy = cls.load_policy(self.cfg, self.spec, data["agent"])
         except (ValueError, KeyError, RuntimeError, TypeError) as exc:
             raise CheckpointError(
                 str(self.path), "agent", f"cannot rebuild the network: {exc}"
             ) from None
-        self.agent.eval()
         self.name = self.cfg.method
         self._builder = None
         self._briefing: Briefing | None = None
-        self._hidden = self.agent.initial_hidden(1)
+        self._hidden = self.policy.initial_hidden(1)
         self._last = np.full((1, self.spec.n_agents), -1, np.int64)
 
     def reset(self, briefing: Briefing, seed: int) -> None:
@@ -73,21 +74,17 @@ class LearnedPolicy:
             )
         self._builder = builder
         self._briefing = briefing
-        self._hidden = self.agent.initial_hidden(1)
+        self._hidden = self.policy.initial_hidden(1)
         self._last = np.full((1, self.spec.n_agents), -1, np.int64)
 
     @torch.no_grad()
     def greedy_actions(self, obs: np.ndarray, alive: np.ndarray) -> np.ndarray:
-        """Greedy actions (N,) from per-UAV observations (N, D); lost UAVs hold."""
+        """The policy's actions (N,) from per-UAV observations (N, D); lost UAVs hold."""
         from toolkit.envs.actions import HOLD
 
-        q, hidden = self.agent(
-            torch.from_numpy(obs[None].astype(np.float32)), torch.from_numpy(self._last),
-            self._hidden,
-        )
-        if hidden is not None:
-            self._hidden = hidden
-        actions = np.where(alive, q[0].argmax(dim=-1).numpy(), HOLD).astype(np.int64)
+        chosen, self._hidden = self.policy.act(obs[None].astype(np.float32), self._last,
+                                               self._hidden)
+        actions = np.where(alive, np.asarray(chosen)[0], HOLD).astype(np.int64)
         self._last = actions[None].copy()
         return actions
 

@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from toolkit.learn.adapters import StepResult
-from toolkit.learn.learner import EnvSpec
+from toolkit.learn.spec import EnvSpec
 
 if TYPE_CHECKING:
     from toolkit.allocation import Allocator

@@ -14,8 +14,9 @@ from typing import TYPE_CHECKING, Any
 
 from toolkit.errors import ConfigError
 from toolkit.learn.adapters import BatchEnv, PettingZooAdapter, build_env
-from toolkit.learn.config import METHODS, LearnerConfig, preset, preset_options
+from toolkit.learn.config import LearnerConfig, preset, preset_options
 from toolkit.learn.describe import describe_config
+from toolkit.learn.protocol import learner_class, learner_target
 from toolkit.learn.train import (
     BEST_POLICY_FILE,
     CHECKPOINT_FILE,
@@ -69,7 +70,7 @@ def make_env(
         env = build_env(factory, info.get("args") or {})
         return PettingZooAdapter(env, cfg.max_steps if explicit_max_steps else None,
                                  source=factory, default_max_steps=cfg.max_steps,
-                                 use_state=cfg.method == "qmix")
+                                 use_state=learner_class(cfg.method, source).uses_state(cfg))
     if kind == "recon":
         path = Path(str(info["scenario"]))
         if check_hash and path.is_file() and file_sha256(path) != info.get("scenario_sha256"):
@@ -90,8 +91,7 @@ def resolve_config(
     options: Mapping[str, Any] | None = None,
 ) -> LearnerConfig:
     """Preset, then ``options`` (a mapping), then ``key=value`` overrides; method last."""
-    if method not in METHODS:
-        raise ConfigError("--method", "method", f"unknown method {method!r} ({', '.join(METHODS)})")
+    learner_target(method, "--method")
     cfg = preset(preset_name, method)
     if options:
         cfg = cfg.replace("options", **dict(options))
@@ -201,7 +201,7 @@ def train_for_bench(
 
 def train_method(request: TrainRequest) -> Path:
     """The registry's train hook of the learned methods: :func:`train_for_bench` with the
-    method's registry name (vdn, qmix, idqn) as the algorithm."""
+    method's name (a learner of :mod:`toolkit.learn.protocol`) as the algorithm."""
     return train_for_bench(
         request.method,
         request.scenario_path,

@@ -1,7 +1,7 @@
 """A trained policy flying inside the safety filter (:mod:`toolkit.shield`).
 
-``ShieldedPolicy(checkpoint)`` is :class:`~toolkit.learn.policy.LearnedPolicy` (any learner:
-VDN, QMIX, IDQN) whose per-UAV manoeuvres (paper Fig. 7, velocity-and-altitude commands)
+``ShieldedPolicy(checkpoint)`` is :class:`~toolkit.learn.policy.LearnedPolicy` (any learner
+of the learner registry) whose per-UAV manoeuvres (paper Fig. 7, velocity-and-altitude commands)
 pass through the barrier QP before they reach the flight controller. Its ``stats()`` gives
 the filter's ``interventions`` and ``brakes``, which the harness writes to results.csv.
 """
@@ -12,6 +12,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from toolkit.learn.policy import LearnedPolicy
+from toolkit.methods import SHIELD_SUFFIX
 from toolkit.shield import SafetyFilter, ShieldConfig
 
 if TYPE_CHECKING:
@@ -20,7 +21,7 @@ if TYPE_CHECKING:
     from toolkit.sim.control import Commands
 
 #: Suffix of a shielded learner's registry name (``vdn-shield``).
-SUFFIX = "-shield"
+SUFFIX = SHIELD_SUFFIX
 
 
 class ShieldedPolicy(LearnedPolicy):

@@ -14,7 +14,7 @@ from gymnasium import spaces
 from pettingzoo import ParallelEnv
 
 from toolkit.learn.adapters import StepResult
-from toolkit.learn.learner import EnvSpec
+from toolkit.learn.spec import EnvSpec
 
 #: A non-additive 3 × 3 cooperative payoff (the optimum (0, 0) is hard for additive fits).
 NON_ADDITIVE = np.array([[8.0, -12.0, -12.0], [-12.0, 0.0, 0.0], [-12.0, 0.0, 7.0]])

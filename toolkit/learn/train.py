@@ -1,24 +1,25 @@
 """The training loop: B episode copies, replay, learning phases, checkpoints.
 
-Schedule (all counted in environment steps = decision steps of one episode copy):
-ε = max(ε_min, ε_max − ε_decay·steps); one learning phase of ``updates_per_train`` gradient
-steps every ``train_every`` steps once ``learning_starts`` steps exist; lr decays once per
-finished episode. Both ε and lr are pure functions of the counters, and all other
+Counters: environment steps (decision steps of one episode copy) and finished episodes;
+the learner's schedules (ε, lr, when it learns) are pure functions of them, and all other
 randomness comes from one numpy Generator saved in every checkpoint, so a resumed run
 repeats the uninterrupted one exactly.
 
-How the copies' episodes follow each other is the ``vector_reset`` option:
+How the copies' episodes follow each other is the ``vector_reset`` option, the restart
+policy of the one collector (:mod:`toolkit.learn.collector`):
 
 * ``lockstep``: rounds of B episodes that start together; a copy that finished waits for
   the round's slowest one. Finished episodes enter the replay when their round ends, so a
   learning phase samples only from earlier rounds.
 * ``auto``: a copy that finished starts the next episode at once; the episodes of the
-  run count, enter the replay and write their curve rows in the order they end
-  (:mod:`toolkit.learn.segments`, which says how this stays exact).
+  run count, enter the replay and write their curve rows in the order they end.
 
-Every ``eval_every`` episodes the current network plays ``eval_episodes`` greedy episodes
-(ε = 0) on evaluation seeds fixed for the run; they touch neither the replay, the curve nor
-the training RNG, so they change nothing in training.
+Every ``eval_every`` episodes the learner's deterministic policy plays ``eval_episodes``
+episodes on evaluation seeds fixed for the run; they touch neither the replay, the curve
+nor the training RNG, so they change nothing in training.
+
+The learner is any of the registry's (:mod:`toolkit.learn.protocol`), built from
+``cfg.method``.
 
 Files in the run folder: ``config.json`` (resolved config, environment and its hash),
 ``curve.csv`` (one row per episode, appended as rounds or segments end), ``curve.png``,
@@ -40,14 +41,13 @@ import torch
 
 from toolkit.errors import CheckpointError, ConfigError
 from toolkit.learn.adapters import BatchEnv
-from toolkit.learn.buffer import EpisodeReplay
 from toolkit.learn.checkpoint import KIND_POLICY, KIND_TRAINING, load_checkpoint, save_atomic
+from toolkit.learn.collector import evaluate, train_episodes
 from toolkit.learn.config import LEGACY_DEFAULTS, LearnerConfig
 from toolkit.learn.curve import CurveWriter, curve_columns, plot_curve
-from toolkit.learn.learner import EnvSpec, ValueDecompositionLearner
+from toolkit.learn.protocol import make_learner
 from toolkit.learn.replay_store import ReplayStore
-from toolkit.learn.schedule import episode_seed, epsilon_at, eval_seed, lr_at
-from toolkit.learn.segments import evaluate_auto, run_segment
+from toolkit.learn.spec import EnvSpec
 
 CONFIG_FILE = "config.json"
 CURVE_CSV = "curve.csv"
@@ -97,17 +97,12 @@ class Trainer:
         seeds = np.random.SeedSequence(self.seed).spawn(2)
         self.rng = np.random.default_rng(seeds[0])
         torch_seed = int(seeds[1].generate_state(1)[0])
-        self.learner = ValueDecompositionLearner(cfg, self.spec, torch_seed)
-        self.replay = EpisodeReplay(
-            cfg.capacity_episodes, self.spec.max_steps, self.spec.n_agents,
-            self.spec.obs_dim, self.spec.state_dim, self.rng,
-            n_actions=self.spec.n_actions if self.spec.masked else None,
-        )
+        self.learner = make_learner(cfg, self.spec, self.rng, torch_seed)
+        self.replay = self.learner.replay
         self.episodes = 0
         self.env_steps = 0
-        self.next_train = cfg.train_every
         self.columns = curve_columns(self.spec.reward_terms)
-        self.auto = cfg.vector_reset == "auto"
+        self.restart = cfg.vector_reset
         b = env.num_envs  # an auto-reset segment thus never leaves a copy without work
         self.checkpoint_every = b * math.ceil(cfg.checkpoint_every / b)
         self.eval_every = b * math.ceil(cfg.eval_every / b)
@@ -120,77 +115,13 @@ class Trainer:
         self.checkpoint_bytes = 0
         """Bytes written by :meth:`save_checkpoint` so far."""
 
-    # ----------------------------------------------------------------- one round
-    def run_round(self) -> list[dict[str, float]]:
-        """Play ``num_envs`` episodes together, learning on schedule; return curve rows."""
-        cfg, spec, env = self.cfg, self.spec, self.env
-        b, n, t_max = env.num_envs, spec.n_agents, spec.max_steps
-        self.learner.set_lr(lr_at(cfg, self.episodes))
-        obs, state, alive = env.reset(episode_seed(self.seed, self.episodes))
-        ep_obs = np.zeros((b, t_max + 1, n, spec.obs_dim), np.float32)
-        ep_state = np.zeros((b, t_max + 1, spec.state_dim), np.float32)
-        ep_alive = np.zeros((b, t_max + 1, n), np.bool_)
-        ep_act = np.zeros((b, t_max, n), np.int64)
-        ep_rew = np.zeros((b, t_max), np.float32)
-        ep_term = np.zeros((b, t_max), np.bool_)
-        ep_obs[:, 0], ep_state[:, 0], ep_alive[:, 0] = obs, state, alive
-        masked = spec.masked
-        avail = env.action_mask() if masked else None
-        ep_avail = np.zeros((b, t_max + 1, n, spec.n_actions), np.bool_) if masked else None
-        if masked:
-            ep_avail[:, 0] = avail
-        lengths = np.full(b, t_max, np.int64)
-        active = np.ones(b, np.bool_)
-        terms = {name: np.zeros(b) for name in spec.reward_terms}
-        coverage = np.full(b, math.nan)
-        detected = np.full(b, math.nan)
-        last_action = np.full((b, n), -1, np.int64)
-        hidden = self.learner.initial_hidden(b)
-        losses: list[float] = []
-        for t in range(t_max):
-            eps = epsilon_at(cfg, self.env_steps)
-            actions, hidden = self.learner.act(obs, last_action, hidden, eps, self.rng, avail)
-            res = env.step(actions)
-            team = self._team_reward(res.rewards)
-            a = active
-            if masked:
-                avail = env.action_mask()
-                ep_avail[a, t + 1] = avail[a]
-            ep_act[a, t], ep_rew[a, t], ep_term[a, t] = actions[a], team[a], res.terminated[a]
-            ep_obs[a, t + 1], ep_state[a, t + 1], ep_alive[a, t + 1] = (
-                res.obs[a], res.state[a], res.alive[a])
-            for name in spec.reward_terms:
-                terms[name][a] += res.terms[name][a]
-            if res.coverage is not None:
-                coverage[a] = res.coverage[a]
-            if res.targets_detected is not None:
-                detected[a] = res.targets_detected[a]
-            done = (res.terminated | res.truncated) & a
-            lengths[done] = t + 1
-            self.env_steps += int(a.sum())
-            active = a & ~done
-            obs, last_action = res.obs, actions
-            if not cfg.learn_after_store:
-                losses.extend(self._maybe_learn())
-            if not active.any():
-                break
-        rows = []
-        lr = lr_at(cfg, self.episodes)
-        self.replay.add(ep_obs, ep_state, ep_alive, ep_act, ep_rew, ep_term, lengths, ep_avail)
-        if cfg.learn_after_store:
-            losses.extend(self._learn_after_store())
-        loss = float(np.mean(losses)) if losses else math.nan
-        for i in range(b):
-            row = {"episode": self.episodes + i + 1,
-                   "team_return": float(ep_rew[i, : lengths[i]].sum()),
-                   "coverage": coverage[i], "targets_detected": detected[i],
-                   "epsilon": epsilon_at(cfg, self.env_steps), "lr": lr, "loss": loss}
-            row.update({name: float(terms[name][i]) for name in spec.reward_terms})
-            rows.append(row)
-        self.episodes += b
-        return rows
+    # ----------------------------------------------------------------- collection
+    def collect(self, target: int) -> list[dict[str, float]]:
+        """Play training episodes up to ``target`` (lock-step: whole rounds), learning on
+        schedule; return their curve rows."""
+        return train_episodes(self, target)
 
-    def _team_reward(self, rewards: np.ndarray) -> np.ndarray:
+    def team_reward(self, rewards: np.ndarray) -> np.ndarray:
         """Team reward (B,) from per-agent rewards (B, N), as ``team_reward`` says."""
         return rewards.sum(axis=1) if self.cfg.team_reward == "sum" else rewards.mean(axis=1)
 
@@ -199,62 +130,12 @@ class Trainer:
         ``eval_episodes`` greedy episodes on the run's evaluation seeds (nothing is learned
         or stored; success and agents lost are NaN when the env defines no success)."""
         m = self.cfg.eval_episodes
-        if self.auto:
-            per = evaluate_auto(self)
-            returns, success, lost = per["return"], per["success"], per["lost"]
-            detected, coverage = per["detected"], per["coverage"]
-        else:
-            returns, detected, coverage, success, lost = self._evaluate_lockstep()
-        return {"episode": self.episodes, "eval_return": float(np.mean(returns[:m])),
-                "eval_success": float(np.mean(success[:m])),
-                "eval_agents_lost": float(np.mean(lost[:m])),
-                "eval_targets_detected": float(np.mean(detected[:m])),
-                "eval_coverage": float(np.mean(coverage[:m]))}
-
-    def _evaluate_lockstep(self) -> tuple[list[float], ...]:
-        """Greedy rounds of ``num_envs`` episodes: returns, detected, coverage, success and
-        agents lost per episode."""
-        cfg, spec, env = self.cfg, self.spec, self.env
-        b, n = env.num_envs, spec.n_agents
-        unused = np.random.default_rng(0)  # ε = 0: act() draws but never uses these numbers
-        returns: list[float] = []
-        detected: list[float] = []
-        coverage: list[float] = []
-        success: list[float] = []
-        lost: list[float] = []
-        for k in range(math.ceil(cfg.eval_episodes / b)):
-            obs, _, _ = env.reset(eval_seed(self.seed, k))
-            ret, det, cov = np.zeros(b), np.full(b, math.nan), np.full(b, math.nan)
-            won, alive = np.full(b, math.nan), np.full(b, float(n))
-            active = np.ones(b, np.bool_)
-            last_action = np.full((b, n), -1, np.int64)
-            hidden = self.learner.initial_hidden(b)
-            avail = env.action_mask() if spec.masked else None
-            for _ in range(spec.max_steps):
-                actions, hidden = self.learner.act(obs, last_action, hidden, 0.0, unused, avail)
-                res = env.step(actions)
-                avail = env.action_mask() if spec.masked else None
-                team = self._team_reward(res.rewards)
-                ret[active] += team[active]
-                if res.targets_detected is not None:
-                    det[active] = res.targets_detected[active]
-                if res.coverage is not None:
-                    cov[active] = res.coverage[active]
-                if res.success is not None:
-                    won[active] = res.success[active]
-                alive[active] = res.alive[active].sum(axis=1)
-                active &= ~(res.terminated | res.truncated)
-                obs, last_action = res.obs, actions
-                if not active.any():
-                    break
-            returns.extend(ret)
-            detected.extend(det)
-            coverage.extend(cov)
-            success.extend(won)
-            # only an env that defines success keeps lost agents apart from finished ones
-            # (a PettingZoo env drops both), so only there is n − alive a loss count
-            lost.extend(np.where(np.isnan(won), np.nan, n - alive))
-        return returns, detected, coverage, success, lost
+        per = evaluate(self, m)
+        return {"episode": self.episodes, "eval_return": float(np.mean(per["return"])),
+                "eval_success": float(np.mean(per["success"])),
+                "eval_agents_lost": float(np.mean(per["lost"])),
+                "eval_targets_detected": float(np.mean(per["detected"])),
+                "eval_coverage": float(np.mean(per["coverage"]))}
 
     def _beats_best(self, row: dict[str, float]) -> bool:
         """Whether evaluation ``row`` is better than the best so far under ``select_on``."""
@@ -277,64 +158,34 @@ class Trainer:
                              eval_success=row["eval_success"])
         writer.append([row])
 
-    def _maybe_learn(self) -> list[float]:
-        """Run every learning phase that is due; return the losses."""
-        cfg = self.cfg
-        losses: list[float] = []
-        while self.env_steps >= self.next_train:
-            self.next_train += cfg.train_every
-            if self.replay.size == 0 or self.env_steps < cfg.learning_starts:
-                continue
-            losses.extend(self._learning_phase())
-        return losses
-
-    def _learn_after_store(self) -> list[float]:
-        """One learning phase after a round's episodes are stored, once the replay holds a
-        minibatch of whole episodes and ``learning_starts`` steps exist."""
-        if self.replay.size < self.cfg.batch_episodes or self.env_steps < self.cfg.learning_starts:
-            return []
-        return self._learning_phase()
-
-    def _learning_phase(self) -> list[float]:
-        """``updates_per_train`` gradient steps on fresh minibatches."""
-        cfg = self.cfg
-        whole = self.learner.agent.recurrent or cfg.episode_batch > 0
-        losses = []
-        for _ in range(cfg.updates_per_train):
-            if whole:
-                batch = self.replay.sample_episodes(cfg.batch_episodes)
-            else:
-                batch = self.replay.sample_transitions(cfg.batch_size)
-            losses.append(self.learner.update(batch))
-        return losses
-
     # ----------------------------------------------------------------- persistence
     def _payload_common(self) -> dict[str, Any]:
         return {
             "config": json.dumps(self.cfg.to_dict(), sort_keys=True),
             "spec": json.dumps(self.spec.to_dict(), sort_keys=True),
-            "agent": self.learner.agent.state_dict(),
+            "agent": self.learner.policy().state_dict(),
         }
 
     def save_checkpoint(self) -> Path:
         """Write the resumable checkpoint atomically: networks, optimiser, counters, RNG,
         and the replay's new episodes as a segment (:mod:`toolkit.learn.replay_store`)."""
         path = self.out_dir / CHECKPOINT_FILE
-        if self.full_replay_checkpoints:
-            replay: dict[str, Any] = {"replay": self.replay.state_dict()}
-        else:
+        replay: dict[str, Any] = {}
+        if self.replay is not None and self.full_replay_checkpoints:
+            replay = {"replay": self.replay.state_dict()}
+        elif self.replay is not None:
             self.checkpoint_bytes += self.replay_store.save_new(self.replay)
             replay = {"replay_added": self.replay.added}
         save_atomic({
             "kind": KIND_TRAINING, **self._payload_common(),
             "learner": self.learner.state_dict(), **replay,
             "progress": {"episodes": self.episodes, "env_steps": self.env_steps,
-                         "next_train": self.next_train, "seed": self.seed,
+                         "seed": self.seed,
                          "best_eval": self.best_eval, "best_success": self.best_success},
             "rng": json.dumps(self.rng.bit_generator.state),
         }, path)
         self.checkpoint_bytes += path.stat().st_size
-        if not self.full_replay_checkpoints:
+        if self.replay is not None and not self.full_replay_checkpoints:
             self.replay_store.prune(self.replay)
         return path
 
@@ -363,15 +214,17 @@ class Trainer:
         if {**LEGACY_DEFAULTS, **json.loads(data["config"])} != self.cfg.to_dict():
             raise CheckpointError(str(path), "config", "checkpoint was made with another config")
         try:
-            self.learner.load_state_dict(data["learner"])
-            if "replay" in data:
-                self.replay.load_state_dict(data["replay"])
-            else:
-                self.replay_store.load(self.replay, int(data["replay_added"]), path)
             progress = data["progress"]
+            state = dict(data["learner"])
+            if "next_train" in progress:  # a checkpoint from before the learner kept it
+                state.setdefault("next_train", progress["next_train"])
+            self.learner.load_state_dict(state)
+            if "replay" in data and self.replay is not None:
+                self.replay.load_state_dict(data["replay"])
+            elif self.replay is not None:
+                self.replay_store.load(self.replay, int(data["replay_added"]), path)
             self.episodes = int(progress["episodes"])
             self.env_steps = int(progress["env_steps"])
-            self.next_train = int(progress["next_train"])
             self.best_eval = float(progress.get("best_eval", -math.inf))
             self.best_success = float(progress.get("best_success", math.nan))
             self.rng.bit_generator.state = json.loads(data["rng"])
@@ -409,8 +262,7 @@ class Trainer:
         bar = _progress_bar(episodes, self.episodes, progress)
         try:
             while self.episodes < episodes:
-                rows = (run_segment(self, self._segment_end(episodes)) if self.auto
-                        else self.run_round())
+                rows = self.collect(self._segment_end(episodes))
                 writer.append(rows)
                 returns.extend(r["team_return"] for r in rows)
                 _update_bar(bar, rows)
@@ -434,7 +286,7 @@ class Trainer:
 
     def _segment_end(self, episodes: int) -> int:
         """The next episode count at which a checkpoint or evaluation is due (or
-        ``episodes``): where an auto-reset segment ends."""
+        ``episodes``): where a collection call ends."""
         due = [episodes]
         for every in (self.checkpoint_every, self.eval_every):
             if every > 0:

@@ -69,7 +69,7 @@ def _policy_actor(obs_dim: int) -> Actor | None:
         return None
     if policy.spec.obs_dim != obs_dim:
         return None
-    agent = policy.agent
+    agent = policy.policy.agent
 
     def act(obs: np.ndarray, last: np.ndarray, rng: np.random.Generator) -> np.ndarray:
         with torch.no_grad():
@@ -166,7 +166,6 @@ def _train_run(mode: str, weights: dict | None) -> dict[str, float]:
 
     from toolkit.learn.config import preset
     from toolkit.learn.recon_adapter import ReconAdapter
-    from toolkit.learn.segments import run_segment
     from toolkit.learn.train import Trainer
 
     cfg = preset("paper", "vdn").replace(vector_reset=mode, epsilon_max=EPSILON,
@@ -175,16 +174,16 @@ def _train_run(mode: str, weights: dict | None) -> dict[str, float]:
     with tempfile.TemporaryDirectory() as tmp:
         trainer = Trainer(cfg, env, Path(tmp), seed=0)
         if weights is not None:
-            trainer.learner.agent.load_state_dict(weights)
-            trainer.learner.target_agent.load_state_dict(weights)
-        trainer.run_round()  # warm-up: replay filled, every kernel compiled
+            trainer.learner.core.agent.load_state_dict(weights)
+            trainer.learner.core.target_agent.load_state_dict(weights)
+        trainer.collect(trainer.episodes + env.num_envs)  # warm-up: replay filled, compiled
         learn = [0.0]
         steps = [0]
-        maybe_learn, step = trainer._maybe_learn, env.step
+        update, step = trainer.learner.update, env.step
 
-        def timed_learn() -> list[float]:
+        def timed_learn(env_steps: int, stored: bool) -> list[float]:
             cpu = time.process_time()
-            out = maybe_learn()
+            out = update(env_steps, stored)
             learn[0] += time.process_time() - cpu
             return out
 
@@ -192,14 +191,11 @@ def _train_run(mode: str, weights: dict | None) -> dict[str, float]:
             steps[0] += 1
             return step(actions)
 
-        trainer._maybe_learn = timed_learn  # type: ignore[method-assign]
+        trainer.learner.update = timed_learn  # type: ignore[method-assign]
         env.step = counted_step  # type: ignore[method-assign]
         first, target = trainer.env_steps, trainer.episodes + trainer.checkpoint_every
         cpu = time.process_time()
-        if mode == "auto":
-            run_segment(trainer, target)
-        while trainer.episodes < target:
-            trainer.run_round()
+        trainer.collect(target)
         cpu = time.process_time() - cpu
     return {"useful": trainer.env_steps - first, "cpu": cpu, "learn": learn[0],
             "vector_steps": steps[0], "episodes": trainer.checkpoint_every,

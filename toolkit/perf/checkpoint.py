@@ -63,10 +63,10 @@ def measure() -> list[Figure]:
     try:
         with tempfile.TemporaryDirectory() as tmp:
             trainer = Trainer(cfg, env, Path(tmp), seed=0)
-            trainer.run_round()  # warm-up: past learning_starts
+            trainer.collect(trainer.episodes + env.num_envs)  # warm-up: past learning_starts
             start = time.perf_counter()
             for _ in range(TIMED_ROUNDS):
-                trainer.run_round()
+                trainer.collect(trainer.episodes + env.num_envs)
             round_s = (time.perf_counter() - start) / TIMED_ROUNDS
             per_ckpt = trainer.checkpoint_every
             rounds = per_ckpt // env.num_envs

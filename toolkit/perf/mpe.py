@@ -58,7 +58,7 @@ def train_steps(trainer: Any, steps: int) -> dict[str, float]:
     start_steps = trainer.env_steps
     cpu, wall = time.process_time(), time.perf_counter()
     while trainer.env_steps < steps:
-        trainer.run_round()
+        trainer.collect(trainer.episodes + trainer.env.num_envs)
         if trainer.episodes % trainer.checkpoint_every == 0:
             trainer.save_checkpoint()
     cpu, wall = time.process_time() - cpu, time.perf_counter() - wall
@@ -70,20 +70,19 @@ def train_steps(trainer: Any, steps: int) -> dict[str, float]:
 def greedy_returns(trainer: Any, episodes: int) -> dict[str, float]:
     """Mean greedy team return of ``episodes`` test episodes, with and without the last
     step's reward."""
-    from toolkit.learn.train import eval_seed
+    from toolkit.learn.schedule import eval_seed
 
-    env, learner = trainer.env, trainer.learner
+    env, policy = trainer.env, trainer.learner.policy()
     n = trainer.spec.n_agents
-    unused = np.random.default_rng(0)
     full, but_last = [], []
     for k in range(episodes):
         obs, _, _ = env.reset(eval_seed(trainer.seed, k))
         last = np.full((1, n), -1, np.int64)
-        hidden = learner.initial_hidden(1)
+        hidden = policy.initial_hidden(1)
         rewards = []
         for _ in range(trainer.spec.max_steps):
             avail = env.action_mask() if trainer.spec.masked else None
-            acts, hidden = learner.act(obs, last, hidden, 0.0, unused, avail)
+            acts, hidden = policy.act(obs, last, hidden, avail)
             res = env.step(acts)
             rewards.append(float(res.rewards.sum()))
             obs, last = res.obs, acts

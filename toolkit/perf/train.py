@@ -36,11 +36,11 @@ def measure() -> list[Figure]:
         threads = torch.get_num_threads()
         torch.set_num_threads(cfg.torch_threads)
         try:
-            trainer.run_round()
+            trainer.collect(trainer.episodes + env.num_envs)
             steps0, updates0 = trainer.env_steps, trainer.learner.updates
             start = time.perf_counter()
             for _ in range(TIMED_ROUNDS):
-                trainer.run_round()
+                trainer.collect(trainer.episodes + env.num_envs)
             wall = time.perf_counter() - start
         finally:
             torch.set_num_threads(threads)

@@ -1,0 +1,399 @@
+"""One per-copy collector, for training and for greedy evaluation, on B episode copies.
+
+Every copy plays one episode at a time; a step acts for all copies at once and records
+the step of each copy that is in an episode (its observations, state, alive flags, the
+available actions where the env masks some, its action and whatever the learner's ``act``
+returned for the update). An episode is *done* on the step the env terminates or
+truncates it, or after ``max_steps`` steps. What happens then is the restart policy
+(``vector_reset``):
+
+* ``lockstep``: the copy waits until every copy of its round is done; the round's episodes
+  are then *committed* together and the next round starts all copies with one ``reset``.
+* ``auto``: the episode is committed at once and the copy starts the next episode (if
+  more are wanted) with ``reset_copies``.
+
+A call plays the episodes numbered ``first … first + count − 1`` (lock-step: whole rounds)
+and ends when every copy has drained, so that a checkpoint never needs the simulation's
+mid-episode state and a resumed run repeats the uninterrupted one. Episode ``e`` always
+has the environment seed that lock-step training gives it (copy ``e % B`` of the round
+starting at ``e − e % B``), so both policies play the same episodes, in another order. On
+an environment whose episodes all last the same number of steps the two policies train
+bit for bit alike.
+
+Training (:func:`train_episodes`): before every act the learner gets the run's counters;
+after every step the run counts the environment steps of the copies that were in an
+episode and the learner's due ``update`` runs, its losses going to every episode not yet
+committed. A committed episode enters the learner (``observe``, then ``update`` with
+``stored``), writes its curve row and advances the episode counter, in (step, copy index)
+order.
+
+Evaluation (:func:`evaluate`) plays the ``eval_episodes`` episodes of the run's evaluation
+seeds with the learner's deterministic policy; it touches neither the learner, the curve
+nor the training RNG.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any, Protocol
+
+import numpy as np
+import torch
+
+from toolkit.learn.adapters import BatchEnv, StepResult
+from toolkit.learn.protocol import Acted, ActingPolicy, Episodes, Learner
+from toolkit.learn.schedule import episode_seed, eval_env_seed, eval_seed, train_env_seed
+from toolkit.learn.spec import EnvSpec
+
+#: The restart policies of ``LearnerConfig.vector_reset``.
+RESTARTS = ("auto", "lockstep")
+
+
+class Run(Protocol):
+    """What the collector uses of :class:`toolkit.learn.train.Trainer`."""
+
+    env: BatchEnv
+    spec: EnvSpec
+    learner: Learner
+    seed: int
+    restart: str
+    episodes: int
+    env_steps: int
+
+    def team_reward(self, rewards: np.ndarray) -> np.ndarray:
+        """Team reward (B,) from per-agent rewards (B, N)."""
+        ...
+
+
+@dataclass(frozen=True)
+class Plan:
+    """Which episodes a call plays and with which environment seeds."""
+
+    first: int
+    """Number of the first episode."""
+    count: int
+    """Episodes to play (lock-step rounds it up to whole rounds)."""
+    round_seed: Callable[[int], int]
+    """Seed of ``reset`` for the round (or auto-reset wave) whose first episode is ``e``."""
+    env_seed: Callable[[int], int]
+    """Seed of episode ``e`` alone (``reset_copies``)."""
+
+
+class _Copies:
+    """Per-copy buffers of the episodes in flight: their steps (training) and statistics."""
+
+    def __init__(self, b: int, spec: EnvSpec, keep_steps: bool) -> None:
+        n, t_max = spec.n_agents, spec.max_steps
+        self.spec = spec
+        self.keep_steps = keep_steps
+        self.t = np.zeros(b, np.int64)
+        self.ret = np.zeros(b)
+        self.won = np.full(b, math.nan)
+        self.alive_count = np.full(b, float(n))
+        self.coverage = np.full(b, math.nan)
+        self.detected = np.full(b, math.nan)
+        self.terms = {name: np.zeros(b) for name in spec.reward_terms}
+        self.losses: list[list[float]] = [[] for _ in range(b)]
+        self.extras: dict[str, np.ndarray] = {}
+        if keep_steps:
+            self.obs = np.zeros((b, t_max + 1, n, spec.obs_dim), np.float32)
+            self.state = np.zeros((b, t_max + 1, spec.state_dim), np.float32)
+            self.alive = np.zeros((b, t_max + 1, n), np.bool_)
+            self.act = np.zeros((b, t_max, n), np.int64)
+            self.rew = np.zeros((b, t_max), np.float32)
+            self.term = np.zeros((b, t_max), np.bool_)
+            self.avail = (np.zeros((b, t_max + 1, n, spec.n_actions), np.bool_)
+                          if spec.masked else None)
+
+    def _stepped(self) -> list[np.ndarray]:
+        arrays = [self.obs, self.state, self.alive, self.act, self.rew, self.term,
+                  *self.extras.values()]
+        return arrays + ([self.avail] if self.avail is not None else [])
+
+    def begin(self, rows: np.ndarray, obs: np.ndarray, state: np.ndarray, alive: np.ndarray,
+              avail: np.ndarray | None) -> None:
+        """Start fresh episodes in copies ``rows`` from their first observations."""
+        self.t[rows] = 0
+        self.ret[rows] = 0.0
+        self.won[rows] = math.nan
+        self.alive_count[rows] = float(self.spec.n_agents)
+        self.coverage[rows] = math.nan
+        self.detected[rows] = math.nan
+        for arr in self.terms.values():
+            arr[rows] = 0.0
+        for c in rows.tolist():
+            self.losses[c] = []
+        if not self.keep_steps:
+            return
+        for arr in self._stepped():
+            arr[rows] = 0
+        self.obs[rows, 0], self.state[rows, 0], self.alive[rows, 0] = (
+            obs[rows], state[rows], alive[rows])
+        if self.avail is not None and avail is not None:
+            self.avail[rows, 0] = avail[rows]
+
+    def record(self, a: np.ndarray, acted: Acted, team: np.ndarray, res: StepResult,
+               avail: np.ndarray | None) -> None:
+        """Store the step of the copies ``a`` (bool) that are in an episode."""
+        rows = np.flatnonzero(a)
+        t = self.t[rows]
+        self.ret[rows] += team[rows]
+        if res.success is not None:
+            self.won[rows] = res.success[rows]
+        self.alive_count[rows] = res.alive[rows].sum(axis=1)
+        if res.coverage is not None:
+            self.coverage[rows] = res.coverage[rows]
+        if res.targets_detected is not None:
+            self.detected[rows] = res.targets_detected[rows]
+        for name, arr in self.terms.items():
+            arr[rows] += res.terms[name][rows]
+        if self.keep_steps:
+            self.act[rows, t], self.rew[rows, t], self.term[rows, t] = (
+                acted.actions[rows], team[rows], res.terminated[rows])
+            self.obs[rows, t + 1], self.state[rows, t + 1], self.alive[rows, t + 1] = (
+                res.obs[rows], res.state[rows], res.alive[rows])
+            if self.avail is not None and avail is not None:
+                self.avail[rows, t + 1] = avail[rows]
+            for name, value in acted.extras.items():
+                value = np.asarray(value)
+                if name not in self.extras:
+                    self.extras[name] = np.zeros(
+                        (len(self.t), self.spec.max_steps, *value.shape[1:]), value.dtype)
+                self.extras[name][rows, t] = value[rows]
+        self.t[rows] += 1
+
+    def episodes(self, rows: np.ndarray) -> Episodes:
+        """The recorded episodes of copies ``rows``, in that order."""
+        return Episodes(
+            obs=self.obs[rows], state=self.state[rows], alive=self.alive[rows],
+            actions=self.act[rows], reward=self.rew[rows], terminated=self.term[rows],
+            length=self.t[rows].copy(),
+            avail=self.avail[rows] if self.avail is not None else None,
+            extras={name: arr[rows] for name, arr in self.extras.items()},
+        )
+
+
+class _Actor(Protocol):
+    def initial_hidden(self, batch: int) -> Any: ...
+
+    def act(self, obs: np.ndarray, last_action: np.ndarray, hidden: Any,
+            avail: np.ndarray | None) -> Acted: ...
+
+
+class _Sink(Protocol):
+    keep_steps: bool
+
+    def before_act(self) -> None: ...
+
+    def stepped(self, active: np.ndarray, in_flight: np.ndarray, copies: _Copies) -> None: ...
+
+    def commit(self, rows: np.ndarray, episode: np.ndarray, copies: _Copies) -> None: ...
+
+
+def _zero_rows(hidden: Any, rows: np.ndarray) -> Any:
+    """``hidden`` with the recurrent state of copies ``rows`` cleared (a new tensor)."""
+    if not isinstance(hidden, torch.Tensor):
+        return hidden
+    hidden = hidden.clone()
+    hidden[torch.from_numpy(rows)] = 0.0
+    return hidden
+
+
+def play(env: BatchEnv, spec: EnvSpec, restart: str, plan: Plan, actor: _Actor,
+         team_reward: Callable[[np.ndarray], np.ndarray], sink: _Sink) -> None:
+    """The collection loop (module doc): play ``plan``'s episodes with ``actor`` under the
+    ``restart`` policy, telling ``sink`` of every step and every committed episode."""
+    if restart not in RESTARTS:
+        raise ValueError(f"unknown restart policy {restart!r}")
+    b = env.num_envs
+    lock = restart == "lockstep"
+    end = plan.first + (b * math.ceil(plan.count / b) if lock else plan.count)
+    copies = _Copies(b, spec, sink.keep_steps)
+    episode = np.full(b, -1, np.int64)
+    active = np.zeros(b, np.bool_)
+    waiting = np.zeros(b, np.bool_)
+    nxt = plan.first
+
+    def mask() -> np.ndarray | None:
+        return env.action_mask() if spec.masked else None  # type: ignore[attr-defined]
+
+    def start(rows: np.ndarray, obs: np.ndarray, state: np.ndarray, alive: np.ndarray,
+              avail: np.ndarray | None) -> None:
+        nonlocal nxt
+        copies.begin(rows, obs, state, alive, avail)
+        episode[rows] = np.arange(nxt, nxt + len(rows))
+        nxt += len(rows)
+        active[rows] = True
+
+    first = min(b, end - nxt)
+    if lock:
+        obs, state, alive = env.reset(plan.round_seed(nxt))
+    else:
+        env.reset(plan.round_seed(nxt))
+        obs, state, alive = env.reset_copies(np.arange(b) < first,
+                                             [plan.env_seed(nxt + k) for k in range(first)])
+    obs = np.array(obs)
+    avail = mask()
+    start(np.arange(first), obs, state, alive, avail)
+    last_action = np.full((b, spec.n_agents), -1, np.int64)
+    hidden = actor.initial_hidden(b)
+    while active.any():
+        sink.before_act()
+        acted = actor.act(obs, last_action, hidden, avail)
+        res = env.step(acted.actions)
+        avail = mask()
+        copies.record(active, acted, team_reward(res.rewards), res, avail)
+        done = active & (res.terminated | res.truncated | (copies.t >= spec.max_steps))
+        sink.stepped(active, active | waiting, copies)
+        active &= ~done
+        waiting |= done
+        obs, last_action, hidden = np.array(res.obs), acted.actions, acted.hidden
+        commit = waiting.copy() if (not lock or not active.any()) else np.zeros(b, np.bool_)
+        if commit.any():
+            sink.commit(np.flatnonzero(commit), episode, copies)
+            waiting &= ~commit
+        if lock:
+            if active.any() or nxt >= end:
+                continue
+            obs, state, alive = env.reset(plan.round_seed(nxt))
+            obs = np.array(obs)
+            avail = mask()
+            start(np.arange(b), obs, state, alive, avail)
+            last_action[:] = -1
+            hidden = actor.initial_hidden(b)
+            continue
+        go = np.flatnonzero(done)[: max(0, end - nxt)]
+        if not len(go):
+            continue
+        new_obs, new_state, new_alive = env.reset_copies(
+            np.isin(np.arange(b), go), [plan.env_seed(nxt + k) for k in range(len(go))])
+        obs[go] = new_obs[go]
+        avail = mask()
+        start(go, new_obs, new_state, new_alive, avail)
+        last_action[go] = -1
+        hidden = _zero_rows(hidden, go)
+
+
+class _LearnerActor:
+    """The learner's exploring ``act``."""
+
+    def __init__(self, learner: Learner) -> None:
+        self.learner = learner
+
+    def initial_hidden(self, batch: int) -> Any:
+        return self.learner.initial_hidden(batch)
+
+    def act(self, obs: np.ndarray, last_action: np.ndarray, hidden: Any,
+            avail: np.ndarray | None) -> Acted:
+        return self.learner.act(obs, last_action, hidden, avail)
+
+
+class _PolicyActor:
+    """A deterministic policy's ``act``."""
+
+    def __init__(self, policy: ActingPolicy) -> None:
+        self.policy = policy
+
+    def initial_hidden(self, batch: int) -> Any:
+        return self.policy.initial_hidden(batch)
+
+    def act(self, obs: np.ndarray, last_action: np.ndarray, hidden: Any,
+            avail: np.ndarray | None) -> Acted:
+        actions, hidden = self.policy.act(obs, last_action, hidden, avail)
+        return Acted(np.asarray(actions, np.int64), hidden)
+
+
+class _TrainSink:
+    """Counts steps, runs the learner's updates and turns committed episodes into
+    experience and curve rows."""
+
+    keep_steps = True
+
+    def __init__(self, run: Run) -> None:
+        self.run = run
+        self.rows: list[dict[str, float]] = []
+
+    def before_act(self) -> None:
+        self.run.learner.set_progress(self.run.env_steps, self.run.episodes)
+
+    def stepped(self, active: np.ndarray, in_flight: np.ndarray, copies: _Copies) -> None:
+        run = self.run
+        run.env_steps += int(active.sum())
+        losses = run.learner.update(run.env_steps, stored=False)
+        if losses:
+            for c in np.flatnonzero(in_flight).tolist():
+                copies.losses[c].extend(losses)
+
+    def commit(self, rows: np.ndarray, episode: np.ndarray, copies: _Copies) -> None:
+        run = self.run
+        run.learner.observe(copies.episodes(rows))
+        losses = run.learner.update(run.env_steps, stored=True)
+        values = run.learner.curve_values(run.env_steps, run.episodes)
+        for c in rows.tolist():
+            copies.losses[c].extend(losses)
+            run.episodes += 1
+            row = {"episode": run.episodes,
+                   "team_return": float(copies.rew[c, : copies.t[c]].sum()),
+                   "coverage": copies.coverage[c], "targets_detected": copies.detected[c],
+                   "epsilon": values.get("epsilon", math.nan), "lr": values.get("lr", math.nan),
+                   "loss": float(np.mean(copies.losses[c])) if copies.losses[c] else math.nan}
+            row.update({name: float(arr[c]) for name, arr in copies.terms.items()})
+            self.rows.append(row)
+
+
+class _EvalSink:
+    """Keeps each evaluation episode's outcome by its number."""
+
+    keep_steps = False
+
+    def __init__(self, count: int, n_agents: int) -> None:
+        self.n = n_agents
+        self.out = {key: [math.nan] * count
+                    for key in ("return", "detected", "coverage", "success", "lost")}
+
+    def before_act(self) -> None:
+        pass
+
+    def stepped(self, active: np.ndarray, in_flight: np.ndarray, copies: _Copies) -> None:
+        pass
+
+    def commit(self, rows: np.ndarray, episode: np.ndarray, copies: _Copies) -> None:
+        out = self.out
+        for c in rows.tolist():
+            e = int(episode[c])
+            if e >= len(out["return"]):
+                continue  # a lock-step round's copies beyond the episodes asked for
+            won = copies.won[c]
+            out["return"][e], out["success"][e] = copies.ret[c], won
+            out["detected"][e], out["coverage"][e] = copies.detected[c], copies.coverage[c]
+            # only an env that defines success keeps lost agents apart from finished ones
+            # (a PettingZoo env drops both), so only there is n − alive a loss count
+            out["lost"][e] = math.nan if math.isnan(won) else self.n - copies.alive_count[c]
+
+
+def train_episodes(run: Run, target: int) -> list[dict[str, float]]:
+    """Play training episodes ``run.episodes … target − 1`` (lock-step: whole rounds),
+    learning on the learner's schedule; the curve rows in the order they were committed."""
+    b = run.env.num_envs
+    plan = Plan(run.episodes, target - run.episodes,
+                round_seed=lambda e: episode_seed(run.seed, e),
+                env_seed=lambda e: train_env_seed(run.seed, e, b))
+    sink = _TrainSink(run)
+    play(run.env, run.spec, run.restart, plan, _LearnerActor(run.learner), run.team_reward,
+         sink)
+    return sink.rows
+
+
+def evaluate(run: Run, episodes: int, policy: ActingPolicy | None = None) -> dict[str, list[float]]:
+    """Play evaluation episodes ``0 … episodes − 1`` of the run's evaluation seeds with
+    ``policy`` (default: the learner's); per-episode return, targets detected, coverage,
+    success and agents lost (NaN where the env has no such notion), by episode number."""
+    b = run.env.num_envs
+    plan = Plan(0, episodes, round_seed=lambda e: eval_seed(run.seed, e // b),
+                env_seed=lambda e: eval_env_seed(run.seed, e, b))
+    sink = _EvalSink(episodes, run.spec.n_agents)
+    actor = _PolicyActor(policy if policy is not None else run.learner.policy())
+    play(run.env, run.spec, run.restart, plan, actor, run.team_reward, sink)
+    return sink.out

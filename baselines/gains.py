@@ -15,6 +15,9 @@ For UAV i and target j (the target's *reported* position, the only one a planner
   the radius whose area a footprint-wide strip can sweep in the episode time left after
   arriving (``π R² = spacing · search_speed · t_left``); with a Gaussian report error
   E_U = 1 − exp(−R²/(2σ²)) (1 for an exact report, 0 when the UAV cannot arrive in time).
+  Where the pipeline keeps a belief (`baselines.belief`), ``GainInputs.detection`` gives
+  E_U instead: the probability that searching the area ``πR_time²`` (the strip the time
+  left sweeps) of the target's densest cells finds it, so allocation and search agree.
 * **Area gain** E_S[i, j] (Eq. 14): the fraction of the arena's coverage cells that the
   route's footprint strip (width = footprint, along the out leg; the back leg retraces it)
   would newly see, i.e. cells not already in the coverage so far. It is small next to E_U
@@ -63,6 +66,9 @@ class GainInputs:
     """Coverage grid."""
     covered: np.ndarray
     """(gx, gy) bool, cells already seen."""
+    detection: Callable[[int, float], float] | None = None
+    """``detection(j, area)``: probability that searching ``area`` m² finds target j, from a
+    belief; None for the disc formula around the report."""
 
 
 @dataclass
@@ -155,9 +161,13 @@ def compute_gains(
             t_left = inputs.time_left - out / inputs.cruise_speed
             if t_left <= 0.0:
                 continue
-            r_time = math.sqrt(spacing * inputs.search_speed * t_left / math.pi)
-            radius = min(search_radius(float(inputs.sigmas[j]), search), r_time)
-            e_u[i, j] = detection_probability(radius, float(inputs.sigmas[j]))
+            swept = spacing * inputs.search_speed * t_left
+            if inputs.detection is not None:
+                e_u[i, j] = inputs.detection(j, swept)
+            else:
+                r_time = math.sqrt(swept / math.pi)
+                radius = min(search_radius(float(inputs.sigmas[j]), search), r_time)
+                e_u[i, j] = detection_probability(radius, float(inputs.sigmas[j]))
             new = strip_cells(path.points, float(inputs.footprints[i]), inputs.grid)
             new &= ~inputs.covered
             e_s[i, j] = float(new.sum()) / n_cells

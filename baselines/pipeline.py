@@ -18,14 +18,20 @@ predicted paths):
 
 1. ``transit``: climb and fly the planned route to where its target will be on arrival
    (the estimate at the predicted arrival time; for a static target, its report);
-2. ``search``: an expanding square around the estimate (k-th UAV of a target turned by
-   k·360°/n), out to ``search_sigmas`` report sigmas, carried along with a moving target,
-   shifted so the body-fixed camera (not the UAV) follows the pattern in steady flight;
-   reports with sigma ≥ ``wide_search_sigma`` use a faster profile flown at the top layers;
+2. ``search``: flown by the configured `baselines.search.SearchStrategy`
+   (``search_strategy``). The expanding square: around the estimate (k-th UAV of a target
+   turned by k·360°/n), out to ``search_sigmas`` report sigmas, carried along with a
+   moving target, shifted so the body-fixed camera (not the UAV) follows the pattern in
+   steady flight; reports with sigma ≥ ``wide_search_sigma`` use a faster profile flown at
+   the top layers. The belief search (``auto`` picks it for reports of sigma from
+   ``belief_search.belief_sigma`` and for targets with a declared speed bound): legs
+   chosen on each target's belief (`baselines.belief`) by expected detected value per
+   second, each with its own transit, so the pipeline skips phase 1; the assignment's
+   detection probabilities then come from the belief too;
 3. ``sweep``: a boustrophedon over its strip of the arena.
 
-A search that ends without its target detected is flown again, wider (radius times
-``widen_factor``, up to ``max_widen`` times): the target was not where the report said, so
+An expanding square that ends without its target detected is flown again, wider (radius
+times ``widen_factor``, up to ``max_widen`` times): the target was not where the report said, so
 it is either further out in the report's tail or has moved away. A UAV whose target is
 detected (by anyone) joins the search of the nearest undetected target, or sweeps when
 none is left. A target no planned route reaches (walled in) is marked unreachable and
@@ -41,20 +47,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Annotated
+from typing import Annotated, Literal
 
 import numpy as np
 from pydantic import Field
 
 from baselines.assignment import AssignmentProblem, solve_assignment
-from baselines.coverage import (
-    SearchConfig,
-    expanding_square,
-    lane_spacing,
-    search_radius,
-    sweep_lanes,
-    truncate_polyline,
-)
+from baselines.coverage import SearchConfig, lane_spacing, sweep_lanes, truncate_polyline
 from baselines.estimates import TargetEstimator, TrackConfig
 from baselines.gains import GainCost, GainInputs, compute_gains
 from baselines.paths import (
@@ -64,14 +63,8 @@ from baselines.paths import (
     connect_waypoints,
     plan_path,
 )
-from baselines.reference import (
-    Reference,
-    ReferenceConfig,
-    build_reference,
-    camera_compensated,
-    moving_frame,
-    truncated,
-)
+from baselines.reference import Reference, ReferenceConfig, build_reference, camera_compensated
+from baselines.search import BeliefSearch, BeliefSearchConfig, ExpandingSquare, SearchStrategy
 from baselines.tracking import MPCConfig, MPCTracker
 from toolkit.config import Settings
 from toolkit.errors import ConfigError, PlanningError
@@ -132,6 +125,15 @@ class PipelineConfig(Settings):
     """Most times one UAV's search of one target is widened before it sweeps."""
     track: TrackConfig = TrackConfig()
     """Sighting-tracker settings."""
+    search_strategy: Literal["auto", "square", "belief"] = "auto"
+    """How a target is searched (`baselines.search`): ``square``, the expanding square
+    around the estimate; ``belief``, the belief-driven team search; ``auto``, the belief
+    search where a report's sigma reaches ``belief_search.belief_sigma`` or a target
+    declares ``report.max_speed``, else the square."""
+    belief_search: BeliefSearchConfig = BeliefSearchConfig()
+    """Settings of the belief-driven search and its belief."""
+    belief_snapshot_period: Annotated[float, Field(gt=0.0)] = 5.0
+    """Period at which the beliefs are kept for `belief_snapshots` (``recon show``), s."""
 
 
 @dataclass
@@ -208,7 +210,19 @@ class ClassicalPipeline:
         self._detected = np.zeros(m, dtype=bool)
         self.unreachable = np.zeros(m, dtype=bool)
         """(M,) targets no planned route reaches; left out of every assignment."""
+        self.search: SearchStrategy = self._strategy()
+        self._snapshots: list[tuple[float, np.ndarray]] = []
         self._assign(np.flatnonzero(self._alive))
+
+    def _strategy(self) -> SearchStrategy:
+        """The search strategy the config asks for (``auto``: by the briefing's reports)."""
+        kind = self.cfg.search_strategy
+        if kind == "auto":
+            b = self._b
+            wide = float(np.max(b.report_sigma, initial=0.0)) >= self.cfg.belief_search.belief_sigma
+            bounded = any(t.max_speed for t in b.targets)
+            kind = "belief" if wide or bounded else "square"
+        return BeliefSearch(self) if kind == "belief" else ExpandingSquare(self)
 
     def _moving(self) -> bool:
         """Whether estimates change with time (declared motion or a target seen moving)."""
@@ -262,6 +276,7 @@ class ClassicalPipeline:
             time_left=max(0.0, self.duration - self.now),
             grid=b.grid,
             covered=np.asarray(pc.coverage_bits) != 0,
+            detection=self._detection_probability(open_targets),
         )
         self.gains = compute_gains(
             inputs,
@@ -308,6 +323,14 @@ class ClassicalPipeline:
                     route = self.gains.paths[(k, j_local)].points
             self._start_transit(int(i), j, route, rank, len(team))
 
+    def _detection_probability(self, targets: np.ndarray):
+        """P(detect target j | searching ``area`` m² of it) from the belief, where the
+        search keeps one (None: the gains' disc formula)."""
+        search = self.search
+        if not isinstance(search, BeliefSearch):
+            return None
+        return lambda j, area: search.detection_probability(int(targets[j]), area)
+
     # ------------------------------------------------------------------ phases
     def _set(
         self,
@@ -343,6 +366,10 @@ class ClassicalPipeline:
     def _start_transit(self, i: int, target: int, route: np.ndarray, rank: int, team: int) -> None:
         task = self.tasks[i]
         task.rank, task.team, task.widen = rank, team, 0
+        if not self.search.transit_first:  # the search's legs carry their own transits
+            task.target, task.phase = target, "search"
+            self.search.start(i)
+            return
         space = self._space(float(self.altitudes[i]), target)
         self._set(i, "transit", target, route, self.speed, self.cfg.transit, space)
 
@@ -373,41 +400,6 @@ class ClassicalPipeline:
         except PlanningError:
             return None
 
-    def _start_search(self, i: int) -> None:
-        """Fly the expanding square around target ``tasks[i].target``'s estimate (wider
-        with every ``widen``; high and fast where the search is wide)."""
-        b = self._b
-        cfg = self.cfg
-        task = self.tasks[i]
-        j = task.target
-        wide = float(b.report_sigma[j]) >= cfg.wide_search_sigma or task.widen > 0
-        alt = float(self.altitudes[i])
-        footprint = float(self.footprints[i])
-        if wide and cfg.high_search:
-            layer = i % max(1, cfg.layers)
-            top = float(b.bounds[2, 1]) - cfg.search_ceiling_margin - cfg.layer_step * layer
-            alt = max(alt, top)
-            footprint = footprint_width(alt, self.view)
-        centre = np.array([*self.estimates(self.now)[j, :2], alt])
-        spacing = lane_spacing(footprint, cfg.search)
-        radius = search_radius(float(b.report_sigma[j]), cfg.search)
-        radius *= cfg.widen_factor ** task.widen
-        turn = 2.0 * math.pi * task.rank / max(1, task.team)
-        pattern = expanding_square(centre, spacing, radius, turn)
-        space = self._space(alt, j)
-        pts = connect_waypoints(space, pattern, cfg.planner, self.seed + 31 * i, self.clock_stops)
-        speed = self.cfg.wide_search_speed if wide else self.cfg.search_speed
-        shape = self.cfg.wide_searching if wide else self.cfg.searching
-        self._set(i, "search", j, pts, speed, shape, space)
-        if self._moving() and task.ref is not None:
-            # fly the pattern in the target's frame, so it stays centred on the estimate
-            t0 = self.now
-            ts = np.arange(0.0, task.ref.duration + 0.2, 0.1)
-            est0 = self.estimates(t0)[j]
-            disp = np.array([self.estimates(t0 + t)[j] - est0 for t in ts])
-            disp[:, 2] = 0.0
-            task.ref = truncated(moving_frame(task.ref, ts, disp), space.obstacle_free)
-
     def _start_sweep(self, i: int) -> None:
         b = self._b
         alt = float(self.altitudes[i])
@@ -435,7 +427,8 @@ class ClassicalPipeline:
         alive = np.array(pc.alive, dtype=bool)
         lost = self._alive & ~alive
         self._alive = alive
-        self._detected |= np.asarray(pc.detected, dtype=bool)
+        self.search.update()
+        self._detected |= self.search.detected(np.asarray(pc.detected, dtype=bool))
         if lost.any():
             self.replans += 1
             redo = [i for i in np.flatnonzero(alive) if self.tasks[i].phase != "sweep"]
@@ -463,14 +456,9 @@ class ClassicalPipeline:
                     space = self._space(float(self.altitudes[i]), task.target)
                     self._set(i, "transit", task.target, route, self.speed, self.cfg.transit, space)
                 elif done:
-                    self._start_search(i)
-            elif task.phase == "search" and done:
-                if task.widen < self.cfg.max_widen:
-                    task.widen += 1
-                    self.widened += 1
-                    self._start_search(i)
-                else:
-                    self._start_sweep(i)
+                    self.search.start(i)
+            elif task.phase == "search" and self.search.replan_due(i):
+                self.search.replan(i)
 
     def _next_target(self, i: int) -> None:
         """Send UAV i to the nearest open target it can reach, or to its sweep."""
@@ -492,6 +480,18 @@ class ClassicalPipeline:
         task.rank = int(sum(t.target == j for t in self.tasks))
         task.team = task.rank + 1
         self._start_transit(i, j, route, task.rank, task.team)
+
+    def belief_snapshots(self) -> list[tuple[float, np.ndarray]]:
+        """(time, (M, gx, gy) maps) every ``belief_snapshot_period`` s where the search keeps
+        a belief (empty for the expanding square)."""
+        return list(self._snapshots)
+
+    def _keep_snapshot(self) -> None:
+        last = self._snapshots[-1][0] if self._snapshots else -np.inf
+        if self.now - last >= self.cfg.belief_snapshot_period - 1e-9:
+            maps = self.search.maps()
+            if maps is not None:
+                self._snapshots.append((self.now, maps.astype(np.float32)))
 
     def stats(self) -> dict[str, float]:
         """Counters of the episode so far: MPC solves, rescues, fallbacks, re-plans, …"""
@@ -533,6 +533,7 @@ class ClassicalPipeline:
         """One ATTITUDE command (roll, pitch, yaw, thrust) per UAV from the MPC."""
         self.percept = percept
         self._update_tasks()
+        self._keep_snapshot()
         n = self._b.n_uavs
         values = np.zeros((n, 4))
         level = np.full(n, int(CommandLevel.ATTITUDE), dtype=np.int64)

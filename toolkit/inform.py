@@ -61,7 +61,7 @@ def make_briefing(sim: Simulation | BatchSimulation, copy: int = 0) -> Briefing:
             id=t.id, value_class=t.value_class, value=float(t.value),
             required_uavs=int(t.required_uavs), threat_radius=float(t.threat_radius),
             report=frozen_copy(reports[j]), report_sigma=float(t.report.sigma),
-            motion=motion_intel(t),
+            motion=motion_intel(t), max_speed=t.report.max_speed,
         )
         for j, t in enumerate(sc.targets)
     )
@@ -80,6 +80,8 @@ def make_briefing(sim: Simulation | BatchSimulation, copy: int = 0) -> Briefing:
         required_uavs=frozen_copy([t.required_uavs for t in briefs], np.int64),
         threat_radius=frozen_copy([t.threat_radius for t in briefs], np.float64),
         initial=make_percept(batch, copy),
+        detection_probability=float(sc.disturbances.sensing.detection_probability),
+        false_detection_rate=float(sc.disturbances.sensing.false_detection_rate),
     )
 
 

@@ -81,6 +81,8 @@ class TargetBrief:
     """Report uncertainty (standard deviation per horizontal axis), m."""
     motion: MotionIntel | None
     """Its motion model where the scenario declares it known, else None (position only)."""
+    max_speed: float | None = None
+    """Declared bound on its speed (``report.max_speed``), m/s; None when none is declared."""
 
 
 @dataclass(frozen=True)
@@ -140,6 +142,11 @@ class Briefing:
     """(M,) threat-zone radii, m."""
     initial: Percept
     """The team's own state at take-off (the first decision step's percept)."""
+    detection_probability: float = 1.0
+    """Probability that a camera reports a target in its view at one sensor period (the
+    scenario's ``disturbances.sensing``: the team knows its own camera)."""
+    false_detection_rate: float = 0.0
+    """False detections per UAV per flight second its camera is known to make."""
 
     @property
     def decision_dt(self) -> float:

@@ -209,7 +209,7 @@ def test_a_one_metre_report_is_searched_high_and_fast() -> None:
     pipe = ClassicalPipeline()
     pipe.reset(make_briefing(paper), seed=1)
     pipe.act(make_percept(paper))
-    pipe._start_search(0)  # paper's reports are found in transit: start one by hand
+    pipe.search.start(0)  # paper's reports are found in transit: start one by hand
     assert pipe.tasks[0].goal[2] == pytest.approx(float(pipe.altitudes[0]))
     speed = np.linalg.norm(pipe.tasks[0].ref.vel, axis=1).max()
     assert speed < cfg.search_speed + 0.5

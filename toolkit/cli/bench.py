@@ -176,13 +176,16 @@ def show(
     seed: int = typer.Option(0, "--seed", help="Episode seed."),
     out: Path = typer.Option(..., "--out", help="Figure file (.png)."),
 ) -> None:
-    """Run one episode and draw it (top view, 3-D, coverage, speed and rates)."""
-    from toolkit.eval.figures import show_episode
+    """Run one episode and draw it (top view, 3-D, coverage, speed and rates); a method
+    that keeps a belief over the targets (the classical pipeline's belief search) also gets
+    OUT's stem + ``_belief.png``: each target's belief over time, a strip of maps."""
+    from toolkit.eval.figures import show_belief, show_episode
     from toolkit.eval.harness import run_episode
-    from toolkit.methods import parse_spec
+    from toolkit.methods import make_method, parse_spec
 
-    parse_spec(method, "--method")
-    result = run_episode(scenario, method, seed)
+    name, _ = parse_spec(method, "--method")
+    controller = make_method(method)
+    result = run_episode(scenario, controller, seed, label=name)
     row = result.row
     title = (
         f"{row['scenario']} · {row['method']} · seed {seed}: coverage {row['coverage']:.3f}, "
@@ -190,6 +193,11 @@ def show(
         f"{row['collisions']} collisions"
     )
     typer.echo(f"figure: {show_episode(result.log, out, title)}")
+    snapshots = getattr(controller, "belief_snapshots", None)
+    kept = snapshots() if callable(snapshots) else []
+    if kept:
+        strip = out.with_name(out.stem + "_belief.png")
+        typer.echo(f"belief: {show_belief(result.log, kept, strip)}")
 
 
 def register(app: typer.Typer) -> None:

@@ -332,3 +332,47 @@ def show_episode(log: EpisodeLog, out: str | Path, title: str = "") -> Path:
     fig.savefig(out, dpi=DPI, bbox_inches="tight")
     plt.close(fig)
     return out
+
+
+def show_belief(log: EpisodeLog, snapshots: list[tuple[float, np.ndarray]], out: str | Path,
+                title: str = "") -> Path:
+    """A strip of maps per target: a method's belief (M, gx, gy) at each snapshot time,
+    with the UAVs' last 5 s of flight, the report (x) and the target (★, from the log)."""
+    if len(snapshots) > 8:  # at most 8 columns, evenly spread over the episode
+        snapshots = [snapshots[k] for k in np.linspace(0, len(snapshots) - 1, 8).astype(int)]
+    m = log.n_targets
+    cols = len(snapshots)
+    fig, axes = plt.subplots(m, cols, figsize=(2.6 * cols, 2.6 * m), squeeze=False)
+    ox, oy = log.grid_origin
+    gx, gy = log.grid_shape
+    extent = (ox, ox + gx * log.grid_cell, oy, oy + gy * log.grid_cell)
+    for c, (t, maps) in enumerate(snapshots):
+        k = int(np.searchsorted(log.t, t, side="right")) - 1
+        recent = (log.t >= t - 5.0) & (log.t <= t)
+        for j in range(m):
+            ax = axes[j, c]
+            ax.imshow(np.sqrt(maps[j]).T, origin="lower", extent=extent, cmap="magma",
+                      interpolation="nearest")
+            for row in np.asarray(log.boxes).reshape(-1, 8):
+                ax.add_patch(Polygon(_box_corners(row), closed=True, fill=False, ec="cyan",
+                                     lw=0.6))
+            for row in np.asarray(log.cylinders).reshape(-1, 5):
+                ax.add_patch(Circle((row[0], row[1]), row[2], fill=False, ec="cyan", lw=0.6))
+            for i in range(log.n_uavs):
+                path = log.pos[recent, i, :2]
+                ax.plot(path[:, 0], path[:, 1], color=_COLOURS[i % len(_COLOURS)], lw=0.9)
+            ax.plot(*log.reports[j, :2], marker="x", color="white", ms=5, ls="none")
+            ax.plot(*log.target_pos[max(k, 0), j, :2], marker="*", color="lime", ms=7,
+                    ls="none")
+            ax.set_xticks([])
+            ax.set_yticks([])
+            if j == 0:
+                ax.set_title(f"t = {t:.0f} s", fontsize=9)
+            if c == 0:
+                ax.set_ylabel(f"target {j + 1}", fontsize=9)
+    fig.suptitle(title or f"{log.scenario_name}, seed {log.seed}: belief (√p) per target")
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=DPI, bbox_inches="tight")
+    plt.close(fig)
+    return out

@@ -41,6 +41,7 @@ if TYPE_CHECKING:
         BoxObstacle,
         CylinderObstacle,
         Scenario,
+        TargetConfig,
         TimingConfig,
     )
 
@@ -213,6 +214,7 @@ def _check_targets(scenario: Scenario) -> None:
             if why:
                 raise ScenarioCheckError(f"{where}.report.position", why)
         motion = target.motion
+        _check_speed_bound(target, where)
         if motion.type != "waypoints":
             continue
         for k, point in enumerate(motion.points):
@@ -233,6 +235,24 @@ def _check_targets(scenario: Scenario) -> None:
                     if k < len(motion.points)
                     else f"the route back to the start passes through obstacle {hit!r}",
                 )
+
+
+def _check_speed_bound(target: TargetConfig, where: str) -> None:
+    """A declared ``report.max_speed`` is honest: at least the speed the target drives."""
+    bound = target.report.max_speed
+    if bound is None:
+        return
+    motion = target.motion
+    speed = 0.0
+    if motion.type == "constant_velocity":
+        speed = float(np.hypot(motion.velocity[0], motion.velocity[1]))
+    elif motion.type == "waypoints":
+        speed = float(motion.speed)
+    if bound < speed - 1e-9:
+        raise ScenarioCheckError(
+            f"{where}.report.max_speed",
+            f"{bound} m/s is below the speed the target drives ({speed:.3g} m/s)",
+        )
 
 
 def _check_uavs(scenario: Scenario) -> None:

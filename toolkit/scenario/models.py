@@ -297,6 +297,10 @@ class ReportConfig(ScenarioModel):
     """Whether the team is told the target's motion model (its type, velocity or route
     relative to its start, speed, loop) before take-off. False: the report is a position
     estimate only, and a moving target must be found and followed from detections."""
+    max_speed: NonNegative | None = None
+    """Motion bound the team is told: the target never drives faster than this, m/s (no
+    heading or route). Null (the default): nothing is said about motion, and a method that
+    wants to stay honest believes the target static. Must be at least the target's speed."""
 
 
 class TargetConfig(ScenarioModel):

@@ -111,12 +111,49 @@ def _profiles() -> list[str]:
     return lines + [""]
 
 
+MOTION_LEVELS: dict[str, tuple[str, tuple[str, ...]]] = {
+    "none": (
+        "the default: the report is a position estimate only. The briefing says nothing "
+        "about motion, so an honest method believes the target static until its cameras "
+        "see it move",
+        ("moving_targets",),
+    ),
+    "bound": (
+        "`report.max_speed`: how fast the target can drive, not where (no heading, no "
+        "route). A belief may spread within the bound, and only so far",
+        ("moving_targets_bounded",),
+    ),
+    "route known": (
+        "`report.motion_known: true`: the target's motion model (velocity, or its route "
+        "relative to its start, speed, loop) is briefed and can be predicted",
+        (),
+    ),
+}
+"""What a briefing may say about a moving target, and the shipped scenarios with moving
+targets at each level (every other shipped scenario's targets are static)."""
+
+
+def _motion_levels() -> list[str]:
+    """The table of the motion-intelligence levels."""
+    lines = [
+        "## Motion intelligence\n",
+        "What the team is told about a moving target, by level (`targets[].report`). "
+        "Targets whose `motion` is `static` need none.\n",
+        "| level | what the briefing says | shipped scenarios with moving targets |",
+        "|---|---|---|",
+    ]
+    for level, (meaning, names) in MOTION_LEVELS.items():
+        shipped = ", ".join(f"`{n}`" for n in names) or "none"
+        lines.append(f"| {level} | {meaning} | {shipped} |")
+    return lines + [""]
+
+
 def render(model: type[BaseModel] = Scenario) -> str:
     """Markdown reference of every section and field of ``model`` and its sub-models."""
     schema = model.model_json_schema()
     defs = schema.get("$defs", {})
     sections = [("Scenario (top level)", schema)] + sorted(defs.items())
-    lines = [_HEADER, *_profiles()]
+    lines = [_HEADER, *_profiles(), *_motion_levels()]
     for name, sub in sections:
         lines.append(f"## {name}\n")
         if sub.get("description"):

@@ -1,0 +1,377 @@
+"""How the classical pipeline searches for a target it has reached: a `SearchStrategy`.
+
+A strategy is asked three things by the pipeline (`baselines.pipeline`): ``start(i)`` (UAV i
+begins searching for its target ``tasks[i].target``: set its reference), ``update()``
+(take in the latest percept) and ``replan_due(i)`` (whether UAV i's search leg should be
+replaced now; the pipeline then calls ``replan(i)``). Two implementations:
+
+* `ExpandingSquare`: the pipeline's fixed pattern around the target's point estimate, flown
+  again wider when it ends without the target detected (``widen_factor``, up to
+  ``max_widen`` times), then the UAV sweeps. The team's UAVs fly it turned by k·360°/n.
+* `BeliefSearch`: each UAV's next leg is chosen on the targets' beliefs
+  (`baselines.belief`) to maximise the expected detected value per second of flight: a
+  receding-horizon greedy over straight lane segments, as in the coordinated search of
+  Bourgault, Furukawa and Durrant-Whyte (2003, "Coordinated decentralized search for a lost
+  target in a Bayesian world", IROS). Lanes lie on a lattice one lane spacing apart (lanes
+  along x and along y); a candidate leg is a run of free cells on one lane, scored by
+  ``g · Σ p(c)`` over its cells divided by the time to fly there (straight distance at
+  cruise speed) and along it. The team does not search the same mass: a UAV plans on the
+  belief with its teammates' current legs already searched. A leg is replaced when it is
+  nearly flown, or when the belief under it has fallen past ``replan_drop`` of what was
+  planned (a teammate or a moving target took it); a sighting or a loss re-plans through
+  the pipeline's assignment. Transits are OMPL routes and the MPC flies every leg, as today.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import TYPE_CHECKING, Annotated
+
+import numpy as np
+from pydantic import Field
+
+from baselines.belief import BeliefConfig, TeamBelief
+from baselines.coverage import expanding_square, lane_spacing, search_radius
+from baselines.paths import PlanningSpace, connect_waypoints, plan_path
+from baselines.reference import moving_frame, truncated
+from toolkit.config import Settings
+from toolkit.errors import PlanningError
+from toolkit.sim.sensors import footprint_width
+
+if TYPE_CHECKING:
+    from baselines.pipeline import ClassicalPipeline
+
+
+class BeliefSearchConfig(Settings):
+    """Settings of the belief-driven team search."""
+
+    belief: BeliefConfig = BeliefConfig()
+    """Belief settings."""
+    belief_sigma: Annotated[float, Field(ge=0.0)] = 3.0
+    """Report sigma (m) from which ``search_strategy: auto`` searches on the belief (a
+    declared speed bound always does)."""
+    stride: Annotated[int, Field(ge=1)] = 4
+    """Cells between candidate leg ends along a lane."""
+    min_leg: Annotated[float, Field(gt=0.0)] = 2.0
+    """Shortest leg, m."""
+    max_leg: Annotated[float, Field(gt=0.0)] = 20.0
+    """Longest leg, m (a receding horizon: longer stretches are flown as several legs)."""
+    turn_time: Annotated[float, Field(ge=0.0)] = 1.0
+    """Time a leg costs on top of its length (turning onto it), s."""
+    lead_time: Annotated[float, Field(ge=0.0)] = 0.6
+    """Time before a leg's end at which the next one is chosen, s."""
+    replan_drop: Annotated[float, Field(gt=0.0, lt=1.0)] = 0.5
+    """A leg is replaced when the mass still under it falls below this fraction of what
+    was planned for the part not yet flown."""
+
+
+class SearchStrategy:
+    """What the pipeline asks of a search (see the module docstring)."""
+
+    transit_first = True
+    """Whether the pipeline flies a transit to the target's estimate before ``start``."""
+
+    def __init__(self, host: ClassicalPipeline) -> None:
+        self.host = host
+
+    def start(self, i: int) -> None:
+        """Begin UAV i's search for its target: set its reference."""
+        raise NotImplementedError
+
+    def update(self) -> None:
+        """Take in the host's latest percept."""
+
+    def replan_due(self, i: int) -> bool:
+        """Whether UAV i's search leg should be replaced now."""
+        task = self.host.tasks[i]
+        return task.ref is not None and self.host.now - task.t0 >= task.ref.duration
+
+    def replan(self, i: int) -> None:
+        """Replace UAV i's search leg."""
+        self.start(i)
+
+    def detected(self, reported: np.ndarray) -> np.ndarray:
+        """(M,) targets the search counts as found, given the percept's detections."""
+        return reported
+
+    def maps(self) -> np.ndarray | None:
+        """(M, gx, gy) the targets' beliefs, where the strategy keeps them."""
+        return None
+
+
+def search_altitude(host: ClassicalPipeline, i: int, wide: bool) -> float:
+    """UAV i's search altitude: its layer, or high under the ceiling for a wide search."""
+    cfg, b = host.cfg, host.brief
+    alt = float(host.altitudes[i])
+    if wide and cfg.high_search:
+        layer = i % max(1, cfg.layers)
+        top = float(b.bounds[2, 1]) - cfg.search_ceiling_margin - cfg.layer_step * layer
+        alt = max(alt, top)
+    return alt
+
+
+class ExpandingSquare(SearchStrategy):
+    """The expanding square around the target's estimate, widened when it fails."""
+
+    def start(self, i: int) -> None:
+        """Fly the expanding square around the target's estimate (wider with every
+        ``widen``; high and fast where the search is wide)."""
+        h = self.host
+        b, cfg = h.brief, h.cfg
+        task = h.tasks[i]
+        j = task.target
+        wide = float(b.report_sigma[j]) >= cfg.wide_search_sigma or task.widen > 0
+        alt = search_altitude(h, i, wide)
+        footprint = footprint_width(alt, h.view)
+        centre = np.array([*h.estimates(h.now)[j, :2], alt])
+        spacing = lane_spacing(footprint, cfg.search)
+        radius = search_radius(float(b.report_sigma[j]), cfg.search)
+        radius *= cfg.widen_factor ** task.widen
+        turn = 2.0 * math.pi * task.rank / max(1, task.team)
+        pattern = expanding_square(centre, spacing, radius, turn)
+        space = h._space(alt, j)
+        pts = connect_waypoints(space, pattern, cfg.planner, h.seed + 31 * i, h.clock_stops)
+        speed = cfg.wide_search_speed if wide else cfg.search_speed
+        shape = cfg.wide_searching if wide else cfg.searching
+        h._set(i, "search", j, pts, speed, shape, space)
+        if h._moving() and task.ref is not None:
+            # fly the pattern in the target's frame, so it stays centred on the estimate
+            t0 = h.now
+            ts = np.arange(0.0, task.ref.duration + 0.2, 0.1)
+            est0 = h.estimates(t0)[j]
+            disp = np.array([h.estimates(t0 + t)[j] - est0 for t in ts])
+            disp[:, 2] = 0.0
+            task.ref = truncated(moving_frame(task.ref, ts, disp), space.obstacle_free)
+
+    def replan(self, i: int) -> None:
+        """Widen the square (up to ``max_widen`` times), then sweep."""
+        h = self.host
+        task = h.tasks[i]
+        if task.widen < h.cfg.max_widen:
+            task.widen += 1
+            h.widened += 1
+            self.start(i)
+        else:
+            h._start_sweep(i)
+
+
+def free_cells(space: PlanningSpace, grid_centres: np.ndarray, alt: float) -> np.ndarray:
+    """(gx, gy) bool: cell centres at ``alt`` inside the space's bounds, outside its
+    inflated obstacles and keep-out discs."""
+    shape = grid_centres.shape[:2]
+    c = grid_centres.reshape(-1, 2)
+    lo, hi = space.bounds[:2, 0], space.bounds[:2, 1]
+    ok = np.all((c >= lo) & (c <= hi), axis=1)
+    for cx, cy, r in space.keepouts:
+        ok &= np.hypot(c[:, 0] - cx, c[:, 1] - cy) > r
+    pts = np.column_stack([c, np.full(len(c), alt)])
+    ok &= space.world.fast_distance(pts) > 0.0
+    return ok.reshape(shape)
+
+
+def lane_legs(
+    mass: np.ndarray, free: np.ndarray, lane_of: np.ndarray, stride: int, min_cells: int,
+    max_cells: int,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Candidate legs along axis 1 of ``mass`` (gx, gy) on lanes ``lane_of`` (gx,) →
+    lane index of each row of axis 0.
+
+    A lane's cell (lane, y) is free when every grid cell of it is; a leg runs over free lane
+    cells from ``a`` to ``b`` (inclusive), its ends every ``stride`` cells and at the last
+    one, ``min_cells`` to ``max_cells`` long. Returns (lane, a, b, mass) per leg.
+    """
+    n_lanes, n = int(lane_of.max()) + 1, mass.shape[1]
+    lane_mass = np.zeros((n_lanes, n))
+    np.add.at(lane_mass, lane_of, mass)
+    blocked = np.zeros((n_lanes, n))
+    np.add.at(blocked, lane_of, ~free)
+    cum = np.concatenate([np.zeros((n_lanes, 1)), np.cumsum(lane_mass, axis=1)], axis=1)
+    bcum = np.concatenate([np.zeros((n_lanes, 1)), np.cumsum(blocked, axis=1)], axis=1)
+    ends = np.unique(np.append(np.arange(0, n, stride), n - 1))
+    ia, ib = np.triu_indices(len(ends))
+    a, b = ends[ia], ends[ib]
+    size = b - a + 1
+    keep = (size >= min_cells) & (size <= max_cells)
+    a, b = a[keep], b[keep]
+    value = cum[:, b + 1] - cum[:, a]
+    ok = (bcum[:, b + 1] - bcum[:, a]) == 0
+    lanes, k = np.nonzero(ok)
+    return lanes, a[k], b[k], value[lanes, k]
+
+
+def best_leg(
+    mass: np.ndarray, free: np.ndarray, centres: np.ndarray, cell: float, spacing: float,
+    start: np.ndarray, transit_speed: float, search_speed: float, gain: float,
+    cfg: BeliefSearchConfig,
+) -> list[tuple[float, np.ndarray, np.ndarray]]:
+    """Candidate legs best first: (score, leg start (2,), leg end (2,)).
+
+    ``mass`` (gx, gy) is the value-weighted belief to search, ``free`` (gx, gy) where a leg
+    may fly, ``centres`` (gx, gy, 2) the cell centres, ``start`` (2,) the UAV. The score is
+    ``gain · mass on the leg / (distance to its nearer end / transit_speed + its length /
+    search_speed + turn_time)``, the expected detected value per second.
+    """
+    per_lane = max(1, int(math.floor(spacing / cell + 1e-9)))
+    min_cells = max(1, int(math.ceil(cfg.min_leg / cell)))
+    max_cells = max(min_cells, int(math.floor(cfg.max_leg / cell)))
+    found: list[tuple[float, np.ndarray, np.ndarray]] = []
+    for axis in (0, 1):  # lanes along y (lattice in x), then along x
+        m = mass if axis == 0 else mass.T
+        f = free if axis == 0 else free.T
+        c = centres if axis == 0 else centres.transpose(1, 0, 2)
+        lane_of = np.arange(m.shape[0]) // per_lane
+        lanes, a, b, value = lane_legs(m, f, lane_of, cfg.stride, min_cells, max_cells)
+        if len(value) == 0:
+            continue
+        # lane line: the mean of its rows' centres; ends: the centres of rows a and b
+        lane_pos = np.array([c[lane_of == k, 0, axis].mean() for k in range(lane_of.max() + 1)])
+        along = c[0, :, 1 - axis]
+        p_a = np.zeros((len(a), 2))
+        p_b = np.zeros((len(b), 2))
+        p_a[:, axis], p_a[:, 1 - axis] = lane_pos[lanes], along[a]
+        p_b[:, axis], p_b[:, 1 - axis] = lane_pos[lanes], along[b]
+        d_a = np.linalg.norm(p_a - start, axis=1)
+        d_b = np.linalg.norm(p_b - start, axis=1)
+        length = (b - a) * cell
+        time = np.minimum(d_a, d_b) / transit_speed + length / search_speed + cfg.turn_time
+        score = gain * value / time
+        flip = d_b < d_a
+        first = np.where(flip[:, None], p_b, p_a)
+        last = np.where(flip[:, None], p_a, p_b)
+        top = np.argsort(-score)[:8]
+        found += [(float(score[k]), first[k], last[k]) for k in top]
+    found.sort(key=lambda x: -x[0])
+    return found
+
+
+class BeliefSearch(SearchStrategy):
+    """Belief-driven team search: each UAV flies the leg of most expected value per second."""
+
+    transit_first = False
+
+    def __init__(self, host: ClassicalPipeline) -> None:
+        super().__init__(host)
+        self.cfg: BeliefSearchConfig = host.cfg.belief_search
+        b = host.brief
+        self.belief = TeamBelief(b, self.cfg.belief, host.seed)
+        self.centres = b.grid.centres()
+        n = b.n_uavs
+        self.claims: list[np.ndarray | None] = [None] * n
+        """Each UAV's current leg cells (gx, gy) bool, or None."""
+        self.planned = np.zeros(n)
+        """Belief mass under each UAV's leg when it was chosen."""
+        self._free: dict[int, np.ndarray] = {}
+        self._maps: np.ndarray | None = None
+        self.legs = 0
+
+    def update(self) -> None:
+        """Propagate the belief and take in the percept's looks and sightings."""
+        self.belief.update(self.host.percept)
+        self._maps = None
+
+    def maps(self) -> np.ndarray:
+        """(M, gx, gy) the targets' beliefs now."""
+        if self._maps is None:
+            self._maps = self.belief.maps()
+        return self._maps
+
+    def detected(self, reported: np.ndarray) -> np.ndarray:
+        """Reported detections, confirmed by the belief where false ones are declared."""
+        if self.host.brief.false_detection_rate <= 0.0:
+            return reported
+        return reported & (self.belief.confidence >= self.cfg.belief.confirm_probability)
+
+    def detection_probability(self, j: int, area: float) -> float:
+        """Probability that searching ``area`` m² of target j's densest cells finds it."""
+        p = np.sort(self.maps()[j].ravel())[::-1]
+        cells = int(area / self.host.brief.grid.cell ** 2)
+        return self.belief.g * float(p[: max(0, cells)].sum())
+
+    def _free_at(self, space: PlanningSpace, alt: float) -> np.ndarray:
+        key = id(space)
+        if key not in self._free:
+            self._free[key] = free_cells(space, self.centres, alt)
+        return self._free[key]
+
+    def _planning_mass(self, i: int, j: int) -> np.ndarray:
+        """Target j's belief with the teammates' current legs already searched."""
+        mass = self.maps()[j].copy()
+        for k, claim in enumerate(self.claims):
+            if k != i and claim is not None and self.host.percept.alive[k]:
+                mass[claim] *= 1.0 - self.belief.g
+        return mass
+
+    def start(self, i: int) -> None:
+        """Choose and fly UAV i's next leg (transit by OMPL where a straight one collides)."""
+        h = self.host
+        b, hc = h.brief, h.cfg
+        task = h.tasks[i]
+        j = task.target
+        alt = search_altitude(h, i, True)
+        space = h._space(alt, j)
+        free = self._free_at(space, alt)
+        spacing = lane_spacing(footprint_width(alt, h.view), hc.search)
+        pos = np.asarray(h.percept.pos[i], float)
+        mass = self._planning_mass(i, j)
+        legs = best_leg(mass, free, self.centres, b.grid.cell, spacing, pos[:2], h.speed,
+                        hc.wide_search_speed, float(b.target_value[j]) * self.belief.g,
+                        self.cfg)
+        here = np.array([*pos[:2], alt])
+        # climb (or descend) in place to the search altitude first, where that is free
+        climb = abs(pos[2] - alt) > 0.3
+        if climb and not space.segment_valid(pos, here):
+            legs = []
+        for _, a, z in legs:
+            p_a, p_z = np.array([*a, alt]), np.array([*z, alt])
+            if not space.segment_valid(p_a, p_z):
+                continue
+            route = self._transit(i, space, here, p_a)
+            if route is None:
+                continue
+            if climb:
+                route = np.vstack([here[None], route])
+            h._set(i, "search", j, np.vstack([route, p_z[None]]), hc.wide_search_speed,
+                   hc.wide_searching, space)
+            self.claims[i] = self._leg_cells(a, z, spacing)
+            self.planned[i] = float(mass[self.claims[i]].sum())
+            self.legs += 1
+            return
+        self.claims[i] = None
+        h._start_sweep(i)
+
+    def _transit(self, i: int, space: PlanningSpace, here: np.ndarray,
+                 goal: np.ndarray) -> np.ndarray | None:
+        """Polyline (K, 3) from ``here`` to ``goal``: straight where free, else OMPL."""
+        if space.point_valid(here) and space.segment_valid(here, goal):
+            return goal[None]
+        try:
+            path = plan_path(space, here, goal, self.host.cfg.planner, self.host.seed + i,
+                             self.host.clock_stops)
+        except PlanningError:
+            return None
+        return path.points[1:]
+
+    def _leg_cells(self, a: np.ndarray, z: np.ndarray, spacing: float) -> np.ndarray:
+        """(gx, gy) bool: cells within half a lane spacing of the leg a → z."""
+        c = self.centres
+        ab = z - a
+        denom = max(float(ab @ ab), 1e-12)
+        t = np.clip(((c[..., 0] - a[0]) * ab[0] + (c[..., 1] - a[1]) * ab[1]) / denom, 0.0, 1.0)
+        d = np.hypot(c[..., 0] - a[0] - t * ab[0], c[..., 1] - a[1] - t * ab[1])
+        return d <= 0.5 * spacing + 1e-9
+
+    def replan_due(self, i: int) -> bool:
+        """Nearly flown, or the mass under the rest of the leg fell past ``replan_drop``."""
+        h = self.host
+        task = h.tasks[i]
+        if task.ref is None:
+            return False
+        left = task.ref.duration - (h.now - task.t0)
+        if left <= self.cfg.lead_time:
+            return True
+        claim = self.claims[i]
+        if claim is None or self.planned[i] <= 0.0:
+            return False
+        expected = self.planned[i] * left / max(task.ref.duration, 1e-9)
+        now = float(self.maps()[task.target][claim].sum())
+        return now < self.cfg.replan_drop * expected

@@ -1,0 +1,103 @@
+"""Search strategies: the belief search's leg choice against analytic optima, legs stay free."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from baselines.pipeline import ClassicalPipeline
+from baselines.search import BeliefSearch, BeliefSearchConfig, ExpandingSquare, best_leg
+from toolkit.inform import make_briefing
+from toolkit.scenario import load_scenario
+from toolkit.sim.sensors import GridSpec
+from toolkit.sim.simulation import Simulation
+
+SCENARIOS = Path(__file__).resolve().parents[2] / "scenarios"
+
+
+@pytest.mark.parametrize(
+    ("start", "expected"),
+    [
+        # on the light cell: 0.3/(0/0.5 + 1) = 0.30 beats 0.7/(1/0.5 + 1) = 0.23
+        (np.array([0.5, 0.5]), 0),
+        # midway: 0.3/(0.5/0.5 + 1) = 0.15 loses to 0.7/(0.5/0.5 + 1) = 0.35
+        (np.array([0.5, 1.0]), 1),
+    ],
+)
+def test_two_cell_toy_picks_the_most_value_per_second(start: np.ndarray, expected: int) -> None:
+    # two 1 m cells (x 0-1; y 0-1 and 1-2), single-cell legs, transit 0.5 m/s, 1 s per leg
+    grid = GridSpec(np.zeros(2), 1.0, (1, 2))
+    mass = np.array([[0.3, 0.7]])
+    free = np.ones((1, 2), dtype=bool)
+    cfg = BeliefSearchConfig(min_leg=1.0, max_leg=1.0, stride=1, turn_time=1.0)
+    legs = best_leg(mass, free, grid.centres(), 1.0, 1.0, start, 0.5, 5.0, 1.0, cfg)
+    score, first, last = legs[0]
+    cell = grid.centres()[0, expected]
+    np.testing.assert_allclose(first, cell)
+    np.testing.assert_allclose(last, cell)
+    dist = np.linalg.norm(cell - start)
+    assert score == pytest.approx(mass[0, expected] / (dist / 0.5 + 1.0))
+    other = 1 - expected
+    rival = mass[0, other] / (np.linalg.norm(grid.centres()[0, other] - start) / 0.5 + 1.0)
+    assert score > rival
+
+
+def test_a_leg_over_more_mass_wins_when_it_pays_for_its_length() -> None:
+    # a 1 x 5 lane: all mass in the far end's two cells; the best leg covers exactly those
+    grid = GridSpec(np.zeros(2), 1.0, (1, 5))
+    mass = np.array([[0.0, 0.0, 0.0, 0.5, 0.5]])
+    cfg = BeliefSearchConfig(min_leg=1.0, max_leg=5.0, stride=1, turn_time=1.0)
+    legs = best_leg(mass, np.ones((1, 5), bool), grid.centres(), 1.0, 1.0,
+                    np.array([0.5, 6.0]), 5.0, 5.0, 1.0, cfg)
+    _, first, last = legs[0]
+    np.testing.assert_allclose(first, [0.5, 4.5])  # enters at the near end
+    np.testing.assert_allclose(last, [0.5, 3.5])
+
+
+def _pipeline(name: str, strategy: str = "belief") -> tuple[ClassicalPipeline, Simulation]:
+    sim = Simulation(load_scenario(SCENARIOS / name), seed=0, log=False)
+    pipe = ClassicalPipeline(search_strategy=strategy)
+    pipe.reset(make_briefing(sim), 0)
+    return pipe, sim
+
+
+def test_no_search_leg_enters_an_obstacle_or_leaves_the_arena() -> None:
+    pipe, _ = _pipeline("urban.yaml")
+    search = pipe.search
+    assert isinstance(search, BeliefSearch)
+    b = pipe.brief
+    world = b.world
+    rng = np.random.default_rng(3)
+    radius = float(b.params.collision_radius)
+    for trial in range(6):
+        # mass everywhere, most of it on and around the buildings and at the walls
+        maps = rng.random((b.n_targets, *b.grid.shape)) ** 8
+        maps /= maps.sum(axis=(1, 2), keepdims=True)
+        search._maps = maps
+        i = trial % b.n_uavs
+        search.start(i)
+        ref = pipe.tasks[i].ref
+        assert ref is not None and pipe.tasks[i].phase in ("search", "sweep")
+        pts, _, _ = ref.sample(np.linspace(0.0, ref.duration, 400))
+        assert world.inside_bounds(pts).all()
+        assert (world.distance(pts) > radius).all()
+
+
+def test_auto_strategy_follows_the_briefing() -> None:
+    assert isinstance(_pipeline("paper.yaml", "auto")[0].search, ExpandingSquare)
+    assert isinstance(_pipeline("moving_targets.yaml", "auto")[0].search, ExpandingSquare)
+    assert isinstance(_pipeline("uncertain_reports.yaml", "auto")[0].search, BeliefSearch)
+    assert isinstance(_pipeline("moving_targets_bounded.yaml", "auto")[0].search, BeliefSearch)
+
+
+def test_teammates_do_not_plan_on_the_same_mass() -> None:
+    pipe, _ = _pipeline("uncertain_reports.yaml")
+    search = pipe.search
+    assert isinstance(search, BeliefSearch)
+    team = [i for i, t in enumerate(pipe.tasks) if t.target == pipe.tasks[0].target]
+    assert len(team) == 2  # the depot's quorum
+    a, b = (search.claims[i] for i in team)
+    assert a is not None and b is not None
+    assert not (a & b).any()

@@ -27,7 +27,7 @@ def test_motion_levels_list_every_shipped_scenario_with_moving_targets() -> None
 
     found: dict[str, set[str]] = {level: set() for level in MOTION_LEVELS}
     for path in sorted((DOC.parents[1] / "scenarios").rglob("*.yaml")):
-        if "suites" in path.parts:
+        if {"suites", "families"} & set(path.parts):  # not scenario files
             continue
         scenario = load_scenario(path)
         moving = [t for t in scenario.targets if t.motion.type != "static"]

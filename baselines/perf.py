@@ -21,6 +21,8 @@ Figures (targets from the baselines' issue in brackets):
   ``pipeline_swarm10_decision_cpu_ms_mean``, ``…_p95`` and ``…_max``: the CPU time of the
   same calls (this process's, one core), which a loaded machine inflates far less than wall
   time: wall time is CPU time plus the time other processes held the core.
+  ``pipeline_swarm10_belief_…`` [≤ 50 ms]: the same with the belief-driven search forced
+  (``search_strategy: belief``): belief updates, leg choices and their transits included.
 """
 
 from __future__ import annotations
@@ -172,10 +174,11 @@ def _pipeline_figure(scenario: Scenario) -> list[Figure]:
     return [Figure("pipeline_success_10_seeds", ok / PIPELINE_SEEDS, "fraction", how)]
 
 
-def _swarm_figures() -> list[Figure]:
+def _time_swarm(strategy: str) -> tuple[list[float], list[float], Scenario]:
+    """Wall and CPU ms of each ``act`` on swarm10 with the given search strategy."""
     scenario = load_scenario(SWARM)
     sim = Simulation(scenario, seed=0, log=False)
-    pipe = ClassicalPipeline()
+    pipe = ClassicalPipeline(search_strategy=strategy)
     pipe.reset(make_briefing(sim), 0)
     times, cpu = [], []
     for _ in range(SWARM_STEPS):
@@ -185,17 +188,30 @@ def _swarm_figures() -> list[Figure]:
         times.append(1000.0 * (time.perf_counter() - start))
         cpu.append(1000.0 * (time.process_time() - cpu_start))
         sim.step(commands)
+    return times, cpu, scenario
+
+
+def _swarm_figures() -> list[Figure]:
+    times, cpu, scenario = _time_swarm("auto")
     how = (f"ClassicalPipeline.act on scenarios/swarm10.yaml ({scenario.n_uavs} UAVs), seed 0, "
            f"decision steps 0-{SWARM_STEPS - 1}, one process; the decision period is "
            f"{1000.0 * scenario.timing.decision_dt:.0f} ms")
     cpu_how = how + "; CPU time of the process (one core), not wall time"
+    b_times, b_cpu, _ = _time_swarm("belief")
+    b_how = how.replace("ClassicalPipeline.act", "ClassicalPipeline(search_strategy=belief).act")
     return [Figure("pipeline_swarm10_decision_ms_mean", float(np.mean(times)), "ms", how),
             Figure("pipeline_swarm10_decision_ms_p95", float(np.percentile(times, 95)), "ms",
                    how),
             Figure("pipeline_swarm10_decision_cpu_ms_mean", float(np.mean(cpu)), "ms", cpu_how),
             Figure("pipeline_swarm10_decision_cpu_ms_p95", float(np.percentile(cpu, 95)), "ms",
                    cpu_how),
-            Figure("pipeline_swarm10_decision_cpu_ms_max", float(np.max(cpu)), "ms", cpu_how)]
+            Figure("pipeline_swarm10_decision_cpu_ms_max", float(np.max(cpu)), "ms", cpu_how),
+            Figure("pipeline_swarm10_belief_decision_ms_mean", float(np.mean(b_times)), "ms",
+                   b_how),
+            Figure("pipeline_swarm10_belief_decision_cpu_ms_mean", float(np.mean(b_cpu)), "ms",
+                   b_how + "; CPU time of the process (one core), not wall time"),
+            Figure("pipeline_swarm10_belief_decision_cpu_ms_p95", float(np.percentile(b_cpu, 95)),
+                   "ms", b_how + "; CPU time of the process (one core), not wall time")]
 
 
 def measure() -> list[Figure]:

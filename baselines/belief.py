@@ -96,8 +96,8 @@ class GridBelief:
     def __init__(self, prior: np.ndarray) -> None:
         self.p = np.array(prior, dtype=float)
 
-    def grid(self) -> np.ndarray:
-        """(gx, gy) probabilities, summing to 1."""
+    def grid(self, ahead: float = 0.0) -> np.ndarray:
+        """(gx, gy) probabilities, summing to 1 (the same at any time ``ahead``)."""
         return self.p
 
     def observe(self, search: np.ndarray) -> float:
@@ -154,9 +154,17 @@ class ParticleBelief:
         """Cell indices (P, 2) of positions, -1 rows outside the grid."""
         return self.spec.cell_index(pos)
 
-    def grid(self) -> np.ndarray:
-        """(gx, gy) probabilities (the particles' weights per cell), summing to 1."""
-        idx = self._cells(self.pos)
+    def grid(self, ahead: float = 0.0) -> np.ndarray:
+        """(gx, gy) probabilities (the particles' weights per cell), summing to 1; with
+        ``ahead`` > 0 s, where the particles will be if they keep their velocities."""
+        pos = self.pos
+        if ahead > 0.0:
+            new = self.pos + self.vel * ahead
+            idx = self._cells(new)
+            ok = idx[:, 0] >= 0
+            ok[ok] = self.free[idx[ok, 0], idx[ok, 1]]
+            pos = np.where(ok[:, None], new, self.pos)
+        idx = self._cells(pos)
         flat = idx[:, 0] * self.spec.shape[1] + idx[:, 1]
         size = self.spec.shape[0] * self.spec.shape[1]
         return np.bincount(flat, weights=self.w, minlength=size).reshape(self.spec.shape)
@@ -256,6 +264,11 @@ class TeamBelief:
     def maps(self) -> np.ndarray:
         """(M, gx, gy) each target's probability map."""
         return np.stack([b.grid() for b in self.targets])
+
+    def predicted(self, j: int, ahead: float) -> np.ndarray:
+        """(gx, gy) target j's map ``ahead`` seconds on, its particles keeping their
+        velocities (a static target's map itself)."""
+        return self.targets[j].grid(ahead)
 
     def looked(self, percept: Percept) -> np.ndarray:
         """(gx, gy) bool: cells the cameras saw at this step (the current footprints, and the

@@ -58,6 +58,9 @@ class BeliefSearchConfig(Settings):
     """Longest leg, m (a receding horizon: longer stretches are flown as several legs)."""
     turn_time: Annotated[float, Field(ge=0.0)] = 1.0
     """Time a leg costs on top of its length (turning onto it), s."""
+    lookahead: Annotated[float, Field(ge=0.0)] = 1.5
+    """For a moving target, legs are chosen on its belief this long after the UAV could
+    reach the belief's centre (a leg takes seconds to fly), s."""
     lead_time: Annotated[float, Field(ge=0.0)] = 0.6
     """Time before a leg's end at which the next one is chosen, s."""
     replan_drop: Annotated[float, Field(gt=0.0, lt=1.0)] = 0.5
@@ -294,8 +297,14 @@ class BeliefSearch(SearchStrategy):
         return self._free[key]
 
     def _planning_mass(self, i: int, j: int) -> np.ndarray:
-        """Target j's belief with the teammates' current legs already searched."""
+        """Target j's belief with the teammates' current legs already searched; a moving
+        one's as it will be when UAV i gets there (``lookahead``)."""
         mass = self.maps()[j].copy()
+        if self.belief.moving[j]:
+            centre = (mass[..., None] * self.centres).sum(axis=(0, 1))
+            gap = float(np.linalg.norm(centre - np.asarray(self.host.percept.pos[i, :2])))
+            ahead = gap / self.host.speed + self.cfg.lookahead
+            mass = self.belief.predicted(j, ahead)
         for k, claim in enumerate(self.claims):
             if k != i and claim is not None and self.host.percept.alive[k]:
                 mass[claim] *= 1.0 - self.belief.g
@@ -361,7 +370,8 @@ class BeliefSearch(SearchStrategy):
         return d <= 0.5 * spacing + 1e-9
 
     def replan_due(self, i: int) -> bool:
-        """Nearly flown, or the mass under the rest of the leg fell past ``replan_drop``."""
+        """Nearly flown, or (a static target) the mass under the rest of the leg fell past
+        ``replan_drop``."""
         h = self.host
         task = h.tasks[i]
         if task.ref is None:
@@ -370,8 +380,8 @@ class BeliefSearch(SearchStrategy):
         if left <= self.cfg.lead_time:
             return True
         claim = self.claims[i]
-        if claim is None or self.planned[i] <= 0.0:
-            return False
+        if claim is None or self.planned[i] <= 0.0 or self.belief.moving[task.target]:
+            return False  # a moving target's leg was planned on its predicted map
         expected = self.planned[i] * left / max(task.ref.duration, 1e-9)
         now = float(self.maps()[task.target][claim].sum())
         return now < self.cfg.replan_drop * expected

@@ -40,7 +40,7 @@ $(VENV)/.test: $(VENV)/.base
 $(BASE_VENV)/.deps: pyproject.toml constraints.txt constraints-cpu.txt
 	python3 -m venv $(BASE_VENV)
 	$(BASE_VENV)/bin/python -m pip install -q --upgrade pip
-	$(BASE_VENV)/bin/python -m pip $(PIP_PINNED) .
+	$(BASE_VENV)/bin/python -m pip $(PIP_PINNED) $(DIST)/*.whl
 	touch $@
 
 # The wheel, rebuilt on every run (a few seconds) and installed over the last one, no deps.

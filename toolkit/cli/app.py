@@ -23,6 +23,7 @@ _VERB_MODULES = (
     "toolkit.cli.train",
     "toolkit.cli.bench",
     "toolkit.cli.shipped",
+    "toolkit.cli.warmup",
 )
 
 for _module_name in _VERB_MODULES:

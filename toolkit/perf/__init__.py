@@ -36,6 +36,7 @@ PROVIDERS: dict[str, str] = {
     "bench_ray": "toolkit.perf.bench_ray:measure",
     "shield": "toolkit.perf.shield:measure",
     "train_alloc": "baselines.alloc_perf:measure",
+    "startup": "toolkit.perf.startup:measure",
 }
 
 

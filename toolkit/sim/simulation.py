@@ -29,9 +29,16 @@ import numpy as np
 
 from toolkit.rules import EpisodeRules
 from toolkit.scenario import Scenario
-from toolkit.sim.control import CTRL_MEM, Commands, ControllerGains, control_and_step
+from toolkit.sim.control import (
+    CTRL_MEM,
+    Commands,
+    ControllerGains,
+    control_and_step,
+    control_and_step_arrays,
+)
 from toolkit.sim.disturb import Disturbances
 from toolkit.sim.exogenous import calm_rows
+from toolkit.sim.jitcache import announce_compilation
 from toolkit.sim.log import EpisodeLog
 from toolkit.sim.quadrotor import QuadrotorParams, QuadState, for_preset, quat_to_euler
 from toolkit.sim.safety import HIT_OBSTACLE, LEFT_ARENA, safety_check, yaw_ring_dirs
@@ -75,6 +82,7 @@ class BatchSimulation:
         log: bool = False,
         gains: ControllerGains | None = None,
     ) -> None:
+        announce_compilation(control_and_step_arrays)  # one line before a first compile
         self.scenario = scenario
         self.params: QuadrotorParams = for_preset(scenario.uavs.airframe)
         self.gains = gains if gains is not None else ControllerGains()

@@ -11,6 +11,7 @@ observations; spaces read by :mod:`toolkit.learn.pz_spaces`), and
 from __future__ import annotations
 
 import importlib
+import sys
 from dataclasses import dataclass, field
 from typing import Any, Protocol
 
@@ -151,6 +152,10 @@ class PettingZooAdapter:
             self.max_steps, self.limit_source = int(default_max_steps), "default"
         self._has_state = use_state and callable(getattr(env, "state", None))
         self._t = 0
+        self.zero_sum: bool | None = None
+        """Whether every step so far with a reward had rewards summing to zero over the agents
+        (None until one has a reward); warned about once, when the first such episode ends."""
+        self._warned_zero_sum = False
         self._avail = np.zeros((len(self.agents), n_actions), np.bool_)
         self._base_avail = np.arange(n_actions)[None, :] < np.array(
             [lay.n_actions for lay in self.layouts])[:, None]
@@ -193,6 +198,18 @@ class PettingZooAdapter:
                 self._has_state = False
         return arr.reshape(-1)
 
+    def _watch_zero_sum(self, rewards: np.ndarray, episode_end: bool) -> None:
+        """Track whether the agents' rewards cancel at every step; at the end of the first
+        episode that had rewards, warn once (stderr) if they did: a zero-sum task."""
+        total = float(np.abs(rewards).sum())
+        if total > 0 and self.zero_sum is not False:
+            self.zero_sum = abs(float(rewards.sum())) <= 1e-6 * total
+        if episode_end and self.zero_sum and not self._warned_zero_sum:
+            self._warned_zero_sum = True
+            print("warning: the agents' rewards sum to zero at every step (a zero-sum, "
+                  "competitive task): VDN, QMIX and IDQN maximise the team's summed return, "
+                  "which is 0 here whatever they do", file=sys.stderr, flush=True)
+
     def action_mask(self) -> np.ndarray:
         """Availability (1, N, A) bool of the actions at the current observation."""
         return self._avail[None].copy()
@@ -227,6 +244,7 @@ class PettingZooAdapter:
         terminated = bool(live) and all(terms.get(a, False) for a in live)
         truncated = (any(truncs.get(a, False) for a in live) or self._t >= self.max_steps
                      or not self.env.agents) and not terminated
+        self._watch_zero_sum(rew[0], terminated or truncated)
         return StepResult(
             obs=arr[None], state=self._state(arr)[None], alive=alive[None], rewards=rew,
             terminated=np.array([terminated]), truncated=np.array([truncated]),

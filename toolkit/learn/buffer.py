@@ -6,10 +6,13 @@ over every stored step) and the GRU learner can draw whole episodes with padding
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass
 
 import numpy as np
 import torch
+
+from toolkit.errors import ConfigError
 
 
 @dataclass
@@ -38,6 +41,59 @@ _TIMED = {"obs": 1, "state": 1, "alive": 1, "avail": 1, "actions": 0, "reward": 
           "terminated": 0}
 
 
+def replay_bytes(capacity: int, max_steps: int, n_agents: int, obs_dim: int, state_dim: int,
+                 n_actions: int | None = None) -> int:
+    """Bytes the arrays of an :class:`EpisodeReplay` of this shape take."""
+    t1 = max_steps + 1
+    per_episode = (t1 * n_agents * obs_dim * 4 + t1 * state_dim * 4 + t1 * n_agents
+                   + max_steps * n_agents * 8 + max_steps * 4 + max_steps + 8
+                   + (t1 * n_agents * n_actions if n_actions is not None else 0))
+    return capacity * per_episode
+
+
+def available_memory() -> int | None:
+    """Bytes of memory available to a new allocation (``MemAvailable``, else the physical
+    memory); None where neither can be read."""
+    try:
+        for line in open("/proc/meminfo").read().splitlines():
+            if line.startswith("MemAvailable:"):
+                return int(line.split()[1]) * 1024
+    except OSError:
+        pass
+    try:
+        return os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES")
+    except (ValueError, OSError, AttributeError):
+        return None
+
+
+def _size(n: float) -> str:
+    """``7.54 TiB``."""
+    for unit in ("B", "KiB", "MiB", "GiB", "TiB"):
+        if n < 1024 or unit == "TiB":
+            return f"{n:.3g} {unit}"
+        n /= 1024
+    return f"{n:.3g} TiB"
+
+
+def check_replay_fits(capacity: int, max_steps: int, n_agents: int, obs_dim: int,
+                      state_dim: int, n_actions: int | None = None,
+                      available: int | None = None) -> int:
+    """The replay's bytes, before anything is allocated; one ConfigError line naming the
+    observation size, the replay size and the bytes when they exceed the available memory
+    (``available``, else :func:`available_memory`)."""
+    need = replay_bytes(capacity, max_steps, n_agents, obs_dim, state_dim, n_actions)
+    free = available_memory() if available is None else available
+    if free is not None and need > free:
+        one = replay_bytes(1, max_steps, n_agents, obs_dim, state_dim, n_actions)
+        fits = max(0, free // 2 // one)
+        raise ConfigError("replay", "replay_episodes", (
+            f"the replay needs {_size(need)} ({capacity} episodes of {max_steps} steps × "
+            f"{n_agents} agents, observation {obs_dim} and state {state_dim} floats each), "
+            f"more than the {_size(free)} of memory available; set replay_episodes to at "
+            f"most {fits} (half the memory) or a smaller replay_size"))
+    return need
+
+
 class EpisodeReplay:
     """FIFO store of ``capacity`` episodes of at most ``max_steps`` steps.
 
@@ -57,6 +113,7 @@ class EpisodeReplay:
         rng: np.random.Generator,
         n_actions: int | None = None,
     ) -> None:
+        check_replay_fits(capacity, max_steps, n_agents, obs_dim, state_dim, n_actions)
         self.capacity = capacity
         self.max_steps = max_steps
         self.rng = rng

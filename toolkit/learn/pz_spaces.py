@@ -6,7 +6,8 @@ flattened), a Discrete observation (one-hot) or a Dict of ``observation`` and
 ``action_mask``, and a Discrete action space. Agents with different sizes are padded as
 EPyMARL pads them: observations with zeros up to the largest size, actions up to the
 largest count with the padded actions unavailable. ``declared_limit`` finds the episode
-limit an env declares. Anything else is refused with one ConfigError line.
+limit an env declares. Anything else, image observations included, is refused with one
+ConfigError line.
 """
 
 from __future__ import annotations
@@ -60,6 +61,14 @@ def declared_limit(env: Any) -> tuple[int, str] | None:
     return None
 
 
+def is_image(space: spaces.Box) -> bool:
+    """Whether a Box observation is an image: height × width × channels (1, 3 or 4), or
+    8-bit pixels in two or more dimensions."""
+    shape = space.shape
+    return (len(shape) == 3 and shape[-1] in (1, 3, 4) and min(shape[:2]) > 4) or (
+        space.dtype == np.uint8 and len(shape) >= 2)
+
+
 @dataclass(frozen=True)
 class AgentLayout:
     """How one agent's observation and actions map onto the padded arrays."""
@@ -93,6 +102,12 @@ class AgentLayout:
                                   "needs the keys 'observation' and 'action_mask', has "
                                   f"{sorted(keys)}")
             obs_space = obs_space["observation"]
+        if isinstance(obs_space, spaces.Box) and is_image(obs_space):
+            raise ConfigError(source, f"observation_space({agent})",
+                              f"not supported: image observations (shape {obs_space.shape}, "
+                              f"{obs_space.dtype}); the learners take flat feature vectors: "
+                              "use the task's vector-observation variant or wrap it with a "
+                              "feature encoder")
         if isinstance(obs_space, spaces.Box):
             kind, size = "box", int(np.prod(obs_space.shape, dtype=np.int64))
         elif isinstance(obs_space, spaces.Discrete):

@@ -14,9 +14,9 @@ OUT ?= runs/quick
 # PyTorch's CPU build (no GPU needed): constraints-cpu.txt pins torch==<version>+cpu, found on
 # PyTorch's CPU wheel index, so no resolver can swap in the CUDA build. A machine that cannot
 # reach that index (one with a local wheel folder in its pip configuration) fails over to its
-# other sources at once: --retries 1.
+# other sources at once: --retries 0.
 TORCH_INDEX ?= https://download.pytorch.org/whl/cpu
-PIP_PINNED := install -q --retries 1 --extra-index-url $(TORCH_INDEX) -c constraints-cpu.txt
+PIP_PINNED := install -q --retries 0 --extra-index-url $(TORCH_INDEX) -c constraints-cpu.txt
 # Tests whose recordings must hold on any CPU, rerun with PyTorch's plain kernels and numba
 # compiled for a generic x86-64/ARM target (in their own kernel cache).
 GENERIC_TESTS := tests/learn/test_no_allocator_golden.py tests/sim/test_control_golden.py \

@@ -24,6 +24,7 @@ _VERB_MODULES = (
     "toolkit.cli.bench",
     "toolkit.cli.shipped",
     "toolkit.cli.warmup",
+    "toolkit.cli.show",
 )
 
 for _module_name in _VERB_MODULES:

@@ -1,4 +1,4 @@
-"""``recon bench | compare | report | show``: run suites, compare methods, draw episodes."""
+"""``recon bench | compare | report``: run suites, compare methods, write reports."""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ from typing import Any
 
 import typer
 
-__all__ = ["register", "bench", "compare", "report", "show"]
+__all__ = ["register", "bench", "compare", "report"]
 
 _WORKERS = typer.Option(1, "--workers", "-j", help="Episodes run at once (processes).")
 _BACKEND = typer.Option("local", "--backend", help="local (process pool) or ray.")
@@ -170,39 +170,8 @@ def report(
     typer.echo(f"report: {write_report(run_dir, figures=figures)}")
 
 
-def show(
-    scenario: Path = typer.Option(..., "--scenario", help="Scenario file."),
-    method: str = typer.Option(..., "--method", help="Method spec: sweep, classical, vdn=CKPT."),
-    seed: int = typer.Option(0, "--seed", help="Episode seed."),
-    out: Path = typer.Option(..., "--out", help="Figure file (.png)."),
-) -> None:
-    """Run one episode and draw it (top view, 3-D, coverage, speed and rates); a method
-    that keeps a belief over the targets (the classical pipeline's belief search) also gets
-    OUT's stem + ``_belief.png``: each target's belief over time, a strip of maps."""
-    from toolkit.eval.figures import show_belief, show_episode
-    from toolkit.eval.harness import run_episode
-    from toolkit.methods import make_method, parse_spec
-
-    name, _ = parse_spec(method, "--method")
-    controller = make_method(method)
-    result = run_episode(scenario, controller, seed, label=name)
-    row = result.row
-    title = (
-        f"{row['scenario']} · {row['method']} · seed {seed}: coverage {row['coverage']:.3f}, "
-        f"{row['targets_detected']}/{row['targets_total']} targets, "
-        f"{row['collisions']} collisions"
-    )
-    typer.echo(f"figure: {show_episode(result.log, out, title)}")
-    snapshots = getattr(controller, "belief_snapshots", None)
-    kept = snapshots() if callable(snapshots) else []
-    if kept:
-        strip = out.with_name(out.stem + "_belief.png")
-        typer.echo(f"belief: {show_belief(result.log, kept, strip)}")
-
-
 def register(app: typer.Typer) -> None:
-    """Add the ``bench``, ``compare``, ``report`` and ``show`` verbs to the CLI."""
+    """Add the ``bench``, ``compare`` and ``report`` verbs to the CLI."""
     app.command("bench")(bench)
     app.command("compare")(compare)
     app.command("report")(report)
-    app.command("show")(show)

@@ -53,6 +53,11 @@ def register(app: typer.Typer) -> None:
             typer.Option("--set", help="Learner option key=value (repeatable)."),
         ] = None,
         progress: Annotated[bool, typer.Option(help="Show the progress bar.")] = True,
+        logger: Annotated[
+            str | None,
+            typer.Option(help="Also log the curve and evaluations to: csv (the CSVs alone, "
+                         "default) | tensorboard | wandb."),
+        ] = None,
     ) -> None:
         """Train a learner; writes config.json, curve.csv/png, eval.csv, checkpoint.pt,
         policy.pt and policy_best.pt."""
@@ -64,6 +69,8 @@ def register(app: typer.Typer) -> None:
             overrides.append(f"network={network}")
         if num_envs is not None:
             overrides.append(f"num_envs={num_envs}")
+        if logger is not None:
+            overrides.append(f"logger={logger}")
         if resume is not None:
             if overrides or env or scenario or env_arg:
                 raise ConfigError("--resume", "options", "a resumed run keeps its own options; "

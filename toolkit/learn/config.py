@@ -211,6 +211,10 @@ class LearnerConfig(Settings):
     smoothing: Unit = 0.95
     """Exponential smoothing factor of the plotted learning curve (Fig. 10)."""
 
+    logger: Literal["csv", "tensorboard", "wandb"] = "csv"
+    """Where the curve and evaluation rows also go (:mod:`toolkit.learn.loggers`): ``csv``
+    (curve.csv and eval.csv alone), ``tensorboard`` (RUN/tensorboard/) or ``wandb``."""
+
     @model_validator(mode="after")
     def _rules(self) -> LearnerConfig:
         try:

@@ -9,6 +9,8 @@ from pathlib import Path
 
 import numpy as np
 
+from toolkit.learn.loggers import ScalarSink
+
 #: Columns every curve has, before the reward terms; the metric columns come after them.
 LEAD_COLUMNS = ("episode", "team_return")
 TAIL_COLUMNS = ("coverage", "targets_detected", "epsilon", "lr", "loss")
@@ -24,10 +26,15 @@ def curve_columns(reward_terms: Sequence[str]) -> list[str]:
 class CurveWriter:
     """Appends rows to ``curve.csv`` as episodes end (flushed, so a kill loses nothing)."""
 
-    def __init__(self, path: Path, columns: Sequence[str], keep_rows: int | None = None) -> None:
-        """Open ``path``; ``keep_rows`` (resume) keeps that many data rows and drops the rest."""
+    def __init__(self, path: Path, columns: Sequence[str], keep_rows: int | None = None,
+                 sink: ScalarSink | None = None, group: str = "curve") -> None:
+        """Open ``path``; ``keep_rows`` (resume) keeps that many data rows and drops the rest.
+
+        Rows also go to ``sink`` (a dashboard, :mod:`toolkit.learn.loggers`) under ``group``.
+        """
         self.path = Path(path)
         self.columns = list(columns)
+        self.sink, self.group = sink, group
         if keep_rows is None or not self.path.is_file():
             with open(self.path, "w", newline="") as fh:
                 csv.writer(fh, lineterminator="\n").writerow(self.columns)
@@ -43,6 +50,9 @@ class CurveWriter:
             writer = csv.writer(fh, lineterminator="\n")
             for row in rows:
                 writer.writerow([_fmt(row.get(c, math.nan)) for c in self.columns])
+        if self.sink is not None:
+            self.sink.log_rows(self.group, [{c: row.get(c, math.nan) for c in self.columns}
+                                            for row in rows])
 
 
 def _fmt(value: float) -> str:

@@ -45,6 +45,7 @@ from toolkit.learn.checkpoint import KIND_POLICY, KIND_TRAINING, load_checkpoint
 from toolkit.learn.collector import evaluate, train_episodes
 from toolkit.learn.config import LEGACY_DEFAULTS, LearnerConfig
 from toolkit.learn.curve import CurveWriter, curve_columns, plot_curve
+from toolkit.learn.loggers import open_sink
 from toolkit.learn.protocol import make_learner
 from toolkit.learn.replay_store import ReplayStore
 from toolkit.learn.spec import EnvSpec
@@ -248,14 +249,19 @@ class Trainer:
         self.out_dir.mkdir(parents=True, exist_ok=True)
         if resume:
             self.load_checkpoint(self.out_dir / CHECKPOINT_FILE)
-            writer = CurveWriter(self.out_dir / CURVE_CSV, self.columns, keep_rows=self.episodes)
-            evals = CurveWriter(self.out_dir / EVAL_CSV, EVAL_COLUMNS,
-                                keep_rows=self.episodes // self.eval_every if self.eval_every
-                                else 0)
         else:
             self.write_config(episodes)
-            writer = CurveWriter(self.out_dir / CURVE_CSV, self.columns)
-            evals = CurveWriter(self.out_dir / EVAL_CSV, EVAL_COLUMNS)
+        sink = open_sink(self.cfg.logger, self.out_dir, f"{self.cfg.method}-seed{self.seed}",
+                         self.cfg.model_dump(), self.episodes if resume else None)
+        if resume:
+            writer = CurveWriter(self.out_dir / CURVE_CSV, self.columns, keep_rows=self.episodes,
+                                 sink=sink)
+            evals = CurveWriter(self.out_dir / EVAL_CSV, EVAL_COLUMNS,
+                                keep_rows=self.episodes // self.eval_every if self.eval_every
+                                else 0, sink=sink, group="eval")
+        else:
+            writer = CurveWriter(self.out_dir / CURVE_CSV, self.columns, sink=sink)
+            evals = CurveWriter(self.out_dir / EVAL_CSV, EVAL_COLUMNS, sink=sink, group="eval")
         returns: list[float] = []
         threads = torch.get_num_threads()
         torch.set_num_threads(self.cfg.torch_threads)
@@ -275,6 +281,8 @@ class Trainer:
             torch.set_num_threads(threads)
             if bar is not None:
                 bar.close()
+            if sink is not None:
+                sink.close()
         self.save_policy()
         if not (self.out_dir / BEST_POLICY_FILE).exists():
             # No greedy evaluation fell inside the run (it was shorter than eval_every): the

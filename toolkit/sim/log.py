@@ -30,6 +30,10 @@ SERIES = (
 )
 
 
+#: Fields that logs written by earlier versions lack; they load with their defaults.
+_ADDED_LATER = ("view_angle_deg", "camera_gimbal")
+
+
 class LogError(LocatedError):
     """An episode-log file that cannot be read."""
 
@@ -51,7 +55,9 @@ class EpisodeLog:
     Static: ``grid_origin (2,)``, ``grid_cell``, ``grid_shape (2,)``, ``bounds (3,2)``,
     ``boxes (Kb,8)``, ``cylinders (Kc,5)``, ``target_value, target_high, threat_radius,
     report_sigma (M,)``, ``target_ids``, ``scenario_name``, ``seed``, ``decision_dt``,
-    ``physics_dt``; ``events``: list of dicts ``{t, kind, uav, detail}``.
+    ``physics_dt``; ``events``: list of dicts ``{t, kind, uav, detail}``; the camera's
+    ``view_angle_deg`` (NaN in logs written before it was kept) and ``camera_gimbal``, for
+    drawing footprints.
     """
 
     t: np.ndarray
@@ -95,6 +101,8 @@ class EpisodeLog:
     decision_dt: float
     physics_dt: float
     events: list[dict[str, Any]] = field(default_factory=list)
+    view_angle_deg: float = float("nan")
+    camera_gimbal: bool = False
 
     @property
     def n_uavs(self) -> int:
@@ -143,6 +151,8 @@ class EpisodeLog:
             raise LogError(str(path), "-", f"not an episode log ({exc})") from None
         kwargs: dict[str, Any] = {}
         for f in fields(cls):
+            if f.name not in raw and f.name in _ADDED_LATER:
+                continue
             if f.name not in raw:
                 raise LogError(str(path), f.name, "missing from the log")
             value = raw[f.name]
@@ -154,7 +164,10 @@ class EpisodeLog:
                 kwargs[f.name] = str(value)
             elif f.name in ("seed", "steps"):
                 kwargs[f.name] = int(value)
-            elif f.name in ("min_separation", "grid_cell", "decision_dt", "physics_dt"):
+            elif f.name == "camera_gimbal":
+                kwargs[f.name] = bool(value)
+            elif f.name in ("min_separation", "grid_cell", "decision_dt", "physics_dt",
+                            "view_angle_deg"):
                 kwargs[f.name] = float(value)
             else:
                 kwargs[f.name] = value

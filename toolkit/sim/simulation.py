@@ -107,6 +107,7 @@ class BatchSimulation:
         camera = scenario.uavs.camera
         self._tan_half = float(np.tan(np.radians(camera.view_angle_deg) / 2.0))
         self._gimbal = camera.mount == "gimbal"
+        self._view_angle_deg = float(camera.view_angle_deg)
         self.radius = float(self.params.collision_radius)
         self.bounds = np.asarray(self.world.bounds, dtype=np.float64)
         self.target_value = self.targets.value
@@ -570,6 +571,8 @@ class BatchSimulation:
             decision_dt=self.decision_dt,
             physics_dt=self.physics_dt,
             events=list(self.events[copy]),
+            view_angle_deg=self._view_angle_deg,
+            camera_gimbal=self._gimbal,
         )
 
 

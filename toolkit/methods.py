@@ -36,7 +36,7 @@ from importlib import metadata
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from toolkit.errors import ConfigError
+from toolkit.errors import CheckpointError, ConfigError, ReconError
 
 if TYPE_CHECKING:
     from toolkit.controller import Controller
@@ -231,6 +231,8 @@ def parse_spec(spec: str, source: str = "<method>") -> tuple[str, str | None]:
     if entry is not None:
         if entry.needs_arg and not arg:
             raise ConfigError(source, "method", f"{name} needs a checkpoint: {name}=PATH")
+        if not entry.needs_arg and arg:
+            raise ConfigError(source, "method", f"{name} takes no argument (got {name}={arg})")
     else:
         method_class(name, source)
     return name, arg or None
@@ -266,4 +268,26 @@ def make_method(spec: str, source: str = "<method>") -> Controller:
             raise ConfigError(source, "method", f"{name!r} cannot be built with {given}") from None
         except ValueError:  # no signature to read (a C extension class): just try it
             pass
-    return cls(*args)
+    try:
+        controller = cls(*args)
+    except (ReconError, KeyboardInterrupt):
+        raise
+    except Exception as exc:  # a method whose constructor fails is reported, not traced
+        text = " ".join(f"{type(exc).__name__}: {exc}".split())[:200]
+        raise ConfigError(source, "method", f"building {name!r} failed: {text}") from None
+    _check_kind(name, arg, controller)
+    return controller
+
+
+def _check_kind(name: str, arg: str | None, controller: Controller) -> None:
+    """A learned built-in's checkpoint holds the learner its name says (``qmix=`` given a
+    VDN checkpoint is refused, naming both)."""
+    entry = builtin(name)
+    built = getattr(controller, "name", name)
+    if entry is None or not entry.needs_arg or built == name:
+        return
+    cfg = getattr(controller, "cfg", None)
+    learner = getattr(cfg, "method", None)
+    held = f"a {learner} learner (method {built})" if learner else f"method {built}"
+    raise CheckpointError(str(arg), "checkpoint", f"holds {held}, not one for {name}; "
+                          f"give a {name} checkpoint or use {built}={arg}")

@@ -1,5 +1,5 @@
 """Methods for the Ray tests, imported by Ray workers by ``module:Class`` (tests/eval is put
-on their ``PYTHONPATH``): the scripted sweep, plus one way to fail."""
+on their ``PYTHONPATH``): the scripted sweep, plus a worker that dies."""
 
 from __future__ import annotations
 
@@ -23,16 +23,3 @@ class DieOnce(ScriptedSweep):
             self.marker.write_text(str(os.getpid()))
             os.kill(os.getpid(), signal.SIGKILL)
         return super().act(obs)
-
-
-class FailOnSeed(ScriptedSweep):
-    """The sweep, which raises at the reset of one seed."""
-
-    def __init__(self, seed: str) -> None:
-        super().__init__()
-        self.bad = int(seed)
-
-    def reset(self, sim, seed):  # noqa: D102
-        if seed == self.bad:
-            raise RuntimeError(f"seed {seed} is refused")
-        super().reset(sim, seed)

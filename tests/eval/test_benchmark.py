@@ -13,6 +13,7 @@ from toolkit.eval.metrics import COLUMNS, TIMING_COLUMNS
 from toolkit.eval.results import read_results, row_key
 from toolkit.eval.suite import suite_from_dict
 from toolkit.eval.workers import Task
+from toolkit.folder_lock import LOCK_FILE
 
 PAPER = Path(__file__).resolve().parents[2] / "scenarios" / "paper.yaml"
 
@@ -26,6 +27,7 @@ def fake_episode(task: Task) -> dict:
               "low_detected", "low_total", "collisions", "out_of_bounds", "success"):
         row[c] = int(rng.integers(0, 5))
     row["time_to_all_detected_s"] = float("nan")
+    row.update(status="ok", reason="")
     return row
 
 
@@ -219,8 +221,12 @@ def test_resume_into_an_older_versions_folder_writes_nothing(tmp_path):
     old_header = lines[0].replace(",brakes", "")  # a column this version added
     results.write_text("\n".join([old_header, *lines[1:]]) + "\n")
     (tmp_path / "versions.json").write_text('{"recon": "older"}\n')
-    before = {p.name: p.read_bytes() for p in tmp_path.iterdir() if p.is_file()}
+    def files() -> dict[str, bytes]:  # the lock file holds the last holder's note, no data
+        return {p.name: p.read_bytes() for p in tmp_path.iterdir()
+                if p.is_file() and p.name != LOCK_FILE}
+
+    before = files()
     with pytest.raises(ConfigError, match="header: columns differ"):
         run_benchmark(_suite(), tmp_path, workers=1, fn=fake_episode, resume=True)
-    after = {p.name: p.read_bytes() for p in tmp_path.iterdir() if p.is_file()}
+    after = files()
     assert after == before

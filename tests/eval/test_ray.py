@@ -1,7 +1,7 @@
 """The Ray backend on a real two-node cluster (started and stopped here): a suite with
 training gives the local backend's rows; workers get data, never the driver's paths; a
-killed driver resumes with no row lost or repeated; a killed worker is retried; a failing
-task stops the run with one line naming it and keeps the finished rows."""
+killed driver resumes with no row lost or repeated; a killed worker is retried; a method that
+misbehaves gives the same failed rows and exit code as on the local backend."""
 
 from __future__ import annotations
 
@@ -19,7 +19,7 @@ import yaml
 
 from toolkit.cli.app import main
 from toolkit.eval.benchmark import run_benchmark
-from toolkit.eval.cluster import RayRunner, TaskError, batch_size
+from toolkit.eval.cluster import RayRunner, batch_size
 from toolkit.eval.metrics import TIMING_COLUMNS
 from toolkit.eval.results import read_results, row_key
 from toolkit.eval.suite import load_suite
@@ -189,26 +189,45 @@ def test_a_killed_worker_is_retried_and_no_row_is_lost_or_doubled(cluster, refer
         os.kill(int(marker.read_text()), 0)
 
 
-def test_a_failing_task_stops_the_run_with_one_line_and_keeps_its_rows(
-    cluster, tmp_path, monkeypatch, capsys
-):
-    c, _ = cluster
-    suite_file = _write_suite(tmp_path, [{"name": "raymethods:FailOnSeed", "label": "bad",
-                                          "arg": "1"}], seeds=3)
-    out = tmp_path / "out"
-    monkeypatch.setattr(sys, "argv", ["recon", "bench", "--suite", str(suite_file), "--out",
-                                      str(out), "--backend", "ray", "--address", c.address,
-                                      "--batch", "3", "--no-figures"])
+def _bench(monkeypatch, capsys, *args: str) -> tuple[int, list[str]]:
+    monkeypatch.setattr(sys, "argv", ["recon", "bench", *args])
     with pytest.raises(SystemExit) as info:
         main()
-    assert info.value.code == 2
-    lines = [x for x in capsys.readouterr().err.splitlines() if x.startswith("error:")]
-    assert lines == ["error: tiny / bad / seeds [0, 1, 2]: seed 1 failed: "
-                     "RuntimeError: seed 1 is refused"]
-    assert [row_key(r) for r in read_results(out / "results.csv")] == [("tiny", "bad", 0)]
-    with pytest.raises(TaskError, match="seeds \\[1, 2\\]: seed 1 failed"):
-        run_benchmark(load_suite(suite_file), out, backend="ray", address=c.address, batch=3,
-                      resume=True)
+    return int(info.value.code or 0), capsys.readouterr().err.splitlines()
+
+
+def test_a_misbehaving_method_gives_the_same_rows_and_exit_code_on_both_backends(
+    cluster, tmp_path, monkeypatch, capsys
+):
+    """Raises, sys.exit, os._exit, NaN, inf, level 17, None, an array, the wrong shape: each
+    ends its episode with a failed row and its reason, the bench goes on, and it exits 3,
+    in a local worker and in a Ray task alike."""
+    from guests import AT, MODES, REASONS
+
+    c, _ = cluster
+    methods = ["sweep", *({"name": "guests:Misbehave", "label": f"bad-{m}", "arg": m}
+                          for m in MODES)]
+    suite_file = _write_suite(tmp_path, methods, seeds=2)
+    got = {}
+    for backend in ("local", "ray"):
+        out = tmp_path / backend
+        extra = ["--address", c.address] if backend == "ray" else []
+        code, err = _bench(monkeypatch, capsys, "--suite", str(suite_file), "--out", str(out),
+                           "--backend", backend, *extra, "--no-figures")
+        got[backend] = code, _scored(read_results(out / "results.csv"))
+        assert f"warning: {2 * len(MODES)} episodes failed and 0 have invalid metrics" \
+            in "\n".join(err)
+        assert "## Episodes flagged" in (out / "report.md").read_text()
+    assert got["local"][0] == got["ray"][0] == 3
+    assert got["local"][1] == got["ray"][1]
+    rows = got["ray"][1]
+    assert len(rows) == 2 * (1 + len(MODES))
+    for (_, label, _), row in rows.items():
+        if label == "sweep":
+            assert (row["status"], row["reason"]) == ("ok", "")
+            continue
+        assert row["status"] == "failed" and row["steps"] == AT and row["success"] == 0
+        assert REASONS[label.removeprefix("bad-")] in row["reason"]
 
 
 def test_without_ray_the_backend_names_the_extra(monkeypatch, capsys, tmp_path):

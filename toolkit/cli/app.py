@@ -45,12 +45,22 @@ def _usage_line(exc: Exception, message: str) -> str:
     return f"{command}: {text} (see '{command} --help')"
 
 
+def os_error_line(exc: OSError) -> str:
+    """An OS error as one line naming the file: ``PATH: reason``."""
+    reason = exc.strerror or type(exc).__name__
+    name = exc.filename if exc.filename is not None else "output"
+    return " ".join(f"{name}: {reason}".split())
+
+
 def main() -> None:
     """Run the CLI; a user error prints one line and exits with code 2."""
     try:
         code = app(standalone_mode=False)  # a verb's typer.Exit(n) comes back as n here
     except ReconError as exc:
         typer.echo(f"error: {exc}", err=True)
+        sys.exit(2)
+    except OSError as exc:  # a folder or disk that cannot take the output (read-only, full)
+        typer.echo(f"error: {os_error_line(exc)}", err=True)
         sys.exit(2)
     except typer.Exit as exc:
         sys.exit(exc.exit_code)

@@ -8,6 +8,8 @@ from typing import Any
 
 import typer
 
+from toolkit.errors import ConfigError
+
 __all__ = ["register", "bench", "compare", "report"]
 
 _WORKERS = typer.Option(1, "--workers", "-j", help="Episodes run at once (processes).")
@@ -20,6 +22,10 @@ _BATCH = typer.Option(
     None, "--batch", help="Episodes per Ray task (--backend ray; default: from the cluster size)."
 )
 _RESUME = typer.Option(False, "--resume", help="Keep finished episodes in DIR, run the rest.")
+_ALLOW_CHANGED = typer.Option(
+    False, "--allow-changed", help="With --resume: go on although a scenario file, checkpoint "
+    "or the code changed since the folder's run began (the report says so)."
+)
 _FIGURES = typer.Option(True, "--figures/--no-figures", help="Draw the report's figures.")
 _ONLY = typer.Option(
     None, "--only", help="Train and run only these method labels of the suite (comma-separated); "
@@ -77,24 +83,37 @@ class _Bar:
         self.progress.stop()
 
 
+#: Exit code of a bench or compare in which some episodes failed or have invalid metrics.
+EXIT_FLAGGED = 3
+
+
 def _run(suite: Any, out: Path, workers: int, backend: str, address: str | None,
          resume: bool, figures: bool, batch: int | None = None,
-         only: list[str] | None = None) -> None:
-    """Run a validated suite into ``out`` with a progress bar, then write the report."""
+         only: list[str] | None = None, allow_changed: bool = False) -> None:
+    """Run a validated suite into ``out`` with a progress bar, then write the report; exit
+    with :data:`EXIT_FLAGGED` when some rows are not ok."""
     from toolkit.eval.benchmark import run_benchmark
     from toolkit.eval.report import write_report
 
+    if allow_changed and not resume:
+        raise ConfigError("--allow-changed", "flag", "only goes with --resume")
     start = time.perf_counter()
     with _Bar() as bar:
         run = run_benchmark(suite, out, workers=workers, backend=backend, address=address,
                             resume=resume, progress=bar, say=bar.say, batch=batch,
-                            only=only)
+                            only=only, allow_changed=allow_changed)
     wall = time.perf_counter() - start
     path = write_report(out, figures=figures)
     typer.echo(
         f"{run.ran} episodes run, {run.skipped} already done, {wall:.1f} s; "
         f"results: {out / 'results.csv'}; report: {path}"
     )
+    flagged = run.flagged
+    if flagged:
+        failed = sum(1 for row in flagged if row.get("status") == "failed")
+        typer.echo(f"warning: {failed} episodes failed and {len(flagged) - failed} have "
+                   f"invalid metrics (of {len(run.rows)}); listed in {path}", err=True)
+        raise typer.Exit(EXIT_FLAGGED)
 
 
 def bench(
@@ -107,12 +126,15 @@ def bench(
     figures: bool = _FIGURES,
     batch: int | None = _BATCH,
     only: str | None = _ONLY,
+    allow_changed: bool = _ALLOW_CHANGED,
 ) -> None:
-    """Run a suite: scenarios × methods × seeds into DIR/results.csv, then the report."""
+    """Run a suite: scenarios × methods × seeds into DIR/results.csv, then the report (exit
+    code 3 when some episodes failed or have invalid metrics)."""
     from toolkit.eval.suite import load_suite
 
     labels = [m.strip() for m in only.split(",") if m.strip()] if only is not None else None
-    _run(load_suite(suite), out, workers, backend, address, resume, figures, batch, labels)
+    _run(load_suite(suite), out, workers, backend, address, resume, figures, batch, labels,
+         allow_changed)
 
 
 def _labelled(specs: list[str]) -> list[dict[str, str]]:
@@ -142,11 +164,10 @@ def compare(
     resume: bool = _RESUME,
     figures: bool = _FIGURES,
     batch: int | None = _BATCH,
+    allow_changed: bool = _ALLOW_CHANGED,
 ) -> None:
     """Compare methods on one scenario (a one-scenario bench); a method named twice (two
     checkpoints) is labelled NAME-1, NAME-2 in order."""
-    from toolkit.eval.suite import suite_from_dict
-
     specs = _labelled([m.strip() for m in methods.split(",") if m.strip()])
     data = {
         "name": f"compare-{scenario.stem}",
@@ -154,8 +175,31 @@ def compare(
         "methods": specs,
         "seeds": seeds,
     }
-    _run(suite_from_dict(data, "--methods"), out, workers, backend, address, resume, figures,
-         batch)
+    _run(_compare_suite(data), out, workers, backend, address, resume, figures,
+         batch, allow_changed=allow_changed)
+
+
+#: The ``compare`` flag that gave each field of the suite it builds.
+_COMPARE_FLAGS = {"scenarios": "--scenario", "seeds": "--seeds", "methods": "--methods"}
+
+
+def _compare_suite(data: dict[str, Any]) -> Any:
+    """The one-scenario suite of ``compare``; an error names the flag that gave the field."""
+    from toolkit.errors import SuiteError
+    from toolkit.eval.suite import suite_from_dict
+
+    try:
+        return suite_from_dict(data, "compare")
+    except SuiteError as exc:
+        head, _, rest = exc.field.partition(".")
+        flag = _COMPARE_FLAGS.get(head, "compare")
+        if head == "methods" and rest:  # methods.1.name → the second spec of --methods
+            index = rest.partition(".")[0]
+            if index.isdigit() and int(index) < len(data["methods"]):
+                entry = data["methods"][int(index)]
+                spec = entry["name"] + (f"={entry['arg']}" if "arg" in entry else "")
+                raise ConfigError(flag, spec, exc.reason) from None
+        raise ConfigError(flag, head, exc.reason) from None
 
 
 def report(

@@ -7,6 +7,7 @@ from pathlib import Path
 import typer
 
 from toolkit.errors import ConfigError
+from toolkit.names import seed_problem
 
 __all__ = ["register", "show"]
 
@@ -51,8 +52,9 @@ def _episodes(scenario: Path | None, method: str | None, methods: str | None, se
     seed_list = _seeds(seeds, "--seeds") if seeds else [seed]
     if not seed_list:
         raise ConfigError("--seeds", "-", "no seed given")
-    if any(s < 0 for s in seed_list):
-        raise ConfigError("--seeds" if seeds else "--seed", "-", "a seed must be >= 0")
+    for s in seed_list:
+        if seed_problem(s):
+            raise ConfigError("--seeds" if seeds else "--seed", "-", str(seed_problem(s)))
     if len(specs) > 1 and len(seed_list) > 1:
         raise ConfigError("--seeds", "-", "side by side is several methods on one seed, or one "
                           "method on several seeds")

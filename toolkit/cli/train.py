@@ -58,6 +58,10 @@ def register(app: typer.Typer) -> None:
             typer.Option(help="Also log the curve and evaluations to: csv (the CSVs alone, "
                          "default) | tensorboard | wandb."),
         ] = None,
+        allow_changed: Annotated[
+            bool, typer.Option("--allow-changed", help="With --resume: go on although the "
+                               "scenario file or the code changed since the run began.")
+        ] = False,
     ) -> None:
         """Train a learner; writes config.json, curve.csv/png, eval.csv, checkpoint.pt,
         policy.pt and policy_best.pt."""
@@ -75,8 +79,11 @@ def register(app: typer.Typer) -> None:
             if overrides or env or scenario or env_arg:
                 raise ConfigError("--resume", "options", "a resumed run keeps its own options; "
                                   "only --episodes may change")
-            result = resume_training(resume, episodes, progress=progress)
+            result = resume_training(resume, episodes, progress=progress,
+                                     allow_changed=allow_changed)
         else:
+            if allow_changed:
+                raise ConfigError("--allow-changed", "flag", "only goes with --resume")
             if out is None:
                 raise ConfigError("recon train", "--out", "give a run folder")
             result = start_training(

@@ -30,7 +30,7 @@ from typing import Any
 
 import yaml
 
-from toolkit.errors import ConfigError
+from toolkit.errors import ConfigError, ScenarioError
 from toolkit.eval.provenance import VERSIONED, versions
 from toolkit.eval.results import (
     Key,
@@ -50,7 +50,11 @@ from toolkit.eval.training import (
     run_train_job,
     train_methods,
 )
+from toolkit.eval.validity import is_ok
 from toolkit.eval.workers import Row, Task, Work, check_options, run_local_growing, run_task
+from toolkit.folder_lock import folder_lock, visible_entries
+from toolkit.input_digests import check_inputs
+from toolkit.names import label_problem
 
 __all__ = ["VERSIONED", "BenchmarkRun", "run_benchmark", "versions"]
 
@@ -61,10 +65,22 @@ def log_name(scenario: str, label: str, seed: int) -> str:
 
 
 def scenario_names(suite: Suite) -> dict[str, str]:
-    """Map each scenario path of the suite to its scenario ``name``."""
+    """Map each scenario path of the suite to its scenario ``name``; a name that cannot name
+    files (:mod:`toolkit.names`) or that two files share is refused."""
     from toolkit.scenario import load_scenario
 
-    return {path: load_scenario(path).name for path in suite.scenarios}
+    names: dict[str, str] = {}
+    for path in suite.scenarios:
+        name = load_scenario(path).name
+        problem = label_problem(name)
+        if problem:
+            raise ScenarioError(path, "name", f"names files and rows: {problem}")
+        other = next((p for p, n in names.items() if n == name), None)
+        if other is not None:
+            raise ScenarioError(path, "name", f"{name!r} is also the name of {other}: rows "
+                                "are keyed by scenario name, give each scenario its own")
+        names[path] = name
+    return names
 
 
 def make_tasks(
@@ -103,10 +119,24 @@ def check_methods(specs: dict[tuple[str, str], str]) -> None:
         make_method(spec, f"method {label}")
 
 
-def prepare_out_dir(out_dir: Path, suite: Suite, resume: bool) -> None:
-    """Create ``out_dir``; refuse a non-empty one unless resuming the same suite."""
+def suite_inputs(suite: Suite) -> dict[str, str]:
+    """The input files of a suite run, by what they are: each scenario file and each file
+    a method entry names (a checkpoint)."""
+    files = {f"scenario {path}": path for path in suite.scenarios}
+    for method in suite.methods:
+        arg = method.checkpoint or method.arg
+        if arg and Path(arg).is_file():
+            files[f"checkpoint of {method.column}"] = arg
+    return files
+
+
+def prepare_out_dir(out_dir: Path, suite: Suite, resume: bool,
+                    allow_changed: bool = False) -> list[dict[str, str]]:
+    """Create ``out_dir``; refuse a non-empty one unless resuming the same suite from the
+    same inputs (:mod:`toolkit.input_digests`; ``allow_changed`` accepts changed ones and
+    returns them)."""
     resolved = out_dir / "suite.resolved.yaml"
-    if out_dir.exists() and any(out_dir.iterdir()):
+    if out_dir.exists() and visible_entries(out_dir):
         if not resume:
             raise ConfigError(
                 str(out_dir), "--out", "directory is not empty; pass --resume or another --out"
@@ -120,8 +150,11 @@ def prepare_out_dir(out_dir: Path, suite: Suite, resume: bool) -> None:
         # rows of another version are refused before this run writes anything there
         check_header(out_dir / "results.csv")
     out_dir.mkdir(parents=True, exist_ok=True)
+    changes = check_inputs(out_dir, suite_inputs(suite), resume=resume,
+                           allow_changed=allow_changed)
     resolved.write_text(yaml.safe_dump(suite.to_dict(), sort_keys=False))
     (out_dir / "versions.json").write_text(json.dumps(versions(), indent=2) + "\n")
+    return changes
 
 
 def note_nodes(out_dir: Path, summary: dict[str, Any]) -> None:
@@ -143,6 +176,11 @@ class BenchmarkRun:
     ran: int
     skipped: int
 
+    @property
+    def flagged(self) -> list[Row]:
+        """The rows whose status is not ``ok`` (failed episodes, invalid metrics)."""
+        return [row for row in self.rows if not is_ok(row)]
+
 
 def run_benchmark(
     suite: Suite,
@@ -158,6 +196,7 @@ def run_benchmark(
     say: Callable[[str], None] | None = None,
     batch: int | None = None,
     only: Sequence[str] | None = None,
+    allow_changed: bool = False,
 ) -> BenchmarkRun:
     """Run ``suite`` into ``out_dir`` (see module doc).
 
@@ -168,7 +207,8 @@ def run_benchmark(
     (``backend="ray"`` only; without it a local instance of ``workers`` CPUs is started);
     ``batch`` is the number of episodes per Ray task (default: from the cluster's size).
     ``only`` names the method labels to train and run now (:meth:`Suite.only`); the folder
-    keeps the whole suite, so a later resumed run adds the others.
+    keeps the whole suite, so a later resumed run adds the others. ``allow_changed`` lets a
+    resumed run go on from changed input files or code (:func:`prepare_out_dir`).
     """
     check_options(workers, backend)
     if address and backend != "ray":
@@ -187,8 +227,23 @@ def run_benchmark(
         check_methods(given)
     out = Path(out_dir)
     names = scenario_names(suite)  # a broken scenario file stops here, before the folder
-    prepare_out_dir(out, whole, resume)
-    clock = RunClock(out, workers, backend)
+    with folder_lock(out, "--out"):
+        changes = prepare_out_dir(out, whole, resume, allow_changed)
+        if changes and say:
+            say("inputs changed since this folder's run began: "
+                + ", ".join(c["what"] for c in changes) + " (--allow-changed)")
+        return _run_in(suite, out, names, given, runner, workers, fn, progress, limit, say)
+
+
+def _run_in(
+    suite: Suite, out: Path, names: dict[str, str], given: dict[tuple[str, str], str],
+    runner: Any, workers: int, fn: Callable[[Task], Row],
+    progress: Callable[[int, int], None] | None, limit: int | None,
+    say: Callable[[str], None] | None,
+) -> BenchmarkRun:
+    """Train and run ``suite`` into the prepared, locked ``out`` (locally without
+    ``runner``, else as Ray tasks)."""
+    clock = RunClock(out, workers, backend="local" if runner is None else "ray")
     clock.training_started()
     try:
         if runner is None:

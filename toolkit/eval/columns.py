@@ -8,11 +8,12 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from toolkit.eval.metrics import COLUMNS
+from toolkit.eval.metrics import COLUMNS, STATUS_COLUMNS
 
 #: Metrics shown in the tables, in order (constant scenario counts are left out).
 METRICS: tuple[str, ...] = tuple(
-    c for c in COLUMNS[3:] if c not in ("targets_total", "high_total", "low_total")
+    c for c in COLUMNS[3:]
+    if c not in ("targets_total", "high_total", "low_total", *STATUS_COLUMNS)
 )
 
 #: Metrics of the overall table.

@@ -11,6 +11,7 @@ the simulation itself.
 
 from __future__ import annotations
 
+import math
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -19,7 +20,10 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from toolkit.controller import Controller
+from toolkit.errors import ReconError
+from toolkit.eval.guest import GuestError, call_guest, checked_commands, one_line
 from toolkit.eval.metrics import STAT_COLUMNS, episode_metrics
+from toolkit.eval.validity import mark_row
 from toolkit.rules import EpisodeRules
 
 if TYPE_CHECKING:
@@ -81,48 +85,75 @@ def run_episode(
     """Run one episode of ``method`` (a registry spec or a controller) and score it.
 
     ``label`` is the ``method`` column (default: the spec's name or the controller's name).
+    A method that raises, exits or sends unusable commands ends the episode early: its row
+    is marked ``failed`` with the reason (:mod:`toolkit.eval.guest`); a metric that is not
+    finite is left empty and the row marked ``invalid`` (:mod:`toolkit.eval.validity`).
     """
-    from toolkit.inform import make_briefing, make_percept
     from toolkit.methods import make_method, parse_spec
     from toolkit.sim.simulation import Simulation
 
     scen = as_scenario(scenario)
-    if isinstance(method, str):
-        name, _ = parse_spec(method)
-        controller = make_method(method)
-    else:
-        name, controller = method.name, method
+    name = parse_spec(method)[0] if isinstance(method, str) else method.name
     sim = Simulation(scen, seed, log=True)
-    briefing = make_briefing(sim)
-    start = time.perf_counter()
-    controller.reset(briefing, seed)
-    setup_s = time.perf_counter() - start
     team = TeamReturn(sim)
-    decision_s = 0.0
-    decision_cpu_max = 0.0
-    steps = 0
-    while not episode_over(sim):
-        percept = make_percept(sim)
-        start, cpu_start = time.perf_counter(), time.process_time()
-        commands = controller.act(percept)
-        decision_s += time.perf_counter() - start
-        decision_cpu_max = max(decision_cpu_max, time.process_time() - cpu_start)
-        sim.step(commands)
-        steps += 1
-        team.update(sim)
-    log = sim.log
-    stats = getattr(controller, "stats", None)
-    counts = stats() if callable(stats) else {}
+    timer = {"setup_s": math.nan, "decision_s": 0.0, "decision_cpu_max": 0.0}
+    steps, failure, counts = 0, "", {}
+    try:
+        controller = (call_guest("building the method", make_method, method)
+                      if isinstance(method, str) else method)
+        steps = _fly(sim, controller, seed, team, timer)
+        counts = call_guest("stats", _stats, controller)
+    except GuestError as exc:
+        failure = exc.reason
+        steps = int(sim.step_count)
     row = episode_metrics(
-        log,
+        sim.log,
         scenario=scen.name,
         method=label or name,
         seed=seed,
         steps=steps,
         team_return=team.total,
-        decision_ms_mean=1000.0 * decision_s / steps if steps else float("nan"),
-        decision_cpu_ms_max=1000.0 * decision_cpu_max if steps else float("nan"),
-        setup_ms=1000.0 * setup_s,
+        decision_ms_mean=1000.0 * timer["decision_s"] / steps if steps else float("nan"),
+        decision_cpu_ms_max=1000.0 * timer["decision_cpu_max"] if steps else float("nan"),
+        setup_ms=1000.0 * timer["setup_s"],
         **{c: int(counts.get(c, 0)) for c in STAT_COLUMNS},
     )
-    return EpisodeResult(row=row, log=log)
+    return EpisodeResult(row=mark_row(row, failure), log=sim.log)
+
+
+def _stats(controller: Controller) -> dict[str, Any]:
+    """The controller's optional ``stats()`` counts."""
+    stats = getattr(controller, "stats", None)
+    return dict(stats()) if callable(stats) else {}
+
+
+def _fly(sim: Simulation, controller: Controller, seed: int, team: TeamReturn,
+         timer: dict[str, float]) -> int:
+    """Fly the episode: reset, then act → checked commands → step until it is over; return
+    the decision steps taken. Raises GuestError when the method misbehaves or the
+    simulation cannot go on."""
+    from toolkit.inform import make_briefing, make_percept
+
+    briefing = make_briefing(sim)
+    start = time.perf_counter()
+    call_guest("reset", controller.reset, briefing, seed)
+    timer["setup_s"] = time.perf_counter() - start
+    steps = 0
+    while not episode_over(sim):
+        percept = make_percept(sim)
+        start, cpu_start = time.perf_counter(), time.process_time()
+        answer = call_guest("act", controller.act, percept)
+        timer["decision_s"] += time.perf_counter() - start
+        timer["decision_cpu_max"] = max(timer["decision_cpu_max"],
+                                        time.process_time() - cpu_start)
+        commands = checked_commands(answer, sim.n_uavs)
+        try:
+            sim.step(commands)
+            team.update(sim)
+        except ReconError:
+            raise
+        except Exception as exc:  # values the simulation cannot integrate end the episode
+            raise GuestError(one_line(f"the simulation raised {type(exc).__name__}: {exc}")
+                              ) from None
+        steps += 1
+    return steps

@@ -92,7 +92,18 @@ COLUMNS: tuple[str, ...] = (
     "rescues",
     "clock_stops",
     "success",
+    "status",
+    "reason",
 )
+
+#: Columns that say whether the row can be trusted, not what it scored: ``status`` is
+#: ``ok``, ``invalid`` (a metric was not finite and is left empty) or ``failed`` (the
+#: method raised, exited or sent unusable commands; the row scores the episode up to
+#: there, with ``success`` 0); ``reason`` says why (empty when ok).
+STATUS_COLUMNS: tuple[str, ...] = ("status", "reason")
+
+#: Columns whose cells are text.
+TEXT_COLUMNS: frozenset[str] = frozenset({"scenario", "method", *STATUS_COLUMNS})
 
 #: Columns read from the controller's optional ``stats()`` (0 where it has no such entry).
 STAT_COLUMNS: tuple[str, ...] = ("fallbacks", "interventions", "brakes", "rescues",
@@ -220,8 +231,8 @@ def episode_metrics(
     """Score one episode: a dict with exactly :data:`COLUMNS` as keys (module doc defines each).
 
     ``steps``, ``team_return``, ``decision_ms_mean``, ``decision_cpu_ms_max``, ``setup_ms``
-    and the
-    :data:`STAT_COLUMNS` come from the harness;
+    and the :data:`STAT_COLUMNS` come from the harness, which also sets
+    :data:`STATUS_COLUMNS`;
     all else is read from ``log``. Missing values (no detection, one UAV) are NaN.
     """
     detect_time = np.asarray(log.detect_time, dtype=np.float64)
@@ -279,4 +290,6 @@ def episode_metrics(
         "rescues": int(rescues),
         "clock_stops": int(clock_stops),
         "success": int(success),
+        "status": "ok",
+        "reason": "",
     }

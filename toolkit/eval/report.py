@@ -26,6 +26,8 @@ from toolkit.errors import ConfigError
 from toolkit.eval.columns import ALL, METRICS, OVERALL, in_suite_order, method_order
 from toolkit.eval.metrics import DIRECTIONS
 from toolkit.eval.results import read_results
+from toolkit.folder_lock import folder_lock
+from toolkit.input_digests import changed_inputs
 
 
 @dataclass(frozen=True)
@@ -229,6 +231,39 @@ def clock_warning(df: pd.DataFrame) -> list[str]:
     ]
 
 
+def flagged_lines(df: pd.DataFrame) -> list[str]:
+    """The report's list of episodes whose row is not ``ok`` (failed, or with a metric left
+    empty because it was not finite), with the reason; none when every row is ok."""
+    if "status" not in df:
+        return []
+    bad = df[~df["status"].isin(["ok", ""])]
+    if bad.empty:
+        return []
+    out = [f"## Episodes flagged ({len(bad)} of {len(df)})", "",
+           "`failed`: the method raised, exited or sent unusable commands, and the episode "
+           "ended there (its row scores it up to then, with success 0). `invalid`: a metric "
+           "was not finite and is left empty.", "",
+           "| scenario | method | seed | status | reason |", "|---|---|---|---|---|"]
+    for rec in bad.sort_values(["scenario", "method", "seed"]).itertuples():
+        reason = str(rec.reason).replace("|", "\\|")
+        out.append(f"| {rec.scenario} | {rec.method} | {rec.seed} | {rec.status} | {reason} |")
+    return [*out, ""]
+
+
+def changed_lines(changes: list[dict[str, str]]) -> list[str]:
+    """The report's warning that a resumed run went on from changed inputs
+    (``--allow-changed``): which, and when; none when nothing changed."""
+    if not changes:
+        return []
+    out = ["## Inputs changed during the run", "",
+           "This folder was resumed with `--allow-changed` after these inputs changed, so "
+           "its rows may come from different versions of them:", ""]
+    for c in changes:
+        out.append(f"- {c['what']} ({c['path']}): {c['before'][:12]} → {c['after'][:12]}, "
+                   f"resumed {c['at']}")
+    return [*out, ""]
+
+
 def render_markdown(
     df: pd.DataFrame,
     summary: pd.DataFrame,
@@ -239,11 +274,13 @@ def render_markdown(
     versions: dict[str, str] | None = None,
     statistics: list[str] | None = None,
     run_time: str | None = None,
+    notes: list[str] | None = None,
 ) -> str:
     """The whole ``report.md`` text; ``figures[scenario or ALL][title]`` lists figure paths
     (``figures["axis"]``: the degradation curves of a suite with a disturbance axis);
     ``statistics``: the lines of the verdict and aggregates (:mod:`toolkit.eval.stats`);
-    ``run_time``: the sentence of :func:`toolkit.eval.timing.timing_line`."""
+    ``run_time``: the sentence of :func:`toolkit.eval.timing.timing_line`; ``notes``: lines
+    on what the reader must know first (episodes that failed, inputs that changed)."""
     cfg = cfg or BootstrapConfig()
     figures = figures or {}
     suite = suite or {}
@@ -268,6 +305,7 @@ def render_markdown(
         "",
         *clock_warning(df),
         *_setup_lines(suite, versions or {}, run_time),
+        *(notes or []),
         *(statistics or []),
         "## Overall (all scenarios pooled)",
         "",
@@ -312,6 +350,12 @@ def write_report(
     run = Path(run_dir)
     if not run.is_dir():
         raise ConfigError(str(run), "DIR", "no such benchmark directory")
+    with folder_lock(run, "DIR"):
+        return _write_report(run, figures, cfg)
+
+
+def _write_report(run: Path, figures: bool, cfg: BootstrapConfig | None) -> Path:
+    """:func:`write_report` in the locked folder ``run``."""
     df = load_frame(run / "results.csv")
     suite_path = run / "suite.resolved.yaml"
     suite = yaml.safe_load(suite_path.read_text()) if suite_path.is_file() else {}
@@ -338,8 +382,9 @@ def write_report(
     versions = json.loads(versions_path.read_text()) if versions_path.is_file() else {}
     from toolkit.eval.timing import timing_line
 
+    notes = [*flagged_lines(df), *changed_lines(changed_inputs(run))]
     text = render_markdown(df, summary, suite=suite, figures=figs, cfg=cfg, versions=versions,
-                           statistics=stats, run_time=timing_line(run))
+                           statistics=stats, run_time=timing_line(run), notes=notes)
     path = run / "report.md"
     path.write_text(text)
     return path

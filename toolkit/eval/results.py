@@ -17,7 +17,7 @@ from pathlib import Path
 from typing import Any
 
 from toolkit.errors import ConfigError
-from toolkit.eval.metrics import COLUMNS, INTEGER_COLUMNS, KEY_COLUMNS
+from toolkit.eval.metrics import COLUMNS, INTEGER_COLUMNS, KEY_COLUMNS, TEXT_COLUMNS
 
 Key = tuple[str, str, int]
 
@@ -47,7 +47,7 @@ def format_row(row: Mapping[str, Any], columns: Iterable[str] = COLUMNS) -> str:
 
 def _parse(name: str, text: str) -> Any:
     """Inverse of :func:`_cell`."""
-    if name in ("scenario", "method"):
+    if name in TEXT_COLUMNS:
         return text
     if name in INTEGER_COLUMNS:
         return int(text)
@@ -78,8 +78,25 @@ def read_results(path: str | os.PathLike[str]) -> list[dict[str, Any]]:
     for cells in reader:
         if len(cells) != len(header):
             continue
-        rows.append({h: _parse(h, v) for h, v in zip(header, cells, strict=True)})
+        row = {**ROW_DEFAULTS, **{h: _checked(path, reader.line_num, h, v)
+                                  for h, v in zip(header, cells, strict=True)}}
+        rows.append(row)
     return rows
+
+
+#: Cells that files of earlier versions lack, and their values there.
+ROW_DEFAULTS: dict[str, Any] = {"status": "ok", "reason": ""}
+
+
+def _checked(path: Path, line: int, name: str, text: str) -> Any:
+    """:func:`_parse`, with a cell that is no number of its column reported as one
+    ConfigError naming the file, the line and the column."""
+    try:
+        return _parse(name, text)
+    except ValueError:
+        kind = "an integer" if name in INTEGER_COLUMNS else "a number"
+        raise ConfigError(str(path), f"line {line}, column {name}",
+                          f"{text!r} is not {kind}") from None
 
 
 def check_header(path: str | os.PathLike[str], columns: tuple[str, ...] = COLUMNS) -> None:

@@ -22,7 +22,9 @@ A suite file (``scenarios/suites/*.yaml``)::
       points: {calm: 0, windy: 4}   # against it, one line per method (by scenario name)
 
 Labels (the ``method`` column of ``results.csv``) default to the method name and must be
-unique within a suite. A bad file raises :class:`~toolkit.errors.SuiteError` naming the
+unique within a suite; they name files, so they hold only letters, digits and ``_ . - + :``
+(:mod:`toolkit.names`). A scenario listed twice and seeds outside ``0 .. 2**32 - 1`` are
+refused. A bad file raises :class:`~toolkit.errors.SuiteError` naming the
 file, the field and the reason.
 """
 
@@ -36,7 +38,11 @@ import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
 
 from toolkit.errors import ConfigError, SuiteError
+from toolkit.names import MAX_SEED, label_problem, seed_problem
 from toolkit.resources import data_root, find_shipped
+
+#: Most seeds a suite may ask for with ``seeds: N``.
+MAX_SEEDS = 100_000
 
 
 class TrainSpec(BaseModel):
@@ -45,7 +51,7 @@ class TrainSpec(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
 
     episodes: int = Field(gt=0, description="Training episodes.")
-    seed: int = Field(default=0, ge=0, description="Training seed.")
+    seed: int = Field(default=0, ge=0, le=MAX_SEED, description="Training seed.")
     options: dict[str, Any] = Field(
         default_factory=dict, description="Further learner config fields, passed through."
     )
@@ -59,7 +65,8 @@ class MethodEntry(BaseModel):
     name: str = Field(
         min_length=1, description="Method name: a built-in, module:Class, or a plug-in."
     )
-    label: str | None = Field(default=None, description="Column label [name].")
+    label: str | None = Field(default=None, description="Column label [name]; letters, "
+                              "digits and _ . - + : (toolkit.names).")
     arg: str | None = Field(default=None, description="Argument after '=' in name=ARG.")
     checkpoint: str | None = Field(default=None, description="Checkpoint path (learned).")
     train: TrainSpec | None = Field(default=None, description="Train first at this budget.")
@@ -114,6 +121,8 @@ class Suite(BaseModel):
         if isinstance(value, int):
             if value <= 0:
                 raise ValueError("must be a positive integer or a list of integers")
+            if value > MAX_SEEDS:
+                raise ValueError(f"at most {MAX_SEEDS} seeds (got {value})")
             return tuple(range(value))
         return value
 
@@ -122,8 +131,10 @@ class Suite(BaseModel):
     def _unique_seeds(cls, value: tuple[int, ...]) -> tuple[int, ...]:
         if len(set(value)) != len(value):
             raise ValueError("seeds repeat")
-        if any(s < 0 for s in value):
-            raise ValueError("seeds must be >= 0")
+        for seed in value:
+            problem = seed_problem(seed)
+            if problem:
+                raise ValueError(f"seed {seed}: {problem}")
         return value
 
     @field_validator("methods", mode="before")
@@ -226,11 +237,13 @@ def _field_of(error: dict[str, Any]) -> str:
 
 def _check_method(method: MethodEntry, file: str, i: int) -> None:
     """The entry's name resolves to a Controller class, and a ``train`` section to a hook."""
-    from toolkit.methods import builtin, method_class, train_hook
+    from toolkit.methods import builtin, method_class, parse_spec, train_hook
 
     try:
         if builtin(method.name) is None:
             method_class(method.name, file)
+        elif method.arg is not None:
+            parse_spec(method.spec(), file)
         if method.train is not None and train_hook(method.name, file) is None:
             raise SuiteError(
                 file, f"methods.{i}.train", f"method {method.name!r} has no train hook"
@@ -248,7 +261,8 @@ def suite_from_dict(data: Any, file: str | Path = "<suite>") -> Suite:
         suite = Suite.model_validate(data)
     except ValidationError as exc:
         err = exc.errors()[0]
-        raise SuiteError(file, _field_of(err), err["msg"]) from None
+        raise SuiteError(file, _field_of(err), err["msg"].removeprefix("Value error, ")
+                         ) from None
 
     suite_dir = Path(file).parent if file != "<suite>" else Path.cwd()
     resolved = []
@@ -264,8 +278,16 @@ def suite_from_dict(data: Any, file: str | Path = "<suite>") -> Suite:
             if key not in names:
                 raise SuiteError(file, f"axis.points.{key}",
                                  f"{key!r} is not the name of one of the suite's scenarios")
+    for i, path in enumerate(resolved):
+        if path in resolved[:i]:
+            raise SuiteError(file, f"scenarios.{i}", f"{suite.scenarios[i]!r} repeats "
+                             f"scenarios.{resolved.index(path)} (the same file)")
     seen: set[str] = set()
     for i, method in enumerate(suite.methods):
+        problem = label_problem(method.column)
+        if problem:
+            where = "label" if method.label is not None else "name"
+            raise SuiteError(file, f"methods.{i}.{where}", f"as a label: {problem}")
         _check_method(method, file, i)
         if method.column in seen:
             raise SuiteError(

@@ -50,6 +50,8 @@ def load_checkpoint(path: Path, kinds: tuple[str, ...] = (KIND_TRAINING, KIND_PO
     path = Path(path)
     if not path.exists():
         path = find_shipped(path, "reports/checkpoints", suffix=".pt") or path
+    if path.is_dir():
+        raise CheckpointError(str(path), "file", "is a folder, not a checkpoint file")
     if not path.is_file():
         raise CheckpointError(str(path), "file", "no such checkpoint file")
     try:

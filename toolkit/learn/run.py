@@ -13,6 +13,8 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from toolkit.errors import ConfigError
+from toolkit.folder_lock import folder_lock
+from toolkit.input_digests import check_inputs
 from toolkit.learn.adapters import BatchEnv, PettingZooAdapter, build_env
 from toolkit.learn.config import LearnerConfig, preset, preset_options
 from toolkit.learn.describe import describe_config
@@ -25,6 +27,7 @@ from toolkit.learn.train import (
     TrainResult,
     read_run_config,
 )
+from toolkit.names import seed_problem
 
 if TYPE_CHECKING:
     from toolkit.methods import TrainRequest
@@ -138,6 +141,8 @@ def start_training(
         raise ConfigError(str(out_dir), "--out", "holds a run already; use --resume to continue")
     if episodes < 1:
         raise ConfigError("--episodes", "episodes", "must be >= 1")
+    if seed_problem(seed):
+        raise ConfigError("--seed", "seed", str(seed_problem(seed)))
     cfg = resolve_config(method, preset_name, overrides, options)
     sources = config_sources(method, preset_name, overrides, options)
     info = env_info(scenario, env_factory, env_args)
@@ -145,22 +150,44 @@ def start_training(
                    source=sources.get("allocator", "config"))
     if env.spec.max_steps != cfg.max_steps or getattr(env, "limit_source", "").startswith("env"):
         sources["max_steps"] = getattr(env, "limit_source", "env")
-    trainer = Trainer(cfg, env, out_dir, seed,
-                      run_info={"env": info, "preset": preset_name, "sources": sources})
-    foreign = info["kind"] != "recon"
-    if echo is not None:
-        for line in describe_config(trainer.cfg, sources, foreign, preset_name):
-            echo(line)
-    return trainer.run(episodes, progress=progress, stop_after=stop_after)
+    with folder_lock(out_dir, "--out"):
+        if (out_dir / CHECKPOINT_FILE).exists():  # written while this one was set up
+            raise ConfigError(str(out_dir), "--out",
+                              "holds a run already; use --resume to continue")
+        check_inputs(out_dir, _env_files(info), resume=False)
+        trainer = Trainer(cfg, env, out_dir, seed,
+                          run_info={"env": info, "preset": preset_name, "sources": sources})
+        foreign = info["kind"] != "recon"
+        if echo is not None:
+            for line in describe_config(trainer.cfg, sources, foreign, preset_name):
+                echo(line)
+        return trainer.run(episodes, progress=progress, stop_after=stop_after)
+
+
+def _env_files(info: Mapping[str, Any]) -> dict[str, str]:
+    """The input files of a training run: its scenario file (a recon env)."""
+    return {"scenario": str(info["scenario"])} if info.get("kind") == "recon" else {}
 
 
 def resume_training(
     out_dir: Path, episodes: int | None = None, progress: bool = True,
-    stop_after: int | None = None,
+    stop_after: int | None = None, allow_changed: bool = False,
 ) -> TrainResult:
     """Continue the run in ``out_dir`` from its checkpoint, to ``episodes`` (default: the
-    run's own total)."""
+    run's own total). A changed scenario file or code is refused unless ``allow_changed``
+    (:mod:`toolkit.input_digests`)."""
     out_dir = Path(out_dir)
+    if not out_dir.is_dir():
+        raise ConfigError(str(out_dir), "--resume", "no such run folder")
+    with folder_lock(out_dir, "--resume"):
+        return _resume_locked(out_dir, episodes, progress, stop_after, allow_changed)
+
+
+def _resume_locked(
+    out_dir: Path, episodes: int | None, progress: bool, stop_after: int | None,
+    allow_changed: bool,
+) -> TrainResult:
+    """:func:`resume_training` in the locked run folder."""
     data = read_run_config(out_dir)
     source = str(out_dir / CONFIG_FILE)
     try:
@@ -169,7 +196,9 @@ def resume_training(
         total = int(episodes if episodes is not None else data["episodes"])
     except KeyError as exc:
         raise ConfigError(source, str(exc.args[0]), "missing from config.json") from None
-    env = make_env(info, cfg, check_hash=True, source=source)
+    if info.get("kind") == "recon" and Path(str(info["scenario"])).is_file():
+        check_inputs(out_dir, _env_files(info), resume=True, allow_changed=allow_changed)
+    env = make_env(info, cfg, check_hash=not allow_changed, source=source)
     trainer = Trainer(cfg, env, out_dir, seed,
                       run_info={"env": info, "preset": data.get("preset", "paper"),
                                 "sources": data.get("sources", {})})
@@ -190,8 +219,8 @@ def train_for_bench(
     opts = dict(options or {})
     preset_name = str(opts.pop("preset", "paper"))
     out_dir = Path(out_dir)
-    if (out_dir / CHECKPOINT_FILE).exists():
-        resume_training(out_dir, episodes, progress=False)
+    if (out_dir / CHECKPOINT_FILE).exists():  # the bench checked its own inputs already
+        resume_training(out_dir, episodes, progress=False, allow_changed=True)
     else:
         start_training(algorithm, out_dir, scenario=scenario, episodes=episodes, seed=seed,
                        preset_name=preset_name, options=opts, progress=False)

@@ -245,6 +245,17 @@ def trained_name(name: str) -> str:
     return entry.trains if entry is not None and entry.trains else name
 
 
+def check_train_options(name: str, options: dict[str, Any]) -> None:
+    """Check the ``train.options`` of a method composed from a learner (bare, shielded or
+    assigned) before anything runs; ConfigError names the option at fault."""
+    parts = learned_parts(name)
+    if parts is None:
+        return
+    from toolkit.learn.run import check_train_options as check_learner
+
+    check_learner(parts[0], options)
+
+
 def train_hook(name: str, source: str = "<method>") -> TrainHook | None:
     """The train hook of method ``name``, or None when it cannot be trained by a suite."""
     entry = builtin(name)

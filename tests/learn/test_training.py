@@ -157,7 +157,7 @@ def test_resume_refuses_changed_scenario(tmp_path, tiny_scenario) -> None:
     scenario.write_text(tiny_scenario.read_text())
     tiny_run(tmp_path / "run", scenario, episodes=4, stop_after=2)
     scenario.write_text(tiny_scenario.read_text() + "\n# edited\n")
-    with pytest.raises(ConfigError, match="scenario file changed"):
+    with pytest.raises(ConfigError, match="scenario changed since this folder.s run began"):
         resume_training(tmp_path / "run", progress=False)
 
 

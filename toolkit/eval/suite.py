@@ -65,8 +65,10 @@ class MethodEntry(BaseModel):
     name: str = Field(
         min_length=1, description="Method name: a built-in, module:Class, or a plug-in."
     )
-    label: str | None = Field(default=None, description="Column label [name]; letters, "
-                              "digits and _ . - + : (toolkit.names).")
+    label: str | None = Field(
+        default=None, min_length=1,
+        description="Column label [name]; letters, digits and _ . - + : (toolkit.names).",
+    )
     arg: str | None = Field(default=None, description="Argument after '=' in name=ARG.")
     checkpoint: str | None = Field(default=None, description="Checkpoint path (learned).")
     train: TrainSpec | None = Field(default=None, description="Train first at this budget.")
@@ -237,7 +239,13 @@ def _field_of(error: dict[str, Any]) -> str:
 
 def _check_method(method: MethodEntry, file: str, i: int) -> None:
     """The entry's name resolves to a Controller class, and a ``train`` section to a hook."""
-    from toolkit.methods import builtin, method_class, parse_spec, train_hook
+    from toolkit.methods import (
+        builtin,
+        check_train_options,
+        method_class,
+        parse_spec,
+        train_hook,
+    )
 
     try:
         if builtin(method.name) is None:
@@ -250,6 +258,12 @@ def _check_method(method: MethodEntry, file: str, i: int) -> None:
             )
     except ConfigError as exc:
         raise SuiteError(file, f"methods.{i}.name", exc.reason) from None
+    if method.train is not None:
+        try:
+            check_train_options(method.name, dict(method.train.options))
+        except ConfigError as exc:
+            raise SuiteError(file, f"methods.{i}.train.options.{exc.field}", exc.reason
+                             ) from None
 
 
 def suite_from_dict(data: Any, file: str | Path = "<suite>") -> Suite:

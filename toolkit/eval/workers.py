@@ -69,14 +69,35 @@ def run_task(task: Task) -> Row:
     return result.row
 
 
+#: Seconds between a pool worker's checks that the process that started it still runs.
+PARENT_CHECK_S = 0.5
+
+
+def _watch_parent(parent: int) -> None:
+    """Pool initializer: end this worker as soon as its parent is gone (a driver killed with
+    SIGKILL cannot stop its pool, and its workers would sleep on for minutes)."""
+    import threading
+    import time
+
+    def watch() -> None:
+        while True:
+            if os.getppid() != parent:
+                os._exit(1)
+            time.sleep(PARENT_CHECK_S)
+
+    threading.Thread(target=watch, name="parent-watch", daemon=True).start()
+
+
 def _pool(workers: int) -> Any:
-    """A spawn-started process pool of ``workers`` single-threaded workers."""
+    """A spawn-started process pool of ``workers`` single-threaded workers, each of which
+    ends when this process dies (:func:`_watch_parent`)."""
     import multiprocessing
     from concurrent.futures import ProcessPoolExecutor
 
     os.environ.setdefault("OMP_NUM_THREADS", "1")
     os.environ.setdefault("MKL_NUM_THREADS", "1")
-    return ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn"))
+    return ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn"),
+                               initializer=_watch_parent, initargs=(os.getpid(),))
 
 
 def _close(pool: Any, finished: bool) -> None:

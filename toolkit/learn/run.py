@@ -228,6 +228,19 @@ def train_for_bench(
     return best if best.exists() else out_dir / CHECKPOINT_FILE
 
 
+def check_train_options(method: str, options: Mapping[str, Any]) -> None:
+    """Check a suite's ``train.options`` for learner ``method`` before anything runs: raise
+    ConfigError whose field is the option at fault (``preset`` for an unknown preset)."""
+    opts = dict(options)
+    preset_name = str(opts.pop("preset", "paper"))
+    try:
+        resolve_config(method, preset_name, (), opts)
+    except ConfigError as exc:
+        if exc.file == "--preset":
+            raise ConfigError("options", "preset", exc.reason) from None
+        raise
+
+
 def train_method(request: TrainRequest) -> Path:
     """The registry's train hook of the learned methods: :func:`train_for_bench` with the
     method's name (a learner of :mod:`toolkit.learn.protocol`) as the algorithm."""

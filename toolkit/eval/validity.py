@@ -22,7 +22,7 @@ OK, INVALID, FAILED = "ok", "invalid", "failed"
 #: Metrics that may be empty (NaN) in a sound episode (see :mod:`toolkit.eval.metrics`).
 EMPTY_ALLOWED: frozenset[str] = frozenset({
     "time_to_first_detection_s", "time_to_all_detected_s", "min_separation_m",
-    "decision_ms_mean", "setup_ms",
+    "decision_ms_mean", "decision_cpu_ms_max", "setup_ms",
 })
 
 

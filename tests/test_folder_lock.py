@@ -83,3 +83,30 @@ def test_a_file_or_an_unwritable_place_is_one_error_naming_the_flag(tmp_path, mo
     with pytest.raises(ConfigError, match="DIR: cannot write here: Read-only file system"), \
             folder_lock(tmp_path / "ro", "DIR"):
         pass
+
+
+def test_train_bench_and_report_are_refused_while_another_process_writes_the_folder(
+    tmp_path,
+):
+    from toolkit.eval.benchmark import run_benchmark
+    from toolkit.eval.report import write_report
+    from toolkit.eval.suite import suite_from_dict
+    from toolkit.learn.run import resume_training, start_training
+
+    folder = tmp_path / "out"
+    proc = _holder_process(folder)
+    tiny = ROOT / "scenarios" / "tiny.yaml"
+    suite = suite_from_dict({"name": "s", "scenarios": [str(tiny)], "methods": ["sweep"],
+                             "seeds": 1}, "s.yaml")
+    try:
+        for write in (
+            lambda: start_training("vdn", folder, scenario=tiny, episodes=1, progress=False),
+            lambda: resume_training(folder, progress=False),
+            lambda: run_benchmark(suite, folder, resume=True),
+            lambda: write_report(folder),
+        ):
+            with pytest.raises(ConfigError, match=f"in use by PID {proc.pid}"):
+                write()
+    finally:
+        proc.communicate("")
+    assert sorted(p.name for p in folder.iterdir()) == [LOCK_FILE]  # nothing was written

@@ -12,6 +12,7 @@ import torch
 from learn_helpers import TINY_OPTIONS, assert_same_segments
 
 from toolkit.errors import ConfigError
+from toolkit.input_digests import changed_inputs
 from toolkit.learn.checkpoint import load_checkpoint
 from toolkit.learn.run import resume_training, start_training
 from toolkit.learn.train import (
@@ -159,6 +160,12 @@ def test_resume_refuses_changed_scenario(tmp_path, tiny_scenario) -> None:
     scenario.write_text(tiny_scenario.read_text() + "\n# edited\n")
     with pytest.raises(ConfigError, match="scenario changed since this folder.s run began"):
         resume_training(tmp_path / "run", progress=False)
+    # --allow-changed goes on, and the run folder records what changed
+    result = resume_training(tmp_path / "run", progress=False, allow_changed=True)
+    assert result.episodes == 4
+    changed = changed_inputs(tmp_path / "run")
+    assert [c["what"] for c in changed] == ["scenario"]
+
 
 
 def test_train_for_bench_trains_once_and_reuses(tmp_path, tiny_scenario) -> None:

@@ -259,7 +259,7 @@ def changed_lines(changes: list[dict[str, str]]) -> list[str]:
            "This folder was resumed with `--allow-changed` after these inputs changed, so "
            "its rows may come from different versions of them:", ""]
     for c in changes:
-        out.append(f"- {c['what']} ({c['path']}): {c['before'][:12]} → {c['after'][:12]}, "
+        out.append(f"- {c['what']} ({c['path']}): {c['before'][:20]} → {c['after'][:20]}, "
                    f"resumed {c['at']}")
     return [*out, ""]
 

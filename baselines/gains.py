@@ -36,7 +36,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from baselines.coverage import SearchConfig, detection_probability, lane_spacing, search_radius
-from baselines.paths import ClockStops, PlannedPath, PlannerConfig, PlanningSpace, plan_path
+from baselines.paths import PlannedPath, PlannerConfig, PlanningSpace, PlanningTally, plan_path
 from toolkit.errors import PlanningError
 from toolkit.sim.quadrotor import QuadrotorParams, rotor_power
 from toolkit.sim.sensors import GridSpec
@@ -129,13 +129,13 @@ def compute_gains(
     planner: PlannerConfig,
     search: SearchConfig,
     seed: int,
-    stops: ClockStops | None = None,
+    tally: PlanningTally | None = None,
 ) -> GainCost:
     """Plan every UAV-target route and build Ê, E_U, E_S and the two cost matrices.
 
     ``space_for(i, j)`` is the planning space of UAV i flying to target j (at UAV i's
-    altitude, with target j's own threat zone left out); real-time cap firings of the
-    planner are added to ``stops``.
+    altitude, with target j's own threat zone left out); what the planner spends is added
+    to ``tally``.
     """
     n, m = len(inputs.starts), len(inputs.reports)
     e_u = np.zeros((n, m))
@@ -152,7 +152,7 @@ def compute_gains(
             goal = np.array([*inputs.reports[j, :2], alt])
             try:
                 path = plan_path(space_for(i, j), start, goal, planner, seed + 97 * i + 13 * j,
-                                 stops)
+                                 tally)
             except PlanningError:
                 continue
             paths[(i, j)] = path

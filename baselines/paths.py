@@ -23,7 +23,7 @@ time budget, so that `ompl.util.RNG.setSeed(seed)` fixes the path on any machine
 load. A wall-clock cap per attempt (`PlannerConfig.time_limit_s`) is an opt-in real-time
 mode, off by default: when it ends an attempt before its budget is spent, the path depends on
 the machine's load, and the attempt is counted in `PlannedPath.clock_stops` and in the
-caller's `ClockStops` tally (the episode's ``clock_stops`` column). OMPL's `PathSimplifier`
+caller's `PlanningTally` (the episode's ``clock_stops`` column). OMPL's `PathSimplifier`
 then shortens the path (vertex reduction and partial shortcutting) and a greedy visibility
 pass jumps from each kept vertex to the furthest one it sees. A start or goal in collision raises
 `PlanningError` at once; no exact path after ``1 + retries`` attempts raises it too, so a
@@ -81,7 +81,7 @@ class PlannerConfig(Settings):
     time_limit_s: Annotated[float, Field(gt=0.0)] | None = None
     """Real-time mode: a wall-clock cap per attempt, s; null (the default): none, the check
     budget alone ends a query. When the cap ends an attempt first, the path depends on the
-    machine's load; each such attempt is counted (`ClockStops`)."""
+    machine's load; each such attempt is counted (`PlanningTally`)."""
     margin: float = 0.3
     """Clearance added to the UAV's collision radius when inflating obstacles, m."""
     wall_margin: float = 0.5
@@ -111,11 +111,15 @@ class PlannedPath:
 
 
 @dataclass
-class ClockStops:
-    """A tally of planner attempts the real-time cap (`PlannerConfig.time_limit_s`) ended
-    before their check budget was spent: 0 means every path of the run was fixed by its seed."""
+class PlanningTally:
+    """What a caller's planner queries have spent: validity checks (the work a decision's
+    planning budget counts) and the attempts the real-time cap (`PlannerConfig.time_limit_s`)
+    ended before their check budget; ``clock_stops == 0`` means every path was fixed by its
+    seed."""
 
-    count: int = 0
+    checks: int = 0
+    """Validity checks (states plus motions) OMPL attempts spent so far."""
+    clock_stops: int = 0
     """Attempts ended by the wall clock so far."""
 
 
@@ -342,9 +346,9 @@ def _to_array(state: object) -> tuple[float, float, float]:
 
 def _solve_once(
     space: PlanningSpace, start: np.ndarray, goal: np.ndarray, cfg: PlannerConfig, seed: int
-) -> tuple[np.ndarray | None, bool]:
-    """One OMPL query: the simplified waypoints (or None) and whether the real-time cap ended
-    it. Frees every OMPL object."""
+) -> tuple[np.ndarray | None, int, bool]:
+    """One OMPL query: the simplified waypoints (or None), the validity checks it spent and
+    whether the real-time cap ended it. Frees every OMPL object."""
     ou.RNG.setSeed(max(1, int(seed)))
     ss_space = ob.RealVectorStateSpace(3)
     bounds = ob.RealVectorBounds(3)
@@ -384,7 +388,7 @@ def _solve_once(
     finally:
         motion.counter = None
         del ptc, planner, objective, s_state, g_state, setup, si, motion, bounds, ss_space
-    return result, counter.clock_stopped
+    return result, counter.checks, counter.clock_stopped
 
 
 def _shortcut(space: PlanningSpace, points: np.ndarray) -> np.ndarray:
@@ -407,13 +411,14 @@ def plan_path(
     goal: np.ndarray,
     cfg: PlannerConfig = PlannerConfig(),
     seed: int = 1,
-    stops: ClockStops | None = None,
+    tally: PlanningTally | None = None,
 ) -> PlannedPath:
     """Plan a collision-free polyline from ``start`` to ``goal`` (both (3,), m).
 
     The same seed gives the same path. Raises PlanningError when the start or goal is not
     valid or no exact path is found within ``1 + cfg.retries`` attempts of the check budget.
-    Attempts the real-time cap ended are added to ``stops`` (also when none succeeds).
+    The checks spent and the attempts the real-time cap ended are added to ``tally`` (also
+    when no attempt succeeds).
     """
     t0 = time.perf_counter()
     start = np.asarray(start, dtype=float)
@@ -430,10 +435,11 @@ def plan_path(
         return PlannedPath(pts, _polyline_length(pts), "straight", time.perf_counter() - t0)
     clock_stops = 0
     for attempt in range(1 + max(0, cfg.retries)):
-        pts, clocked = _solve_once(local, start, goal, cfg, seed + attempt)
+        pts, checks, clocked = _solve_once(local, start, goal, cfg, seed + attempt)
         clock_stops += int(clocked)
-        if stops is not None:
-            stops.count += int(clocked)
+        if tally is not None:
+            tally.checks += checks
+            tally.clock_stops += int(clocked)
         if pts is not None:
             pts = _shortcut(local, pts)
             return PlannedPath(pts, _polyline_length(pts), cfg.planner,
@@ -447,12 +453,12 @@ def plan_path(
 
 def connect_waypoints(
     space: PlanningSpace, points: np.ndarray, cfg: PlannerConfig, seed: int,
-    stops: ClockStops | None = None,
+    tally: PlanningTally | None = None,
 ) -> np.ndarray:
     """Drop invalid waypoints and join the rest, straight where free, else through OMPL.
 
     A waypoint that cannot be reached is skipped; the result (K, 3) is collision-free.
-    Real-time cap firings are added to ``stops`` (:func:`plan_path`).
+    What the queries spend is added to ``tally`` (:func:`plan_path`).
     """
     keep = [p for p in np.asarray(points, dtype=float) if space.point_valid(p)]
     if not keep:
@@ -463,7 +469,7 @@ def connect_waypoints(
             out.append(p)
             continue
         try:
-            path = plan_path(space, out[-1], p, cfg, seed, stops)
+            path = plan_path(space, out[-1], p, cfg, seed, tally)
         except PlanningError:
             continue
         out.extend(path.points[1:])

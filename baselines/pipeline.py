@@ -39,8 +39,11 @@ left out; the UAVs serve the others. Re-planning: when a target's predicted posi
 the transit's arrival time drifts more than `PipelineConfig.replan_distance` from the
 route's goal, the route is planned again; when a UAV is lost, the assignment is solved
 again for the UAVs not yet sweeping (if the high-value quora cannot be met any more, they
-become soft: the most value is covered). `ClassicalPipeline.stats` reports the counters
-(MPC solves, rescues, braking fallbacks, re-plans, widened searches, unreachable targets).
+become soft: the most value is covered). One decision's task updates spend at most
+`PipelineConfig.decision_checks` validity checks of planning (the UAV that crosses the
+budget finishes; the others wait a decision). `ClassicalPipeline.stats` reports the
+counters (MPC solves, rescues, braking fallbacks, re-plans, deferred updates, widened
+searches, unreachable targets, real-time clock stops).
 """
 
 from __future__ import annotations
@@ -57,9 +60,9 @@ from baselines.coverage import SearchConfig, lane_spacing, sweep_lanes, truncate
 from baselines.estimates import TargetEstimator, TrackConfig
 from baselines.gains import GainCost, GainInputs, compute_gains
 from baselines.paths import (
-    ClockStops,
     PlannerConfig,
     PlanningSpace,
+    PlanningTally,
     connect_waypoints,
     plan_path,
 )
@@ -134,6 +137,11 @@ class PipelineConfig(Settings):
     """Settings of the belief-driven search and its belief."""
     belief_snapshot_period: Annotated[float, Field(gt=0.0)] = 5.0
     """Period at which the beliefs are kept for `belief_snapshots` (``recon show``), s."""
+    decision_checks: Annotated[int, Field(ge=1)] = 2000
+    """Planning budget of one decision, in OMPL validity checks: once the task updates of a
+    decision have spent it, the remaining UAVs' updates (new routes, searches, sweeps) wait
+    for the next decision, so that no decision plans for every UAV at once. Counted in
+    work, so a seed still fixes the episode; the UAV that crosses it finishes its update."""
 
 
 @dataclass
@@ -203,7 +211,8 @@ class ClassicalPipeline:
                                   cfg.mpc, n_uavs=n)
         self.tasks = [_Task() for _ in range(n)]
         self.replans = 0
-        self.clock_stops = ClockStops()
+        self.planning = PlanningTally()
+        self.deferred = 0
         self.assign_failures = 0
         self.widened = 0
         self._alive = np.array(briefing.initial.alive, dtype=bool)
@@ -285,7 +294,7 @@ class ClassicalPipeline:
             self.cfg.planner,
             self.cfg.search,
             self.seed,
-            self.clock_stops,
+            self.planning,
         )
         walled = ~np.isfinite(self.gains.length).any(axis=0)
         if walled.any():  # no UAV has a route: leave these targets out and assign again
@@ -395,7 +404,7 @@ class ClassicalPipeline:
         start = np.array([*np.asarray(self.percept.pos[i])[:2], alt])
         try:
             path = plan_path(self._space(alt, target), start, goal, self.cfg.planner, self.seed + i,
-                             self.clock_stops)
+                             self.planning)
             return path.points
         except PlanningError:
             return None
@@ -416,13 +425,14 @@ class ClassicalPipeline:
             first = here[None]
         pts = connect_waypoints(
             space, np.vstack([first, lanes]), self.cfg.planner, self.seed + 31 * i,
-            self.clock_stops,
+            self.planning,
         )
         self._set(i, "sweep", -1, pts, self.speed, self.cfg.transit, space)
 
     # ------------------------------------------------------------------ decisions
     def _update_tasks(self) -> None:
         pc = self.percept
+        budget_end = self.planning.checks + self.cfg.decision_checks
         self.targets.update(pc)
         alive = np.array(pc.alive, dtype=bool)
         lost = self._alive & ~alive
@@ -434,6 +444,9 @@ class ClassicalPipeline:
             redo = [i for i in np.flatnonzero(alive) if self.tasks[i].phase != "sweep"]
             self._assign(np.array(redo, dtype=int))
         for i in np.flatnonzero(alive):
+            if self.planning.checks >= budget_end:  # the rest wait for the next decision
+                self.deferred += 1
+                break
             task = self.tasks[i]
             if task.target >= 0 and (self._detected[task.target]
                                      or self.unreachable[task.target]):
@@ -502,8 +515,9 @@ class ClassicalPipeline:
             "rescues": float(tr.rescues.sum()),
             "mpc_fallbacks": float(tr.failures.sum()),
             "fallbacks": float(tr.failures.sum()),
-            "clock_stops": float(self.clock_stops.count),
+            "clock_stops": float(self.planning.clock_stops),
             "replans": float(self.replans),
+            "planning_deferred": float(self.deferred),
             "assignment_relaxed": float(self.assign_failures),
             "searches_widened": float(self.widened),
             "unreachable": float(self.unreachable.sum()),
@@ -532,6 +546,7 @@ class ClassicalPipeline:
     def act(self, percept: Percept) -> Commands:
         """One ATTITUDE command (roll, pitch, yaw, thrust) per UAV from the MPC."""
         self.percept = percept
+        self.tracker.begin_decision()
         self._update_tasks()
         self._keep_snapshot()
         n = self._b.n_uavs

@@ -133,7 +133,7 @@ class ExpandingSquare(SearchStrategy):
         turn = 2.0 * math.pi * task.rank / max(1, task.team)
         pattern = expanding_square(centre, spacing, radius, turn)
         space = h._space(alt, j)
-        pts = connect_waypoints(space, pattern, cfg.planner, h.seed + 31 * i, h.clock_stops)
+        pts = connect_waypoints(space, pattern, cfg.planner, h.seed + 31 * i, h.planning)
         speed = cfg.wide_search_speed if wide else cfg.search_speed
         shape = cfg.wide_searching if wide else cfg.searching
         h._set(i, "search", j, pts, speed, shape, space)
@@ -355,7 +355,7 @@ class BeliefSearch(SearchStrategy):
             return goal[None]
         try:
             path = plan_path(space, here, goal, self.host.cfg.planner, self.host.seed + i,
-                             self.host.clock_stops)
+                             self.host.planning)
         except PlanningError:
             return None
         return path.points[1:]

@@ -32,9 +32,11 @@ Solver: CasADi ``sqpmethod`` with the ``qrqp`` active-set QP solver, a fixed sma
 SQP iterations (a real-time-iteration flavour), warm-started from the previous solution
 shifted by one step. When that solve fails (the iterate leaves the bounds or is not finite), a
 second solve with more iterations starts from the reference (counted in
-`MPCTracker.rescues`); when that fails too, the command falls back to braking (tilt
+`MPCTracker.rescues`; at most `MPCConfig.rescues_per_decision` in one decision); when that
+fails too, or no rescue is left in the decision, the command falls back to braking (tilt
 against the velocity by a damping law, thrust holding altitude), counted in
-`MPCTracker.failures`.
+`MPCTracker.failures`. Every QP stops after `MPCConfig.qp_iterations` active-set
+iterations, so one decision's work is bounded by iteration counts, never by a clock.
 """
 
 from __future__ import annotations
@@ -89,6 +91,16 @@ class MPCConfig(Settings):
     """Sideways share added to each separating normal (right-hand rule against deadlock)."""
     rescue_iterations: Annotated[int, Field(ge=0)] = 20
     """SQP iterations of the second, cold-started solve when the warm-started one fails."""
+    qp_iterations: Annotated[int, Field(ge=1)] = 50
+    """Most active-set iterations of one QP (qrqp) inside an SQP iteration, which bounds a
+    solve's work. The QPs that converge on the shipped scenarios take at most 25; a
+    degenerate one cycles between two active sets (one rate bound enforced, dropped,
+    enforced …) with an unchanged iterate until the cap, which was qrqp's default 1000
+    (about 100 ms per QP) before."""
+    rescues_per_decision: Annotated[int, Field(ge=0)] = 2
+    """Most rescue solves in one decision (`MPCTracker.begin_decision`); a further UAV whose
+    warm-started solve fails brakes (the fallback) instead, so that a decision's work stays
+    bounded when many solves fail together."""
     brake_gain: float = 1.0
     """Velocity damping of the fallback command, 1/s."""
 
@@ -122,6 +134,7 @@ class MPCTracker:
         self.failures = np.zeros(n_uavs, dtype=np.int64)
         self.solves = np.zeros(n_uavs, dtype=np.int64)
         self.rescues = np.zeros(n_uavs, dtype=np.int64)
+        self._rescues_left = cfg.rescues_per_decision
         self._warm: list[np.ndarray | None] = [None] * n_uavs
         self._last_u: list[np.ndarray] = [self.hover_input() for _ in range(n_uavs)]
 
@@ -185,7 +198,8 @@ class MPCTracker:
             "f": cost,
             "g": ca.vertcat(*cons),
         }
-        quiet = {"print_iter": False, "print_header": False, "print_info": False}
+        quiet = {"print_iter": False, "print_header": False, "print_info": False,
+                 "max_iter": cfg.qp_iterations}
         opts = {
             "qpsol": "qrqp",
             "max_iter": cfg.sqp_iterations,
@@ -235,6 +249,10 @@ class MPCTracker:
         out[:, :2] = np.clip(out[:, :2], -self.tilt, self.tilt)
         out[:, 2] = np.clip(out[:, 2], self.t_min, self.t_max)
         return out
+
+    def begin_decision(self) -> None:
+        """Start a decision: its rescue solves are counted anew (``rescues_per_decision``)."""
+        self._rescues_left = self.cfg.rescues_per_decision
 
     def reset(self, uav: int | None = None) -> None:
         """Forget warm starts (one UAV or all)."""
@@ -294,9 +312,12 @@ class MPCTracker:
             lbx[NX + 2 : self._nx : NX] = min(self.cfg.min_altitude, float(pos[2]) - 0.05)
         # warm-started fast solve first; if it fails, a longer solve from the reference
         attempts = [(self.solver, self._warm[uav])] if self._warm[uav] is not None else []
-        attempts.append((self.rescue, cold))
+        if not attempts or self._rescues_left > 0:
+            attempts.append((self.rescue, cold))
         w = None
         for k, (solver, guess) in enumerate(attempts):
+            if k > 0:
+                self._rescues_left -= 1
             w = self._attempt(solver, guess, p, lbx)
             if w is not None:
                 self.rescues[uav] += int(solver is self.rescue and k > 0)

@@ -122,3 +122,51 @@ def test_a_sharp_corner_after_a_standing_start_takes_the_accelerate_brake_time()
     # 3.75 m at cruise; sampled, so within a sample's time
     leg = 2.0 * 5.0 / cfg.max_accel + (10.0 - 2 * 5.0**2 / (2 * cfg.max_accel)) / 5.0
     assert ref.duration - ref.t[stop] == pytest.approx(leg, abs=0.05)
+
+
+DATA = Path(__file__).resolve().parents[1] / "data"
+
+
+def _slow_tracker(**cfg: object) -> MPCTracker:
+    from baselines.tracking import MPCConfig
+    from toolkit.scenario import load_scenario
+
+    sim = Simulation(load_scenario(DATA / "slow_swarm.yaml"), seed=0, log=False)
+    return MPCTracker(sim.params, sim.gains, sim.decision_dt, MPCConfig(**cfg), n_uavs=2)
+
+
+def test_a_cycling_qp_stops_at_its_cap_with_the_answer_of_a_thousand_iterations() -> None:
+    # a warm-started solve of tests/data/slow_swarm.yaml whose QP cycles (a rate bound
+    # enforced, dropped, enforced ...): it took 200 ms with qrqp's default 1000 iterations
+    case = np.load(DATA / "mpc_cycling_qp.npz")
+    first = {}
+    for cap in (1, 50, 1000):
+        tracker = _slow_tracker(qp_iterations=cap)
+        res = tracker.solver(x0=case["guess"], p=case["p"], lbx=case["lbx"], ubx=tracker.ubx,
+                             lbg=tracker.lbg, ubg=tracker.ubg)
+        first[cap] = np.asarray(res["x"]).ravel()[tracker._nx:tracker._nx + 3]
+    np.testing.assert_allclose(first[50], first[1000], rtol=1e-9, atol=1e-12)
+    assert np.abs(first[1] - first[1000]).max() > 1e-6  # the cap reaches the QP solver
+
+
+def test_rescues_per_decision_bound_the_rescue_solves() -> None:
+    tracker = _slow_tracker(rescues_per_decision=1)
+    n = tracker.cfg.horizon
+    here = np.array([10.0, 10.0, 5.0])
+    ref_pos = np.repeat(here[None], n + 1, axis=0)
+    zeros = np.zeros((n + 1, 3))
+
+    # a warm start hovering here with inputs far out of bounds: two SQP iterations do not
+    # bring them back, so the warm solve fails and the cold rescue solve succeeds
+    failing = np.r_[np.tile(np.r_[here, np.zeros(5)], n + 1), np.full(3 * n, 100.0)]
+
+    def solve(uav: int) -> bool:
+        tracker._warm[uav] = failing.copy()
+        return tracker.solve(uav, here, np.zeros(3), np.zeros(2), 0.0, ref_pos, zeros,
+                             zeros)[1]
+
+    tracker.begin_decision()
+    assert solve(0) and tracker.rescues.tolist() == [1, 0]
+    assert not solve(1) and tracker.failures.tolist() == [0, 1]  # no rescue left: it brakes
+    tracker.begin_decision()
+    assert solve(1) and tracker.rescues.tolist() == [1, 1]

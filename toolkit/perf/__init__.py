@@ -32,6 +32,7 @@ PROVIDERS: dict[str, str] = {
     "mpe": "toolkit.perf.mpe:measure",
     "autoreset": "toolkit.perf.autoreset:measure",
     "baselines": "baselines.perf:measure",
+    "decisions": "baselines.decision_perf:measure",
     "bench": "toolkit.perf.bench:measure",
     "bench_ray": "toolkit.perf.bench_ray:measure",
     "shield": "toolkit.perf.shield:measure",

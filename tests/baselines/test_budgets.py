@@ -1,5 +1,6 @@
 """Planner budgets are counted in work: a clock that jumps by seconds per call changes no row
-of the classical pipeline; the opt-in real-time cap is counted when it fires."""
+of the classical pipeline; the opt-in real-time cap is counted when it fires; a decision's
+planning stops at its check budget."""
 
 from __future__ import annotations
 
@@ -12,13 +13,15 @@ import pandas as pd
 import pytest
 import yaml
 
-from baselines.paths import ClockStops, PlannerConfig, PlanningSpace, plan_path
+from baselines.paths import PlannerConfig, PlanningSpace, PlanningTally, plan_path
 from baselines.pipeline import ClassicalPipeline
 from toolkit.errors import PlanningError
 from toolkit.eval.harness import run_episode
 from toolkit.eval.metrics import TIMING_COLUMNS
 from toolkit.eval.report import clock_warning
+from toolkit.inform import make_briefing, make_percept
 from toolkit.scenario import scenario_from_dict
+from toolkit.sim.simulation import Simulation
 from toolkit.sim.world import World
 
 SCENARIOS = Path(__file__).resolve().parents[2] / "scenarios"
@@ -78,10 +81,11 @@ def test_jumping_clock_changes_no_path_and_counts_no_stop(
     space, start, goal = _walled_space()
     calm = plan_path(space, start, goal, PlannerConfig(), seed=3)
     jumping_clock(monkeypatch)
-    stops = ClockStops()
-    jumped = plan_path(space, start, goal, PlannerConfig(), seed=3, stops=stops)
+    tally = PlanningTally()
+    jumped = plan_path(space, start, goal, PlannerConfig(), seed=3, tally=tally)
     np.testing.assert_array_equal(calm.points, jumped.points)
-    assert calm.planner == "bitstar" and stops.count == jumped.clock_stops == 0
+    assert calm.planner == "bitstar" and tally.checks > 0
+    assert tally.clock_stops == jumped.clock_stops == 0
 
 
 def test_real_time_cap_is_counted_whenever_it_ends_an_attempt(
@@ -89,11 +93,11 @@ def test_real_time_cap_is_counted_whenever_it_ends_an_attempt(
     space, start, goal = _walled_space()
     jumping_clock(monkeypatch)
     cfg = PlannerConfig(time_limit_s=1.0, retries=2)
-    stops = ClockStops()
+    tally = PlanningTally()
     # the cap ends every attempt at its first check: no path, three attempts, three stops
     with pytest.raises(PlanningError):
-        plan_path(space, start, goal, cfg, seed=3, stops=stops)
-    assert stops.count == 3
+        plan_path(space, start, goal, cfg, seed=3, tally=tally)
+    assert tally.clock_stops == 3
 
 
 def test_real_time_mode_shows_in_the_row_and_the_report(
@@ -107,3 +111,43 @@ def test_real_time_mode_shows_in_the_row_and_the_report(
     warning = "\n".join(clock_warning(df))
     assert "1 of 2 episodes" in warning and "classical on threat_heavy" in warning
     assert clock_warning(df.assign(clock_stops=0)) == []
+
+
+def _all_transits_due(budget: int) -> tuple[ClassicalPipeline, Simulation]:
+    """threat_heavy (3 UAVs) after reset, every UAV's transit made due, with ``budget``."""
+    scenario = short_threat_heavy()
+    sim = Simulation(scenario, seed=0, log=False)
+    pipe = ClassicalPipeline(decision_checks=budget)
+    pipe.reset(make_briefing(sim), 0)
+    for task in pipe.tasks:
+        assert task.phase == "transit"
+        task.t0 = -1e3  # arrived long ago: each UAV starts its search at the next decision
+    return pipe, sim
+
+
+def test_a_decision_plans_within_its_check_budget_and_defers_the_rest(
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    import baselines.pipeline as pipeline
+
+    def costly(*args: object, **kw: object) -> np.ndarray:
+        """Connect a search pattern as the pipeline does, and say it cost 500 checks."""
+        points = connect(*args, **kw)
+        args[-1].checks += 500  # type: ignore[attr-defined]
+        return points
+
+    connect = pipeline.connect_waypoints
+    monkeypatch.setattr(pipeline, "connect_waypoints", costly)
+
+    def searching(pipe: ClassicalPipeline) -> int:
+        return [t.phase for t in pipe.tasks].count("search")
+
+    free, sim = _all_transits_due(10**9)
+    free.act(make_percept(sim))
+    assert searching(free) == 3 and free.deferred == 0
+    # 600 checks: UAV 0 spends 500, UAV 1 crosses the budget and finishes, UAV 2 waits
+    tight, sim = _all_transits_due(600)
+    tight.act(make_percept(sim))
+    assert [t.phase for t in tight.tasks] == ["search", "search", "transit"]
+    assert tight.deferred == 1
+    tight.act(make_percept(sim))
+    assert searching(tight) == 3 and tight.deferred == 1

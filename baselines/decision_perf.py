@@ -1,0 +1,90 @@
+"""``recon perf --only decisions``: how long the classical pipeline's slowest decisions take
+at 10 UAVs, over whole episodes.
+
+Figures, per layout (``swarm10``: the shipped 10-UAV scenario, seeds 0-2; ``slow_swarm``:
+``tests/data/slow_swarm.yaml``, 10 UAVs over a 100 m arena with 8 poorly reported targets
+and a 150 s episode, seed 0, the case whose decisions once took seconds):
+
+* ``decisions_<layout>_cpu_ms_p99`` and ``…_max`` [target: max ≤ 200 ms]: CPU time
+  (``time.process_time``) of one ``ClassicalPipeline.act`` for all 10 UAVs (task updates,
+  re-planning, one MPC solve each), over every decision of the episodes; CPU time, so that a
+  loaded machine does not inflate it;
+* ``decisions_<layout>_rescues`` and ``…_fallbacks``: MPC rescue solves and braking
+  fallbacks summed over those episodes.
+"""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import numpy as np
+
+from baselines.pipeline import ClassicalPipeline
+from toolkit.eval.harness import run_episode
+from toolkit.knowledge import Briefing, Percept
+from toolkit.perf import Figure
+from toolkit.scenario import load_scenario
+from toolkit.sim.control import Commands
+
+ROOT = Path(__file__).resolve().parents[1]
+#: Layouts timed: (figure name, scenario file, seeds).
+LAYOUTS: tuple[tuple[str, Path, tuple[int, ...]], ...] = (
+    ("swarm10", ROOT / "scenarios" / "swarm10.yaml", (0, 1, 2)),
+    ("slow_swarm", ROOT / "tests" / "data" / "slow_swarm.yaml", (0,)),
+)
+
+
+class TimedPipeline:
+    """The classical pipeline, with the CPU time of each ``act`` call kept (ms)."""
+
+    name = "classical"
+
+    def __init__(self) -> None:
+        self.pipe = ClassicalPipeline()
+        self.cpu_ms: list[float] = []
+
+    def reset(self, briefing: Briefing, seed: int) -> None:
+        """Reset the pipeline for a new episode (the CPU times are kept across episodes)."""
+        self.pipe.reset(briefing, seed)
+
+    def act(self, percept: Percept) -> Commands:
+        """The pipeline's commands, timed."""
+        start = time.process_time()
+        commands = self.pipe.act(percept)
+        self.cpu_ms.append(1000.0 * (time.process_time() - start))
+        return commands
+
+    def stats(self) -> dict[str, float]:
+        """The pipeline's counters."""
+        return self.pipe.stats()
+
+
+def _layout_figures(label: str, path: Path, seeds: tuple[int, ...]) -> list[Figure]:
+    scenario = load_scenario(path)
+    timed = TimedPipeline()
+    rescues = fallbacks = 0
+    for seed in seeds:
+        row = run_episode(scenario, timed, seed).row
+        rescues += int(row["rescues"])
+        fallbacks += int(row["fallbacks"])
+    cpu = np.array(timed.cpu_ms)
+    rel = path.relative_to(ROOT)
+    how = (f"ClassicalPipeline.act on {rel} ({scenario.n_uavs} UAVs), seeds "
+           f"{', '.join(map(str, seeds))}, whole episodes ({len(cpu)} decisions, "
+           f"{int((cpu > 200.0).sum())} over 200 ms); CPU time of the process, one core; the "
+           f"decision period is {1000.0 * scenario.timing.decision_dt:.0f} ms")
+    count_how = f"summed over the episodes of {rel}, seeds {', '.join(map(str, seeds))}"
+    return [
+        Figure(f"decisions_{label}_cpu_ms_p99", float(np.percentile(cpu, 99)), "ms", how),
+        Figure(f"decisions_{label}_cpu_ms_max", float(cpu.max()), "ms", how),
+        Figure(f"decisions_{label}_rescues", float(rescues), "solves",
+               "MPC rescue solves " + count_how),
+        Figure(f"decisions_{label}_fallbacks", float(fallbacks), "decisions",
+               "MPC braking fallbacks " + count_how),
+    ]
+
+
+def measure() -> list[Figure]:
+    """Every layout's decision figures (a few minutes on one core)."""
+    return [f for label, path, seeds in LAYOUTS for f in _layout_figures(label, path, seeds)]

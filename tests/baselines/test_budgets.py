@@ -127,7 +127,7 @@ def _all_transits_due(budget: int) -> tuple[ClassicalPipeline, Simulation]:
 
 def test_a_decision_plans_within_its_check_budget_and_defers_the_rest(
         monkeypatch: pytest.MonkeyPatch) -> None:
-    import baselines.pipeline as pipeline
+    import baselines.search as search
 
     def costly(*args: object, **kw: object) -> np.ndarray:
         """Connect a search pattern as the pipeline does, and say it cost 500 checks."""
@@ -135,8 +135,8 @@ def test_a_decision_plans_within_its_check_budget_and_defers_the_rest(
         args[-1].checks += 500  # type: ignore[attr-defined]
         return points
 
-    connect = pipeline.connect_waypoints
-    monkeypatch.setattr(pipeline, "connect_waypoints", costly)
+    connect = search.connect_waypoints
+    monkeypatch.setattr(search, "connect_waypoints", costly)
 
     def searching(pipe: ClassicalPipeline) -> int:
         return [t.phase for t in pipe.tasks].count("search")

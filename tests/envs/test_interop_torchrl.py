@@ -1,6 +1,6 @@
 """The TorchRL recipe of ``examples/torchrl_recon_v0.py``: recon_v0's parallel env in
 ``PettingZooWrapper`` with lost UAVs masked, per-step infos kept, and the same episode as the
-plain env; and the AEC path's failure on a lost UAV (and ``keep_lost=True`` around it)."""
+plain env; and the AEC path through lost UAVs with the AEC form's default ``keep_lost``."""
 
 from __future__ import annotations
 
@@ -73,22 +73,31 @@ def test_a_lost_uav_is_masked_and_the_episode_is_the_plain_envs() -> None:
     assert 0 < lost < MAX_CYCLES - 1 and not par.agents
 
 
-def aec_env(keep_lost: bool):
-    env = recon_v0.env(scenario=TINY, max_cycles=MAX_CYCLES, keep_lost=keep_lost)
+def aec_env(seed: int = 0, **kwargs):
+    env = recon_v0.env(scenario=TINY, max_cycles=MAX_CYCLES, **kwargs)
     return torchrl_envs.PettingZooWrapper(env, group_map={"uav": ["uav_0", "uav_1"]},
                                           use_mask=True, done_on_any=False,
-                                          return_state=True, seed=0)
+                                          return_state=True, seed=seed)
 
 
-def test_the_aec_path_fails_on_a_lost_uav_unless_it_is_kept() -> None:
-    with pytest.raises(AssertionError) as failure:
-        aec_env(keep_lost=False).rollout(100, policy=fly_out, break_when_any_done=True)
-    last = failure.traceback[-1]  # pettingzoo's ``assert action is None`` for a dead agent
-    assert last.path.name == "conversions.py" and "assert action is None" in str(last.statement)
-    data = aec_env(keep_lost=True).rollout(100, policy=fly_out, break_when_any_done=True)
+def test_the_aec_path_runs_through_lost_uavs_by_default() -> None:
+    data = aec_env().rollout(100, policy=fly_out, break_when_any_done=True)
     assert data.batch_size == (2 * MAX_CYCLES,)  # one turn per UAV and cycle
     alive = data["next", "uav", "info", "alive"][:, 0]
     assert alive[0] == 1 and alive[-1] == 0
+    lost = 0
+    for seed in range(3):  # a random policy, episodes reset as they end
+        random = aec_env(seed).rollout(200, break_when_any_done=False)
+        lost += int((random["next", "uav", "info", "alive"] == 0).any())
+        assert random["next", "done"].sum() >= 4
+    assert lost >= 1
+
+
+def test_the_aec_path_needs_the_fixed_agent_set() -> None:
+    # keep_lost=False drops a lost UAV from the AEC dicts, as PettingZoo's AEC contract has it;
+    # TorchRL reads every possible agent's reward at every turn (docs/learning.md)
+    with pytest.raises(KeyError, match="uav_0"):
+        aec_env(keep_lost=False).rollout(100, policy=fly_out, break_when_any_done=True)
 
 
 def test_torchrl_c_extension_does_not_load_on_this_torch() -> None:

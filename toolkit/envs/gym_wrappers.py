@@ -32,6 +32,8 @@ arguments of :func:`toolkit.envs.recon_v0.parallel_env` (an allocator sets the t
 and r_priority's groups, as in recon_v0) and seed as recon_v0 does: ``reset(seed=s)`` runs
 episode ``s``; a later ``reset()`` draws the next seed. A lost UAV leaves recon_v0's agents
 (its part of the team observation is zeros), so recon_v0's ``keep_lost`` is not offered.
+``metadata["render_fps"]`` is the scenario's decision rate. Both are registered with
+Gymnasium (:mod:`toolkit.envs.registration`) as ``recon/Team-v0`` and ``recon/SingleUAV-v0``.
 """
 
 from __future__ import annotations
@@ -56,7 +58,8 @@ Teammates = Callable[[dict[str, np.ndarray], ReconParallelEnv], dict[str, int]]
 class _ReconGym(gym.Env):
     """Shared parts: the wrapped parallel env, rendering, closing."""
 
-    metadata = {"render_modes": ReconParallelEnv.metadata["render_modes"]}
+    metadata = {"render_modes": ReconParallelEnv.metadata["render_modes"],
+                "render_fps": ReconParallelEnv.metadata["render_fps"]}
 
     def __init__(self, scenario: str | Path | Scenario, seed: int | None,
                  render_mode: str | None, max_cycles: int | None,
@@ -64,6 +67,7 @@ class _ReconGym(gym.Env):
         self.par = ReconParallelEnv(scenario=scenario, seed=seed, render_mode=render_mode,
                                     max_cycles=max_cycles, allocator=allocator)
         self.render_mode = render_mode
+        self.metadata = {**type(self).metadata, "render_fps": self.par.metadata["render_fps"]}
         self.agents = list(self.par.possible_agents)
         self._obs_space = self.par.observation_space(self.agents[0])
 

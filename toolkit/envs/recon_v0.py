@@ -2,7 +2,7 @@
 
 ``parallel_env(scenario=..., seed=None, render_mode=None, max_cycles=None, keep_lost=False,
 allocator=None)`` returns a :class:`ReconParallelEnv`; ``env(...)`` its AEC form
-(``parallel_to_aec`` plus the standard out-of-bounds and order-enforcing wrappers);
+(:class:`ReconAECEnv` plus the standard out-of-bounds and order-enforcing wrappers);
 ``raw_env(...)`` the unwrapped AEC.
 The env adds no physics: each step maps actions to flight commands, runs one decision
 period of the shared :class:`~toolkit.sim.simulation.Simulation`, and builds the agents'
@@ -56,9 +56,28 @@ Rendering
     ``rgb_array`` returns the top-down image; ``human`` draws it in a matplotlib window and
     returns None.
 
+Rendering rate
+    ``metadata["render_fps"]`` is the decision rate, 1 / ``timing.decision_dt``.
+
 Copies
-    The env pickles and deep-copies by its constructor arguments: a copy is a fresh env
-    (collision objects cannot be pickled), to be reset before use.
+    A deep copy or a pickle of a mid-episode env continues that episode: it is rebuilt from
+    the constructor arguments (collision objects cannot be pickled), reset with the
+    episode's seed and stepped through the actions taken since, which reproduces the
+    simulation, every random stream, the allocator's state and the seed stream bit for bit
+    on the same machine (one seed fixes an episode); copying costs the steps flown so far.
+    A copy of an env never reset is a fresh env.
+
+AEC form
+    ``env()`` / ``raw_env()`` default to ``keep_lost=True``: trainers of AEC envs assume a
+    fixed agent set (TorchRL's ``PettingZooWrapper(parallel=False)`` observes and reads the
+    reward of every possible agent at every turn, while PettingZoo's AEC contract drops a
+    finished agent from those dicts), and black death is the form they can step. The
+    parallel env keeps ``keep_lost=False``: an agent leaves ``agents`` when lost, as
+    PettingZoo's parallel API has it, and no learner mistakes its zeros for flight
+    (SuperSuit's vector envs, which need a fixed set, ask for ``keep_lost=True``). A finished
+    agent's turn takes ``None`` or any action (it is ignored), so trainers that pass every
+    agent an action step through the episode's end; PettingZoo's own ``parallel_to_aec``
+    accepts only ``None``.
 
 Seeding
     ``reset(seed=s)`` runs the episode with seed ``s`` and reseeds the env's seed stream
@@ -75,7 +94,8 @@ from typing import Any
 import numpy as np
 from gymnasium import spaces
 from pettingzoo import ParallelEnv
-from pettingzoo.utils import parallel_to_aec, wrappers
+from pettingzoo.utils import wrappers
+from pettingzoo.utils.conversions import parallel_to_aec_wrapper
 
 from toolkit.allocation import Allocator
 from toolkit.envs.actions import HOLD, N_ACTIONS, action_commands
@@ -116,7 +136,8 @@ class ReconParallelEnv(ParallelEnv):
     """The recon_v0 parallel environment (see the module docstring for the full contract)."""
 
     metadata = {"name": "recon_v0", "render_modes": ["human", "rgb_array"],
-                "is_parallelizable": True}
+                "is_parallelizable": True, "render_fps": 10}
+    """``render_fps``: the paper scenario's decision rate; each env sets its scenario's."""
 
     def __init__(
         self,
@@ -140,6 +161,8 @@ class ReconParallelEnv(ParallelEnv):
         self.render_mode = render_mode
         self._figure: Any = None
         sc = self.scenario
+        self.metadata = {**type(self).metadata,
+                         "render_fps": round(1.0 / float(sc.timing.decision_dt), 6)}
         self.sim = BatchSimulation(sc, [0 if seed is None else int(seed)])
         self.builder = ObservationBuilder(sc)
         self.rules = EpisodeRules.of(sc)
@@ -161,10 +184,15 @@ class ReconParallelEnv(ParallelEnv):
         self._seed_rng = np.random.default_rng(seed)
         self._actions = np.zeros(sc.n_uavs, dtype=np.int64)
         self.episode_seed: int | None = None
+        self._flown: list[np.ndarray] = []
+        """The action vectors of every step since the last reset (what a copy replays)."""
 
-    def __reduce__(self) -> tuple[Any, tuple[dict[str, Any]]]:
-        """Pickle (and deep-copy) by the constructor arguments: the copy is a fresh env."""
-        return (_rebuild, (dict(self._init_kwargs),))
+    def __reduce__(self) -> tuple[Any, tuple[Any, ...]]:
+        """Pickle (and deep-copy) by the constructor arguments, the episode's seed, the actions
+        flown since its reset and the seed stream: the copy continues the episode."""
+        return (_rebuild, (dict(self._init_kwargs), self.episode_seed,
+                           [a.copy() for a in self._flown],
+                           self._seed_rng.bit_generator.state))
 
     @property
     def max_cycles(self) -> int:
@@ -199,6 +227,7 @@ class ReconParallelEnv(ParallelEnv):
         else:
             self.episode_seed = next_seed(self._seed_rng)
         self.sim.reset([self.episode_seed])
+        self._flown = []
         if self.allocation is not None:
             self.allocation.begin(self.sim, [0], [self.episode_seed])
             self.reward_ctx = self._fixed_ctx.with_task(self.allocation.flags)
@@ -222,6 +251,7 @@ class ReconParallelEnv(ParallelEnv):
         for agent, a in actions.items():
             if agent in self._index:
                 acts[self._index[agent]] = int(a)
+        self._flown.append(acts.copy())
         prev = snapshot(self.sim)
         self.sim.step(action_commands(acts[None], sc.uavs.cruise_speed, sc.uavs.cruise_altitude))
         rewards, terms = compute_rewards(self.sim, prev, ctx=self.reward_ctx)
@@ -310,9 +340,20 @@ def with_max_steps(scenario: Scenario, max_steps: int | None) -> Scenario:
     return scenario.model_copy(update={"timing": timing})
 
 
-def _rebuild(kwargs: dict[str, Any]) -> ReconParallelEnv:
-    """A fresh env from constructor arguments (the target of pickling)."""
-    return ReconParallelEnv(**kwargs)
+def _rebuild(kwargs: dict[str, Any], episode_seed: int | None = None,
+             flown: list[np.ndarray] | None = None,
+             seed_stream: dict[str, Any] | None = None) -> ReconParallelEnv:
+    """The env from constructor arguments, replayed to where the copied one was (the target
+    of pickling): reset with ``episode_seed``, stepped through ``flown``."""
+    env = ReconParallelEnv(**kwargs)
+    if episode_seed is None:
+        return env
+    env.reset(seed=episode_seed)
+    for acts in flown or []:
+        env.step({a: int(acts[i]) for i, a in enumerate(env.possible_agents)})
+    if seed_stream is not None:
+        env._seed_rng.bit_generator.state = seed_stream
+    return env
 
 
 def parallel_env(
@@ -328,9 +369,23 @@ def parallel_env(
                             max_cycles=max_cycles, keep_lost=keep_lost, allocator=allocator)
 
 
+class ReconAECEnv(parallel_to_aec_wrapper):
+    """recon_v0's AEC form: PettingZoo's ``parallel_to_aec``, except that a finished agent's
+    turn takes any action (ignored, as ``None`` is)."""
+
+    def step(self, action: Any) -> None:
+        """Take the current agent's action; a terminated or truncated agent's is dropped."""
+        agent = self.agent_selection
+        if self.terminations.get(agent, False) or self.truncations.get(agent, False):
+            action = None
+        super().step(action)
+
+
 def raw_env(**kwargs: Any) -> Any:
-    """The recon_v0 AEC environment without wrappers (``parallel_to_aec``)."""
-    return parallel_to_aec(parallel_env(**kwargs))
+    """The recon_v0 AEC environment without wrappers (:class:`ReconAECEnv`); ``keep_lost``
+    defaults to True here (see "AEC form" in the module docstring)."""
+    kwargs.setdefault("keep_lost", True)
+    return ReconAECEnv(parallel_env(**kwargs))
 
 
 def env(**kwargs: Any) -> Any:

@@ -80,7 +80,7 @@ def register(app: typer.Typer) -> None:
                 raise ConfigError("--resume", "options", "a resumed run keeps its own options; "
                                   "only --episodes may change")
             result = resume_training(resume, episodes, progress=progress,
-                                     allow_changed=allow_changed)
+                                     allow_changed=allow_changed, echo=typer.echo)
         else:
             if allow_changed:
                 raise ConfigError("--allow-changed", "flag", "only goes with --resume")

@@ -52,7 +52,8 @@ def describe_config(
     cfg: LearnerConfig, sources: Mapping[str, str], foreign: bool, preset_name: str,
 ) -> list[str]:
     """One line per option (``name = value  [source]``), values taken from recon_v0's
-    tuning marked ``RECON DEFAULT`` when ``foreign`` (training on another env)."""
+    tuning marked ``RECON DEFAULT`` when ``foreign`` (training on another env, which defines
+    no success measure: then a note says that model selection falls back to the return)."""
     data = cfg.to_dict()
     width = max(len(k) for k in data)
     lines = [f"learner config (preset {preset_name}):"]
@@ -68,6 +69,9 @@ def describe_config(
             flagged.append(name)
         lines.append(f"  {name:<{width}} = {value!r:<12} [{source}]{mark}")
     lines.append(f"  replay: {cfg.capacity_episodes} episodes of up to {cfg.max_steps} steps")
+    if foreign and cfg.select_on == "success" and cfg.eval_every > 0:
+        lines.append("note: select_on = 'success', but this env defines no success measure: "
+                     "the best evaluation (policy_best.pt) is chosen on eval_return instead")
     if flagged:
         lines.append(f"warning: {len(flagged)} values are recon_v0's defaults, not chosen for "
                      "this env (--preset epymarl or --set to choose): " + ", ".join(flagged))

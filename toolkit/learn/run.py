@@ -172,20 +172,22 @@ def _env_files(info: Mapping[str, Any]) -> dict[str, str]:
 def resume_training(
     out_dir: Path, episodes: int | None = None, progress: bool = True,
     stop_after: int | None = None, allow_changed: bool = False,
+    echo: Callable[[str], None] | None = None,
 ) -> TrainResult:
     """Continue the run in ``out_dir`` from its checkpoint, to ``episodes`` (default: the
     run's own total). A changed scenario file or code is refused unless ``allow_changed``
-    (:mod:`toolkit.input_digests`)."""
+    (:mod:`toolkit.input_digests`); ``echo`` receives the resolved config the run goes on
+    with."""
     out_dir = Path(out_dir)
     if not out_dir.is_dir():
         raise ConfigError(str(out_dir), "--resume", "no such run folder")
     with folder_lock(out_dir, "--resume"):
-        return _resume_locked(out_dir, episodes, progress, stop_after, allow_changed)
+        return _resume_locked(out_dir, episodes, progress, stop_after, allow_changed, echo)
 
 
 def _resume_locked(
     out_dir: Path, episodes: int | None, progress: bool, stop_after: int | None,
-    allow_changed: bool,
+    allow_changed: bool, echo: Callable[[str], None] | None,
 ) -> TrainResult:
     """:func:`resume_training` in the locked run folder."""
     data = read_run_config(out_dir)
@@ -199,9 +201,15 @@ def _resume_locked(
     if info.get("kind") == "recon" and Path(str(info["scenario"])).is_file():
         check_inputs(out_dir, _env_files(info), resume=True, allow_changed=allow_changed)
     env = make_env(info, cfg, check_hash=not allow_changed, source=source)
+    preset_name = data.get("preset", "paper")
     trainer = Trainer(cfg, env, out_dir, seed,
-                      run_info={"env": info, "preset": data.get("preset", "paper"),
+                      run_info={"env": info, "preset": preset_name,
                                 "sources": data.get("sources", {})})
+    if echo is not None:
+        echo(f"resuming {out_dir} ({source}) to {total} episodes")
+        for line in describe_config(trainer.cfg, data.get("sources", {}),
+                                    info.get("kind") != "recon", preset_name):
+            echo(line)
     return trainer.run(total, resume=True, progress=progress, stop_after=stop_after)
 
 

@@ -11,7 +11,8 @@ from toolkit.errors import ReconError
 
 app = typer.Typer(
     name="recon",
-    help="Multi-UAV reconnaissance: validate scenarios, train, benchmark, report, compare.",
+    help="Multi-UAV reconnaissance: validate scenarios, draw families, train, benchmark, "
+    "report, compare.",
     no_args_is_help=True,
     add_completion=False,
     pretty_exceptions_enable=False,
@@ -25,6 +26,7 @@ _VERB_MODULES = (
     "toolkit.cli.shipped",
     "toolkit.cli.warmup",
     "toolkit.cli.show",
+    "toolkit.cli.generate",
 )
 
 for _module_name in _VERB_MODULES:

@@ -26,7 +26,7 @@ def _seeds(text: str, flag: str) -> list[int]:
                           f"{text!r} is not a comma-separated list of integers") from None
 
 
-def _episodes(scenario: Path | None, method: str | None, methods: str | None, seed: int,
+def _episodes(scenario: object | None, method: str | None, methods: str | None, seed: int,
               seeds: str | None, logs: list[Path],
               beliefs: dict[int, list]) -> list[tuple[object, str]]:
     """(EpisodeLog, title) of every episode asked for, flown or loaded; ``beliefs`` gets,
@@ -43,7 +43,7 @@ def _episodes(scenario: Path | None, method: str | None, methods: str | None, se
             out.append((log, f"{path.stem} (replay)"))
         return out
     if scenario is None:
-        raise ConfigError("--scenario", "-", "required unless --log is given")
+        raise ConfigError("--scenario", "-", "required unless --family or --log is given")
     if method and methods:
         raise ConfigError("--methods", "-", "give --method or --methods, not both")
     specs = _split(methods) if methods else ([method] if method else [])
@@ -79,6 +79,10 @@ def _episodes(scenario: Path | None, method: str | None, methods: str | None, se
 
 def show(
     scenario: Path | None = typer.Option(None, "--scenario", help="Scenario file."),
+    family: str | None = typer.Option(
+        None, "--family", help="Fly a draw of this family (file or shipped name) instead."),
+    draw_index: int = typer.Option(0, "--draw", help="Draw index of --family."),
+    cell: int | None = typer.Option(None, "--cell", help="Sweep cell of --family."),
     method: str | None = typer.Option(
         None, "--method", help="Method spec: sweep, classical, vdn=CKPT."),
     methods: str | None = typer.Option(
@@ -112,8 +116,15 @@ def show(
     if out is not None and out.suffix.lower() not in (".png", ".pdf", ".svg"):
         raise ConfigError("--out", "-", f"unknown figure format {out.suffix!r}; use .png, "
                           ".pdf or .svg")
+    world: object = scenario
+    if family is not None:
+        if scenario is not None:
+            raise ConfigError("--family", "-", "give --scenario or --family, not both")
+        from toolkit.families import draw, load_family
+
+        world = draw(load_family(family), draw_index, cell).scenario
     beliefs: dict[int, list] = {}
-    episodes = _episodes(scenario, method, methods, seed, seeds, log, beliefs)
+    episodes = _episodes(world, method, methods, seed, seeds, log, beliefs)
     if out is not None:
         if len(episodes) > 1:
             raise ConfigError("--out", "-", "a still figure draws one episode; use --animate "

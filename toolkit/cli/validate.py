@@ -1,4 +1,7 @@
-"""``recon validate FILE...``: check scenario files and say what each one holds."""
+"""``recon validate FILE...``: check scenario and family files and say what each one holds.
+
+A family file (one with a top-level ``base``) is checked as a family, and its first draw is
+made, so that a family no draw can satisfy fails here too."""
 
 from __future__ import annotations
 
@@ -14,35 +17,58 @@ def count_of(n: int, word: str) -> str:
     return f"{n} {word}{'' if n == 1 else 's'}"
 
 
+def _counts(scenario: object) -> str:
+    """``3 UAVs, 2 targets, 3 obstacles``."""
+    return ", ".join(
+        count_of(n, word)
+        for n, word in (
+            (scenario.n_uavs, "UAV"),
+            (scenario.n_targets, "target"),
+            (scenario.n_obstacles, "obstacle"),
+        )
+    )
+
+
+def _family_line(path: Path) -> str:
+    """What a family file holds, after checking it and making its first draw."""
+    from toolkit.families import draw, load_family
+
+    fam = load_family(path)
+    model = fam.model
+    first = draw(fam, min(lo for lo, _ in model.splits.values()))
+    parts = [f"family {model.name}", count_of(len(model.parameters.given()), "parameter"),
+             "splits " + "/".join(model.splits)]
+    if model.sweep:
+        parts.append(f"sweep of {len(model.cells)} cells")
+    return ", ".join(parts) + f"; first draw: {_counts(first.scenario)}"
+
+
 def validate(
     files: list[Path] = typer.Argument(
-        ..., metavar="FILE", help="Scenario YAML files, or shipped names (recon scenarios)."
+        ..., metavar="FILE",
+        help="Scenario or family YAML files, or shipped scenario names (recon scenarios).",
     ),
 ) -> None:
-    """Check scenario files; print one line per file, exit 2 if any is invalid."""
+    """Check scenario and family files; print one line per file, exit 2 if any is invalid."""
     from toolkit.errors import ScenarioError
+    from toolkit.families import is_family_file
     from toolkit.scenario import load_scenario
     from toolkit.scenario.loading import resolve_scenario_file
 
     failed = 0
     for path in files:
         try:
+            if Path(path).is_file() and is_family_file(path):
+                typer.echo(f"ok  {path}  ({_family_line(path)})")
+                continue
             scenario = load_scenario(path)
         except ScenarioError as exc:
             typer.echo(f"error: {exc}", err=True)
             failed += 1
             continue
-        counts = ", ".join(
-            count_of(n, word)
-            for n, word in (
-                (scenario.n_uavs, "UAV"),
-                (scenario.n_targets, "target"),
-                (scenario.n_obstacles, "obstacle"),
-            )
-        )
         found = resolve_scenario_file(path)
         shipped = "" if found == path else f", shipped: {found}"
-        typer.echo(f"ok  {path}  ({counts}{shipped})")
+        typer.echo(f"ok  {path}  ({_counts(scenario)}{shipped})")
     if failed:
         raise typer.Exit(2)
 

@@ -31,6 +31,8 @@ from typing import Any
 import yaml
 
 from toolkit.errors import ConfigError, ScenarioError
+from toolkit.eval.family_suite import FamilyDraws, expand_families
+from toolkit.eval.metrics import COLUMNS
 from toolkit.eval.provenance import VERSIONED, versions
 from toolkit.eval.results import (
     Key,
@@ -64,14 +66,16 @@ def log_name(scenario: str, label: str, seed: int) -> str:
     return f"{scenario}__{label}__seed{seed}.npz"
 
 
-def scenario_names(suite: Suite) -> dict[str, str]:
+def scenario_names(suite: Suite, known: dict[str, str] | None = None) -> dict[str, str]:
     """Map each scenario path of the suite to its scenario ``name``; a name that cannot name
-    files (:mod:`toolkit.names`) or that two files share is refused."""
+    files (:mod:`toolkit.names`) or that two files share is refused. ``known`` names (the
+    draws of family entries, not yet written) are not read."""
     from toolkit.scenario import load_scenario
 
+    known = known or {}
     names: dict[str, str] = {}
     for path in suite.scenarios:
-        name = load_scenario(path).name
+        name = known[path] if path in known else load_scenario(path).name
         problem = label_problem(name)
         if problem:
             raise ScenarioError(path, "name", f"names files and rows: {problem}")
@@ -123,6 +127,7 @@ def suite_inputs(suite: Suite) -> dict[str, str]:
     """The input files of a suite run, by what they are: each scenario file and each file
     a method entry names (a checkpoint)."""
     files = {f"scenario {path}": path for path in suite.scenarios}
+    files.update({f"family {spec.family}": spec.family for spec in suite.families})
     for method in suite.methods:
         arg = method.checkpoint or method.arg
         if arg and Path(arg).is_file():
@@ -131,10 +136,12 @@ def suite_inputs(suite: Suite) -> dict[str, str]:
 
 
 def prepare_out_dir(out_dir: Path, suite: Suite, resume: bool,
-                    allow_changed: bool = False) -> list[dict[str, str]]:
+                    allow_changed: bool = False, family: FamilyDraws | None = None
+                    ) -> list[dict[str, str]]:
     """Create ``out_dir``; refuse a non-empty one unless resuming the same suite from the
     same inputs (:mod:`toolkit.input_digests`; ``allow_changed`` accepts changed ones and
-    returns them)."""
+    returns them). The draws of ``family`` are written there before the inputs are read."""
+    columns = COLUMNS + (family.columns if family is not None else ())
     resolved = out_dir / "suite.resolved.yaml"
     if out_dir.exists() and visible_entries(out_dir):
         if not resume:
@@ -148,8 +155,10 @@ def prepare_out_dir(out_dir: Path, suite: Suite, resume: bool,
                     str(out_dir), "--resume", "the suite differs from the one run there"
                 )
         # rows of another version are refused before this run writes anything there
-        check_header(out_dir / "results.csv")
+        check_header(out_dir / "results.csv", columns)
     out_dir.mkdir(parents=True, exist_ok=True)
+    if family is not None:
+        family.write()
     changes = check_inputs(out_dir, suite_inputs(suite), resume=resume,
                            allow_changed=allow_changed)
     resolved.write_text(yaml.safe_dump(suite.to_dict(), sort_keys=False))
@@ -221,25 +230,28 @@ def run_benchmark(
 
         need_ray()
         runner = RayRunner(workers, address, batch)
-    whole, suite = suite, suite.only(only)
+    out = Path(out_dir)
+    # every draw of the family entries is made here, before the folder is touched
+    family = expand_families(suite, out, say if fn is run_task else None)
+    whole, suite = family.suite, family.suite.only(only)
     given = given_specs(suite)
     if fn is run_task:  # a bad name or checkpoint stops here, before anything is written
         check_methods(given)
-    out = Path(out_dir)
-    names = scenario_names(suite)  # a broken scenario file stops here, before the folder
+    names = scenario_names(suite, family.names)  # a broken file stops here, before the folder
     with folder_lock(out, "--out"):
-        changes = prepare_out_dir(out, whole, resume, allow_changed)
+        changes = prepare_out_dir(out, whole, resume, allow_changed, family)
         if changes and say:
             say("inputs changed since this folder's run began: "
                 + ", ".join(c["what"] for c in changes) + " (--allow-changed)")
-        return _run_in(suite, out, names, given, runner, workers, fn, progress, limit, say)
+        return _run_in(suite, out, names, given, runner, workers, fn, progress, limit, say,
+                       family)
 
 
 def _run_in(
     suite: Suite, out: Path, names: dict[str, str], given: dict[tuple[str, str], str],
     runner: Any, workers: int, fn: Callable[[Task], Row],
     progress: Callable[[int, int], None] | None, limit: int | None,
-    say: Callable[[str], None] | None,
+    say: Callable[[str], None] | None, family: FamilyDraws | None = None,
 ) -> BenchmarkRun:
     """Train and run ``suite`` into the prepared, locked ``out`` (locally without
     ``runner``, else as Ray tasks)."""
@@ -251,7 +263,8 @@ def _run_in(
             if fn is run_task:
                 check_methods({key: spec for key, spec in plan.specs.items()
                                if key not in given})
-            return _local(suite, out, names, plan, workers, fn, progress, limit, clock, say)
+            return _local(suite, out, names, plan, workers, fn, progress, limit, clock, say,
+                          family)
         with runner:
             try:
                 specs = train_methods(suite, out, names, say=say, runner=runner.train,
@@ -264,7 +277,8 @@ def _run_in(
                 tasks = make_tasks(suite, out, specs, names)
                 clock.episodes_started()
                 return _episodes(tasks, out / "results.csv",
-                                 lambda todo: runner.episodes(todo, fn), progress, limit, clock)
+                                 lambda todo: runner.episodes(todo, fn), progress, limit, clock,
+                                 family)
             finally:
                 note_nodes(out, runner.summary())
     finally:
@@ -282,6 +296,7 @@ def _local(
     limit: int | None,
     clock: RunClock,
     say: Callable[[str], None] | None,
+    family: FamilyDraws | None = None,
 ) -> BenchmarkRun:
     """Training runs and episodes on one local pool: the training runs are queued first,
     largest first, then the episodes whose method is known; each finished run queues its
@@ -325,7 +340,7 @@ def _local(
         clock.training_done()
     ended = run_local_growing(work, workers, more) if work else iter(())
     rows = (row for piece_fn, _, row in ended if piece_fn is not run_train_job)
-    return _write_rows(rows, results_path, wanted, done_rows, progress, clock)
+    return _write_rows(rows, results_path, wanted, done_rows, progress, clock, family)
 
 
 def _episodes(
@@ -335,6 +350,7 @@ def _episodes(
     progress: Callable[[int, int], None] | None,
     limit: int | None,
     clock: RunClock | None = None,
+    family: FamilyDraws | None = None,
 ) -> BenchmarkRun:
     """Run the tasks not yet in ``results_path``, appending each row as it arrives."""
     done_rows = read_results(results_path)
@@ -344,7 +360,7 @@ def _episodes(
     if limit is not None:
         todo = todo[:limit]
     return _write_rows(run(todo) if todo else iter(()), results_path, wanted, done_rows,
-                       progress, clock)
+                       progress, clock, family)
 
 
 def _write_rows(
@@ -354,19 +370,23 @@ def _write_rows(
     done_rows: list[Row],
     progress: Callable[[int, int], None] | None,
     clock: RunClock | None,
+    family: FamilyDraws | None = None,
 ) -> BenchmarkRun:
     """Append each of ``new_rows`` to ``results_path`` as it arrives (never one episode
-    twice); sort the file once every wanted episode is in it."""
+    twice), with a family draw's columns; sort the file once every wanted episode is in it."""
+    columns = COLUMNS + (family.columns if family is not None else ())
     done = {row_key(r) for r in done_rows} & wanted
     total = len(wanted)
     if progress:
         progress(len(done), total)
     rows = list(done_rows)
     ran = 0
-    with ResultsWriter(results_path) as writer:
+    with ResultsWriter(results_path, columns) as writer:
         for row in new_rows:
             if row_key(row) in done:
                 continue
+            if family is not None and family.draws:
+                row = family.complete(row)
             writer.write(row)
             done.add(row_key(row))
             rows.append(row)
@@ -376,5 +396,5 @@ def _write_rows(
             if progress:
                 progress(len(done), total)
     if done >= wanted:
-        write_sorted(results_path, rows)
+        write_sorted(results_path, rows, columns)
     return BenchmarkRun(rows=sorted(rows, key=row_key), ran=ran, skipped=total - ran)

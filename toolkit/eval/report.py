@@ -264,6 +264,14 @@ def changed_lines(changes: list[dict[str, str]]) -> list[str]:
     return [*out, ""]
 
 
+def _seed_list(seeds: list) -> str:
+    """The seeds, or their range and count when there are many (family draws: one unit per
+    sweep cell, draw and seed)."""
+    if len(seeds) <= 20:
+        return ", ".join(str(s) for s in seeds)
+    return f"{seeds[0]} … {seeds[-1]} ({len(seeds)} in all)"
+
+
 def render_markdown(
     df: pd.DataFrame,
     summary: pd.DataFrame,
@@ -293,8 +301,7 @@ def render_markdown(
         out += [str(suite["description"]).strip(), ""]
     out += [
         f"{len(scenarios)} scenarios × {len(methods)} methods × {len(seeds)} seeds = "
-        f"{len(df)} episodes. Methods: {', '.join(methods)}. Seeds: "
-        f"{', '.join(str(s) for s in seeds)}.",
+        f"{len(df)} episodes. Methods: {', '.join(methods)}. Seeds: {_seed_list(seeds)}.",
         "",
         f"Each cell: mean over seeds [{cfg.level:.0%} percentile-bootstrap interval of the "
         f"mean, {cfg.n_boot} resamples, seed {cfg.seed}]. **Bold**: the best method for that "
@@ -356,7 +363,10 @@ def write_report(
 
 def _write_report(run: Path, figures: bool, cfg: BootstrapConfig | None) -> Path:
     """:func:`write_report` in the locked folder ``run``."""
-    df = load_frame(run / "results.csv")
+    from toolkit.eval.regimes import by_family, family_view, regime_maps
+
+    drawn = load_frame(run / "results.csv")
+    df = by_family(drawn)  # family draws are aggregated per family
     suite_path = run / "suite.resolved.yaml"
     suite = yaml.safe_load(suite_path.read_text()) if suite_path.is_file() else {}
     df = in_suite_order(df, suite)
@@ -383,8 +393,12 @@ def _write_report(run: Path, figures: bool, cfg: BootstrapConfig | None) -> Path
     from toolkit.eval.timing import timing_line
 
     notes = [*flagged_lines(df), *changed_lines(changed_inputs(run))]
-    text = render_markdown(df, summary, suite=suite, figures=figs, cfg=cfg, versions=versions,
-                           statistics=stats, run_time=timing_line(run), notes=notes)
+    text = render_markdown(df, summary, suite=family_view(suite), figures=figs, cfg=cfg,
+                           versions=versions, statistics=stats, run_time=timing_line(run),
+                           notes=notes)
+    regimes = regime_maps(run, in_suite_order(drawn, suite), method_order(df), figures)
+    if regimes:
+        text = text.rstrip() + "\n\n" + "\n".join(regimes).rstrip() + "\n"
     path = run / "report.md"
     path.write_text(text)
     return path

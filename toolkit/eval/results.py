@@ -45,6 +45,10 @@ def format_row(row: Mapping[str, Any], columns: Iterable[str] = COLUMNS) -> str:
     return buf.getvalue()
 
 
+#: Columns read back as text (the rest are numbers).
+TEXT_COLUMNS = frozenset({"scenario", "method", "family"})
+
+
 def _parse(name: str, text: str) -> Any:
     """Inverse of :func:`_cell`."""
     if name in TEXT_COLUMNS:
@@ -150,14 +154,15 @@ class ResultsWriter:
         self.close()
 
 
-def write_sorted(path: str | os.PathLike[str], rows: list[dict[str, Any]]) -> None:
+def write_sorted(path: str | os.PathLike[str], rows: list[dict[str, Any]],
+                 columns: tuple[str, ...] = COLUMNS) -> None:
     """Rewrite ``results.csv`` atomically with ``rows`` sorted by (scenario, method, seed)."""
     path = Path(path)
     tmp = path.with_suffix(".csv.tmp")
     with open(tmp, "w", newline="") as fh:
-        fh.write(",".join(COLUMNS) + "\n")
+        fh.write(",".join(columns) + "\n")
         for row in sorted(rows, key=row_key):
-            fh.write(format_row(row))
+            fh.write(format_row(row, columns))
         fh.flush()
         os.fsync(fh.fileno())
     os.replace(tmp, path)

@@ -6,6 +6,8 @@ A suite file (``scenarios/suites/*.yaml``)::
     description: "..."              # str [""]
     scenarios: [tiny, paper]        # scenario names (scenarios/NAME.yaml) or paths
                                     # relative to the suite file
+    families:                       # draws of scenario families (toolkit.eval.family_suite)
+      - {family: clutter, draws: 10, split: test}   # every sweep cell × 10 draws
     methods:                        # method names (toolkit.methods: built-ins, module:Class,
       - sweep                       # plug-ins of the recon.methods entry points)
       - classical
@@ -38,6 +40,7 @@ import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
 
 from toolkit.errors import ConfigError, SuiteError
+from toolkit.eval.family_suite import FamilySpec, check_family_entries
 from toolkit.names import MAX_SEED, label_problem, seed_problem
 from toolkit.resources import data_root, find_shipped
 
@@ -107,7 +110,10 @@ class Suite(BaseModel):
 
     name: str = Field(min_length=1, description="Suite name.")
     description: str = Field(default="", description="Free text.")
-    scenarios: tuple[str, ...] = Field(min_length=1, description="Scenario file paths.")
+    scenarios: tuple[str, ...] = Field(default=(), description="Scenario file paths.")
+    families: tuple[FamilySpec, ...] = Field(
+        default=(), description="Family entries: draws of a family's split (family_suite)."
+    )
     methods: tuple[MethodEntry, ...] = Field(min_length=1, description="Methods to run.")
     seeds: tuple[int, ...] = Field(min_length=1, description="Episode seeds.")
     keep_logs: int = Field(default=1, ge=0, description="Logs kept per (scenario, method).")
@@ -278,6 +284,9 @@ def suite_from_dict(data: Any, file: str | Path = "<suite>") -> Suite:
         raise SuiteError(file, _field_of(err), err["msg"].removeprefix("Value error, ")
                          ) from None
 
+    if not suite.scenarios and not suite.families:
+        raise SuiteError(file, "scenarios",
+                         "needs at least 1 scenario (or an entry under families)")
     suite_dir = Path(file).parent if file != "<suite>" else Path.cwd()
     resolved = []
     for i, entry in enumerate(suite.scenarios):
@@ -285,6 +294,7 @@ def suite_from_dict(data: Any, file: str | Path = "<suite>") -> Suite:
         if path is None:
             raise SuiteError(file, f"scenarios.{i}", f"no scenario file found for {entry!r}")
         resolved.append(_relative(path))
+    families = check_family_entries(suite.families, file, suite_dir)
 
     if suite.axis is not None:
         names = {_scenario_name(path) for path in resolved}
@@ -330,7 +340,8 @@ def suite_from_dict(data: Any, file: str | Path = "<suite>") -> Suite:
                 only.append(rel)
             method = method.model_copy(update={"scenarios": tuple(only)})
         methods.append(method)
-    return suite.model_copy(update={"scenarios": tuple(resolved), "methods": tuple(methods)})
+    return suite.model_copy(update={"scenarios": tuple(resolved), "methods": tuple(methods),
+                                    "families": families})
 
 
 def load_suite(path: str | Path) -> Suite:

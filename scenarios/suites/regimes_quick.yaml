@@ -1,11 +1,6 @@
-# The regime maps with 2 draws per cell (what reports/regimes/ ran; regimes.yaml has 10). When does each method win? Two family sweeps, 4 × 4 cells each: forest
-# clutter (0-30 trees) against report error (0.5-10 m), and team size (2-8 UAVs, two
-# targets per three) against target speed (0-2 m/s). 10 draws of the test split per cell,
-# one episode each, for the blind sweep, the classical pipeline, and VDN inside the safety
-# filter flying the shipped paper checkpoint where its shapes fit (3 UAVs and 2 targets:
-# every clutter cell, the team-size-3 row). The report's regime-map sections hold, per
-# method, success with 95 % intervals in every cell and the winner map.
-# Committed output (with fewer draws per cell): reports/regimes/.
+# The regime maps of scenarios/suites/regimes.yaml with 2 draws per cell instead of 10: what
+# the committed reports/regimes/ ran in the time it had (the intervals are wide; the full
+# run is `recon bench --suite scenarios/suites/regimes.yaml --out DIR --workers 2`).
 name: regimes_quick
 description: >-
   Clutter × report error and team size × target speed, 2 test draws per cell, for the

@@ -193,23 +193,31 @@ def expand_families(suite: Suite, out_dir: Path,
         return FamilyDraws(suite)
     found = FamilyDraws(suite)
     root = _relative(out_dir / "draws")
+    per_entry: list[list[str]] = []
     for spec in suite.families:
         fam = load_family(spec.family)
         stats = DrawStats()
         indices = fam.model.split_range(spec.split)[spec.start:spec.start + spec.draws]
         cells: list[int | None] = list(range(len(fam.model.cells))) \
             if spec.sweep and fam.model.sweep else [None]
-        for cell in cells:
-            for index in indices:
+        per_entry.append([])
+        for index in indices:
+            for cell in cells:
                 d = draw(fam, index, cell)
                 stats.add(d)
                 path = f"{root}/{fam.name}/{d.scenario.name}.yaml"
                 found.draws[path] = d
                 found.families[path] = fam
+                per_entry[-1].append(path)
         if say:
             say(f"family {fam.name}: {stats.draws} draws ({spec.split} split"
                 f"{f', {len(cells)} sweep cells' if cells != [None] else ''}); {stats.line()}")
-    paths = list(suite.scenarios) + [p for p in found.draws if p not in suite.scenarios]
+    # the entries' draws interleaved (and each entry's draw by draw, every cell of a draw
+    # before the next), so that a run stopped early has covered every map alike
+    longest = max(len(paths) for paths in per_entry)
+    drawn = [paths[k] for k in range(longest) for paths in per_entry if k < len(paths)]
+    paths = list(suite.scenarios) + list(dict.fromkeys(p for p in drawn
+                                                       if p not in suite.scenarios))
     methods = tuple(_restrict(m, paths, found.draws, found.skipped) for m in suite.methods)
     for label, reasons in found.skipped.items():
         if say:

@@ -10,6 +10,9 @@ clearance in time (:mod:`~toolkit.families.reachability`).
 The package sits above :mod:`toolkit.sim` (its reachability check uses the simulation's
 ``World`` geometry, the one the planner inflates), so it lives beside ``toolkit.scenario``
 rather than inside it: the scenario schema imports no physics.
+
+A vector-env copy that takes a new world at every reset asks a
+:class:`~toolkit.families.source.DrawSource` for the scenario at its next stream position.
 """
 
 from toolkit.families.draw import Draw, DrawStats, draw, draw_many, draw_name, draw_rng
@@ -23,11 +26,13 @@ from toolkit.families.loading import (
 )
 from toolkit.families.model import PARAMETERS, Family
 from toolkit.families.reachability import Reach, reach
+from toolkit.families.source import DrawSource
 
 __all__ = [
     "FAMILY_DIR",
     "PARAMETERS",
     "Draw",
+    "DrawSource",
     "DrawStats",
     "Family",
     "LoadedFamily",

@@ -32,6 +32,28 @@ if TYPE_CHECKING:
     from toolkit.sim.control import Commands
 
 
+def shape_difference(builder: object, spec: EnvSpec) -> str:
+    """Which shape of the scenario differs from the one a checkpoint was trained on (team
+    size, or the single observation part whose size explains the difference), as a clause."""
+    from toolkit.envs.observation import TARGET_SIZE
+
+    if builder.n_uavs != spec.n_agents:
+        return f": the team size differs ({spec.n_agents} UAVs in training)"
+    diff = spec.obs_dim - builder.obs_dim
+    found = []
+    if builder.n_beams + diff >= 0:
+        found.append(f"{builder.n_beams + diff} range beams (here {builder.n_beams})")
+    if diff % TARGET_SIZE == 0 and builder.n_targets + diff // TARGET_SIZE >= 1:
+        found.append(f"{builder.n_targets + diff // TARGET_SIZE} targets "
+                     f"(here {builder.n_targets})")
+    side = round((builder.window ** 2 + diff) ** 0.5) if builder.window ** 2 + diff > 0 else 0
+    if side >= 1 and side * side == builder.window ** 2 + diff:
+        found.append(f"a {side}×{side} coverage window (here {builder.window}×{builder.window})")
+    if not found:
+        return ""
+    return ": it fits a scenario with " + ", or with ".join(found)
+
+
 class LearnedPolicy:
     """Decentralised execution of a trained learner's deterministic policy."""
 
@@ -70,7 +92,7 @@ class LearnedPolicy:
                 str(self.path), "spec",
                 f"trained for {self.spec.n_agents} UAVs with {self.spec.obs_dim} observation "
                 f"values; scenario {briefing.scenario_name!r} has {briefing.n_uavs} UAVs "
-                f"with {builder.obs_dim}",
+                f"with {builder.obs_dim}{shape_difference(builder, self.spec)}",
             )
         self._builder = builder
         self._briefing = briefing

@@ -38,6 +38,7 @@ PROVIDERS: dict[str, str] = {
     "shield": "toolkit.perf.shield:measure",
     "train_alloc": "baselines.alloc_perf:measure",
     "startup": "toolkit.perf.startup:measure",
+    "families": "toolkit.perf.families:measure",
 }
 
 

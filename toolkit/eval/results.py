@@ -45,13 +45,13 @@ def format_row(row: Mapping[str, Any], columns: Iterable[str] = COLUMNS) -> str:
     return buf.getvalue()
 
 
-#: Columns read back as text (the rest are numbers).
-TEXT_COLUMNS = frozenset({"scenario", "method", "family"})
+#: Family draws' columns read back as text (with :data:`TEXT_COLUMNS`).
+_DRAW_TEXT = frozenset({"family"})
 
 
 def _parse(name: str, text: str) -> Any:
     """Inverse of :func:`_cell`."""
-    if name in TEXT_COLUMNS:
+    if name in TEXT_COLUMNS or name in _DRAW_TEXT:
         return text
     if name in INTEGER_COLUMNS:
         return int(text)

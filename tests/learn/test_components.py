@@ -158,3 +158,28 @@ def test_numpy_acting_equals_the_torch_forward(agent_id, last_action) -> None:
         ref = twin(torch.from_numpy(obs), torch.from_numpy(last))[0].numpy()
     np.testing.assert_allclose(twin.numpy_q(obs, last), ref, rtol=1e-5, atol=1e-6)
     assert not np.allclose(twin.numpy_q(obs, last), net.numpy_q(obs, last))
+
+
+@pytest.mark.parametrize(("agent_id", "last_action"),
+                         [(True, True), (False, True), (True, False), (False, False)])
+def test_blockwise_first_layer_equals_the_layer_on_concatenated_inputs(agent_id,
+                                                                       last_action) -> None:
+    torch.manual_seed(0)
+    net = AgentNetwork(5, 3, 4, 16, "mlp", agent_id, last_action)
+    obs = torch.randn(7, 2, 3, 5)
+    last = torch.randint(-1, 4, (7, 2, 3))
+
+    def reference() -> torch.Tensor:
+        return torch.relu(net.encoder(net.inputs(obs, last)))
+
+    got = net.encode(obs, last)
+    torch.testing.assert_close(got, reference(), rtol=1e-6, atol=1e-6)
+    grads = torch.autograd.grad(got.square().sum(), list(net.encoder.parameters()))
+    want = torch.autograd.grad(reference().square().sum(), list(net.encoder.parameters()))
+    for g, w in zip(grads, want, strict=True):
+        torch.testing.assert_close(g, w, rtol=1e-5, atol=1e-5)
+    with torch.no_grad():  # the table kept between gradient-free calls follows the weights
+        torch.testing.assert_close(net.encode(obs, last), reference(), rtol=1e-6, atol=1e-6)
+        for p in net.encoder.parameters():
+            p.mul_(-0.5)
+        torch.testing.assert_close(net.encode(obs, last), reference(), rtol=1e-6, atol=1e-6)

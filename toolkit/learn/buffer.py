@@ -173,23 +173,34 @@ class EpisodeReplay:
         self.added += count
 
     def _gather(self, ep: np.ndarray, t0: np.ndarray, width: int) -> Batch:
-        """Steps t0 … t0 + width − 1 (plus the next observation) of episodes ``ep``."""
-        t = t0[:, None] + np.arange(width)[None, :]
-        t_next = t0[:, None] + np.arange(width + 1)[None, :]
-        e1 = ep[:, None]
-        prev = self.actions[e1, np.maximum(t_next - 1, 0)]
-        prev[t_next == 0] = -1
+        """Steps t0 … t0 + width − 1 (plus the next observation) of episodes ``ep``.
+
+        Rows are taken by flat index (episode · steps + step) from each array viewed as
+        one long axis of steps, into a step-major block: ``obs[:, k]`` of the batch is then
+        one contiguous (B, N, D) slab, which is how the learner reads single transitions."""
+        steps = self.max_steps + 1
+        t_next = t0[None, :] + np.arange(width + 1)[:, None]  # (width + 1, B)
+        flat_next = ep[None, :] * steps + t_next
+        flat = ep[None, :] * self.max_steps + np.minimum(t_next[:-1], self.max_steps - 1)
+        prev_flat = ep[None, :] * self.max_steps + np.maximum(t_next - 1, 0)
+
+        def take(arr: np.ndarray, index: np.ndarray) -> torch.Tensor:
+            rows = arr.reshape(-1, *arr.shape[2:])
+            out = np.take(rows, index.reshape(-1), axis=0)
+            return torch.from_numpy(out.reshape(*index.shape, *arr.shape[2:])).transpose(0, 1)
+
+        prev = take(self.actions, prev_flat)
+        prev.masked_fill_(torch.from_numpy(t_next == 0).transpose(0, 1).unsqueeze(-1), -1)
         return Batch(
-            obs=torch.from_numpy(self.obs[e1, t_next]),
-            state=torch.from_numpy(self.state[e1, t_next]),
-            alive=torch.from_numpy(self.alive[e1, t_next]),
-            last_action=torch.from_numpy(prev),
-            actions=torch.from_numpy(self.actions[e1, t]),
-            reward=torch.from_numpy(self.reward[e1, t]),
-            terminated=torch.from_numpy(self.terminated[e1, t]),
-            mask=torch.from_numpy(t < self.length[ep][:, None]),
-            avail=(torch.from_numpy(self.avail[e1, t_next]) if self.avail is not None
-                   else None),
+            obs=take(self.obs, flat_next),
+            state=take(self.state, flat_next),
+            alive=take(self.alive, flat_next),
+            last_action=prev,
+            actions=take(self.actions, flat),
+            reward=take(self.reward, flat),
+            terminated=take(self.terminated, flat),
+            mask=torch.from_numpy(t_next[:-1] < self.length[ep][None, :]).transpose(0, 1),
+            avail=(take(self.avail, flat_next) if self.avail is not None else None),
         )
 
     def sample_transitions(self, count: int) -> Batch:

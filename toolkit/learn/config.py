@@ -149,12 +149,17 @@ class LearnerConfig(Settings):
     checkpoint_every: PositiveInt = 50
     """Episodes between checkpoints (rounded up to a multiple of num_envs)."""
 
-    eval_every: NonNegativeInt = 100
+    eval_every: NonNegativeInt = 200
     """Episodes between greedy evaluations (rounded up to a multiple of num_envs; 0: none).
     Not in the paper: each evaluation plays ``eval_episodes`` episodes with ε = 0 on seeds
     fixed for the run and apart from the training seeds, learns nothing from them, writes a
     row of ``eval.csv`` and keeps the best network as ``policy_best.pt`` (the usual model
-    selection of MARL benchmarks; ``select_on`` says what "best" means)."""
+    selection of MARL benchmarks; ``select_on`` says what "best" means). 200 (10
+    evaluations in 2000 episodes, 320 greedy episodes) rather than the earlier 100 (19
+    evaluations, 608 episodes): ε reaches its floor near episode 225, so the first
+    evaluations only ever scored exploring networks, and picking the best of fewer noisy
+    scores of ±9 points overstates the chosen network less; each evaluation keeps its 32
+    episodes. Saved configs keep the value they were trained with."""
 
     eval_episodes: PositiveInt = 32
     """Greedy episodes per evaluation (32: a success rate to about ±9 points, one s.d.)."""

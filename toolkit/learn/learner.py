@@ -67,7 +67,7 @@ class ValueDecompositionLearner:
         """Zero recurrent state for ``batch`` episode copies."""
         return self.agent.initial_hidden(batch)
 
-    @torch.no_grad()
+    @torch.inference_mode()
     def act(
         self,
         obs: np.ndarray,
@@ -115,16 +115,41 @@ class ValueDecompositionLearner:
         for group in self.optimizer.param_groups:
             group["lr"] = lr
 
+    def _q_values(self, batch: Batch) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        """Q (B, T, N, A) of the online network at the taken steps (with gradients), and of
+        the online and the target network at the next steps (without).
+
+        Each network runs only where its values are used: for single transitions (T = 1)
+        the online network's gradient pass covers step t alone and the next step runs in
+        inference mode; over whole MLP episodes one online pass covers steps 0 … T (each
+        next step is the following taken step); a GRU runs both networks over the whole
+        sequence, its hidden state needing every step."""
+        t_len = batch.actions.shape[1]
+        obs, last = batch.obs, batch.last_action
+        if self.agent.recurrent:
+            q_all = self.agent.sequence(obs, last)
+            with torch.inference_mode():
+                q_target = self.target_agent.sequence(obs, last)[:, 1:]
+            return q_all[:, :t_len], q_all[:, 1:].detach(), q_target
+        if t_len == 1:
+            q_taken = self.agent.sequence(obs[:, :1], last[:, :1])
+            with torch.inference_mode():
+                q_online = self.agent.sequence(obs[:, 1:], last[:, 1:])
+                q_target = self.target_agent.sequence(obs[:, 1:], last[:, 1:])
+            return q_taken, q_online, q_target
+        q_all = self.agent.sequence(obs, last)
+        with torch.inference_mode():
+            q_target = self.target_agent.sequence(obs[:, 1:], last[:, 1:])
+        return q_all[:, :t_len], q_all[:, 1:].detach(), q_target
+
     def td_loss(self, batch: Batch) -> torch.Tensor:
         """Masked mean TD loss over a (B, T) batch (T = 1 for single transitions)."""
         cfg = self.cfg
         t_len = batch.actions.shape[1]
         alive = batch.alive.to(torch.float32)
-        q_all = self.agent.sequence(batch.obs, batch.last_action)  # (B, T+1, N, A)
-        chosen = q_all[:, :t_len].gather(-1, batch.actions.unsqueeze(-1)).squeeze(-1)
-        with torch.no_grad():
-            q_next_target = self.target_agent.sequence(batch.obs, batch.last_action)[:, 1:]
-            q_next_online = q_all[:, 1:].detach()
+        q_taken, q_next_online, q_next_target = self._q_values(batch)
+        chosen = q_taken.gather(-1, batch.actions.unsqueeze(-1)).squeeze(-1)
+        with torch.inference_mode():
             if batch.avail is not None:  # max over the available next actions only
                 av = batch.avail[:, 1:]
                 av = av | ~av.any(dim=-1, keepdim=True)  # none available: agent gone, masked
@@ -136,6 +161,7 @@ class ValueDecompositionLearner:
             else:
                 next_v = q_next_target.max(dim=-1).values
             next_v = next_v * alive[:, 1:]
+        next_v = next_v.clone()  # an ordinary tensor again, for the mixer and the loss
         chosen = chosen * alive[:, :t_len]
         not_done = 1.0 - batch.terminated.to(torch.float32)
         mask = batch.mask.to(torch.float32)
@@ -145,9 +171,9 @@ class ValueDecompositionLearner:
             reward = self.reward_stats.standardise(reward) * mask
         if self.mixer is not None:
             q_tot = self.mixer(chosen, batch.state[:, :t_len])
-            with torch.no_grad():
+            with torch.inference_mode():
                 next_tot = self.target_mixer(next_v, batch.state[:, 1:])
-                target = reward + cfg.gamma * not_done * next_tot
+            target = reward + cfg.gamma * not_done * next_tot.clone()
             err = q_tot - target
             weight = mask
         else:

@@ -66,11 +66,57 @@ class AgentNetwork(nn.Module):
             parts.append(onehot * (last_action >= 0).unsqueeze(-1).to(obs.dtype))
         return torch.cat(parts, dim=-1)
 
+    def encode(self, obs: torch.Tensor, last_action: torch.Tensor) -> torch.Tensor:
+        """The first layer and its ReLU on :meth:`inputs`, computed blockwise: the
+        observation block as one matrix product over every row, and the bias, agent-id and
+        previous-action blocks together as one row lookup in an (N, A + 1, H) table (index 0
+        of the action axis: no action yet).
+
+        The same maths as ``self.encoder(self.inputs(obs, last_action))`` with the same
+        weights, without building the one-hot columns or copying the observation into a
+        wider tensor: equal to float32 rounding (the sums are taken in another order).
+        Without gradients (acting, targets) the table is kept until the weights change."""
+        layer = self.encoder[0]
+        d, n, h = self.obs_dim, self.n_agents, self.hidden
+        lead = obs.shape[:-1]
+        x = obs.reshape(-1, d) @ layer.weight[:, :d].t()
+        if self.last_action_input:
+            index = (last_action + 1) + (self.n_actions + 1) * torch.arange(n, device=obs.device)
+        else:
+            index = torch.arange(n, device=obs.device).expand(lead)
+        rows = nn.functional.embedding(index.reshape(-1), self._input_table())
+        return torch.relu(x + rows).view(*lead, h)
+
+    def _input_table(self) -> torch.Tensor:
+        """(N · (A + 1), H): bias + agent-id column + previous-action column of the first
+        layer for every (agent, previous action or none) pair (see :meth:`encode`)."""
+        layer = self.encoder[0]
+        w, bias = layer.weight, layer.bias
+        key = (id(w), w._version, bias._version, w.data_ptr())
+        cached = getattr(self, "_table_cache", None)
+        if not torch.is_grad_enabled() and cached is not None and cached[0] == key:
+            return cached[1]
+        d, n, a, h = self.obs_dim, self.n_agents, self.n_actions, self.hidden
+        table = bias.expand(n, 1, h)
+        col = d
+        if self.agent_id_input:
+            table = table + w[:, col:col + n].t().unsqueeze(1)  # (N, 1, H)
+            col += n
+        if self.last_action_input:
+            actions = nn.functional.pad(w[:, col:col + a].t(), (0, 0, 1, 0))  # (A + 1, H)
+            table = table + actions.unsqueeze(0)  # (N, A + 1, H)
+        table = table.reshape(-1, h)
+        if not torch.is_grad_enabled():
+            self._table_cache = (key, table)
+        return table
+
     def __getstate__(self) -> dict:
-        """Copies (deepcopy, pickling) drop the numpy views, which belong to these weights."""
+        """Copies (deepcopy, pickling) drop the numpy views and the cached input table,
+        which belong to these weights."""
         state = super().__getstate__() if hasattr(super(), "__getstate__") else self.__dict__
         state = dict(state)
         state.pop("_numpy_views", None)
+        state.pop("_table_cache", None)
         return state
 
     def numpy_q(self, obs: np.ndarray, last_action: np.ndarray) -> np.ndarray:
@@ -114,7 +160,7 @@ class AgentNetwork(nn.Module):
 
         For the GRU, ``obs`` is (B, N, D) and ``hidden`` (B, N, H).
         """
-        x = self.encoder(self.inputs(obs, last_action))
+        x = self.encode(obs, last_action)
         if self.recurrent:
             b, n, h = x.shape
             h_prev = hidden.reshape(b * n, h) if hidden is not None else None
@@ -131,7 +177,7 @@ class AgentNetwork(nn.Module):
         if not self.recurrent:
             return self.forward(obs, last_action)[0]
         b, t_len = obs.shape[:2]
-        x = self.encoder(self.inputs(obs, last_action))
+        x = self.encode(obs, last_action)
         h = x.new_zeros(b * self.n_agents, self.hidden)
         outs = []
         for t in range(t_len):

@@ -5,13 +5,16 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 
 from toolkit.errors import ConfigError
 from toolkit.learn.config import PRESETS
 from toolkit.learn.protocol import LEARNERS
+
+if TYPE_CHECKING:
+    from toolkit.learn.train import TrainResult
 
 
 def register(app: typer.Typer) -> None:
@@ -28,6 +31,11 @@ def register(app: typer.Typer) -> None:
             int | None, typer.Option(help="Episodes in total [2000; a resumed run: its own].")
         ] = None,
         seed: Annotated[int, typer.Option(help="Seed of everything.")] = 0,
+        seeds: Annotated[
+            str | None,
+            typer.Option(help="Train these seeds together in one process (0-4, 0,2,7) on a "
+                         "scenario, each into OUT/seed<k>, each the run --seed k gives."),
+        ] = None,
         out: Annotated[Path | None, typer.Option(help="Run folder to write.")] = None,
         resume: Annotated[
             Path | None, typer.Option(help="Continue the run in this folder.")
@@ -66,6 +74,7 @@ def register(app: typer.Typer) -> None:
         """Train a learner; writes config.json, curve.csv/png, eval.csv, checkpoint.pt,
         policy.pt and policy_best.pt."""
         from toolkit.learn.adapters import parse_env_args
+        from toolkit.learn.group import group_dirs, parse_seeds, resume_group, train_seeds
         from toolkit.learn.run import resume_training, start_training
 
         overrides = list(set_ or [])
@@ -76,11 +85,32 @@ def register(app: typer.Typer) -> None:
         if logger is not None:
             overrides.append(f"logger={logger}")
         if resume is not None:
-            if overrides or env or scenario or env_arg:
+            if overrides or env or scenario or env_arg or seeds:
                 raise ConfigError("--resume", "options", "a resumed run keeps its own options; "
                                   "only --episodes may change")
+            if not (resume / "config.json").exists() and any(resume.glob("seed*/config.json")):
+                if allow_changed:
+                    raise ConfigError("--allow-changed", "flag", "a group of seeds resumes "
+                                      "only on the scenario file it started with")
+                _report_group(resume_group(resume, episodes))
+                return
             result = resume_training(resume, episodes, progress=progress,
                                      allow_changed=allow_changed, echo=typer.echo)
+        elif seeds is not None:
+            if allow_changed:
+                raise ConfigError("--allow-changed", "flag", "only goes with --resume")
+            if out is None:
+                raise ConfigError("recon train", "--out", "give a folder for the seeds' runs")
+            if env is not None or scenario is None:
+                raise ConfigError("recon train", "--seeds", "several seeds train together on "
+                                  "a --scenario only")
+            if seed != 0:
+                raise ConfigError("recon train", "--seed", "give either --seed or --seeds")
+            _report_group(train_seeds(
+                method, group_dirs(out, parse_seeds(seeds)), scenario=scenario,
+                episodes=2000 if episodes is None else episodes, preset_name=preset,
+                overrides=overrides))
+            return
         else:
             if allow_changed:
                 raise ConfigError("--allow-changed", "flag", "only goes with --resume")
@@ -92,10 +122,22 @@ def register(app: typer.Typer) -> None:
                 preset_name=preset, overrides=overrides, progress=progress,
                 env_args=parse_env_args(list(env_arg or [])), echo=typer.echo,
             )
-        typer.echo(f"trained {result.episodes} episodes ({result.env_steps} env steps, "
-                   f"{result.updates} updates) into {result.out_dir}")
-        if math.isfinite(result.best_eval):
-            won = (f"success {result.best_success:.0%}, "
-                   if math.isfinite(result.best_success) else "")
-            typer.echo(f"best greedy evaluation: {won}mean team return {result.best_eval:.1f} "
-                       f"({result.out_dir / 'policy_best.pt'})")
+        _report(result)
+
+
+def _report(result: TrainResult) -> None:
+    """Print what a finished run did and its best greedy evaluation."""
+    typer.echo(f"trained {result.episodes} episodes ({result.env_steps} env steps, "
+               f"{result.updates} updates) into {result.out_dir}")
+    if math.isfinite(result.best_eval):
+        won = (f"success {result.best_success:.0%}, "
+               if math.isfinite(result.best_success) else "")
+        typer.echo(f"best greedy evaluation: {won}mean team return {result.best_eval:.1f} "
+                   f"({result.out_dir / 'policy_best.pt'})")
+
+
+def _report_group(results: dict[int, TrainResult]) -> None:
+    """:func:`_report` for every seed of a group, in seed order."""
+    for seed in sorted(results):
+        typer.echo(f"seed {seed}:")
+        _report(results[seed])

@@ -28,6 +28,8 @@ PROVIDERS: dict[str, str] = {
     "disturbances": "toolkit.perf.disturb:measure",
     "env": "toolkit.perf.env:measure",
     "train": "toolkit.perf.train:measure",
+    "train_cost": "toolkit.perf.train_cost:measure",
+    "seeds": "toolkit.perf.seeds:measure",
     "checkpoint": "toolkit.perf.checkpoint:measure",
     "mpe": "toolkit.perf.mpe:measure",
     "autoreset": "toolkit.perf.autoreset:measure",

@@ -33,6 +33,7 @@ import tempfile
 from pathlib import Path
 
 from toolkit.perf import Figure
+from toolkit.resources import is_checkout, shipped_path
 
 ROOT = Path(__file__).resolve().parents[2]
 PROBE = Path(__file__).resolve().with_name("cost_probe.py")
@@ -42,7 +43,7 @@ SCENARIOS = ("paper", "swarm10")
 """Scenarios of the ``train_cost`` provider."""
 ALL_SCENARIOS = ("paper", "open_field", "forest", "urban", "swarm10", "moving_targets",
                  "threat_heavy", "uncertain_reports", "narrow_gap", "tiny")
-"""Scenarios of the ``train_cost_all`` provider (the full suite's ten)."""
+"""The full suite's ten scenarios (``python -m toolkit.perf.train_cost --all``)."""
 EPISODES = 2000
 """Episodes of the projected run."""
 
@@ -56,6 +57,8 @@ def baseline_root() -> Path | None:
     target = Path(tempfile.gettempdir()) / f"recon-perf-{BASELINE}"
     if (target / "toolkit").is_dir():
         return target
+    if not is_checkout():
+        return None
     try:
         archive = subprocess.run(["git", "-C", str(ROOT), "archive", BASELINE],
                                  capture_output=True, check=True).stdout
@@ -69,14 +72,15 @@ def baseline_root() -> Path | None:
 
 
 def probe(root: Path, scenario: Path) -> dict[str, float]:
-    """Run the cost probe on the toolkit of ``root``; its JSON result."""
+    """Run the cost probe on the toolkit of ``root`` (its own folder first on the path)
+    with the scenario file ``scenario``; its JSON result."""
     env = {**os.environ, "PYTHONPATH": str(root)}
     for var in ("OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS",
                 "NUMBA_NUM_THREADS"):
         env[var] = "1"
     out = subprocess.run(
         [sys.executable, str(PROBE), "--root", str(root), "--scenario", str(scenario)],
-        capture_output=True, text=True, check=True, env=env, cwd=str(root))
+        capture_output=True, text=True, check=True, env=env)
     return json.loads(out.stdout.strip().splitlines()[-1])
 
 
@@ -109,7 +113,7 @@ def measure_scenarios(names: tuple[str, ...]) -> list[Figure]:
     now_total: list[float] = []
     old_total: list[float] = []
     for name in names:
-        scenario = ROOT / "scenarios" / f"{name}.yaml"
+        scenario = shipped_path(f"scenarios/{name}.yaml")
         old = probe(old_root, scenario) if old_root is not None else None
         new = probe(ROOT, scenario)
         parts = projected_s(new)
@@ -141,7 +145,7 @@ def measure_scenarios(names: tuple[str, ...]) -> list[Figure]:
                 f"means is {sum(old_total) / sum(now_total):.2f}x"))
     if old_root is None:
         figures.append(Figure("train_run_min_before_skipped", math.nan, "-",
-                              f"no checkout of {BASELINE}: not a git checkout, and "
+                              f"no checkout of {BASELINE}: this is not a git checkout and "
                               "RECON_PERF_BASELINE is unset"))
     return figures
 
@@ -151,6 +155,32 @@ def measure() -> list[Figure]:
     return measure_scenarios(SCENARIOS)
 
 
-def measure_all() -> list[Figure]:
-    """The ``train_cost_all`` provider: the full suite's ten scenarios (long)."""
-    return measure_scenarios(ALL_SCENARIOS)
+def main() -> None:
+    """``python -m toolkit.perf.train_cost [--all]``: the figures as JSON lines, each
+    scenario's as soon as it is measured, on paper and swarm10 or (``--all``, long: both
+    codes on ten scenarios) the full suite's scenarios, then the means."""
+    import argparse
+    from dataclasses import asdict
+
+    parser = argparse.ArgumentParser(description=main.__doc__)
+    parser.add_argument("--all", action="store_true", help="the full suite's ten scenarios")
+    args = parser.parse_args()
+    names = ALL_SCENARIOS if args.all else SCENARIOS
+    totals: dict[str, list[float]] = {"now": [], "before": []}
+    for name in names:
+        for fig in measure_scenarios((name,)):
+            print(json.dumps(asdict(fig)), flush=True)
+            if fig.name == f"train_run_min_{name}":
+                totals["now"].append(fig.value)
+            elif fig.name == f"train_run_min_{name}_before":
+                totals["before"].append(fig.value)
+    now, before = totals["now"], totals["before"]
+    summary = {"scenarios": list(names), "mean_min": sum(now) / len(now)}
+    if len(before) == len(now):
+        summary.update(mean_min_before=sum(before) / len(before),
+                       ratio_of_means=sum(before) / sum(now))
+    print(json.dumps(summary), flush=True)
+
+
+if __name__ == "__main__":
+    main()

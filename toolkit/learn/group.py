@@ -268,3 +268,26 @@ def resume_group(out: Path, episodes: int | None = None) -> dict[int, TrainResul
     return train_seeds(method, {int(c["seed"]): d for c, d in zip(configs, dirs, strict=True)},
                        scenario=scenario, episodes=total,
                        preset_name=str(first.get("preset", "paper")), options=learner)
+
+
+def train_seeds_for_bench(
+    algorithm: str,
+    scenario: str | Path,
+    out_dirs: Mapping[int, Path],
+    episodes: int,
+    options: Mapping[str, Any] | None = None,
+) -> dict[int, Path]:
+    """:func:`toolkit.learn.run.train_for_bench` for several seeds at once (seed → run
+    folder): ``options`` may name a ``preset``; unfinished runs resume; returns each seed's
+    ``policy_best.pt`` (or its final checkpoint when no evaluation ran)."""
+    from toolkit.learn.train import BEST_POLICY_FILE, CHECKPOINT_FILE
+
+    opts = dict(options or {})
+    preset_name = str(opts.pop("preset", "paper"))
+    train_seeds(algorithm, out_dirs, scenario=scenario, episodes=episodes,
+                preset_name=preset_name, options=opts)
+    out: dict[int, Path] = {}
+    for seed, folder in out_dirs.items():
+        best = Path(folder) / BEST_POLICY_FILE
+        out[seed] = best if best.exists() else Path(folder) / CHECKPOINT_FILE
+    return out

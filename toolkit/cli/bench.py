@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import threading
 import time
 from pathlib import Path
 from typing import Any
@@ -27,6 +28,10 @@ _ALLOW_CHANGED = typer.Option(
     "or the code changed since the folder's run began (the report says so)."
 )
 _FIGURES = typer.Option(True, "--figures/--no-figures", help="Draw the report's figures.")
+_PROGRESS = typer.Option(
+    True, "--progress/--no-progress", help="Show live training lines and the episode bar "
+    "(--no-progress: plain notes only, for logs)."
+)
 _ONLY = typer.Option(
     None, "--only", help="Train and run only these method labels of the suite (comma-separated); "
     "a later --resume adds the rest."
@@ -34,9 +39,15 @@ _ONLY = typer.Option(
 
 
 class _Bar:
-    """A rich progress bar: episodes done / total, rate and time left."""
+    """Live progress: one line per running training (episodes done of total, the last greedy
+    evaluation's success, time left), then the episode bar: done / total, rate, time left.
 
-    def __init__(self) -> None:
+    Training lines come from polling ``DIR/train`` (:mod:`toolkit.eval.training_progress`)
+    every ``poll_s`` seconds on a background thread; ``enabled=False`` shows nothing and
+    prints notes as plain lines (``--no-progress``).
+    """
+
+    def __init__(self, out: Path, enabled: bool = True, poll_s: float = 2.0) -> None:
         from rich.progress import (
             BarColumn,
             MofNCompleteColumn,
@@ -46,8 +57,11 @@ class _Bar:
             TimeRemainingColumn,
         )
 
+        from toolkit.eval.training_progress import TrainingWatcher
+
+        self.enabled = enabled
         self.progress = Progress(
-            TextColumn("[bold]episodes"),
+            TextColumn("[bold]{task.description}"),
             BarColumn(),
             MofNCompleteColumn(),
             TextColumn("{task.fields[rate]}"),
@@ -59,13 +73,39 @@ class _Bar:
         self.task: Any = None
         self.start = time.perf_counter()
         self.first: int | None = None
+        self.watcher = TrainingWatcher(out)
+        self.training: dict[tuple[str, str], Any] = {}
+        self.poll_s = poll_s
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._watch, daemon=True)
+
+    def _watch(self) -> None:
+        """Poll the training runs until stopped."""
+        while not self._stop.wait(self.poll_s):
+            self.poll_training()
+
+    def poll_training(self) -> None:
+        """Add or update one line per training run found under ``DIR/train``."""
+        from toolkit.eval.training_progress import status_text
+
+        for run in self.watcher.poll():
+            key = (run.label, run.scenario)
+            detail = status_text(run)
+            if key not in self.training:
+                self.training[key] = self.progress.add_task(
+                    f"train {run.label} on {run.scenario}", total=max(run.total, 1),
+                    completed=run.done, rate=detail)
+            self.progress.update(self.training[key], completed=run.done, rate=detail)
 
     def __call__(self, done: int, total: int) -> None:
         """Update the bar (called by the runner as episodes end)."""
+        if not self.enabled:
+            return
         if self.task is None:  # the first call comes once training is done
             self.first = done
             self.start = time.perf_counter()
-            self.task = self.progress.add_task("bench", total=total, completed=done, rate="")
+            self.task = self.progress.add_task("episodes", total=total, completed=done,
+                                               rate="")
             return
         elapsed = time.perf_counter() - self.start
         rate = (done - (self.first or 0)) / elapsed if elapsed > 0 else 0.0
@@ -73,14 +113,23 @@ class _Bar:
 
     def say(self, text: str) -> None:
         """Print a note above the bar."""
-        self.progress.console.print(text)
+        if self.enabled:
+            self.progress.console.print(text)
+        else:
+            typer.echo(text)
 
     def __enter__(self) -> _Bar:
-        self.progress.start()
+        if self.enabled:
+            self.progress.start()
+            self._thread.start()
         return self
 
     def __exit__(self, *exc: object) -> None:
-        self.progress.stop()
+        if self.enabled:
+            self._stop.set()
+            self._thread.join()
+            self.poll_training()
+            self.progress.stop()
 
 
 #: Exit code of a bench or compare in which some episodes failed or have invalid metrics.
@@ -89,7 +138,8 @@ EXIT_FLAGGED = 3
 
 def _run(suite: Any, out: Path, workers: int, backend: str, address: str | None,
          resume: bool, figures: bool, batch: int | None = None,
-         only: list[str] | None = None, allow_changed: bool = False) -> None:
+         only: list[str] | None = None, allow_changed: bool = False,
+         progress: bool = True) -> None:
     """Run a validated suite into ``out`` with a progress bar, then write the report; exit
     with :data:`EXIT_FLAGGED` when some rows are not ok."""
     from toolkit.eval.benchmark import run_benchmark
@@ -98,7 +148,7 @@ def _run(suite: Any, out: Path, workers: int, backend: str, address: str | None,
     if allow_changed and not resume:
         raise ConfigError("--allow-changed", "flag", "only goes with --resume")
     start = time.perf_counter()
-    with _Bar() as bar:
+    with _Bar(out, enabled=progress) as bar:
         run = run_benchmark(suite, out, workers=workers, backend=backend, address=address,
                             resume=resume, progress=bar, say=bar.say, batch=batch,
                             only=only, allow_changed=allow_changed)
@@ -127,6 +177,7 @@ def bench(
     batch: int | None = _BATCH,
     only: str | None = _ONLY,
     allow_changed: bool = _ALLOW_CHANGED,
+    progress: bool = _PROGRESS,
 ) -> None:
     """Run a suite: scenarios × methods × seeds into DIR/results.csv, then the report (exit
     code 3 when some episodes failed or have invalid metrics)."""
@@ -134,7 +185,7 @@ def bench(
 
     labels = [m.strip() for m in only.split(",") if m.strip()] if only is not None else None
     _run(load_suite(suite), out, workers, backend, address, resume, figures, batch, labels,
-         allow_changed)
+         allow_changed, progress)
 
 
 def _labelled(specs: list[str]) -> list[dict[str, str]]:
@@ -165,6 +216,7 @@ def compare(
     figures: bool = _FIGURES,
     batch: int | None = _BATCH,
     allow_changed: bool = _ALLOW_CHANGED,
+    progress: bool = _PROGRESS,
 ) -> None:
     """Compare methods on one scenario (a one-scenario bench); a method named twice (two
     checkpoints) is labelled NAME-1, NAME-2 in order."""
@@ -176,7 +228,7 @@ def compare(
         "seeds": seeds,
     }
     _run(_compare_suite(data), out, workers, backend, address, resume, figures,
-         batch, allow_changed=allow_changed)
+         batch, allow_changed=allow_changed, progress=progress)
 
 
 #: The ``compare`` flag that gave each field of the suite it builds.

@@ -41,6 +41,7 @@ PROVIDERS: dict[str, str] = {
     "train_alloc": "baselines.alloc_perf:measure",
     "startup": "toolkit.perf.startup:measure",
     "families": "toolkit.perf.families:measure",
+    "render": "toolkit.perf.render:measure",
 }
 
 

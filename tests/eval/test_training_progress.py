@@ -1,0 +1,75 @@
+"""The bench's training lines: read from the run folders as they grow, and silenced by
+--no-progress."""
+
+from __future__ import annotations
+
+import json
+import math
+import sys
+from pathlib import Path
+
+import pytest
+
+from toolkit.cli.app import main
+from toolkit.eval.training_progress import TrainingWatcher, describe
+
+ROOT = Path(__file__).resolve().parents[2]
+TINY = ROOT / "scenarios" / "tiny.yaml"
+
+
+def _run_folder(root: Path, label: str, scenario: str, total: int) -> Path:
+    run = root / "train" / label / scenario
+    run.mkdir(parents=True)
+    (run / "config.json").write_text(json.dumps({"episodes": total}))
+    (run / "curve.csv").write_text("episode,team_return\n")
+    (run / "eval.csv").write_text("episode,eval_return,eval_success\n")
+    return run
+
+
+def _add_rows(path: Path, rows: list[str]) -> None:
+    with open(path, "a") as fh:
+        fh.write("".join(r + "\n" for r in rows))
+
+
+def test_the_watcher_follows_episodes_evaluations_and_the_end(tmp_path):
+    now = [100.0]
+    watcher = TrainingWatcher(tmp_path, clock=lambda: now[0])
+    assert watcher.poll() == []
+    run = _run_folder(tmp_path, "vdn", "paper", total=100)
+    _add_rows(run / "curve.csv", [f"{k},1.0" for k in range(1, 11)])
+    first, = watcher.poll()
+    assert (first.label, first.scenario, first.done, first.total) == ("vdn", "paper", 10, 100)
+    assert math.isnan(first.last_success) and math.isnan(first.eta_s)  # no rate seen yet
+    now[0] += 30.0
+    _add_rows(run / "curve.csv", [f"{k},1.0" for k in range(11, 31)])
+    _add_rows(run / "eval.csv", ["20,5.0,0.25", "30,6.0,0.5"])
+    second, = watcher.poll()
+    assert second.done == 30 and second.last_success == 0.5
+    assert second.eta_s == pytest.approx(70 * 30.0 / 20)  # 20 episodes in 30 s, 70 left
+    assert describe(second) == (
+        "train vdn on paper: 30/100 episodes, eval success 50%, ETA 1:45")
+    (run / "trained.json").write_text("{}")
+    third, = watcher.poll()
+    assert third.finished and describe(third).endswith(", done")
+
+
+def test_seed_folders_and_broken_configs(tmp_path):
+    _run_folder(tmp_path, "qmix", "forest/seed3", total=8)
+    broken = tmp_path / "train" / "idqn" / "paper"
+    broken.mkdir(parents=True)
+    (broken / "config.json").write_text("{not json")
+    runs = TrainingWatcher(tmp_path).poll()
+    assert [(r.label, r.scenario) for r in runs] == [("qmix", "forest/seed3")]
+
+
+def test_no_progress_prints_plain_lines_only(monkeypatch, capsys, tmp_path):
+    monkeypatch.setattr(sys, "argv", ["recon", "compare", "--scenario", str(TINY), "--methods",
+                                      "sweep", "--seeds", "1", "--out", str(tmp_path / "c"),
+                                      "--no-figures", "--no-progress"])
+    with pytest.raises(SystemExit) as info:
+        main()
+        raise SystemExit(0)
+    out = capsys.readouterr()
+    assert int(info.value.code or 0) == 0, out.err
+    assert "episodes run" in out.out
+    assert "━" not in out.out + out.err  # no bar drawn

@@ -23,6 +23,8 @@ from matplotlib.patches import Circle, Patch, Polygon, Rectangle  # noqa: E402
 
 from toolkit.eval.columns import ALL, METRICS, method_order  # noqa: E402
 from toolkit.eval.metrics import DIRECTIONS, popcount  # noqa: E402
+from toolkit.methods import learned_parts  # noqa: E402
+from toolkit.show.animate import AnimationSettings, write_animation  # noqa: E402
 from toolkit.sim.log import EpisodeLog  # noqa: E402
 
 #: Pixels per inch of saved figures.
@@ -288,6 +290,8 @@ def keep_undrawable(run: Path, scenarios: list[str], out: dict[str, dict[str, li
         for suffix, title in EPISODE_FIGURES.items():
             if title not in have and (folder / f"{scenario}_{suffix}.png").is_file():
                 have[title] = [f"figures/{scenario}_{suffix}.png"]
+        if REPLAY not in have and (folder / f"{scenario}_replay.gif").is_file():
+            have[REPLAY] = [f"figures/{scenario}_replay.gif"]
     drawn = {p for by in out.values() for paths in by.values() for p in paths}
     by_length = sorted(scenarios, key=len, reverse=True)  # "a_b" before "b"
     for path in sorted(folder.glob("learning_*.png")):
@@ -297,6 +301,51 @@ def keep_undrawable(run: Path, scenarios: list[str], out: dict[str, dict[str, li
             out[owner].setdefault(LEARNING_CURVES, []).append(rel)
 
 
+#: The title of a scenario's replay animation in the report.
+REPLAY = "Replay: the classical pipeline and the most successful learner, same seed"
+
+#: Small, short animations for reports: top view only, 8x real time, 50 dpi.
+REPLAY_SETTINGS = AnimationSettings(fps=10, speedup=8.0, dpi=50, column_width_in=4.0,
+                                    three_d=False, max_frames=80)
+
+
+def _is_learner(label: str) -> bool:
+    """Whether a method label names a learned policy (``vdn``, ``vdn-shield``, ``vdn-2000``)."""
+    return learned_parts(label) is not None or learned_parts(label.rsplit("-", 1)[0]) is not None
+
+
+def replay_methods(df: pd.DataFrame, scenario: str, logs: dict[str, EpisodeLog]) -> list[str]:
+    """The methods a scenario's replay shows: ``classical`` and the learner with the highest
+    mean success (then value detected) whose kept log has the same seed; those present."""
+    rows = df[df["scenario"] == scenario]
+    learners = [m for m in logs if _is_learner(m)]
+    chosen = ["classical"] if "classical" in logs else []
+    if learners:
+        score = rows[rows["method"].isin(learners)].groupby("method")[
+            ["success", "value_detected"]].mean()
+        ranked = sorted(learners, key=lambda m: tuple(-score.loc[m]) if m in score.index
+                        else (1.0, 1.0))
+        seed = logs[chosen[0]].seed if chosen else None
+        best = next((m for m in ranked if seed is None or logs[m].seed == seed), None)
+        if best is not None:
+            chosen.append(best)
+    return chosen
+
+
+def replay_animation(run: Path, scenario: str, df: pd.DataFrame,
+                     logs: dict[str, EpisodeLog]) -> str | None:
+    """``figures/SCENARIO_replay.gif``: the kept episodes of :func:`replay_methods` side by
+    side on one clock; None when the scenario kept neither."""
+    methods = replay_methods(df, scenario, logs)
+    if not methods:
+        return None
+    (run / "figures").mkdir(parents=True, exist_ok=True)
+    rel = f"figures/{scenario}_replay.gif"
+    write_animation([logs[m] for m in methods], run / rel,
+                    [f"{m} (seed {logs[m].seed})" for m in methods], REPLAY_SETTINGS)
+    return rel
+
+
 def draw_all(run: Path, df: pd.DataFrame, summary: pd.DataFrame) -> dict[str, dict[str, list[str]]]:
     """Every figure of a report; returns ``[scenario or ALL][title] -> paths``."""
     out: dict[str, dict[str, list[str]]] = defaultdict(dict)
@@ -304,6 +353,9 @@ def draw_all(run: Path, df: pd.DataFrame, summary: pd.DataFrame) -> dict[str, di
     for scenario, by_method in kept_logs(run).items():
         logs = {m: by_method[m] for m in order if m in by_method}
         out[scenario].update(episode_figures(run, scenario, logs))
+        replay = replay_animation(run, scenario, df, logs)
+        if replay:
+            out[scenario][REPLAY] = [replay]
     curves = sorted((run / "train").glob("*/*/curve.csv")) if (run / "train").is_dir() else []
     for curve in curves:
         label, scenario = curve.parent.parent.name, curve.parent.name

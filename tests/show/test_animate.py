@@ -162,7 +162,7 @@ def test_show_animates_two_seeds_side_by_side_and_replays_a_log(monkeypatch, cap
         (["show", "--scenario", str(TINY), "--method", "sweep", "--seeds", "0,a",
           "--animate", "x.gif"], "not a comma-separated list of integers"),
         (["show", "--scenario", str(TINY), "--method", "sweep", "--seed", "-1",
-          "--animate", "x.gif"], "a seed must be >= 0"),
+          "--animate", "x.gif"], "must be in 0.."),
         (["show", "--scenario", str(TINY), "--methods", "sweep,sweep", "--out", "x.png"],
          "a still figure draws one episode"),
     ],

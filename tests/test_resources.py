@@ -103,6 +103,11 @@ def test_in_the_wheel_layout_scenarios_suites_and_checkpoints_load_from_anywhere
     assert (resources.shipped_path("docs/scenario-reference.md")).is_file()
     with pytest.raises(ScenarioError, match="no such file"):
         load_scenario("scenarios/not_shipped.yaml")
+    from toolkit.envs import recon_v0
+
+    env = recon_v0.parallel_env(scenario="scenarios/tiny.yaml")  # as the examples name it
+    obs, _ = env.reset(seed=0)
+    assert env.scenario.name == "tiny" and len(obs) == 2
 
 
 def test_recon_scenarios_lists_every_shipped_scenario_and_suite(monkeypatch, capsys) -> None:

@@ -156,7 +156,7 @@ def test_fresh_run_refuses_existing_run_folder(tmp_path, tiny_scenario) -> None:
 def test_resume_refuses_changed_scenario(tmp_path, tiny_scenario) -> None:
     scenario = tmp_path / "tiny.yaml"
     scenario.write_text(tiny_scenario.read_text())
-    tiny_run(tmp_path / "run", scenario, episodes=4, stop_after=2)
+    tiny_run(tmp_path / "run", scenario, episodes=4, stop_after=3)  # checkpoint at 2
     scenario.write_text(tiny_scenario.read_text() + "\n# edited\n")
     with pytest.raises(ConfigError, match="scenario changed since this folder.s run began"):
         resume_training(tmp_path / "run", progress=False)

@@ -49,6 +49,7 @@ searches, unreachable targets, real-time clock stops).
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Annotated, Literal
 
@@ -332,7 +333,9 @@ class ClassicalPipeline:
                     route = self.gains.paths[(k, j_local)].points
             self._start_transit(int(i), j, route, rank, len(team))
 
-    def _detection_probability(self, targets: np.ndarray):
+    def _detection_probability(
+        self, targets: np.ndarray
+    ) -> Callable[[int, float], float] | None:
         """P(detect target j | searching ``area`` m² of it) from the belief, where the
         search keeps one (None: the gains' disc formula)."""
         search = self.search

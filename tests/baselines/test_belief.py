@@ -128,3 +128,20 @@ def test_team_belief_reads_only_briefing_and_percepts() -> None:
     after = team.maps()
     assert (after[0][looked] < before[0][looked]).all()
     np.testing.assert_allclose(after.sum(axis=(1, 2)), 1.0)
+
+
+def test_a_sighting_under_declared_false_detections_is_weighed_by_bayes() -> None:
+    from toolkit.inform import make_briefing
+    from toolkit.scenario import load_scenario
+    from toolkit.sim.simulation import Simulation
+
+    noisy = Path(__file__).resolve().parents[2] / "scenarios" / "robustness" / "paper_noisy.yaml"
+    brief = make_briefing(Simulation(load_scenario(noisy), seed=0, log=False))
+    assert (brief.detection_probability, brief.false_detection_rate) == (0.5, 0.02)
+    team = TeamBelief(brief)
+    g = 0.5 * team.cfg.footprint_confidence
+    # a false report naming a given target in one step: 1 - exp(-rate · N · dt / M)
+    f = 1.0 - math.exp(-0.02 * brief.n_uavs * brief.decision_dt / brief.n_targets)
+    for p in (0.0, 0.01, 0.3):
+        assert team.sighting_weight(p) == pytest.approx(g * p / (g * p + f), rel=1e-12)
+    assert team.sighting_weight(0.3) > 0.9 > team.sighting_weight(0.001)

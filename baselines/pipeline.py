@@ -177,6 +177,7 @@ class ClassicalPipeline:
         self.cfg = base.replace("classical", **overrides)
         self.brief: Briefing | None = None
         self.gains: GainCost | None = None
+        self._snapshots: list[tuple[float, np.ndarray]] = []
 
     # ------------------------------------------------------------------ what it knows
     @property

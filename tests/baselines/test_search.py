@@ -101,3 +101,23 @@ def test_teammates_do_not_plan_on_the_same_mass() -> None:
     a, b = (search.claims[i] for i in team)
     assert a is not None and b is not None
     assert not (a & b).any()
+
+
+def test_belief_snapshots_are_kept_and_drawn(tmp_path: Path) -> None:
+    from toolkit.eval.figures import show_belief
+    from toolkit.inform import make_percept
+
+    scenario = load_scenario(SCENARIOS / "uncertain_reports.yaml")
+    sim = Simulation(scenario, seed=0, log=True)
+    pipe = ClassicalPipeline(search_strategy="belief", belief_snapshot_period=1.0)
+    pipe.reset(make_briefing(sim), 0)
+    for _ in range(25):
+        sim.step(pipe.act(make_percept(sim)))
+    kept = pipe.belief_snapshots()
+    assert [round(t, 6) for t, _ in kept] == [0.0, 1.0, 2.0]
+    for _, maps in kept:
+        assert maps.shape == (scenario.n_targets, *make_briefing(sim).grid.shape)
+        np.testing.assert_allclose(maps.sum(axis=(1, 2)), 1.0, rtol=1e-5)
+    out = show_belief(sim.log, kept, tmp_path / "strip.png")
+    assert out.stat().st_size > 10_000
+    assert ClassicalPipeline(search_strategy="square").belief_snapshots() == []

@@ -478,16 +478,18 @@ class ClassicalPipeline:
                 self.search.replan(i)
 
     def _next_target(self, i: int) -> None:
-        """Send UAV i to the nearest open target it can reach, or to its sweep."""
+        """Send UAV i to the nearest open target it can reach (of those its search strategy
+        prefers), or to its sweep."""
         while True:
             open_targets = self._open_targets()
             if len(open_targets) == 0:
                 if self.tasks[i].phase != "sweep":
                     self._start_sweep(i)
                 return
-            est = self.estimates(self.now)[open_targets]
+            choices = self.search.preferred(i, open_targets)
+            est = self.estimates(self.now)[choices]
             gap = np.linalg.norm(est[:, :2] - self.percept.pos[i, :2], axis=1)
-            j = int(open_targets[np.argmin(gap)])
+            j = int(choices[np.argmin(gap)])
             goal = self._intercept(i, j)
             route = self._route(i, j, goal)
             if route is not None:

@@ -97,6 +97,10 @@ class SearchStrategy:
         """(M,) targets the search counts as found, given the percept's detections."""
         return reported
 
+    def preferred(self, i: int, open_targets: np.ndarray) -> np.ndarray:
+        """The open targets UAV i should choose its next one among (all of them)."""
+        return open_targets
+
     def maps(self) -> np.ndarray | None:
         """(M, gx, gy) the targets' beliefs, where the strategy keeps them."""
         return None
@@ -283,6 +287,16 @@ class BeliefSearch(SearchStrategy):
         if self.host.brief.false_detection_rate <= 0.0:
             return reported
         return reported & (self.belief.confidence >= self.cfg.belief.confirm_probability)
+
+    def preferred(self, i: int, open_targets: np.ndarray) -> np.ndarray:
+        """Moving targets no teammate searches, where there are any: a moving target's
+        belief spreads for as long as nobody looks (the area grows with the time squared),
+        a static one's waits; otherwise every open target."""
+        tasks, alive = self.host.tasks, self.host.percept.alive
+        served = {t.target for k, t in enumerate(tasks)
+                  if k != i and alive[k] and t.phase in ("transit", "search")}
+        alone = [j for j in open_targets if self.belief.moving[j] and int(j) not in served]
+        return np.array(alone, dtype=int) if alone else open_targets
 
     def detection_probability(self, j: int, area: float) -> float:
         """Probability that searching ``area`` m² of target j's densest cells finds it."""

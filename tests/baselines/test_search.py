@@ -121,3 +121,17 @@ def test_belief_snapshots_are_kept_and_drawn(tmp_path: Path) -> None:
     out = show_belief(sim.log, kept, tmp_path / "strip.png")
     assert out.stat().st_size > 10_000
     assert ClassicalPipeline(search_strategy="square").belief_snapshots() == []
+
+
+def test_a_freed_uav_prefers_a_moving_target_nobody_searches() -> None:
+    pipe, _ = _pipeline("moving_targets_bounded.yaml")
+    search = pipe.search
+    assert isinstance(search, BeliefSearch)
+    # the quorum sends two UAVs to the convoy (0) and one to the car (1): the patrol (2)
+    # is nobody's, so the car's UAV, once the car is found, goes there, not to the convoy
+    assert sorted(t.target for t in pipe.tasks) == [0, 0, 1]
+    car_uav = next(i for i, t in enumerate(pipe.tasks) if t.target == 1)
+    np.testing.assert_array_equal(search.preferred(car_uav, np.array([0, 2])), [2])
+    # static targets keep every open target as a choice
+    static, _ = _pipeline("uncertain_reports.yaml")
+    np.testing.assert_array_equal(static.search.preferred(0, np.array([1, 2])), [1, 2])

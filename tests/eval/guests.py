@@ -4,6 +4,7 @@ in local and Ray workers; tests/eval is put on their ``PYTHONPATH``)."""
 from __future__ import annotations
 
 import os
+import signal
 import sys
 
 import numpy as np
@@ -56,6 +57,24 @@ class Misbehave(ScriptedSweep):
         if self.mode == "array":
             return good.values
         return Commands(good.level[:1], good.values[:1])  # "shape": one UAV's command only
+
+
+class KilledOnSeed(ScriptedSweep):
+    """The sweep, whose process kills itself (SIGKILL) at its first decision on one seed."""
+
+    def __init__(self, seed: str) -> None:
+        super().__init__()
+        self.bad = int(seed)
+        self.seed = -1
+
+    def reset(self, briefing, seed):  # noqa: D102
+        super().reset(briefing, seed)
+        self.seed = seed
+
+    def act(self, percept):  # noqa: D102
+        if self.seed == self.bad:
+            os.kill(os.getpid(), signal.SIGKILL)
+        return super().act(percept)
 
 
 class RaisesAtReset(ScriptedSweep):

@@ -96,3 +96,21 @@ def test_a_bench_with_failed_episodes_exits_3_and_the_report_lists_them(
     report = (out / "report.md").read_text()
     assert "## Episodes flagged (2 of 2)" in report
     assert "| guests:Misbehave-1 | 0 | failed | act raised RuntimeError" in report
+
+
+def test_a_worker_killed_by_its_method_gives_a_failed_row_and_the_bench_goes_on(
+    tmp_path, monkeypatch
+):
+    from toolkit.eval.benchmark import run_benchmark
+    from toolkit.eval.suite import suite_from_dict
+    from toolkit.eval.workers import WORKER_DIED
+
+    monkeypatch.setenv("PYTHONPATH", os.pathsep.join([str(HERE), str(ROOT)]))
+    suite = suite_from_dict({"name": "k", "scenarios": [str(TINY)], "keep_logs": 0,
+                             "methods": [{"name": "guests:KilledOnSeed", "label": "killed",
+                                          "arg": "1"}], "seeds": 2}, "k.yaml")
+    run = run_benchmark(suite, tmp_path / "out", workers=2)
+    rows = {r["seed"]: r for r in read_results(tmp_path / "out" / "results.csv")}
+    assert {s: r["status"] for s, r in rows.items()} == {0: "ok", 1: "failed"}
+    assert rows[1]["reason"] == WORKER_DIED and rows[1]["steps"] == 0
+    assert [r["seed"] for r in run.flagged] == [1]

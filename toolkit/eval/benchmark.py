@@ -32,6 +32,7 @@ import yaml
 
 from toolkit.errors import ConfigError, ScenarioError
 from toolkit.eval.family_suite import FamilyDraws, expand_families
+from toolkit.eval.harness import unrun_row
 from toolkit.eval.metrics import COLUMNS
 from toolkit.eval.provenance import VERSIONED, versions
 from toolkit.eval.results import (
@@ -53,7 +54,16 @@ from toolkit.eval.training import (
     train_methods,
 )
 from toolkit.eval.validity import is_ok
-from toolkit.eval.workers import Row, Task, Work, check_options, run_local_growing, run_task
+from toolkit.eval.workers import (
+    WORKER_DIED,
+    Row,
+    Task,
+    Work,
+    WorkerDiedError,
+    check_options,
+    run_local_growing,
+    run_task,
+)
 from toolkit.folder_lock import folder_lock, visible_entries
 from toolkit.input_digests import check_inputs
 from toolkit.names import label_problem
@@ -338,7 +348,15 @@ def _local(
     work += episodes(list(plan.specs))
     if not plan.todo:
         clock.training_done()
-    ended = run_local_growing(work, workers, more) if work else iter(())
+    def died(piece: Work) -> Row:
+        if piece[0] is run_train_job:
+            job = piece[1]
+            raise WorkerDiedError(f"training {job.entry.column} on {job.scenario_path}: "
+                                  f"{WORKER_DIED}; --resume continues it")
+        task = piece[1]
+        return unrun_row(task.scenario_path, task.label, task.seed, WORKER_DIED)
+
+    ended = run_local_growing(work, workers, more, died) if work else iter(())
     rows = (row for piece_fn, _, row in ended if piece_fn is not run_train_job)
     return _write_rows(rows, results_path, wanted, done_rows, progress, clock, family)
 

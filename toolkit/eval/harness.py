@@ -157,3 +157,16 @@ def _fly(sim: Simulation, controller: Controller, seed: int, team: TeamReturn,
                               ) from None
         steps += 1
     return steps
+
+
+def unrun_row(scenario: Scenario | str | Path, label: str, seed: int, reason: str
+              ) -> dict[str, Any]:
+    """The ``failed`` row of an episode that could not be run at all (its worker process
+    died): the world at take-off, scored, with ``reason``."""
+    from toolkit.sim.simulation import Simulation
+
+    scen = as_scenario(scenario)
+    sim = Simulation(scen, seed, log=True)
+    row = episode_metrics(sim.log, scenario=scen.name, method=label, seed=seed, steps=0,
+                          team_return=0.0, decision_ms_mean=math.nan)
+    return mark_row(row, reason)

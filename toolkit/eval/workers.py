@@ -11,6 +11,7 @@ travels as its spec string and is built in the worker. The Ray backend's tasks a
 from __future__ import annotations
 
 import importlib.util
+import itertools
 import os
 import signal
 from collections.abc import Callable, Iterator, Sequence
@@ -126,33 +127,123 @@ def run_local(fn: Callable[[T], R], tasks: Sequence[T], workers: int) -> Iterato
 Work = tuple[Callable[[Any], Any], Any]
 
 
+#: The reason a piece whose worker process died is given.
+WORKER_DIED = "the worker process died (killed by a signal or out of memory)"
+
+
+class WorkerDiedError(ReconError):
+    """A piece of work whose worker process died, also when run alone."""
+
+
 def run_local_growing(
     work: Sequence[Work],
     workers: int,
     more: Callable[[Work, Any], Sequence[Work]] | None = None,
+    died: Callable[[Work], Any] | None = None,
 ) -> Iterator[tuple[Callable[[Any], Any], Any, Any]]:
     """Run ``work`` on a spawn-started pool, yielding ``(fn, arg, result)`` as each ends.
 
     ``more(piece, result)``, called in this process as each piece ends, returns further work,
     queued behind what is already queued (the pool starts work in the order it was given).
-    """
-    from concurrent.futures import FIRST_COMPLETED, wait
 
-    pool = _pool(workers)
+    A worker that dies (a signal, memory) breaks the pool. The pieces that may have been
+    running then (the first ``workers + 1`` unfinished ones: the pool starts work in order
+    and queues one ahead) run again one at a time, each in a pool of its own, and the rest
+    on a new pool. A piece whose lone worker dies too gets ``died(piece)`` as its result
+    (an episode's failed row), or, without ``died``, stops the run with one line.
+    """
+    order = itertools.count()
+    todo = [(next(order), piece) for piece in work]
     finished = False
+    pool = None
     try:
-        pending = {pool.submit(fn, arg): (fn, arg) for fn, arg in work}
-        while pending:
-            done, _ = wait(pending, return_when=FIRST_COMPLETED)
-            for fut in done:
-                fn, arg = pending.pop(fut)
-                result = fut.result()
-                for new_fn, new_arg in more((fn, arg), result) if more else ():
-                    pending[pool.submit(new_fn, new_arg)] = (new_fn, new_arg)
-                yield fn, arg, result
+        while todo:
+            pool = _pool(workers)
+            ended = _until_broken(pool, todo, order, more)
+            todo = []
+            for item in ended:
+                if isinstance(item, list):  # the pool broke: what is left, in order
+                    todo = item
+                    break
+                yield item
+            _close(pool, finished=not todo)
+            pool = None
+            suspects, todo = todo[: workers + 1], todo[workers + 1:]
+            for _, piece in suspects:
+                result = _alone(piece, died)
+                todo += [(next(order), new) for new in (more(piece, result) if more else ())]
+                yield piece[0], piece[1], result
         finished = True
     finally:
-        _close(pool, finished)
+        if pool is not None:
+            _close(pool, finished)
+
+
+def _until_broken(
+    pool: Any, todo: list[tuple[int, Work]], order: Iterator[int],
+    more: Callable[[Work, Any], Sequence[Work]] | None,
+) -> Iterator[Any]:
+    """Yield ``(fn, arg, result)`` from ``pool`` as pieces end; if the pool breaks, yield
+    last the list of ``(index, piece)`` left unfinished, in submission order."""
+    from concurrent.futures import FIRST_COMPLETED, wait
+    from concurrent.futures.process import BrokenProcessPool
+
+    pending = {pool.submit(fn, arg): (i, (fn, arg)) for i, (fn, arg) in todo}
+    while pending:
+        done, _ = wait(pending, return_when=FIRST_COMPLETED)
+        broken = False
+        for fut in sorted(done, key=lambda f: pending[f][0]):
+            i, piece = pending[fut]
+            try:
+                result = fut.result()
+            except BrokenProcessPool:
+                broken = True
+                continue
+            del pending[fut]
+            for new in more(piece, result) if more else ():
+                pending[pool.submit(*new)] = (next(order), new)
+            yield piece[0], piece[1], result
+        if broken:
+            wait(pending)  # every unfinished future of a broken pool ends at once
+            left = []
+            for fut, (i, piece) in sorted(pending.items(), key=lambda kv: kv[1][0]):
+                if fut.exception() is None:  # it ended well just before the break
+                    result = fut.result()
+                    left += [(next(order), new) for new in (more(piece, result) if more else ())]
+                    yield piece[0], piece[1], result
+                elif isinstance(fut.exception(), BrokenProcessPool):
+                    left.append((i, piece))
+                else:
+                    fut.result()  # its own error
+            yield sorted(left, key=lambda item: item[0])
+            return
+
+
+def _alone(piece: Work, died: Callable[[Work], Any] | None) -> Any:
+    """Run one piece in a pool of its own; ``died(piece)`` (or one line) if its worker dies."""
+    from concurrent.futures.process import BrokenProcessPool
+
+    pool = _pool(1)
+    ok = False
+    try:
+        result = pool.submit(*piece).result()
+        ok = True
+        return result
+    except BrokenProcessPool:
+        if died is None:
+            raise WorkerDiedError(f"{_describe(piece)}: {WORKER_DIED}") from None
+        return died(piece)
+    finally:
+        _close(pool, ok)
+
+
+def _describe(piece: Work) -> str:
+    """A piece of work in a few words: its task's key or description, else its function."""
+    arg = piece[1]
+    if isinstance(arg, Task):
+        return f"{arg.scenario} / {arg.label} / seed {arg.seed}"
+    describe = getattr(arg, "describe", None)
+    return describe() if callable(describe) else getattr(piece[0], "__name__", "work")
 
 
 def worker_pythonpath() -> str:

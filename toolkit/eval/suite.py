@@ -308,11 +308,11 @@ def suite_from_dict(data: Any, file: str | Path = "<suite>") -> Suite:
                              f"scenarios.{resolved.index(path)} (the same file)")
     seen: set[str] = set()
     for i, method in enumerate(suite.methods):
+        _check_method(method, file, i)
         problem = label_problem(method.column)
         if problem:
             where = "label" if method.label is not None else "name"
             raise SuiteError(file, f"methods.{i}.{where}", f"as a label: {problem}")
-        _check_method(method, file, i)
         if method.column in seen:
             raise SuiteError(
                 file, f"methods.{i}.label", f"label {method.column!r} repeats; give a label"

@@ -26,6 +26,7 @@ _VERB_MODULES = (
     "toolkit.cli.shipped",
     "toolkit.cli.warmup",
     "toolkit.cli.show",
+    "toolkit.cli.evaluate",
     "toolkit.cli.generate",
 )
 

@@ -74,10 +74,19 @@ def register(app: typer.Typer) -> None:
         """Train a learner; writes config.json, curve.csv/png, eval.csv, checkpoint.pt,
         policy.pt and policy_best.pt."""
         from toolkit.learn.adapters import parse_env_args
+        from toolkit.learn.epymarl_names import METHOD_ALIASES, translate_options
         from toolkit.learn.group import group_dirs, parse_seeds, resume_group, train_seeds
         from toolkit.learn.run import resume_training, start_training
 
-        overrides = list(set_ or [])
+        if method in METHOD_ALIASES:
+            typer.echo(f"--method {method}: EPyMARL's name for {METHOD_ALIASES[method]}")
+            method = METHOD_ALIASES[method]
+        names = translate_options(list(set_ or []), "--set")
+        for note in names.notes:
+            typer.echo(f"EPyMARL name: {note}")
+        if names.t_max is not None and episodes is not None:
+            raise ConfigError("--set", "t_max", "give --episodes or t_max, not both")
+        overrides = names.overrides
         if network is not None:
             overrides.append(f"network={network}")
         if num_envs is not None:
@@ -85,7 +94,7 @@ def register(app: typer.Typer) -> None:
         if logger is not None:
             overrides.append(f"logger={logger}")
         if resume is not None:
-            if overrides or env or scenario or env_arg or seeds:
+            if overrides or env or scenario or env_arg or seeds or names.t_max is not None:
                 raise ConfigError("--resume", "options", "a resumed run keeps its own options; "
                                   "only --episodes may change")
             if not (resume / "config.json").exists() and any(resume.glob("seed*/config.json")):
@@ -106,6 +115,8 @@ def register(app: typer.Typer) -> None:
                                   "a --scenario only")
             if seed != 0:
                 raise ConfigError("recon train", "--seed", "give either --seed or --seeds")
+            if names.t_max is not None:
+                raise ConfigError("--set", "t_max", "a group of seeds takes --episodes")
             _report_group(train_seeds(
                 method, group_dirs(out, parse_seeds(seeds)), scenario=scenario,
                 episodes=2000 if episodes is None else episodes, preset_name=preset,
@@ -121,6 +132,7 @@ def register(app: typer.Typer) -> None:
                 episodes=2000 if episodes is None else episodes, seed=seed,
                 preset_name=preset, overrides=overrides, progress=progress,
                 env_args=parse_env_args(list(env_arg or [])), echo=typer.echo,
+                t_max=names.t_max,
             )
         _report(result)
 

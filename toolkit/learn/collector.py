@@ -90,6 +90,7 @@ class _Copies:
         self.keep_steps = keep_steps
         self.t = np.zeros(b, np.int64)
         self.ret = np.zeros(b)
+        self.last = np.zeros(b)  # the team reward of each copy's latest step
         self.won = np.full(b, math.nan)
         self.alive_count = np.full(b, float(n))
         self.coverage = np.full(b, math.nan)
@@ -117,6 +118,7 @@ class _Copies:
         """Start fresh episodes in copies ``rows`` from their first observations."""
         self.t[rows] = 0
         self.ret[rows] = 0.0
+        self.last[rows] = 0.0
         self.won[rows] = math.nan
         self.alive_count[rows] = float(self.spec.n_agents)
         self.coverage[rows] = math.nan
@@ -140,6 +142,7 @@ class _Copies:
         rows = np.flatnonzero(a)
         t = self.t[rows]
         self.ret[rows] += team[rows]
+        self.last[rows] = team[rows]
         if res.success is not None:
             self.won[rows] = res.success[rows]
         self.alive_count[rows] = res.alive[rows].sum(axis=1)
@@ -351,7 +354,8 @@ class _EvalSink:
     def __init__(self, count: int, n_agents: int) -> None:
         self.n = n_agents
         self.out = {key: [math.nan] * count
-                    for key in ("return", "detected", "coverage", "success", "lost")}
+                    for key in ("return", "return_but_last", "steps", "detected", "coverage",
+                                "success", "lost")}
 
     def before_act(self) -> None:
         pass
@@ -367,6 +371,9 @@ class _EvalSink:
                 continue  # a lock-step round's copies beyond the episodes asked for
             won = copies.won[c]
             out["return"][e], out["success"][e] = copies.ret[c], won
+            # EPyMARL's accounting: the return without the episode's last step
+            out["return_but_last"][e] = copies.ret[c] - copies.last[c]
+            out["steps"][e] = float(copies.t[c])
             out["detected"][e], out["coverage"][e] = copies.detected[c], copies.coverage[c]
             # only an env that defines success keeps lost agents apart from finished ones
             # (a PettingZoo env drops both), so only there is n − alive a loss count
@@ -388,8 +395,9 @@ def train_episodes(run: Run, target: int) -> list[dict[str, float]]:
 
 def evaluate(run: Run, episodes: int, policy: ActingPolicy | None = None) -> dict[str, list[float]]:
     """Play evaluation episodes ``0 … episodes − 1`` of the run's evaluation seeds with
-    ``policy`` (default: the learner's); per-episode return, targets detected, coverage,
-    success and agents lost (NaN where the env has no such notion), by episode number."""
+    ``policy`` (default: the learner's); per-episode return (also without its last step,
+    as EPyMARL counts), steps, targets detected, coverage, success and agents lost (NaN
+    where the env has no such notion), by episode number."""
     b = run.env.num_envs
     plan = Plan(0, episodes, round_seed=lambda e: eval_seed(run.seed, e // b),
                 env_seed=lambda e: eval_env_seed(run.seed, e, b))

@@ -13,7 +13,7 @@ from toolkit.learn.config import GENERIC_PRESETS, LearnerConfig
 #: Options that steer bookkeeping (files, evaluation, threads), not the learning problem.
 BOOKKEEPING = frozenset({
     "checkpoint_every", "eval_every", "eval_episodes", "select_on", "torch_threads",
-    "smoothing", "num_envs", "method", "numpy_acting", "vector_reset",
+    "smoothing", "num_envs", "method", "numpy_acting", "vector_reset", "logger",
 })
 #: Options only a recon scenario reads (another env refuses them when set).
 RECON_ONLY = frozenset({"allocator"})

@@ -133,9 +133,12 @@ def start_training(
     stop_after: int | None = None,
     env_args: Mapping[str, Any] | None = None,
     echo: Callable[[str], None] | None = None,
+    t_max: int | None = None,
 ) -> TrainResult:
     """Train a fresh run into ``out_dir`` (an existing checkpoint there is refused);
-    ``echo`` receives the resolved config, one line at a time."""
+    ``echo`` receives the resolved config, one line at a time. ``t_max`` (EPyMARL's
+    budget in env steps) replaces ``episodes`` by the whole episodes of the env's limit
+    that cover it."""
     out_dir = Path(out_dir)
     if (out_dir / CHECKPOINT_FILE).exists():
         raise ConfigError(str(out_dir), "--out", "holds a run already; use --resume to continue")
@@ -150,6 +153,14 @@ def start_training(
                    source=sources.get("allocator", "config"))
     if env.spec.max_steps != cfg.max_steps or getattr(env, "limit_source", "").startswith("env"):
         sources["max_steps"] = getattr(env, "limit_source", "env")
+    if t_max is not None:
+        from toolkit.learn.epymarl_names import episodes_for
+
+        episodes = episodes_for(t_max, env.spec.max_steps)
+        if echo is not None:
+            echo(f"t_max={t_max} env steps -> {episodes} episodes of up to "
+                 f"{env.spec.max_steps} steps (EPyMARL runs whole episodes until t_env > "
+                 "t_max; episodes that end sooner leave the run shorter in env steps)")
     with folder_lock(out_dir, "--out"):
         if (out_dir / CHECKPOINT_FILE).exists():  # written while this one was set up
             raise ConfigError(str(out_dir), "--out",

@@ -1,0 +1,115 @@
+"""Greedy episodes of a trained policy on any PettingZoo task (``recon evaluate``).
+
+The checkpoint (``policy.pt``, ``policy_best.pt`` or ``checkpoint.pt``) brings its learner
+config and network; the env is built from its factory as ``recon train --env`` builds it,
+and must have the shapes the policy was trained on. Episodes are played by the training
+runs' own evaluator (:func:`toolkit.learn.collector.evaluate`) on the evaluation seeds of
+``seed``, so a seed fixes the result. Each episode's return is counted two ways: over all
+its steps (recon's curves and eval.csv), and without its last step (EPyMARL's figures).
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+import os
+import tempfile
+from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from toolkit.errors import CheckpointError, ConfigError
+from toolkit.learn.adapters import BatchEnv
+from toolkit.learn.collector import evaluate
+from toolkit.learn.protocol import Learner
+from toolkit.learn.spec import EnvSpec
+
+#: Columns of the CSV that ``recon evaluate`` writes, one row per episode.
+COLUMNS = ("episode", "return", "return_without_last_step", "steps", "success")
+
+
+@dataclass
+class _EvaluationRun:
+    """What the evaluator reads of a training run, for a policy without one."""
+
+    env: BatchEnv
+    spec: EnvSpec
+    seed: int
+    restart: str
+    team: str
+    learner: Learner | None = None
+    episodes: int = 0
+    env_steps: int = 0
+
+    def team_reward(self, rewards: np.ndarray) -> np.ndarray:
+        """Team reward (B,) from per-agent rewards (B, N), as the policy was trained."""
+        return rewards.sum(axis=1) if self.team == "sum" else rewards.mean(axis=1)
+
+
+@dataclass(frozen=True)
+class Evaluation:
+    """Per-episode outcomes of ``recon evaluate`` and their means."""
+
+    rows: list[dict[str, float]]
+
+    def mean(self, column: str) -> float:
+        """Mean of a column over the episodes (NaN when every value is NaN)."""
+        values = [r[column] for r in self.rows if not math.isnan(r[column])]
+        return float(np.mean(values)) if values else math.nan
+
+
+def _same_shapes(trained: EnvSpec, env: EnvSpec, checkpoint: Path, factory: str) -> None:
+    """Refuse an env whose agents, observations or actions differ from the policy's."""
+    for name in ("n_agents", "obs_dim", "n_actions"):
+        want, got = getattr(trained, name), getattr(env, name)
+        if want != got:
+            raise CheckpointError(str(checkpoint), "spec", f"trained with {name} {want}; "
+                                  f"{factory} has {got}")
+
+
+def evaluate_checkpoint(checkpoint: str | Path, factory: str,
+                        env_args: Mapping[str, Any] | None = None, episodes: int = 100,
+                        seed: int = 0) -> Evaluation:
+    """Play ``episodes`` greedy episodes of the checkpoint's policy on ``factory``'s env."""
+    from toolkit.learn.policy import LearnedPolicy
+    from toolkit.learn.run import make_env
+
+    if episodes < 1:
+        raise ConfigError("--episodes", "episodes", "must be >= 1")
+    checkpoint = Path(checkpoint)
+    policy = LearnedPolicy(checkpoint)
+    cfg = policy.cfg.replace(num_envs=1, allocator=None)
+    info = {"kind": "pettingzoo", "factory": factory, "args": dict(env_args or {})}
+    env = make_env(info, cfg, explicit_max_steps=True, source=factory)
+    _same_shapes(policy.spec, env.spec, checkpoint, factory)
+    run = _EvaluationRun(env=env, spec=env.spec, seed=int(seed), restart=cfg.vector_reset,
+                         team=cfg.team_reward)
+    per = evaluate(run, episodes, policy=policy.policy)
+    rows = [{"episode": float(e), "return": per["return"][e],
+             "return_without_last_step": per["return_but_last"][e],
+             "steps": per["steps"][e], "success": per["success"][e]}
+            for e in range(episodes)]
+    return Evaluation(rows)
+
+
+def write_csv(evaluation: Evaluation, path: str | Path) -> Path:
+    """Write the per-episode rows to ``path`` atomically (a temporary file moved there)."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".csv.tmp")
+    try:
+        with os.fdopen(fd, "w", newline="") as fh:
+            writer = csv.writer(fh, lineterminator="\n")
+            writer.writerow(COLUMNS)
+            for row in evaluation.rows:
+                writer.writerow(["" if math.isnan(row[c]) else
+                                 (int(row[c]) if c in ("episode", "steps") else repr(float(row[c])))
+                                 for c in COLUMNS])
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+    return path

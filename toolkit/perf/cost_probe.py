@@ -13,7 +13,8 @@ preset on one thread from seed 0, and prints one JSON object:
   ``eval_every`` (after rounding), ``eval_episodes``.
 
 Only what every version of the trainer has is used (``Trainer(cfg, env, out, seed)``,
-``run(episodes, stop_after=…)``, ``evaluate()``, ``learner.update``, ``replay.sample_*``),
+``run(episodes, stop_after=…)``, ``evaluate()``, the TD update's ``update(batch)``,
+``replay.sample_*``),
 and time is the process's CPU time, so a loaded machine changes the figure little.
 :mod:`toolkit.perf.train_cost` turns these into the projected time of a whole run.
 """
@@ -69,7 +70,9 @@ def measure(scenario: Path, episodes: int, min_updates: int) -> dict[str, float]
             done += b
             trainer.run(total, stop_after=done, progress=False)
         clock: dict[str, float] = {}
-        _timed(trainer.learner, "update", clock)
+        # the object with the TD update: the learner itself before the Learner protocol,
+        # its ``core`` after it (where ``learner.update`` runs whole learning phases)
+        _timed(getattr(trainer.learner, "core", trainer.learner), "update", clock)
         _timed(trainer.replay, "sample_transitions", clock)
         _timed(trainer.replay, "sample_episodes", clock)
         steps0, episodes0 = trainer.env_steps, trainer.episodes

@@ -86,16 +86,16 @@ def test_shared_entries_get_the_same_checkpoint_and_resume_reuses_it(tmp_path: P
     for path in suite.scenarios:
         for run, labels in (("vdn", ("vdn", "vdn-shield")),
                             ("assign-vdn", ("assign-vdn", "assign-vdn-shield"))):
-            shared = {specs[(label, path)].split("=", 1)[1] for label in labels}
+            shared = {specs[(label, path, 0)].split("=", 1)[1] for label in labels}
             assert shared == {str((tmp_path / "train" / run / names[path] / "policy_best.pt")
                                   .resolve())}
             marker = json.loads((tmp_path / "train" / run / names[path] / "trained.json")
                                 .read_text())
             assert marker["method"] == run
-        assert specs[("vdn-shield", path)].startswith("vdn-shield=")
-        assert specs[("assign-vdn-shield", path)].startswith("assign-vdn-shield=")
-        assert specs[("assign-vdn", path)] != specs[("vdn", path)]
-        assert specs[("assign-qmix", path)] != specs[("qmix", path)]
+        assert specs[("vdn-shield", path, 0)].startswith("vdn-shield=")
+        assert specs[("assign-vdn-shield", path, 0)].startswith("assign-vdn-shield=")
+        assert specs[("assign-vdn", path, 0)] != specs[("vdn", path, 0)]
+        assert specs[("assign-qmix", path, 1)] != specs[("qmix", path, 0)]
     calls.clear()
     again = train_methods(suite, tmp_path, names, runner=runner)
     assert calls == [] and again == specs

@@ -33,23 +33,27 @@ import yaml
 from toolkit.errors import ConfigError, ScenarioError
 from toolkit.eval.family_suite import FamilyDraws, expand_families
 from toolkit.eval.harness import unrun_row
-from toolkit.eval.metrics import COLUMNS
 from toolkit.eval.provenance import VERSIONED, versions
 from toolkit.eval.results import (
+    RESULT_COLUMNS,
     Key,
     ResultsWriter,
     check_header,
     read_results,
     row_key,
+    sort_key,
+    upgrade_header,
     write_sorted,
 )
 from toolkit.eval.suite import Suite
 from toolkit.eval.timing import RunClock
 from toolkit.eval.training import (
+    SpecKey,
     TrainingPlan,
     given_specs,
     plan_training,
     record_trained,
+    run_entries,
     run_train_job,
     train_methods,
 )
@@ -98,11 +102,13 @@ def scenario_names(suite: Suite, known: dict[str, str] | None = None) -> dict[st
 
 
 def make_tasks(
-    suite: Suite, out_dir: Path, specs: dict[tuple[str, str], str], names: dict[str, str],
-    only: Collection[tuple[str, str]] | None = None,
+    suite: Suite, out_dir: Path, specs: dict[SpecKey, str], names: dict[str, str],
+    only: Collection[SpecKey] | None = None,
 ) -> list[Task]:
-    """Expand the suite into tasks, in suite order; ``specs[(label, scenario_path)]`` is the
-    method spec. ``only`` keeps the (label, scenario path) pairs it names.
+    """Expand the suite into tasks, in suite order: every method entry's runs (one per
+    training seed; one for an untrained entry) × the suite's seeds.
+    ``specs[(label, scenario_path, train_seed)]`` is the method spec. ``only`` keeps the
+    keys it names. Episode logs are kept for an entry's first run only.
 
     Paths in tasks are absolute: a Ray worker need not share the driver's directory.
     """
@@ -112,23 +118,25 @@ def make_tasks(
         for method in suite.methods:
             if not suite.runs_on(method, path):
                 continue
-            if only is not None and (method.column, path) not in only:
-                continue
-            for k, seed in enumerate(suite.seeds):
-                keep = k < suite.keep_logs
-                name = names[path]
-                log = str(logs / log_name(name, method.column, seed)) if keep else None
-                spec = specs[(method.column, path)]
-                full = str(Path(path).resolve())
-                tasks.append(Task(full, name, method.column, spec, seed, log))
+            for r, (train_seed, _) in enumerate(run_entries(method)):
+                key = (method.column, path, train_seed)
+                if only is not None and key not in only:
+                    continue
+                for k, seed in enumerate(suite.seeds):
+                    keep = r == 0 and k < suite.keep_logs
+                    name = names[path]
+                    log = str(logs / log_name(name, method.column, seed)) if keep else None
+                    full = str(Path(path).resolve())
+                    tasks.append(Task(full, name, method.column, specs[key], seed, log,
+                                      train_seed))
     return tasks
 
 
-def check_methods(specs: dict[tuple[str, str], str]) -> None:
+def check_methods(specs: dict[SpecKey, str]) -> None:
     """Build every method once here, so a bad name or checkpoint fails before any episode."""
     from toolkit.methods import make_method
 
-    first = {spec: label for (label, _), spec in sorted(specs.items(), reverse=True)}
+    first = {spec: key[0] for key, spec in sorted(specs.items(), key=str, reverse=True)}
     for spec, label in sorted(first.items()):
         make_method(spec, f"method {label}")
 
@@ -151,7 +159,7 @@ def prepare_out_dir(out_dir: Path, suite: Suite, resume: bool,
     """Create ``out_dir``; refuse a non-empty one unless resuming the same suite from the
     same inputs (:mod:`toolkit.input_digests`; ``allow_changed`` accepts changed ones and
     returns them). The draws of ``family`` are written there before the inputs are read."""
-    columns = COLUMNS + (family.columns if family is not None else ())
+    columns = RESULT_COLUMNS + (family.columns if family is not None else ())
     resolved = out_dir / "suite.resolved.yaml"
     if out_dir.exists() and visible_entries(out_dir):
         if not resume:
@@ -164,7 +172,9 @@ def prepare_out_dir(out_dir: Path, suite: Suite, resume: bool,
                 raise ConfigError(
                     str(out_dir), "--resume", "the suite differs from the one run there"
                 )
-        # rows of another version are refused before this run writes anything there
+        # a file from before train_seed gains the column; rows of another version are
+        # refused before this run writes anything there
+        upgrade_header(out_dir / "results.csv", suite.single_train_seeds())
         check_header(out_dir / "results.csv", columns)
     out_dir.mkdir(parents=True, exist_ok=True)
     if family is not None:
@@ -320,8 +330,8 @@ def _local(
     budget = [len(wanted) if limit is None else limit]
     left = [len(plan.todo)]
 
-    def episodes(pairs: Collection[tuple[str, str]]) -> list[Work]:
-        todo = [t for t in make_tasks(suite, out, plan.specs, names, only=pairs)
+    def episodes(keys: Collection[SpecKey]) -> list[Work]:
+        todo = [t for t in make_tasks(suite, out, plan.specs, names, only=keys)
                 if t.key not in done][:budget[0]]
         budget[0] -= len(todo)
         if todo:
@@ -392,7 +402,7 @@ def _write_rows(
 ) -> BenchmarkRun:
     """Append each of ``new_rows`` to ``results_path`` as it arrives (never one episode
     twice), with a family draw's columns; sort the file once every wanted episode is in it."""
-    columns = COLUMNS + (family.columns if family is not None else ())
+    columns = RESULT_COLUMNS + (family.columns if family is not None else ())
     done = {row_key(r) for r in done_rows} & wanted
     total = len(wanted)
     if progress:
@@ -415,4 +425,4 @@ def _write_rows(
                 progress(len(done), total)
     if done >= wanted:
         write_sorted(results_path, rows, columns)
-    return BenchmarkRun(rows=sorted(rows, key=row_key), ran=ran, skipped=total - ran)
+    return BenchmarkRun(rows=sorted(rows, key=sort_key), ran=ran, skipped=total - ran)

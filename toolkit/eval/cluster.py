@@ -36,6 +36,7 @@ from toolkit.eval.remote import (
     scenario_where,
     unpack,
 )
+from toolkit.eval.results import Key
 from toolkit.eval.training import TrainJob
 from toolkit.eval.workers import Row, Task, run_task, worker_pythonpath
 
@@ -243,13 +244,15 @@ class RayRunner:
             yield job, run_dir / result.checkpoint
 
     def batches(self, tasks: Sequence[Task]) -> list[tuple[EpisodeBatch, list[Task]]]:
-        """Group tasks by (scenario, method) into batches of :func:`batch_size` seeds."""
+        """Group tasks by (scenario, method, training run) into batches of :func:`batch_size`
+        seeds."""
         size = self.batch or batch_size(len(tasks), self.cpus())
-        groups: dict[tuple[str, str, str], list[Task]] = {}
+        groups: dict[tuple[str, str, str, int | None], list[Task]] = {}
         for task in tasks:
-            groups.setdefault((task.scenario_path, task.label, task.spec), []).append(task)
+            groups.setdefault((task.scenario_path, task.label, task.spec, task.train_seed),
+                              []).append(task)
         out = []
-        for (path, label, spec), group in groups.items():
+        for (path, label, spec, train_seed), group in groups.items():
             scenario = self.scenario(path)
             name, _ = self._shipped(spec)
             sent = f"{spec.partition('=')[0]}={name}" if name else spec  # no driver path
@@ -257,7 +260,8 @@ class RayRunner:
                 part = group[i:i + size]
                 keep = frozenset(t.seed for t in part if t.log_path)
                 seeds = tuple(t.seed for t in part)
-                out.append((EpisodeBatch(scenario, label, sent, seeds, keep, name), part))
+                out.append((EpisodeBatch(scenario, label, sent, seeds, keep, name, train_seed),
+                            part))
         return out
 
     def episodes(
@@ -270,7 +274,7 @@ class RayRunner:
 
         remote = ray.remote(**TASK_OPTIONS)(run_batch)
         pending: dict[Any, tuple[Any, Any]] = {}
-        logs: dict[tuple[str, str, int], str | None] = {t.key: t.log_path for t in tasks}
+        logs: dict[Key, str | None] = {t.key: t.log_path for t in tasks}
         for batch, part in self.batches(tasks):
             _, ref = self._shipped(part[0].spec)
             extra = (fn,) if fn is not run_task else ()
@@ -278,7 +282,8 @@ class RayRunner:
         for batch, _, result in self._wait(pending):
             assert isinstance(result, BatchResult)
             for episode in result.episodes:
-                key = (batch.scenario.name, batch.label, int(episode.row["seed"]))
+                key = (batch.scenario.name, batch.label, batch.train_seed,
+                       int(episode.row["seed"]))
                 target = logs.get(key)
                 if target and episode.log is not None:
                     _write_atomic(Path(target), episode.log)

@@ -87,6 +87,8 @@ class EpisodeBatch:
     keep: frozenset[int] = frozenset()
     """Seeds whose episode log comes back."""
     file_name: str | None = None
+    train_seed: int | None = None
+    """The training seed of the run that built the method (None: not trained here)."""
 
     def describe(self) -> str:
         """The task in one phrase: scenario / method / seeds."""
@@ -201,7 +203,7 @@ def run_batch(
         for seed in batch.seeds:
             log = here / "logs" / f"seed{seed}.npz" if seed in batch.keep else None
             task = Task(str(scenario), batch.scenario.name, batch.label, spec, seed,
-                        str(log) if log else None)
+                        str(log) if log else None, batch.train_seed)
             try:
                 row = fn(task)
             except Exception as exc:  # the driver stops the run with this line

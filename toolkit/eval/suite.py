@@ -14,6 +14,7 @@ A suite file (``scenarios/suites/*.yaml``)::
       - vdn=runs/vdn/checkpoint.pt  # name=ARG, ARG passed to the method
       - mypkg.mine:MyController     # any importable Controller class
       - {name: vdn, label: vdn-50, train: {episodes: 50}}   # train first, per scenario
+      - {name: qmix, train: {episodes: 50, seeds: [0, 1, 2]}}  # one training run per seed
       - {name: qmix, checkpoint: runs/qmix/checkpoint.pt}
       - {name: vdn, label: vdn-paper, checkpoint: ck.pt, scenarios: [paper]}  # only there
                                     # (checkpoint: from here, the suite's folder or the repo)
@@ -37,7 +38,14 @@ from pathlib import Path
 from typing import Any
 
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Field,
+    ValidationError,
+    field_validator,
+    model_validator,
+)
 
 from toolkit.errors import ConfigError, SuiteError
 from toolkit.eval.family_suite import FamilySpec, check_family_entries
@@ -49,15 +57,73 @@ MAX_SEEDS = 100_000
 
 
 class TrainSpec(BaseModel):
-    """Training a learned method before it is benchmarked (one run per scenario)."""
+    """Training a learned method before it is benchmarked: one run per scenario and training
+    seed (``seed`` for one run, or ``seeds`` for several; each run is scored on every
+    episode seed of the suite)."""
 
     model_config = ConfigDict(extra="forbid", frozen=True)
 
     episodes: int = Field(gt=0, description="Training episodes.")
-    seed: int = Field(default=0, ge=0, le=MAX_SEED, description="Training seed.")
+    seed: int = Field(default=0, ge=0, le=MAX_SEED, description="Training seed of a single run.")
+    seeds: tuple[int, ...] | None = Field(
+        default=None, min_length=1,
+        description="Training seeds, one run each (int n: seeds 0..n-1) [the one seed].",
+    )
     options: dict[str, Any] = Field(
         default_factory=dict, description="Further learner config fields, passed through."
     )
+
+    @field_validator("seeds", mode="before")
+    @classmethod
+    def _expand_train_seeds(cls, value: Any) -> Any:
+        return expand_seeds(value)
+
+    @field_validator("seeds")
+    @classmethod
+    def _check_train_seeds(cls, value: tuple[int, ...] | None) -> tuple[int, ...] | None:
+        return None if value is None else check_seeds(value)
+
+    @model_validator(mode="after")
+    def _one_of_seed_seeds(self) -> TrainSpec:
+        if self.seeds is not None and "seed" in self.model_fields_set:
+            raise ValueError("give seed (one run) or seeds (one run per seed), not both")
+        return self
+
+    def train_seeds(self) -> tuple[int, ...]:
+        """The training seeds, one run each."""
+        return self.seeds if self.seeds is not None else (self.seed,)
+
+    def for_seed(self, seed: int) -> TrainSpec:
+        """The section of the one run with training seed ``seed``."""
+        return TrainSpec(episodes=self.episodes, seed=seed, options=dict(self.options))
+
+
+def expand_seeds(value: Any) -> Any:
+    """A seeds field as given: an int ``n`` (at most :data:`MAX_SEEDS`) becomes
+    ``(0, ..., n-1)``; a list passes on."""
+    if value is None:
+        return None
+    if isinstance(value, bool) or isinstance(value, (str, float)):
+        raise ValueError("must be a positive integer or a list of integers")
+    if isinstance(value, int):
+        if value <= 0:
+            raise ValueError("must be a positive integer or a list of integers")
+        if value > MAX_SEEDS:
+            raise ValueError(f"at most {MAX_SEEDS} seeds (got {value})")
+        return tuple(range(value))
+    return value
+
+
+def check_seeds(value: tuple[int, ...]) -> tuple[int, ...]:
+    """Seeds that are unique and each valid (:func:`toolkit.names.seed_problem`); raises
+    ValueError naming the rule."""
+    if len(set(value)) != len(value):
+        raise ValueError("seeds repeat")
+    for seed in value:
+        problem = seed_problem(seed)
+        if problem:
+            raise ValueError(f"seed {seed}: {problem}")
+    return value
 
 
 class MethodEntry(BaseModel):
@@ -124,26 +190,12 @@ class Suite(BaseModel):
     @field_validator("seeds", mode="before")
     @classmethod
     def _expand_seeds(cls, value: Any) -> Any:
-        if isinstance(value, bool):
-            raise ValueError("must be a positive integer or a list of integers")
-        if isinstance(value, int):
-            if value <= 0:
-                raise ValueError("must be a positive integer or a list of integers")
-            if value > MAX_SEEDS:
-                raise ValueError(f"at most {MAX_SEEDS} seeds (got {value})")
-            return tuple(range(value))
-        return value
+        return expand_seeds(value)
 
     @field_validator("seeds")
     @classmethod
     def _unique_seeds(cls, value: tuple[int, ...]) -> tuple[int, ...]:
-        if len(set(value)) != len(value):
-            raise ValueError("seeds repeat")
-        for seed in value:
-            problem = seed_problem(seed)
-            if problem:
-                raise ValueError(f"seed {seed}: {problem}")
-        return value
+        return check_seeds(value)
 
     @field_validator("methods", mode="before")
     @classmethod
@@ -175,6 +227,12 @@ class Suite(BaseModel):
     def runs_on(self, method: MethodEntry, scenario_path: str) -> bool:
         """Whether ``method`` runs on the suite scenario at ``scenario_path``."""
         return method.scenarios is None or scenario_path in method.scenarios
+
+    def single_train_seeds(self) -> dict[str, int | None]:
+        """Per label, the training seed of an entry trained as one run (``seed``), None for
+        an untrained one; entries with a ``seeds`` list are left out."""
+        return {m.column: None if m.train is None else m.train.seed
+                for m in self.methods if m.train is None or m.train.seeds is None}
 
     def labels(self) -> list[str]:
         """The method labels, in suite order."""

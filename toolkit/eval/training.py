@@ -3,7 +3,10 @@
 A method entry with ``train: {episodes: E, seed: S, options: {...}}`` is trained once per
 scenario of the suite by its method's train hook (:func:`toolkit.methods.train_hook`; this
 module knows no method family), into ``DIR/train/LABEL/SCENARIO/`` (checkpoint and learning
-curve). When a run ends, the driver writes ``trained.json`` beside it (the train section
+curve). With ``seeds: [S0, S1, ...]`` instead of ``seed`` it is trained once per scenario
+and training seed, into ``DIR/train/LABEL/SCENARIO/seedS/``: each run is its own job with
+its own folder, marker and checkpoint, and its episodes carry its ``train_seed``. When a
+run ends, the driver writes ``trained.json`` beside it (the train section
 and the checkpoint the method is built from): a resumed benchmark reuses a marked run
 without calling the hook, and calls the hook again for an unmarked one, which the learned
 methods' hook resumes to its budget, so a killed local training run is not lost. The runs
@@ -35,9 +38,26 @@ CURVE_FILE = "curve.csv"
 TRAINED_FILE = "trained.json"
 
 
-def train_dir(out_dir: Path, label: str, scenario: str) -> Path:
-    """Where the training run of ``label`` on ``scenario`` lives."""
-    return out_dir / "train" / label / scenario
+#: The key of a method spec: (label, scenario path, training seed or None if untrained).
+SpecKey = tuple[str, str, int | None]
+
+
+def train_dir(out_dir: Path, label: str, scenario: str, seed: int | None = None) -> Path:
+    """Where the training run of ``label`` on ``scenario`` lives (``seed``: the run of one
+    training seed of a ``seeds`` list, in its own subfolder)."""
+    base = out_dir / "train" / label / scenario
+    return base if seed is None else base / f"seed{seed}"
+
+
+def run_entries(entry: MethodEntry) -> list[tuple[int | None, MethodEntry]]:
+    """The runs of a suite entry: (training seed, the entry as that one run trains it).
+
+    An untrained entry is one run without a training seed; a ``seed`` entry one run; a
+    ``seeds`` entry one run per seed, each with ``train.seed`` set to its seed."""
+    if entry.train is None:
+        return [(None, entry)]
+    return [(k, entry.model_copy(update={"train": entry.train.for_seed(k)}))
+            for k in entry.train.train_seeds()]
 
 
 def train_one(entry: MethodEntry, scenario_path: str, run_dir: Path) -> Path:
@@ -69,7 +89,8 @@ def absolute_arg(spec: str) -> str:
 @dataclass(frozen=True)
 class TrainJob:
     """One training run: a suite entry on one scenario, into one folder; ``shared`` are the
-    further entries that are built from the same run's checkpoint."""
+    further entries that are built from the same run's checkpoint. ``entry.train.seed`` is
+    the run's training seed (:func:`run_entries`)."""
 
     entry: MethodEntry
     scenario_path: str
@@ -80,6 +101,12 @@ class TrainJob:
     def entries(self) -> tuple[MethodEntry, ...]:
         """Every entry this run serves, its own first."""
         return (self.entry, *self.shared)
+
+    @property
+    def train_seed(self) -> int:
+        """The run's training seed."""
+        assert self.entry.train is not None
+        return self.entry.train.seed
 
 
 def run_train_job(job: TrainJob) -> tuple[str, str]:
@@ -119,22 +146,26 @@ def mark_trained(run_dir: Path, entry: MethodEntry, checkpoint: Path) -> None:
 
 def training_jobs(suite: Suite, out_dir: Path, names: dict[str, str]) -> list[TrainJob]:
     """Every training run the suite asks for, in suite order, one per trained method,
-    scenario and train section."""
+    scenario, training seed and train section."""
     jobs: dict[tuple[str, str], TrainJob] = {}
-    for entry in suite.methods:
-        if entry.train is None:
+    for whole in suite.methods:
+        if whole.train is None:
             continue
-        key_train = json.dumps(_train_section(entry), sort_keys=True)
-        for path in suite.scenarios:
-            if not suite.runs_on(entry, path):
-                continue
-            key = (key_train, path)
-            first = jobs.get(key)
-            if first is None:
-                run_dir = str(train_dir(out_dir, entry.column, names[path]))
-                jobs[key] = TrainJob(entry, path, run_dir)
-            else:
-                jobs[key] = TrainJob(first.entry, path, first.run_dir, (*first.shared, entry))
+        several = whole.train.seeds is not None
+        for seed, entry in run_entries(whole):
+            key_train = json.dumps(_train_section(entry), sort_keys=True)
+            for path in suite.scenarios:
+                if not suite.runs_on(entry, path):
+                    continue
+                key = (key_train, path)
+                first = jobs.get(key)
+                if first is None:
+                    run_dir = str(train_dir(out_dir, entry.column, names[path],
+                                            seed if several else None))
+                    jobs[key] = TrainJob(entry, path, run_dir)
+                else:
+                    jobs[key] = TrainJob(first.entry, path, first.run_dir,
+                                         (*first.shared, entry))
     return list(jobs.values())
 
 
@@ -153,10 +184,10 @@ def local_runner(workers: int) -> TrainRunner:
     return run
 
 
-def given_specs(suite: Suite) -> dict[tuple[str, str], str]:
-    """The method spec of every (label, scenario path) that needs no training."""
+def given_specs(suite: Suite) -> dict[SpecKey, str]:
+    """The method spec of every (label, scenario path, None) that needs no training."""
     return {
-        (entry.column, path): absolute_arg(entry.spec())
+        (entry.column, path, None): absolute_arg(entry.spec())
         for entry in suite.methods if entry.train is None
         for path in suite.scenarios if suite.runs_on(entry, path)
     }
@@ -180,11 +211,11 @@ def largest_first(jobs: Sequence[TrainJob]) -> list[TrainJob]:
 
 @dataclass
 class TrainingPlan:
-    """What a suite's training stands at: the method spec of every (label, scenario path)
-    already known (no training asked for, or a finished run reused) and the runs still to
-    train, largest first."""
+    """What a suite's training stands at: the method spec of every (label, scenario path,
+    training seed) already known (no training asked for, or a finished run reused) and the
+    runs still to train, largest first."""
 
-    specs: dict[tuple[str, str], str]
+    specs: dict[SpecKey, str]
     todo: list[TrainJob]
 
 
@@ -202,22 +233,23 @@ def plan_training(
             todo.append(job)
             continue
         for entry in job.entries:
-            specs[(entry.column, job.scenario_path)] = entry.spec(str(ckpt.resolve()))
+            specs[(entry.column, job.scenario_path, job.train_seed)] = entry.spec(
+                str(ckpt.resolve()))
         if say:
             say(f"reused {_served(job)} on {names[job.scenario_path]}: {ckpt}")
     return TrainingPlan(specs, largest_first(todo))
 
 
 def record_trained(
-    job: TrainJob, ckpt: Path, specs: dict[tuple[str, str], str], names: dict[str, str], *,
+    job: TrainJob, ckpt: Path, specs: dict[SpecKey, str], names: dict[str, str], *,
     say: Callable[[str], None] | None = None,
-) -> list[tuple[str, str]]:
+) -> list[SpecKey]:
     """Mark ``job``'s run finished with ``ckpt`` and add the specs of the entries it serves
-    to ``specs``; return their (label, scenario path) keys."""
+    to ``specs``; return their (label, scenario path, training seed) keys."""
     mark_trained(Path(job.run_dir), job.entry, ckpt)
     keys = []
     for entry in job.entries:
-        key = (entry.column, job.scenario_path)
+        key = (entry.column, job.scenario_path, job.train_seed)
         specs[key] = entry.spec(str(ckpt.resolve()))
         keys.append(key)
     if say:
@@ -235,8 +267,9 @@ def train_methods(
     runner: TrainRunner | None = None,
     where: str | None = None,
     on_trained: Callable[[], None] | None = None,
-) -> dict[tuple[str, str], str]:
-    """Return the method spec for every (label, scenario path), training where asked.
+) -> dict[SpecKey, str]:
+    """Return the method spec for every (label, scenario path, training seed), training
+    where asked.
 
     A run marked finished is reused; the others go to ``runner`` (default: a spawn-started
     pool of ``workers`` processes; ``where`` says where, for the note), largest first
@@ -255,4 +288,5 @@ def train_methods(
 
 
 def _served(job: TrainJob) -> str:
-    return "/".join(entry.column for entry in job.entries)
+    what = "/".join(entry.column for entry in job.entries)
+    return f"{what} (training seed {job.train_seed})"

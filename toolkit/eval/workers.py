@@ -38,7 +38,8 @@ RAY_EXTRA = "recon-uav[ray]"
 
 @dataclass(frozen=True)
 class Task:
-    """One episode to run: where the scenario is, which method (label + spec), which seed."""
+    """One episode to run: where the scenario is, which method (label + spec), which seed,
+    and which training run built the method (``train_seed``; None: not trained here)."""
 
     scenario_path: str
     scenario: str
@@ -46,11 +47,12 @@ class Task:
     spec: str
     seed: int
     log_path: str | None = None
+    train_seed: int | None = None
 
     @property
     def key(self) -> Key:
-        """The (scenario, method, seed) identity of this episode."""
-        return (self.scenario, self.label, self.seed)
+        """The (scenario, method, training seed, seed) identity of this episode."""
+        return (self.scenario, self.label, self.train_seed, self.seed)
 
 
 class EpisodeError(ReconError):
@@ -67,7 +69,7 @@ def run_task(task: Task) -> Row:
         raise EpisodeError(f"{task.scenario} / {task.label} / seed {task.seed}: {exc}") from None
     if task.log_path:
         result.log.save(task.log_path)
-    return result.row
+    return {**result.row, "train_seed": task.train_seed}
 
 
 #: Seconds between a pool worker's checks that the process that started it still runs.

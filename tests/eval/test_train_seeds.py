@@ -1,0 +1,127 @@
+"""A suite entry trained on several seeds: located errors for bad seed lists, one training
+run (own folder, marker, checkpoint) per seed, reused on resume, and episode rows that carry
+the training seed through ``results.csv``."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from toolkit.errors import SuiteError
+from toolkit.eval.benchmark import make_tasks
+from toolkit.eval.metrics import COLUMNS
+from toolkit.eval.results import (
+    RESULT_COLUMNS,
+    ResultsWriter,
+    read_results,
+    row_key,
+    upgrade_header,
+    write_sorted,
+)
+from toolkit.eval.suite import suite_from_dict
+from toolkit.eval.training import train_methods
+
+SEEDS = [0, 1, 2]
+
+
+def _suite(train: dict | None = None):
+    train = train or {"episodes": 5, "seeds": SEEDS}
+    return suite_from_dict({
+        "name": "seeds", "scenarios": ["tiny"], "seeds": 2, "keep_logs": 1,
+        "methods": ["sweep", {"name": "vdn", "train": train},
+                    {"name": "vdn-shield", "train": train}],
+    }, "seeds.yaml")
+
+
+@pytest.mark.parametrize(("seeds", "field", "reason"), [
+    ([0, 0], "methods.1.train.seeds", "seeds repeat"),
+    ([], "methods.1.train.seeds", "at least 1"),
+    ([-1], "methods.1.train.seeds", "must be in 0.."),
+    (True, "methods.1.train.seeds", "positive integer or a list"),
+    (0, "methods.1.train.seeds", "positive integer or a list"),
+    ("0-4", "methods.1.train.seeds", "positive integer or a list"),
+    (["a"], "methods.1.train.seeds.0", "valid integer"),
+])
+def test_bad_training_seeds_are_located_errors(seeds, field, reason):
+    with pytest.raises(SuiteError) as err:
+        _suite({"episodes": 5, "seeds": seeds})
+    assert err.value.field == field and reason in err.value.reason
+    assert str(err.value).startswith("seeds.yaml: ")
+
+
+def test_seed_and_seeds_together_are_refused_and_an_int_counts_seeds():
+    with pytest.raises(SuiteError) as err:
+        _suite({"episodes": 5, "seed": 1, "seeds": [0, 1]})
+    assert err.value.field == "methods.1.train" and "not both" in err.value.reason
+    assert _suite({"episodes": 5, "seeds": 3}).methods[1].train.train_seeds() == (0, 1, 2)
+    one = _suite({"episodes": 5, "seed": 4}).methods[1].train
+    assert one.train_seeds() == (4,) and "seeds" not in one.model_dump(exclude_none=True)
+
+
+def _fake_runner(calls: list):
+    def runner(jobs):
+        for job in jobs:
+            calls.append(job)
+            run_dir = Path(job.run_dir)
+            run_dir.mkdir(parents=True, exist_ok=True)
+            ckpt = run_dir / "policy_best.pt"
+            ckpt.write_text(str(job.train_seed))
+            yield job, ckpt
+    return runner
+
+
+def test_one_run_per_seed_in_its_own_folder_shared_by_the_shielded_entry_and_reused(tmp_path):
+    suite = _suite()
+    names = {p: Path(p).stem for p in suite.scenarios}
+    calls: list = []
+    specs = train_methods(suite, tmp_path, names, runner=_fake_runner(calls))
+    assert sorted(job.train_seed for job in calls) == SEEDS  # vdn-shield shares vdn's runs
+    path = suite.scenarios[0]
+    for k in SEEDS:
+        run = tmp_path / "train" / "vdn" / "tiny" / f"seed{k}"
+        assert json.loads((run / "trained.json").read_text())["train"]["seed"] == k
+        assert (run / "policy_best.pt").read_text() == str(k)
+        for label in ("vdn", "vdn-shield"):
+            assert specs[(label, path, k)] == f"{label}={(run / 'policy_best.pt').resolve()}"
+    assert specs[("sweep", path, None)] == "sweep"
+    calls.clear()
+    assert train_methods(suite, tmp_path, names, runner=_fake_runner(calls)) == specs
+    assert calls == []
+
+    tasks = make_tasks(suite, tmp_path, specs, names)
+    keys = [t.key for t in tasks]
+    assert len(keys) == len(set(keys)) == 2 * (1 + 2 * len(SEEDS))
+    vdn = [t for t in tasks if t.label == "vdn"]
+    assert sorted({t.train_seed for t in vdn}) == SEEDS
+    assert all(t.spec == specs[("vdn", path, t.train_seed)] for t in vdn)
+    kept = [(t.label, t.train_seed, t.seed) for t in tasks if t.log_path]
+    assert kept == [("sweep", None, 0), ("vdn", 0, 0), ("vdn-shield", 0, 0)]
+
+
+def _row(method: str, train_seed: int | None, seed: int) -> dict:
+    row = {c: 0 for c in COLUMNS}
+    row.update(scenario="tiny", method=method, seed=seed, energy_J=1.5)
+    return row if train_seed is None else {**row, "train_seed": train_seed}
+
+
+def test_train_seed_round_trips_and_an_old_file_gains_the_column(tmp_path):
+    path = tmp_path / "results.csv"
+    with ResultsWriter(path) as out:
+        for row in (_row("vdn", 2, 0), _row("sweep", None, 0), _row("vdn", 0, 0)):
+            out.write(row)
+    rows = read_results(path)
+    assert [row_key(r) for r in rows] == [("tiny", "vdn", 2, 0), ("tiny", "sweep", None, 0),
+                                         ("tiny", "vdn", 0, 0)]
+    write_sorted(path, rows)
+    assert [row_key(r) for r in read_results(path)] == [
+        ("tiny", "sweep", None, 0), ("tiny", "vdn", 0, 0), ("tiny", "vdn", 2, 0)]
+    assert path.read_text().splitlines()[0] == ",".join(RESULT_COLUMNS)
+
+    old = tmp_path / "old.csv"
+    cells = [str(_row("vdn", None, 0)[c]) for c in COLUMNS]
+    old.write_text(",".join(COLUMNS) + "\n" + ",".join(cells) + "\n")
+    assert upgrade_header(old, {"vdn": 0, "sweep": None})
+    assert [row_key(r) for r in read_results(old)] == [("tiny", "vdn", 0, 0)]
+    assert not upgrade_header(old, {"vdn": 0})  # already upgraded: left alone

@@ -1,7 +1,9 @@
-"""Aggregates over scenarios (Agarwal et al. 2021) against hand-computed values and
-against the analytic spread of a stratified mean."""
+"""Aggregates over scenarios (Agarwal et al. 2021) against hand-computed values, against
+the analytic spread of a stratified mean and against the brute-force bootstrap over runs."""
 
 from __future__ import annotations
+
+import itertools
 
 import numpy as np
 import pytest
@@ -15,6 +17,7 @@ from toolkit.eval.stats.aggregate import (
     performance_profile,
     poi_estimate,
     pooled_iqm,
+    pooled_mean,
     probability_of_improvement,
     profile_estimate,
     stratified_interval,
@@ -126,9 +129,40 @@ def test_a_seed_fixes_the_interval():
     assert (a.low, a.high) != (c.low, c.high)
 
 
-def test_a_scenario_seen_once_has_no_interval():
-    lo, hi = stratified_interval([np.array([1.0]), np.array([2.0, 3.0])], pooled_iqm, **BOOT,
+def _exact_bootstrap(strata, statistic) -> np.ndarray:
+    """The statistic on every equally likely stratified resample (brute force)."""
+    per = [list(itertools.product(s, repeat=len(s))) for s in strata]
+    return np.array([float(statistic(*[np.array(r) for r in pick], axis=-1))
+                     for pick in itertools.product(*per)])
+
+
+@pytest.mark.parametrize("statistic", [pooled_mean, pooled_iqm])
+def test_stratified_interval_is_the_exact_bootstrap_quantile_with_a_run_seen_once(statistic):
+    # three scenarios: 3 runs, 2 runs and 1 run (a method without training); the one-run
+    # stratum resamples to itself. Every one of the 27 * 4 resamples is equally likely:
+    # the percentile interval must be the exact distribution's 2.5 % and 97.5 % quantiles.
+    strata = [np.array([0.0, 0.3, 1.0]), np.array([0.2, 0.9]), np.array([0.5])]
+    exact = _exact_bootstrap(strata, statistic)
+    lo, hi = stratified_interval(strata, statistic, n_boot=20000, level=0.95,
+                                 rng=keyed_rng(0, "exact"))
+    want = np.quantile(exact, [0.025, 0.975], method="inverted_cdf")
+    for q, got, target in ((0.025, lo, want[0]), (0.975, hi, want[1])):
+        # the quantile sits on a wide step of the exact CDF, far from Monte Carlo noise
+        below, at = np.mean(exact < target - 1e-12), np.mean(exact <= target + 1e-12)
+        assert below < q - 0.002 and at > q + 0.002
+        assert float(got) == pytest.approx(target, abs=1e-9)
+
+
+def test_a_method_seen_once_per_scenario_has_no_interval_and_stays_fixed():
+    # every stratum one run: no spread between runs, no interval
+    lo, hi = stratified_interval([np.array([1.0]), np.array([2.0])], pooled_iqm, **BOOT,
                                  rng=keyed_rng(0, "one"))
     assert np.isnan(lo) and np.isnan(hi)
-    est = mean_estimate([np.array([1.0]), np.array([2.0, 3.0])], **BOOT, rng=keyed_rng(0, "o"))
-    assert est.value == 2.0 and np.isnan(est.low) and not est.excludes_zero()
+    est = mean_estimate([np.array([1.0]), np.array([2.0])], **BOOT, rng=keyed_rng(0, "o"))
+    assert est.value == 1.5 and np.isnan(est.low) and not est.excludes_zero()
+    # a one-run method against a learner's runs: P(X > Y) is the share of X's runs above
+    # Y's value, and its interval comes from X's runs alone (resamples of [0.2, 0.6, 0.9]
+    # above 0.5: 0, 1/3, 2/3 or 1 of them)
+    est = poi_estimate([np.array([0.2, 0.6, 0.9])], [np.array([0.5])], n_boot=20000,
+                       level=0.95, rng=keyed_rng(0, "poi1"))
+    assert est.value == pytest.approx(2 / 3) and (est.low, est.high) == (0.0, 1.0)

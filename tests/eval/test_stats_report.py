@@ -11,6 +11,7 @@ import pytest
 import yaml
 
 from toolkit.eval.report import write_report
+from toolkit.eval.results import read_results, write_sorted
 from toolkit.eval.stats.section import floor_label
 
 DATA = Path(__file__).parent / "data"
@@ -22,42 +23,72 @@ def run_dir(tmp_path: Path) -> Path:
     return tmp_path
 
 
-def test_files_numbers_and_placement(run_dir):
-    text = write_report(run_dir).read_text()
-    assert text.index("## Verdict") < text.index("## Aggregates over scenarios") < text.index(
-        "## Overall")
+@pytest.fixture
+def trained_dir(tmp_path: Path) -> Path:
+    """The fixture with classical as if trained on seeds 0 and 1: run 0 the fixture's
+    rows, run 1 the same with 100 J more in every episode; the sweep untrained."""
+    rows = read_results(DATA / "results.csv")
+    out = [{**r, "train_seed": 0 if r["method"] == "classical" else None} for r in rows]
+    out += [{**r, "train_seed": 1, "energy_J": r["energy_J"] + 100.0}
+            for r in rows if r["method"] == "classical"]
+    write_sorted(tmp_path / "results.csv", out)
+    return tmp_path
+
+
+def test_files_numbers_and_placement(trained_dir):
+    text = write_report(trained_dir).read_text()
+    assert (text.index("## Runs") < text.index("## Verdict")
+            < text.index("## Aggregates over scenarios") < text.index("## Seed spread")
+            < text.index("## Overall"))
+    assert "Trained on several seeds: classical (2 seeds)" in text
     embedded = re.findall(r"!\[[^\]]*\]\(([^)]+)\)", text)
     assert "figures/performance_profile.png" in embedded
-    assert (run_dir / "figures" / "performance_profile.png").stat().st_size > 1000
+    assert (trained_dir / "figures" / "performance_profile.png").stat().st_size > 1000
 
-    verdict = pd.read_csv(run_dir / "verdict.csv").set_index(["scenario", "metric"])
-    assert len(verdict) == 8  # 2 scenarios x 4 metrics
+    verdict = pd.read_csv(trained_dir / "verdict.csv").set_index(["scenario", "metric"])
+    # beta: the sweep never succeeded, so it has no energy or time: only classical is left
+    assert len(verdict) == 6 and ("beta", "energy_J") not in verdict.index
     energy = verdict.loc[("alpha", "energy_J")]
+    # classical's runs 2000 and 2100 J; the sweep's one success 3100 J, its one run fixed:
+    # resampled run means 2000, 2050, 2100, so the interval is [-1100, -1000]
     assert (energy["best"], energy["runner_up"], energy["difference"]) == (
-        "classical", "sweep", -1000.0)
+        "classical", "sweep", -1050.0)
+    assert (energy["ci_low"], energy["ci_high"]) == (-1100.0, -1000.0)
+    assert (energy["best_n"], energy["runner_up_n"]) == (2, 1) and not energy["paired"]
     assert bool(energy["significant"])
-    # beta success: classical 0, 1, 0 vs sweep 0, 0, 0 -> interval [0, 1], not significant
-    assert not bool(verdict.loc[("beta", "success"), "significant"])
+    # beta success: classical 1/3 on both runs against the sweep's 0
+    beta = verdict.loc[("beta", "success")]
+    assert beta["difference"] == pytest.approx(1 / 3) and bool(beta["no_spread"])
 
-    agg = pd.read_csv(run_dir / "aggregate.csv").set_index(["metric", "method", "statistic"])
-    # energy: classical's alpha scores 1, 0.9, 1.1 and beta's 1, 1, 1 (floor sweep, ceiling
-    # classical's mean); the sweep's alpha scores 0, -0.1, 0.1 and beta's 0
+    agg = pd.read_csv(trained_dir / "aggregate.csv").set_index(["metric", "method", "statistic"])
+    # success: classical's runs 1, 1 (alpha) and 1/3, 1/3 (beta)
+    assert agg.loc[("success", "classical", "mean"), "value"] == pytest.approx(2 / 3)
+    assert agg.loc[("success", "classical", "iqm"), "value"] == pytest.approx(2 / 3)
+    assert agg.loc[("success", "classical", "mean"), "runs"] == 4
+    assert agg.loc[("success", "sweep", "mean"), "runs"] == 2
+    # energy on alpha only (beta has one method with a value): (v - 3100) / (2050 - 3100)
     assert agg.loc[("energy_J", "classical", "mean"), "value"] == pytest.approx(1.0)
-    assert agg.loc[("energy_J", "classical", "iqm"), "value"] == pytest.approx(1.0)
-    assert agg.loc[("energy_J", "sweep", "mean"), "value"] == pytest.approx(0.0, abs=1e-12)
-    assert agg.loc[("success", "classical", "mean"), "value"] == pytest.approx(4 / 6)
-    assert (agg["scenarios"] == 2).all() and (agg["runs"] == 6).all()
+    assert agg.loc[("energy_J", "classical", "mean"), "scenarios"] == 1
 
-    poi = pd.read_csv(run_dir / "poi.csv").set_index(["metric", "method", "other"])
-    # alpha: (6 wins + 3 ties / 2) / 9; beta: (3 wins + 6 ties / 2) / 9; mean 0.75
-    assert poi.loc[("success", "classical", "sweep"), "p"] == pytest.approx(0.75)
-    assert poi.loc[("success", "sweep", "classical"), "p"] == pytest.approx(0.25)
-    low = poi.loc[("success", "classical", "sweep"), "ci_low"]
-    assert poi.loc[("success", "sweep", "classical"), "ci_high"] == pytest.approx(1 - low)
+    poi = pd.read_csv(trained_dir / "poi.csv").set_index(["metric", "method", "other"])
+    assert poi.loc[("success", "classical", "sweep"), "p"] == pytest.approx(1.0)
+    assert poi.loc[("success", "sweep", "classical"), "p"] == pytest.approx(0.0)
 
-    scales = pd.read_csv(run_dir / "normalisation.csv").set_index(["scenario", "metric"])
+    spread = pd.read_csv(trained_dir / "seed_spread.csv")
+    assert spread[["scenario", "train_seed"]].values.tolist() == [
+        ["alpha", 0], ["alpha", 1], ["beta", 0], ["beta", 1]]
+    assert spread["value"].tolist() == pytest.approx([1.0, 1.0, 1 / 3, 1 / 3])
+    scales = pd.read_csv(trained_dir / "normalisation.csv").set_index(["scenario", "metric"])
     assert scales.loc[("alpha", "threat_exposure_s"), "rule"] == "worst"  # the sweep is best
-    assert (run_dir / "marl_eval.json").is_file()
+    assert (trained_dir / "marl_eval.json").is_file()
+
+
+def test_untrained_methods_are_one_run_each_and_have_no_interval(run_dir):
+    text = write_report(run_dir, figures=False).read_text()
+    assert "Not trained by the suite (one run each): sweep, classical." in text
+    verdict = pd.read_csv(run_dir / "verdict.csv")
+    assert (verdict["best_n"] == 1).all() and verdict["ci_low"].isna().all()
+    assert not verdict["significant"].any()
 
 
 def test_the_sweep_is_found_by_its_name_in_the_suite(run_dir):

@@ -7,6 +7,11 @@ report is reproducible); the best method per metric is in bold, by the metric's 
 method (every scenario has the same seeds, so each counts alike). A metric defined only for
 some episodes (e.g. ``time_to_all_detected_s``) is averaged over those, and its cell says
 how many ``(k/n)``; for "best", a value in a larger share of episodes beats a better mean.
+The costs (:data:`toolkit.eval.stats.runs.COST_METRICS`: energy, time to all detected) are
+averaged over successful episodes only, ``(k/n)`` counting those, and the best cost is the
+lowest among methods with a successful episode: a method that never succeeded cannot be best
+on a cost. These tables pool a method's episodes over its training runs; the verdict and the
+aggregates (:mod:`toolkit.eval.stats`) take a training run as the unit.
 """
 
 from __future__ import annotations
@@ -26,6 +31,7 @@ from toolkit.errors import ConfigError
 from toolkit.eval.columns import ALL, METRICS, OVERALL, in_suite_order, method_order
 from toolkit.eval.metrics import DIRECTIONS
 from toolkit.eval.results import read_results
+from toolkit.eval.stats.runs import COST_METRICS, episode_values, with_train_seeds
 from toolkit.folder_lock import folder_lock
 from toolkit.input_digests import changed_inputs
 
@@ -76,10 +82,7 @@ def summarize(df: pd.DataFrame, cfg: BootstrapConfig | None = None) -> pd.DataFr
             if rows.empty:  # the method does not run on this scenario
                 continue
             for metric in METRICS:
-                if metric not in rows:  # a results file from before the column existed
-                    raw = np.full(len(rows), np.nan)
-                else:
-                    raw = rows[metric].to_numpy(dtype=np.float64)
+                raw = _table_values(rows, metric)
                 vals = raw[~np.isnan(raw)]
                 mean = lo = hi = math.nan
                 if vals.size:
@@ -104,12 +107,24 @@ def summarize(df: pd.DataFrame, cfg: BootstrapConfig | None = None) -> pd.DataFr
     return out
 
 
+def _table_values(rows: pd.DataFrame, metric: str) -> np.ndarray:
+    """A metric's episode values as the tables show them: NaN where missing (the column too,
+    in a results file from before it existed); a cost NaN where the episode failed."""
+    if metric not in rows:
+        return np.full(len(rows), np.nan)
+    if metric in COST_METRICS:
+        return episode_values(rows, metric)  # a cost is never censored: success has it
+    return rows[metric].to_numpy(dtype=np.float64)
+
+
 def _best_flags(summary: pd.DataFrame) -> np.ndarray:
     """True where a method is best for its (scenario, metric), among two or more methods.
 
     Best means: the metric exists in the largest share of episodes (``k/n``; a method that
     never detects every target has no time to all detected, which is worse than any time),
-    then the best mean in the metric's direction. Nothing is marked when every method ties.
+    then the best mean in the metric's direction. A cost (:data:`COST_METRICS`) is compared
+    among the methods with a successful episode, by mean alone. Nothing is marked when every
+    method ties.
     """
     best = np.zeros(len(summary), dtype=bool)
     for (_, metric), part in summary.groupby(["scenario", "metric"], sort=False):
@@ -121,7 +136,7 @@ def _best_flags(summary: pd.DataFrame) -> np.ndarray:
         score = sign * part["mean"].to_numpy(dtype=np.float64)
         if share.max() == 0:
             continue
-        cand = np.isclose(share, share.max())
+        cand = share > 0 if metric in COST_METRICS else np.isclose(share, share.max())
         top = np.max(score[cand])
         hit = cand & np.isclose(score, top, rtol=1e-12, atol=0.0)
         if hit.all():
@@ -176,6 +191,14 @@ def _figure_block(title: str, paths: list[str]) -> list[str]:
     return lines + [""]
 
 
+def _seeds_text(train: dict) -> str:
+    """The training seeds of a train section, as the setup lists them."""
+    seeds = train.get("seeds")
+    if seeds:
+        return f"{len(seeds)} training seeds ({', '.join(str(k) for k in seeds)})"
+    return f"seed {train.get('seed', 0)}"
+
+
 def _method_line(entry: dict) -> str:
     """One method of the suite, as run."""
     label = entry.get("label") or entry["name"]
@@ -183,7 +206,7 @@ def _method_line(entry: dict) -> str:
     if entry.get("train"):
         t = entry["train"]
         opts = ", ".join(f"{k}={v}" for k, v in sorted(t.get("options", {}).items()))
-        what += f", trained per scenario: {t['episodes']} episodes, seed {t.get('seed', 0)}"
+        what += f", trained per scenario: {t['episodes']} episodes, {_seeds_text(t)}"
         what += f" ({opts})" if opts else ""
     elif entry.get("checkpoint") or entry.get("arg"):
         what += f" with `{entry.get('checkpoint') or entry.get('arg')}`"
@@ -300,15 +323,17 @@ def render_markdown(
     if suite.get("description"):
         out += [str(suite["description"]).strip(), ""]
     out += [
-        f"{len(scenarios)} scenarios × {len(methods)} methods × {len(seeds)} seeds = "
-        f"{len(df)} episodes. Methods: {', '.join(methods)}. Seeds: {_seed_list(seeds)}.",
+        _size_line(df, scenarios, methods, seeds),
         "",
         f"Each cell: mean over seeds [{cfg.level:.0%} percentile-bootstrap interval of the "
         f"mean, {cfg.n_boot} resamples, seed {cfg.seed}]. **Bold**: the best method for that "
         "metric (↑ higher is better, ↓ lower is better; rows without an arrow are "
         "descriptive). `(k/n)`: the metric exists for k of n episodes only (e.g. time to "
-        "all detected); a value in a larger share of episodes beats a better mean. Metric "
-        "definitions: `toolkit/eval/metrics.py`.",
+        "all detected); a value in a larger share of episodes beats a better mean. Energy "
+        "and time to all detected are costs of success: averaged over successful episodes "
+        "only (k/n counts those), the lowest among methods with a success is best, so a "
+        "method that never succeeded cannot win them. A trained method's cells pool its "
+        "training runs' episodes. Metric definitions: `toolkit/eval/metrics.py`.",
         "",
         *clock_warning(df),
         *_setup_lines(suite, versions or {}, run_time),
@@ -336,6 +361,17 @@ def render_markdown(
         for title, paths in figures.get(scenario, {}).items():
             out += _figure_block(title, paths)
     return "\n".join(out).rstrip() + "\n"
+
+
+def _size_line(df: pd.DataFrame, scenarios: list, methods: list[str], seeds: list) -> str:
+    """What the results hold: scenarios × methods (× training runs) × episode seeds."""
+    runs = df.groupby(["scenario", "method"])["train_seed"].nunique() if "train_seed" in df \
+        else pd.Series(dtype=int)
+    several = bool((runs > 1).any())
+    return (f"{len(scenarios)} scenarios × {len(methods)} methods"
+            + (" (trained methods: × their training seeds)" if several else "")
+            + f" × {len(seeds)} seeds = {len(df)} episodes. Methods: {', '.join(methods)}. "
+            f"Seeds: {_seed_list(seeds)}.")
 
 
 def load_frame(path: str | os.PathLike[str]) -> pd.DataFrame:
@@ -369,7 +405,7 @@ def _write_report(run: Path, figures: bool, cfg: BootstrapConfig | None) -> Path
     df = by_family(drawn)  # family draws are aggregated per family
     suite_path = run / "suite.resolved.yaml"
     suite = yaml.safe_load(suite_path.read_text()) if suite_path.is_file() else {}
-    df = in_suite_order(df, suite)
+    df = in_suite_order(with_train_seeds(df, suite), suite)
     cfg = cfg or BootstrapConfig()
     summary = summarize(df, cfg)
     summary.to_csv(run / "summary.csv", index=False, float_format="%.6g")

@@ -5,6 +5,9 @@ Statistical Precipice", NeurIPS), which the marl-eval protocol of Gorsane et al.
 ("Towards a Standardised Performance Evaluation Protocol for Cooperative MARL", NeurIPS)
 adopts, written on :func:`scipy.stats.bootstrap`:
 
+A run is one training run (:mod:`toolkit.eval.stats.runs`), its score the mean over its
+evaluation episodes.
+
 - **IQM**, the interquartile mean: the mean of the middle 50 % of all runs' scores pooled
   over scenarios (``scipy.stats.trim_mean(x, 0.25)``: ``floor(n/4)`` runs cut at each end,
   as ``rliable`` does).
@@ -20,7 +23,10 @@ scenario and redraws that scenario's runs with replacement, independently per sc
 one sample per scenario with ``paired=False``: it resamples each sample on its own, then
 calls the statistic on all of them (``vectorized=True``: every sample arrives with the
 resamples on a leading axis and the runs on the last, ``axis=-1``). The input is a list
-of strata, one 1-D array of run scores per scenario; every function here is pure.
+of strata, one 1-D array of run scores per scenario; every function here is pure. A
+stratum of one run is held fixed (it resamples to itself), so a method without training
+(one run per scenario) has no interval of its own, and a comparison with it gets its
+interval from the other method's runs alone.
 """
 
 from __future__ import annotations
@@ -109,6 +115,21 @@ def _profile_statistic(taus: np.ndarray) -> Callable[..., np.ndarray]:
     return statistic
 
 
+def _with_fixed(arrays: list[np.ndarray], free: list[int],
+                statistic: Callable[..., np.ndarray]) -> Callable[..., np.ndarray]:
+    """``statistic`` of every stratum, called with the resampled ``free`` strata only: the
+    one-run strata are put back unchanged (a sample of one resamples to itself)."""
+
+    def on_free(*samples: np.ndarray, axis: int = -1) -> np.ndarray:
+        lead = samples[0].shape[:-1]
+        full = [np.broadcast_to(a, (*lead, a.size)) for a in arrays]
+        for i, sample in zip(free, samples, strict=True):
+            full[i] = sample
+        return statistic(*full, axis=axis)
+
+    return on_free
+
+
 def stratified_interval(
     strata: Strata,
     statistic: Callable[..., np.ndarray],
@@ -120,18 +141,22 @@ def stratified_interval(
     """Percentile interval of ``statistic(*strata)``, resampling runs within each stratum.
 
     ``statistic`` takes one array per stratum and ``axis`` (vectorised, as
-    :func:`scipy.stats.bootstrap` calls it). Returns NaN bounds when a stratum has fewer
-    than two runs: the bootstrap cannot say anything about a scenario seen once.
+    :func:`scipy.stats.bootstrap` calls it). A stratum of one run (a method without
+    training, or one training seed) resamples to itself, so it stays fixed while the others
+    are redrawn; NaN bounds when every stratum has one run: there is no spread between runs
+    to say anything about.
     """
     if not strata:
         raise ValueError("no strata")
-    if any(np.asarray(s).size < 2 for s in strata):
-        point = np.asarray(statistic(*[np.asarray(s, float) for s in strata], axis=-1))
+    arrays = [np.asarray(s, dtype=np.float64) for s in strata]
+    free = [i for i, a in enumerate(arrays) if a.size >= 2]
+    if not free:
+        point = np.asarray(statistic(*arrays, axis=-1))
         nan = np.full(point.shape, np.nan)
         return nan, nan.copy()
     res = stats.bootstrap(
-        tuple(np.asarray(s, dtype=np.float64) for s in strata),
-        statistic,
+        tuple(arrays[i] for i in free),
+        _with_fixed(arrays, free, statistic),
         n_resamples=n_boot,
         vectorized=True,
         paired=False,

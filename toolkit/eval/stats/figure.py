@@ -1,5 +1,6 @@
-"""The performance-profile figure (Agarwal et al. 2021, Fig. 5 style): one panel per metric,
-the fraction of runs with normalised score above τ, one line and band per method."""
+"""The statistics figures: performance profiles (Agarwal et al. 2021, Fig. 5 style: one
+panel per metric, the fraction of runs with normalised score above τ, one line and band per
+method) and sample-efficiency curves (one panel per scenario and one pooling them)."""
 
 from __future__ import annotations
 
@@ -11,6 +12,7 @@ import matplotlib
 matplotlib.use("Agg")
 
 import matplotlib.pyplot as plt  # noqa: E402
+import pandas as pd  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 
 from toolkit.eval.stats.tables import Profile  # noqa: E402
@@ -58,3 +60,50 @@ def profile_figure(run: Path, profiles: list[Profile], methods: list[str], level
     fig.savefig(run / PROFILE_FIGURE, dpi=DPI, bbox_inches="tight")
     plt.close(fig)
     return PROFILE_FIGURE
+
+
+#: Where the sample-efficiency figure goes, relative to the benchmark directory.
+EFFICIENCY_FIGURE = "figures/sample_efficiency.png"
+
+_AXIS_LABEL = {"env_steps": "environment steps", "episode": "training episodes"}
+
+
+def efficiency_figure(run: Path, curves: pd.DataFrame, level: float) -> str:
+    """Draw the sample-efficiency curves (IQM over seeds and its band) into
+    ``run/figures/sample_efficiency.png``, one panel per scenario and one pooling them;
+    returns the relative path."""
+    colours = plt.get_cmap("tab10").colors
+    panels = [s for s in dict.fromkeys(curves["scenario"]) if s != "ALL"]
+    panels = sorted(panels) + (["ALL"] if "ALL" in set(curves["scenario"]) else [])
+    methods = list(dict.fromkeys(curves["method"]))
+    cols = min(len(panels), 4)
+    rows = math.ceil(len(panels) / cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(3.1 * cols, 2.4 * rows), squeeze=False)
+    for ax in axes.flat[len(panels):]:
+        ax.set_visible(False)
+    for ax, scenario in zip(axes.flat, panels, strict=False):
+        part = curves[curves["scenario"] == scenario]
+        for k, method in enumerate(methods):
+            line = part[part["method"] == method]
+            if line.empty:
+                continue
+            c = colours[k % len(colours)]
+            ax.plot(line["x"], line["iqm"], color=c, lw=1.3)
+            ax.fill_between(line["x"], line["ci_low"], line["ci_high"], color=c, alpha=0.15,
+                            lw=0)
+        ax.set_ylim(-0.03, 1.03)
+        ax.set_title("all scenarios" if scenario == "ALL" else scenario, fontsize=8)
+        ax.set_xlabel(_AXIS_LABEL.get(str(part["axis"].iloc[0]), "x"), fontsize=7)
+        ax.set_ylabel("eval success (IQM)", fontsize=7)
+        ax.tick_params(labelsize=6)
+        ax.xaxis.get_offset_text().set_fontsize(6)
+    handles = [Line2D([], [], color=colours[k % len(colours)], lw=1.3, label=m)
+               for k, m in enumerate(methods)]
+    fig.legend(handles=handles, fontsize=7, loc="center left", bbox_to_anchor=(1.0, 0.5))
+    fig.suptitle(f"Sample efficiency: greedy evaluation success, IQM over training seeds "
+                 f"({level:.0%} bootstrap bands)", fontsize=9)
+    fig.tight_layout()
+    (run / "figures").mkdir(parents=True, exist_ok=True)
+    fig.savefig(run / EFFICIENCY_FIGURE, dpi=DPI, bbox_inches="tight")
+    plt.close(fig)
+    return EFFICIENCY_FIGURE

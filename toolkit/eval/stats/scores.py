@@ -1,11 +1,7 @@
 """Per-run values and normalised scores of one metric, scenario by scenario.
 
-**Censored times.** ``time_to_all_detected_s`` is empty when an episode did not detect
-every target (and ``time_to_first_detection_s`` when it detected none). For the
-statistics such an episode counts as the scenario's *censoring time*: the longest episode
-of that scenario over every method and seed (``max sim_time_s``; the time limit whenever
-some episode ran out of time, as the sweep's always do). "Not found by the end" is thus
-worse than any time at which every target was found, and every episode has a value.
+Runs and their values (missing detection times censored, costs among successful
+episodes) come from :mod:`toolkit.eval.stats.runs`.
 
 **Normalisation** (Agarwal et al. 2021 normalise each task's scores between a baseline
 and a reference, e.g. random and human play). For scenario ``s`` and metric ``m`` each
@@ -20,7 +16,7 @@ run's value ``x`` becomes ``(x - floor) / (ceiling - floor)``, where
 - where every method has the same mean (rule ``constant``) the scenario says nothing about
   the metric: its scores are NaN and it is left out of that metric's aggregates.
 
-So a score of 1 means "as good as the best method's average", 0 "as good as the sweep's";
+So a score of 1 means "as good as the best method's average run", 0 "as good as the sweep's";
 scores above 1 or below 0 are runs better than the best average or worse than the floor.
 """
 
@@ -33,9 +29,7 @@ import numpy as np
 import pandas as pd
 
 from toolkit.eval.metrics import DIRECTIONS
-
-#: Times that are empty when not reached; censored at the scenario's longest episode.
-CENSORED_TIMES: tuple[str, ...] = ("time_to_first_detection_s", "time_to_all_detected_s")
+from toolkit.eval.stats.runs import run_frame
 
 #: Metrics whose scale is fixed rather than read from the methods: (floor, ceiling).
 FIXED_SCALE: dict[str, tuple[float, float]] = {"success": (0.0, 1.0)}
@@ -68,21 +62,6 @@ class Scale:
         return asdict(self)
 
 
-def censoring_times(df: pd.DataFrame) -> dict[str, float]:
-    """Per scenario, the time a missing detection time counts as: its longest episode."""
-    return {str(s): float(t) for s, t in df.groupby("scenario")["sim_time_s"].max().items()}
-
-
-def run_values(df: pd.DataFrame, metric: str) -> np.ndarray:
-    """The metric's value for every row of ``df``; missing detection times censored."""
-    values = df[metric].to_numpy(dtype=np.float64).copy()
-    if metric in CENSORED_TIMES:
-        limit = df["scenario"].map(censoring_times(df)).to_numpy(dtype=np.float64)
-        missing = np.isnan(values)
-        values[missing] = limit[missing]
-    return values
-
-
 def signed(values: np.ndarray, metric: str) -> np.ndarray:
     """Values turned so that higher is better (negated for lower-is-better metrics)."""
     return -values if DIRECTIONS[metric] == "lower" else values
@@ -110,14 +89,13 @@ def normalise(
 ) -> tuple[pd.DataFrame, list[Scale]]:
     """Every run's value and normalised score of ``metric``, and the scale per scenario.
 
-    Returns a frame with columns scenario, method, seed, value, score (rows in ``df``'s
-    order; runs with no value are dropped) and one :class:`Scale` per scenario. Methods
-    are ranked by their mean over their own runs; ``floor_method`` is the sweep's label.
+    A run is one training run's episodes, its value their mean
+    (:func:`toolkit.eval.stats.runs.run_frame`: costs among successful episodes only).
+    Returns a frame with columns scenario, method, run, value, episodes, score (runs with
+    no value left out) and one :class:`Scale` per scenario. Methods are ranked by their
+    mean over their own runs; ``floor_method`` is the sweep's label.
     """
-    values = run_values(df, metric)
-    runs = pd.DataFrame({"scenario": df["scenario"].to_numpy(), "method": df["method"].to_numpy(),
-                         "seed": df["seed"].to_numpy(), "value": values})
-    runs = runs[~np.isnan(values)].reset_index(drop=True)
+    runs = run_frame(df, metric)
     runs["score"] = np.nan
     scales = []
     for scenario in dict.fromkeys(runs["scenario"]):

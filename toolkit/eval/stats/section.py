@@ -7,10 +7,15 @@
 - ``aggregate.csv``: per metric and method, IQM and mean of normalised scores, intervals;
 - ``poi.csv``: per metric and ordered pair of methods, P(X > Y) and its interval;
 - ``normalisation.csv``: per scenario and metric, the floor and ceiling of the scores;
-- ``marl_eval.json``: the episodes in marl-eval's layout;
-- ``figures/performance_profile.png`` (unless figures are off),
+- ``seed_spread.csv``: each trained run's success rate per scenario;
+- ``sample_efficiency.csv``: greedy evaluation success against training progress, IQM
+  over seeds, per learner and scenario and pooled (from the training runs' ``eval.csv``);
+- ``marl_eval.json``: the runs in marl-eval's layout;
+- ``figures/performance_profile.png`` and ``figures/sample_efficiency.png`` (unless
+  figures are off),
 
-and returns the markdown of the section. The rules behind the numbers are in
+and returns the markdown of the section. Every statistic takes a training run as the unit
+(:mod:`~toolkit.eval.stats.runs`); the rules behind the numbers are in
 :mod:`~toolkit.eval.stats.scores`, :mod:`~toolkit.eval.stats.aggregate` and
 :mod:`~toolkit.eval.stats.verdict`.
 """
@@ -23,8 +28,10 @@ from pathlib import Path
 import pandas as pd
 
 from toolkit.eval.columns import method_order
+from toolkit.eval.stats.efficiency import efficiency_frame, eval_runs
 from toolkit.eval.stats.marl_eval import write_marl_eval
 from toolkit.eval.stats.scores import SWEEP, Scale
+from toolkit.eval.stats.spread import run_count_lines, seed_spread, seed_spread_lines
 from toolkit.eval.stats.tables import (
     aggregate_frame,
     headline_statistic,
@@ -83,26 +90,29 @@ def verdict_lines(found: list[Verdict], level: float, n_boot: int) -> list[str]:
     out = [
         "## Verdict",
         "",
-        "Per scenario and metric: the best method (by its mean over episodes), the runner-up, "
-        f"and best − runner-up with its {level:.0%} bootstrap interval ({n_boot} resamples; "
-        "episodes paired by seed where both methods ran the same seeds). **yes**: the "
-        "interval excludes zero. A missing time to all detected counts as the scenario's "
-        "longest episode (not every target found). *no spread*: every episode of both "
-        "methods had the same value.",
+        "Per scenario and metric: the best method (by its mean over runs), the runner-up, "
+        f"and best − runner-up with its {level:.0%} bootstrap interval over runs ({n_boot} "
+        "resamples; runs paired by training seed where both methods were trained on the "
+        "same seeds; a method with one run stays at its value). n/a: one run on each side, "
+        "so no interval. **yes**: the interval excludes zero. Energy and time to all "
+        "detected are compared among successful episodes only: a method without a success "
+        "has no value there and cannot be best. A missing time to first detection counts "
+        "as the scenario's longest episode. *no spread*: every run of both methods had the "
+        "same value. Runs: how many runs each side has.",
         "",
     ]
     if not found:
         return [*out, "Only one method: nothing to compare.", ""]
     out += [
         "| scenario | metric | best (mean) | runner-up (mean) | best − runner-up "
-        f"[{level:.0%} CI] | significant |",
-        "|---|---|---|---|---|:-:|",
+        f"[{level:.0%} CI] | runs | significant |",
+        "|---|---|---|---|---|:-:|:-:|",
     ]
     for v in found:
         out.append(
             f"| {v.scenario} | {v.metric} | {v.best} ({_num(v.best_mean)}) | {v.runner_up} "
             f"({_num(v.runner_up_mean)}) | {_interval(v.difference, v.ci_low, v.ci_high)} | "
-            f"{_significance(v)} |"
+            f"{v.best_n}/{v.runner_up_n}{' paired' if v.paired else ''} | {_significance(v)} |"
         )
     return [*out, ""]
 
@@ -127,10 +137,12 @@ def aggregate_lines(df: pd.DataFrame, agg: pd.DataFrame, poi: pd.DataFrame,
         "",
         "The protocol of Agarwal et al. 2021 (*Deep RL at the edge of the statistical "
         "precipice*), as marl-eval (Gorsane et al. 2022) applies it to cooperative MARL; a run "
-        "is one episode. Each run's value is normalised per scenario: 0 = the floor (the "
-        "sweep's mean, or the worst method's where the sweep is best or absent), 1 = the best "
-        "method's mean; lower-is-better metrics are flipped so that higher is better; success "
-        "is already a rate (0 → 1). Floor → ceiling per scenario:",
+        "is one training run, its value the mean over its evaluation episodes (energy and "
+        "time to all detected: over its successful episodes). Each run's value is normalised "
+        "per scenario: 0 = the floor (the sweep's mean, or the worst method's where the sweep "
+        "is best or absent), 1 = the best method's mean over runs; lower-is-better metrics are "
+        "flipped so that higher is better; success is already a rate (0 → 1). Floor → "
+        "ceiling per scenario:",
         "",
         "| scenario | " + " | ".join(metrics) + " |",
         "|---|" + "---|" * len(metrics),
@@ -146,9 +158,9 @@ def aggregate_lines(df: pd.DataFrame, agg: pd.DataFrame, poi: pd.DataFrame,
     out += [
         "",
         f"Aggregate normalised score per method [{level:.0%} stratified-bootstrap interval, "
-        f"{n_boot} resamples: each resample redraws every scenario's runs]. IQM: the mean of "
-        "the middle 50 % of runs pooled over scenarios; success shows the mean (an IQM of "
-        "0/1 episodes is 0 or 1). `aggregate.csv` has both for every metric.",
+        f"{n_boot} resamples: each resample redraws every scenario's runs; a scenario with "
+        "one run keeps it]. IQM: the mean of the middle 50 % of runs pooled over scenarios; "
+        "`aggregate.csv` has the mean too. n/a: one run per scenario, no interval.",
         "",
         "| method | scenarios | "
         + " | ".join(f"{m} ({_STATISTIC[headline_statistic(m)]})" for m in metrics) + " |",
@@ -174,8 +186,7 @@ def aggregate_lines(df: pd.DataFrame, agg: pd.DataFrame, poi: pd.DataFrame,
             "(the mean over scenarios of each scenario's fraction), with pointwise "
             f"{level:.0%} stratified-bootstrap bands. A curve above another is better at every "
             "threshold; its value at τ = 0 is the share of runs better than the floor, at τ = 1 "
-            "the share better than the best method's mean. Success has no profile: the "
-            "table's rate is all there is to it.",
+            "the share better than the best method's mean.",
             "",
             f"![performance_profile]({figure})",
             "",
@@ -219,31 +230,55 @@ def poi_lines(poi: pd.DataFrame, methods: list[str], metrics: list[str],
     return out
 
 
+def efficiency_lines(figure: str | None, curves: pd.DataFrame, level: float) -> list[str]:
+    """The sample-efficiency section."""
+    if curves.empty:
+        return []
+    axis = "environment steps" if (curves["axis"] == "env_steps").any() else "training episodes"
+    out = ["## Sample efficiency", "",
+           f"Greedy evaluation success during training against {axis} (per scenario; the "
+           "pooled panel against training episodes), IQM over training seeds with "
+           f"{level:.0%} bootstrap bands over seeds (stratified by scenario when pooled); "
+           "one line per training run folder (a shielded learner shares its learner's runs). "
+           "`sample_efficiency.csv` has the numbers.", ""]
+    if figure:
+        out += [f"![sample_efficiency]({figure})", ""]
+    return out
+
+
 def write_statistics(run: Path, df: pd.DataFrame, suite: dict, *, n_boot: int, level: float,
                      seed: int, figures: bool = True) -> list[str]:
     """Write the statistics files of a benchmark directory; return the section's markdown.
 
-    ``df`` is the results frame in the report's method order.
+    ``df`` is the results frame in the report's method order, with ``train_seed``.
     """
     methods = method_order(df)
     scores = score_all(df, floor_label(suite, methods))
     found = verdicts(df, n_boot=n_boot, level=level, seed=seed)
     agg = aggregate_frame(scores, methods, n_boot=n_boot, level=level, seed=seed)
     poi = poi_frame(df, methods, n_boot=n_boot, level=level, seed=seed)
+    spread = seed_spread(df)
+    trained = eval_runs(run)
+    curves = efficiency_frame(trained, n_boot=n_boot, level=level, seed=seed)
     scales = {m: s.scales for m, s in scores.items()}
     pd.DataFrame.from_records([v.as_row() for v in found], columns=list(
         Verdict.__dataclass_fields__)).to_csv(run / "verdict.csv", index=False,
                                               float_format=_FLOAT)
     agg.to_csv(run / "aggregate.csv", index=False, float_format=_FLOAT)
     poi.to_csv(run / "poi.csv", index=False, float_format=_FLOAT)
+    spread.to_csv(run / "seed_spread.csv", index=False, float_format=_FLOAT)
+    if not curves.empty:
+        curves.to_csv(run / "sample_efficiency.csv", index=False, float_format=_FLOAT)
     pd.DataFrame.from_records([s.as_row() for found_s in scales.values() for s in found_s]).to_csv(
         run / "normalisation.csv", index=False, float_format=_FLOAT)
-    write_marl_eval(df, run / "marl_eval.json")
-    figure = None
+    write_marl_eval(df, run / "marl_eval.json", curves=trained)
+    figure = efficiency = None
     if figures:
-        from toolkit.eval.stats.figure import profile_figure
+        from toolkit.eval.stats.figure import efficiency_figure, profile_figure
 
         drawn = profiles(scores, methods, n_boot=n_boot, level=level, seed=seed)
         figure = profile_figure(run, drawn, methods, level) if drawn else None
-    return [*verdict_lines(found, level, n_boot),
-            *aggregate_lines(df, agg, poi, scales, level, n_boot, figure)]
+        efficiency = efficiency_figure(run, curves, level) if not curves.empty else None
+    return [*run_count_lines(df), *verdict_lines(found, level, n_boot),
+            *aggregate_lines(df, agg, poi, scales, level, n_boot, figure),
+            *seed_spread_lines(spread), *efficiency_lines(efficiency, curves, level)]

@@ -19,7 +19,8 @@ from toolkit.eval.stats.aggregate import (
     poi_estimate,
     profile_estimate,
 )
-from toolkit.eval.stats.scores import FIXED_SCALE, SWEEP, Scale, normalise, run_values, signed
+from toolkit.eval.stats.runs import run_frame
+from toolkit.eval.stats.scores import SWEEP, Scale, normalise, signed
 from toolkit.eval.stats.verdict import VERDICT_METRICS
 
 #: Metrics aggregated over scenarios: the verdict's, and the env's team return.
@@ -30,14 +31,15 @@ N_TAU = 121
 
 
 def headline_statistic(metric: str) -> str:
-    """The aggregate the report shows: the mean for 0/1 success (an IQM of 0/1 episodes
-    is 0 or 1), the IQM for every other metric."""
-    return "mean" if metric == "success" else "iqm"
+    """The aggregate the report shows: the IQM, for every metric (a run's success is a rate
+    over its episodes, not 0/1); ``aggregate.csv`` has the mean too."""
+    return "iqm"
 
 
 @dataclass(frozen=True)
 class MetricScores:
-    """One metric's normalised runs (scenario, method, seed, value, score) and scales."""
+    """One metric's normalised runs (scenario, method, run, value, episodes, score) and
+    scales."""
 
     metric: str
     runs: pd.DataFrame
@@ -80,12 +82,11 @@ def aggregate_frame(scores: dict[str, MetricScores], methods: list[str], *, n_bo
 
 
 def _signed_strata(df: pd.DataFrame, metric: str) -> dict[str, dict[str, np.ndarray]]:
-    """``[method][scenario]``: direction-signed run values (censored times filled in)."""
-    values = signed(run_values(df, metric), metric)
+    """``[method][scenario]``: direction-signed run values."""
+    runs = run_frame(df, metric)
+    runs["v"] = signed(runs["value"].to_numpy(dtype=np.float64), metric)
     out: dict[str, dict[str, np.ndarray]] = {}
-    frame = pd.DataFrame({"scenario": df["scenario"].to_numpy(),
-                          "method": df["method"].to_numpy(), "v": values}).dropna()
-    for (method, scenario), g in frame.groupby(["method", "scenario"], sort=True):
+    for (method, scenario), g in runs.groupby(["method", "scenario"], sort=True):
         out.setdefault(str(method), {})[str(scenario)] = g["v"].to_numpy()
     return out
 
@@ -146,12 +147,9 @@ def tau_grid(scores: np.ndarray, n: int = N_TAU) -> np.ndarray:
 
 def profiles(scores: dict[str, MetricScores], methods: list[str], *, n_boot: int, level: float,
              seed: int) -> list[Profile]:
-    """Performance profiles with pointwise stratified bands, of every scored metric but
-    0/1 success (whose profile is a step at its rate: the aggregate table has it)."""
+    """Performance profiles with pointwise stratified bands, of every scored metric."""
     out = []
     for metric, ms in scores.items():
-        if metric in FIXED_SCALE:
-            continue
         taus = tau_grid(ms.runs["score"].to_numpy(dtype=np.float64))
         frac, low, high = {}, {}, {}
         for method in methods:

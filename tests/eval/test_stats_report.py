@@ -13,6 +13,7 @@ import yaml
 from toolkit.eval.report import write_report
 from toolkit.eval.results import read_results, write_sorted
 from toolkit.eval.stats.section import floor_label
+from toolkit.eval.stats.spread import learner_groups, seed_spread, seed_spread_lines
 
 DATA = Path(__file__).parent / "data"
 
@@ -105,3 +106,26 @@ def test_the_sweep_is_found_by_its_name_in_the_suite(run_dir):
     scales = pd.read_csv(run_dir / "normalisation.csv").set_index(["scenario", "metric"])
     assert scales.loc[("alpha", "energy_J"), "floor_method"] == "lawnmower"
     assert scales.loc[("alpha", "energy_J"), "rule"] == "sweep"
+
+
+def test_entries_trained_alike_but_for_the_seed_are_one_learner_in_the_seed_spread():
+    train = {"episodes": 50, "options": {}}
+    suite = {"methods": [
+        {"name": "sweep"},
+        *({"name": "vdn", "label": f"vdn-s{k}", "train": {**train, "seed": k}} for k in (0, 1)),
+        {"name": "vdn", "label": "vdn-long", "train": {"episodes": 99, "seed": 0}},
+        {"name": "qmix", "train": {**train, "seeds": [0, 1]}},
+    ]}
+    groups = learner_groups(suite)
+    # two vdn groups: each keeps its first label; qmix's one group is named qmix
+    assert groups == {"vdn-s0": "vdn-s0", "vdn-s1": "vdn-s0", "vdn-long": "vdn-long",
+                      "qmix": "qmix"}
+    suite["methods"].pop(3)
+    assert learner_groups(suite)["vdn-s1"] == "vdn"
+    rows = [{"scenario": "a", "method": f"vdn-s{k}", "train_seed": k, "seed": e,
+             "success": float(k == e)} for k in (0, 1) for e in (0, 1, 2)]
+    spread = seed_spread(pd.DataFrame(rows), learner_groups(suite))
+    assert spread[["learner", "train_seed", "value"]].values.tolist() == [
+        ["vdn", 0, 1 / 3], ["vdn", 1, 1 / 3]]
+    text = "\n".join(seed_spread_lines(spread))
+    assert "**vdn (vdn-s0, vdn-s1)**" in text and "| a | 0.33 | 0.33 | 0.33 | 0.00 |" in text

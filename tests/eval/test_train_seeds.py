@@ -10,7 +10,7 @@ from pathlib import Path
 import pytest
 
 from toolkit.errors import SuiteError
-from toolkit.eval.benchmark import make_tasks
+from toolkit.eval.benchmark import make_tasks, run_benchmark
 from toolkit.eval.metrics import COLUMNS
 from toolkit.eval.results import (
     RESULT_COLUMNS,
@@ -125,3 +125,27 @@ def test_train_seed_round_trips_and_an_old_file_gains_the_column(tmp_path):
     assert upgrade_header(old, {"vdn": 0, "sweep": None})
     assert [row_key(r) for r in read_results(old)] == [("tiny", "vdn", 0, 0)]
     assert not upgrade_header(old, {"vdn": 0})  # already upgraded: left alone
+
+
+def test_a_suite_trains_one_real_run_per_seed_and_rows_carry_it(tmp_path):
+    options = {"num_envs": 2, "checkpoint_every": 2, "learning_starts": 60, "train_every": 40,
+               "batch_size": 64, "updates_per_train": 2, "hidden": 32, "eval_every": 2,
+               "eval_episodes": 2}
+    suite = suite_from_dict({
+        "name": "t", "scenarios": ["tiny"], "seeds": 1, "keep_logs": 0,
+        "methods": [{"name": "idqn", "train": {"episodes": 2, "seeds": [0, 1],
+                                               "options": options}}],
+    }, "t.yaml")
+    out = tmp_path / "run"
+    run = run_benchmark(suite, out, workers=1)
+    assert run.ran == 2
+    assert [row_key(r) for r in read_results(out / "results.csv")] == [
+        ("tiny", "idqn", 0, 0), ("tiny", "idqn", 1, 0)]
+    curves = []
+    for k in (0, 1):
+        folder = out / "train" / "idqn" / "tiny" / f"seed{k}"
+        assert json.loads((folder / "config.json").read_text())["seed"] == k
+        curves.append((folder / "curve.csv").read_text())
+    assert curves[0] != curves[1]  # two seeds, two runs
+    again = run_benchmark(suite, out, workers=1, resume=True)
+    assert again.ran == 0 and len(again.rows) == 2

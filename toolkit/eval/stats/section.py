@@ -31,7 +31,12 @@ from toolkit.eval.columns import method_order
 from toolkit.eval.stats.efficiency import efficiency_frame, eval_runs
 from toolkit.eval.stats.marl_eval import write_marl_eval
 from toolkit.eval.stats.scores import SWEEP, Scale
-from toolkit.eval.stats.spread import run_count_lines, seed_spread, seed_spread_lines
+from toolkit.eval.stats.spread import (
+    learner_groups,
+    run_count_lines,
+    seed_spread,
+    seed_spread_lines,
+)
 from toolkit.eval.stats.tables import (
     aggregate_frame,
     headline_statistic,
@@ -257,7 +262,7 @@ def write_statistics(run: Path, df: pd.DataFrame, suite: dict, *, n_boot: int, l
     found = verdicts(df, n_boot=n_boot, level=level, seed=seed)
     agg = aggregate_frame(scores, methods, n_boot=n_boot, level=level, seed=seed)
     poi = poi_frame(df, methods, n_boot=n_boot, level=level, seed=seed)
-    spread = seed_spread(df)
+    spread = seed_spread(df, learner_groups(suite))
     trained = eval_runs(run)
     curves = efficiency_frame(trained, n_boot=n_boot, level=level, seed=seed)
     scales = {m: s.scales for m, s in scores.items()}

@@ -3,11 +3,15 @@
 - :func:`run_count_lines`: the report's statement of the unit, and which methods rest on a
   single run (one training seed, or no training);
 - :func:`seed_spread`: each training seed's success rate per learner and scenario
-  (``seed_spread.csv``), and :func:`seed_spread_lines` its table.
+  (``seed_spread.csv``), and :func:`seed_spread_lines` its table. A *learner* gathers the
+  suite entries that train the same method with the same section but for the seed
+  (:func:`learner_groups`): ``vdn-s0``, ``vdn-s1`` and ``vdn-s2`` trained alike on seeds
+  0, 1 and 2 are one learner's three seeds here, though the verdict keeps their labels.
 """
 
 from __future__ import annotations
 
+import json
 import math
 
 import numpy as np
@@ -20,17 +24,47 @@ from toolkit.eval.stats.runs import UNTRAINED, run_frame, runs_per_method
 SPREAD_METRIC = "success"
 
 
-def seed_spread(df: pd.DataFrame, metric: str = SPREAD_METRIC) -> pd.DataFrame:
-    """One row per trained run: scenario, method, train_seed, value (the run's mean over
-    its episodes), episodes; methods in the results' order."""
+def learner_groups(suite: dict) -> dict[str, str]:
+    """Per trained label, its learner: the entries with the same method name and the same
+    train section but for the seed form one learner, named after that method when no other
+    group has its name, else after its first label."""
+    keys: dict[str, str] = {}
+    for entry in suite.get("methods", []):
+        train = entry.get("train")
+        if not train:
+            continue
+        rest = {k: v for k, v in train.items() if k not in ("seed", "seeds")}
+        keys[str(entry.get("label") or entry["name"])] = json.dumps(
+            [entry["name"], rest], sort_keys=True)
+    names: dict[str, str] = {}
+    for label, key in keys.items():
+        names.setdefault(key, label)
+    by_name: dict[str, list[str]] = {}
+    for key in names:
+        by_name.setdefault(json.loads(key)[0], []).append(key)
+    for name, found in by_name.items():
+        if len(found) == 1 and name not in keys:
+            names[found[0]] = name
+    return {label: names[key] for label, key in keys.items()}
+
+
+def seed_spread(df: pd.DataFrame, groups: dict[str, str] | None = None,
+                metric: str = SPREAD_METRIC) -> pd.DataFrame:
+    """One row per trained run: learner (:func:`learner_groups`; the label where
+    ``groups`` has none), scenario, method (the label), train_seed, value (the run's mean
+    over its episodes), episodes; in the results' order of labels."""
+    columns = ["learner", "scenario", "method", "train_seed", "value", "episodes"]
     if metric not in df:
-        return pd.DataFrame(columns=["scenario", "method", "train_seed", "value", "episodes"])
+        return pd.DataFrame(columns=columns)
     runs = run_frame(df, metric)
     runs = runs[runs["run"] != UNTRAINED].rename(columns={"run": "train_seed"})
+    groups = groups or {}
+    runs["learner"] = runs["method"].map(lambda m: groups.get(m, m))
     rank = {m: i for i, m in enumerate(method_order(df))}
-    runs = runs.assign(_rank=runs["method"].map(rank))
+    first = runs.groupby("learner")["method"].agg(lambda ms: min(rank[m] for m in ms))
+    runs = runs.assign(_rank=runs["learner"].map(first))
     runs = runs.sort_values(["_rank", "scenario", "train_seed"], kind="stable")
-    return runs.drop(columns="_rank").reset_index(drop=True)
+    return runs.drop(columns="_rank")[columns].reset_index(drop=True)
 
 
 def _rate(v: float) -> str:
@@ -43,13 +77,17 @@ def seed_spread_lines(spread: pd.DataFrame, metric: str = SPREAD_METRIC) -> list
     if spread.empty:
         return []
     out = ["## Seed spread", "",
-           f"Each training seed's {metric} rate over the episode seeds, per trained method and "
-           "scenario (`seed_spread.csv`). *range*: best seed − worst seed; a range as large "
-           "as the gap between two methods means one seed cannot tell them apart.", ""]
-    for method in dict.fromkeys(spread["method"]):
-        part = spread[spread["method"] == method]
+           f"Each training seed's {metric} rate over the episode seeds, per learner and "
+           "scenario (`seed_spread.csv`; suite entries trained alike but for the seed are one "
+           "learner). *range*: best seed − worst seed; a range as large as the gap between "
+           "two methods means one seed cannot tell them apart.", ""]
+    for learner in dict.fromkeys(spread["learner"]):
+        part = spread[spread["learner"] == learner]
+        part = part.drop_duplicates(["scenario", "train_seed"])  # a seed under two labels
         seeds = sorted(int(s) for s in part["train_seed"].unique())
-        out += [f"**{method}**", "",
+        labels = list(dict.fromkeys(part["method"]))
+        title = learner if labels == [learner] else f"{learner} ({', '.join(labels)})"
+        out += [f"**{title}**", "",
                 "| scenario | " + " | ".join(f"seed {s}" for s in seeds) + " | mean | range |",
                 "|---|" + ":-:|" * (len(seeds) + 2)]
         for scenario, g in part.groupby("scenario", sort=True):

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import re
 import shutil
 from pathlib import Path
@@ -10,6 +11,7 @@ import pandas as pd
 import pytest
 import yaml
 
+from toolkit.eval.metrics import COLUMNS, INTEGER_COLUMNS
 from toolkit.eval.report import write_report
 from toolkit.eval.results import read_results, write_sorted
 from toolkit.eval.stats.section import floor_label
@@ -28,7 +30,9 @@ def run_dir(tmp_path: Path) -> Path:
 def trained_dir(tmp_path: Path) -> Path:
     """The fixture with classical as if trained on seeds 0 and 1: run 0 the fixture's
     rows, run 1 the same with 100 J more in every episode; the sweep untrained."""
-    rows = read_results(DATA / "results.csv")
+    # columns newer than the fixture: empty, or 0 where a column takes integers
+    blank = {c: 0 if c in INTEGER_COLUMNS else math.nan for c in COLUMNS}
+    rows = [{**blank, **r} for r in read_results(DATA / "results.csv")]
     out = [{**r, "train_seed": 0 if r["method"] == "classical" else None} for r in rows]
     out += [{**r, "train_seed": 1, "energy_J": r["energy_J"] + 100.0}
             for r in rows if r["method"] == "classical"]

@@ -131,8 +131,9 @@ def test_module_class_spec_benchmarks_on_the_process_pool(plugin_dir: Path, tmp_
         if row["method"] != spec:
             continue
         direct = run_episode(TINY, make_method(spec), row["seed"], label=spec).row
+        assert row["train_seed"] is None  # not trained in the suite
         for k, v in row.items():
-            if k not in TIMING_COLUMNS:
+            if k not in (*TIMING_COLUMNS, "train_seed"):
                 assert v == direct[k] or (np.isnan(v) and np.isnan(direct[k])), k
         assert row["collisions"] == 0 and row["targets_detected"] == 0
     # training ran once per scenario through the class's hook; the trained altitude flew
@@ -170,8 +171,9 @@ def test_episodes_run_beside_a_training_run(plugin_dir: Path, tmp_path: Path):
     run = run_benchmark(suite, out, workers=2, fn=gate_episode)
     assert run.ran == 4
     assert sorted(row_key(r) for r in read_results(out / "results.csv")) == [
-        ("tiny", "gated", 0), ("tiny", "gated", 1), ("tiny", "sweep", 0), ("tiny", "sweep", 1)
-    ]
+        ("tiny", "gated", 1, 0), ("tiny", "gated", 1, 1), ("tiny", "sweep", None, 0),
+        ("tiny", "sweep", None, 1)
+    ]  # the trained method's rows carry its training seed
     assert (out / "train" / "gated" / "tiny" / "trained.json").is_file()
     entry = json.loads((out / "timing.json").read_text())[-1]
     assert entry["trained"] == 1 and entry["episodes"] == 4

@@ -183,7 +183,7 @@ def test_a_killed_worker_is_retried_and_no_row_is_lost_or_doubled(cluster, refer
     run = run_benchmark(suite, tmp_path / "out", backend="ray", address=c.address, batch=3)
     assert run.ran == SEEDS
     final = read_results(tmp_path / "out" / "results.csv")
-    assert sorted(row_key(r) for r in final) == [("tiny", "sweep", s) for s in range(SEEDS)]
+    assert sorted(row_key(r) for r in final) == [("tiny", "sweep", None, s) for s in range(SEEDS)]
     _assert_same(final, rows)
     with pytest.raises(ProcessLookupError):  # the worker really died
         os.kill(int(marker.read_text()), 0)
@@ -222,7 +222,7 @@ def test_a_misbehaving_method_gives_the_same_rows_and_exit_code_on_both_backends
     assert got["local"][1] == got["ray"][1]
     rows = got["ray"][1]
     assert len(rows) == 2 * (1 + len(MODES))
-    for (_, label, _), row in rows.items():
+    for (_, label, _, _), row in rows.items():
         if label == "sweep":
             assert (row["status"], row["reason"]) == ("ok", "")
             continue

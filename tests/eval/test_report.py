@@ -102,6 +102,7 @@ def test_figures_are_written_and_embedded(run_dir):
     assert {"alpha_top.png", "alpha_3d.png", "alpha_rates.png", "alpha_coverage.png",
             "learning_classical_alpha.png", "metric_energy_J.png"} <= names
     assert "beta_top.png" not in names  # no log kept for beta
+    assert "metric_rescues.png" not in names  # a column the results lack: no empty chart
     alpha = text.index("## Scenario: alpha")
     assert alpha < text.index("alpha_top.png") < text.index("## Scenario: beta")
 

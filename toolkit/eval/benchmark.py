@@ -43,6 +43,7 @@ from toolkit.eval.results import (
     row_key,
     sort_key,
     upgrade_header,
+    with_train_seed,
     write_sorted,
 )
 from toolkit.eval.suite import Suite
@@ -367,7 +368,8 @@ def _local(
         return unrun_row(task.scenario_path, task.label, task.seed, WORKER_DIED)
 
     ended = run_local_growing(work, workers, more, died) if work else iter(())
-    rows = (row for piece_fn, _, row in ended if piece_fn is not run_train_job)
+    rows = (with_train_seed(row, task.train_seed) for piece_fn, task, row in ended
+            if piece_fn is not run_train_job)
     return _write_rows(rows, results_path, wanted, done_rows, progress, clock, family)
 
 

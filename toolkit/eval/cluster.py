@@ -36,7 +36,7 @@ from toolkit.eval.remote import (
     scenario_where,
     unpack,
 )
-from toolkit.eval.results import Key
+from toolkit.eval.results import Key, with_train_seed
 from toolkit.eval.training import TrainJob
 from toolkit.eval.workers import Row, Task, run_task, worker_pythonpath
 
@@ -287,7 +287,7 @@ class RayRunner:
                 target = logs.get(key)
                 if target and episode.log is not None:
                     _write_atomic(Path(target), episode.log)
-                yield episode.row
+                yield with_train_seed(episode.row, batch.train_seed)
             self._count(result.node, "episodes", len(result.episodes))
             if result.error:
                 raise TaskError(result.error)

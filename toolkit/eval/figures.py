@@ -363,7 +363,9 @@ def draw_all(run: Path, df: pd.DataFrame, summary: pd.DataFrame) -> dict[str, di
         if rel:
             out[scenario].setdefault(LEARNING_CURVES, []).append(rel)
     keep_undrawable(run, [str(s) for s in df["scenario"].unique()], out)
-    charts = [metric_figure(run, summary, m) for m in METRICS if DIRECTIONS[m] != "none"]
+    measured = set(summary.loc[summary["k"] > 0, "metric"])  # not a column all empty
+    charts = [metric_figure(run, summary, m) for m in METRICS
+              if DIRECTIONS[m] != "none" and m in measured]
     out[ALL]["Metric comparison (mean and 95 % interval per scenario)"] = charts
     return dict(out)
 

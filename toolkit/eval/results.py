@@ -42,6 +42,12 @@ def row_key(row: Mapping[str, Any]) -> Key:
     return (str(row["scenario"]), str(row["method"]), train, int(row["seed"]))
 
 
+def with_train_seed(row: Mapping[str, Any], train_seed: int | None) -> dict[str, Any]:
+    """An episode's row with the training seed of the task that ran it: the driver adds it,
+    so any episode function (a stand-in too) gives rows keyed like their task."""
+    return {**row, TRAIN_SEED: train_seed}
+
+
 def sort_key(row: Mapping[str, Any]) -> tuple[str, str, int, int]:
     """The order of rows in a sorted file: :func:`row_key` with no training seed first."""
     scenario, method, train, seed = row_key(row)

@@ -69,7 +69,7 @@ def run_task(task: Task) -> Row:
         raise EpisodeError(f"{task.scenario} / {task.label} / seed {task.seed}: {exc}") from None
     if task.log_path:
         result.log.save(task.log_path)
-    return {**result.row, "train_seed": task.train_seed}
+    return result.row
 
 
 #: Seconds between a pool worker's checks that the process that started it still runs.

@@ -239,10 +239,12 @@ def efficiency_lines(figure: str | None, curves: pd.DataFrame, level: float) -> 
     """The sample-efficiency section."""
     if curves.empty:
         return []
-    axis = "environment steps" if (curves["axis"] == "env_steps").any() else "training episodes"
+    steps = bool((curves["axis"] == "env_steps").any())
+    axis = ("environment steps (per scenario; the pooled panel against training episodes)"
+            if steps else "training episodes")
     out = ["## Sample efficiency", "",
-           f"Greedy evaluation success during training against {axis} (per scenario; the "
-           "pooled panel against training episodes), IQM over training seeds with "
+           f"Greedy evaluation success during training against {axis}, IQM over training "
+           "seeds with "
            f"{level:.0%} bootstrap bands over seeds (stratified by scenario when pooled); "
            "one line per training run folder (a shielded learner shares its learner's runs). "
            "`sample_efficiency.csv` has the numbers.", ""]

@@ -28,6 +28,10 @@ coverage   W·W                 Eq. 24 window of the coverage-history grid centr
                                read ``env.outside_cell_value``
 ========== =================== ==========================================================
 
+With ``env.observation: entities`` the teammates and targets parts become padded sets of
+rows with a mask, and the nearest obstacles a third set, of one length for any count
+(:mod:`toolkit.envs.entities`; the layout is in docs/learning.md).
+
 Every value is clipped to ``±env.obs_clip`` (the observation space's bounds); parts are
 scaled to about [−1, 1] in normal flight. The observation of a lost UAV is all zeros
 (``observe(percept, reports, rows=...)`` can still give the final one of a UAV lost this
@@ -50,7 +54,9 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numba import njit
 
+from toolkit.envs.entities import ENTITY_PARTS, EntitySets
 from toolkit.envs.reward import task_flags
+from toolkit.sim.world import World
 
 if TYPE_CHECKING:
     from toolkit.knowledge import Briefing, Percept
@@ -283,6 +289,16 @@ class ObservationBuilder:
         L = self.layout
         self._offsets = np.array([L["teammates"].start, L["task"].start, L["ranges"].start,
                                   L["targets"].start], dtype=np.int64)
+        self._flat_dim = self.obs_dim
+        self.form = env.observation
+        self.entities: EntitySets | None = None
+        """The entity form's rewriter (``env.observation: entities``), else None."""
+        if self.form == "entities":
+            world = scenario if hasattr(scenario, "boxes") else World(scenario)
+            maxima = {name: getattr(env, field) for name, _, field in ENTITY_PARTS}
+            self.entities = EntitySets(self.layout, world.boxes, world.cylinders, self.extent,
+                                       maxima, self.clip)
+            self.layout, self.obs_dim = self.entities.layout, self.entities.obs_dim
 
     # ------------------------------------------------------------------ building
     def copy_task(self, task: np.ndarray | None, B: int) -> np.ndarray:
@@ -311,17 +327,18 @@ class ObservationBuilder:
         rows = alive if rows is None else lead(rows)
         pos = lead(percept.pos)
         B, N = alive.shape
-        obs = np.zeros((B, N, self.obs_dim), dtype=np.float32)
+        obs = np.zeros((B, N, self._flat_dim), dtype=np.float32)
         _observe_kernel(pos, lead(percept.vel), lead(percept.quat), lead(percept.omega), alive,
                         rows, lead(percept.ranges), lead(reports), lead(percept.detected),
                         self.copy_task(task, B), self.centre, self.half_extent, self.extent,
                         self.cruise_speed, self.rate_scale, self.max_range, self.clip,
                         self.teammate_near, self._offsets, obs)
-        cov = self.layout["coverage"]
-        win = obs[:, :, cov.start:]
+        win = obs[:, :, self._flat_dim - self.window * self.window:]
         coverage_window(pos, rows, lead(percept.coverage_bits), self.origin[0], self.origin[1],
                         self.cell, self.window // 2, self.outside, win)
         np.clip(win, -self.clip, self.clip, out=win)
+        if self.entities is not None:
+            obs = self.entities.arrange(obs, pos, rows)
         return obs[0] if single else obs
 
     def state(self, sim: BatchSimulation, task: np.ndarray | None = None) -> np.ndarray:

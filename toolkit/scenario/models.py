@@ -427,6 +427,18 @@ class Scenario(ScenarioModel):
             return {**data, "env": fill_profile(data.get("env") or {}, LITERAL_ENV)}
         return data
 
+    @model_validator(mode="after")
+    def _entity_maxima(self) -> Scenario:
+        """The entity observation's sets hold every teammate and target."""
+        if self.env.observation == "entities":
+            for field, count, what in (("max_teammates", self.n_uavs - 1, "teammates"),
+                                       ("max_targets", self.n_targets, "targets")):
+                if getattr(self.env, field) < count:
+                    raise ScenarioCheckError(
+                        f"env.{field}", f"{getattr(self.env, field)} rows cannot hold the "
+                        f"{count} {what} of this scenario (observation: entities)")
+        return self
+
     @property
     def source(self) -> str:
         """The file this scenario was read from, or ``"<memory>"``."""

@@ -6,7 +6,14 @@ from typing import Literal
 
 from pydantic import StrictBool, field_validator, model_validator
 
-from toolkit.scenario.types import NonNegative, Positive, PositiveInt, Real, ScenarioModel
+from toolkit.scenario.types import (
+    NonNegative,
+    NonNegativeInt,
+    Positive,
+    PositiveInt,
+    Real,
+    ScenarioModel,
+)
 
 __all__ = [
     "LITERAL_ENV",
@@ -166,6 +173,17 @@ class EnvConfig(ScenarioModel):
     teammate_near_scale: NonNegative = 0.0
     """0: teammates' relative positions Δ divided by the arena extent; s > 0 (m): Δ / (|Δ| + s),
     fine near a teammate (slope 1/s) and saturating towards unit length far away."""
+    observation: Literal["eq22", "entities"] = "eq22"
+    """``eq22``: the paper's flat vector, whose length depends on the team and target
+    counts; ``entities``: teammates, targets and the nearest obstacles as padded sets of
+    per-entity rows with a mask, of one length for every world up to the maxima below (the
+    layouts: docs/learning.md)."""
+    max_teammates: NonNegativeInt = 9
+    """``entities``: rows of the teammate set (at least the team size − 1)."""
+    max_targets: NonNegativeInt = 10
+    """``entities``: rows of the target set (at least the number of targets)."""
+    max_obstacles: NonNegativeInt = 4
+    """``entities``: rows of the obstacle set: the nearest ones, fewer where there are fewer."""
 
     @field_validator("coverage_window")
     @classmethod

@@ -36,8 +36,8 @@ def fake_episode(task: Task) -> dict:
     return row
 
 
-def _suite(families: list, methods: list | None = None) -> object:
-    data = {"name": "fam", "families": families, "seeds": 2, "keep_logs": 0,
+def _suite(families: list, methods: list | None = None, seeds: int = 2) -> object:
+    data = {"name": "fam", "families": families, "seeds": seeds, "keep_logs": 0,
             "methods": methods or [{"name": "sweep", "label": "good"},
                                    {"name": "sweep", "label": "bad"}]}
     return suite_from_dict(data, str(ROOT / "t.yaml"))
@@ -59,9 +59,9 @@ def test_train_and_test_draws_are_disjoint() -> None:
 
 
 def test_a_family_suite_writes_draw_columns_and_reports_per_family(tmp_path: Path) -> None:
-    suite = _suite([{"family": "report_uncertainty", "draws": 2, "split": "test"}])
+    suite = _suite([{"family": "report_uncertainty", "draws": 2, "split": "test"}], seeds=3)
     run = run_benchmark(suite, tmp_path, workers=1, fn=fake_episode)
-    assert run.ran == 5 * 2 * 2 * 2  # cells × draws × seeds × methods
+    assert run.ran == 5 * 2 * 3 * 2  # cells × draws × seeds × methods
     rows = read_results(tmp_path / "results.csv")
     header = (tmp_path / "results.csv").read_text().splitlines()[0].split(",")
     assert header[:len(COLUMNS)] == list(COLUMNS)
@@ -111,6 +111,15 @@ def test_a_tie_is_no_significant_lead(tmp_path: Path) -> None:
                              "time_to_all_detected_s": 5.0})
     text = "\n".join(regime_maps(tmp_path, pd.DataFrame(rows), ["a", "b"], figures=False))
     assert "**a** *" not in text and "**b** *" not in text  # 3/5 against 2/5 is no lead
+    assert "| p_x \\ p_y |" not in text and "| x \\ y |" in text  # the axes, found
+    # a clear lead on too few paired episodes is no significant one either
+    few = pd.DataFrame([{**r, "success": float(r["method"] == "a")} for r in rows
+                        if r["draw"] < 4])
+    text = "\n".join(regime_maps(tmp_path, few, ["a", "b"], figures=False))
+    assert "| a | a |" in text and "**a** *" not in text
+    many = pd.DataFrame([{**r, "success": float(r["method"] == "a")} for r in rows])
+    text = "\n".join(regime_maps(tmp_path, many, ["a", "b"], figures=False))
+    assert text.count("**a** *") == 4
 
 
 def test_a_checkpoint_flies_only_the_draws_it_fits(tmp_path: Path) -> None:

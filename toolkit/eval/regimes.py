@@ -8,9 +8,10 @@ between methods intact. ``results.csv`` keeps the per-draw rows.
 :func:`regime_maps` draws, for each family that was run over its sweep, per method the
 success (and the time to all detected) in every cell of the grid with a 95 % percentile-
 bootstrap interval, and the **winner map**: the method with the best mean success in each
-cell (ties go to the faster mean time to all detected), marked ``*`` where its lead over the
-runner-up is significant: the 95 % bootstrap interval of the mean difference, paired by
-draw and seed over the episodes both flew, excludes zero.
+cell (ties go to the faster mean time to all detected; ``none`` where no method
+succeeded), marked ``*`` where its lead over the runner-up is significant: the 95 %
+bootstrap interval of the mean difference, paired by draw and seed over the episodes both
+flew, excludes zero; fewer than :data:`MIN_PAIRS` such episodes are never significant.
 """
 
 from __future__ import annotations
@@ -24,7 +25,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-__all__ = ["Cell", "by_family", "family_view", "regime_maps"]
+__all__ = ["Cell", "by_family", "family_view", "regime_maps", "sweeps_of"]
 
 #: Bootstrap resamples of every interval here.
 N_BOOT = 2000
@@ -32,6 +33,13 @@ N_BOOT = 2000
 LEVEL = 0.95
 _UNIT_DRAWS = 1_000_000  # draw indices below this (the shipped splits end at 120 000)
 _UNIT_SEEDS = 1000  # harness seeds below this
+#: Fewest paired episodes whose lead can count as significant: below it the percentile
+#: bootstrap of a mean difference is degenerate (one pair gives the interval [d, d]).
+MIN_PAIRS = 5
+#: The winner of a cell where no method ever succeeded.
+NONE = "none"
+#: Recorded counts that follow from the drawn parameters; never the axes of a map.
+_DERIVED = ("p_n_uavs", "p_n_targets", "p_n_obstacles")
 
 
 def _has_families(df: pd.DataFrame) -> bool:
@@ -106,10 +114,13 @@ class Cell:
     """Mean time to all detected over the episodes that detected all, s (NaN: none)."""
 
 
-def _axes(rows: pd.DataFrame) -> list[str]:
-    """The swept parameters: ``p_`` columns constant within a cell and varying across."""
+def _axes(rows: pd.DataFrame, sweep: list[str] | None = None) -> list[str]:
+    """The swept parameters: the family's ``sweep`` names when known, else the drawn
+    ``p_`` columns constant within a cell and varying across."""
+    if sweep:
+        return [f"p_{name}" for name in sweep if f"p_{name}" in rows][:2]
     axes = []
-    for col in [c for c in rows.columns if c.startswith("p_")]:
+    for col in [c for c in rows.columns if c.startswith("p_") and c not in _DERIVED]:
         per_cell = rows.groupby("cell")[col].nunique(dropna=False)
         if (per_cell == 1).all() and rows[col].nunique() > 1:
             axes.append(col)
@@ -139,6 +150,8 @@ def _winner(rows: pd.DataFrame, cell: int, stats: dict[tuple[int, str], Cell],
     here.sort(key=lambda mc: (-mc[1].success,
                               mc[1].time if math.isfinite(mc[1].time) else math.inf))
     best = here[0][0]
+    if here[0][1].success == 0.0:
+        return NONE, False
     if len(here) == 1:
         return best, False
     second = here[1][0]
@@ -147,7 +160,7 @@ def _winner(rows: pd.DataFrame, cell: int, stats: dict[tuple[int, str], Cell],
     b = part[part["method"] == second].set_index(["draw", "seed"])["success"]
     both = a.index.intersection(b.index)
     diff = (a.loc[both] - b.loc[both]).to_numpy(dtype=float)
-    if diff.size == 0:
+    if diff.size < MIN_PAIRS:
         return best, False
     lo, hi = _boot(diff, f"{family}|{cell}|{best}-{second}")
     return best, bool(lo > 0 or hi < 0)
@@ -203,7 +216,7 @@ def _figure(run: Path, family: str, axes: list[str], grid: tuple, methods: list[
         if cell not in winners:
             continue
         best, sig = winners[cell]
-        win[y, x] = methods.index(best)
+        win[y, x] = methods.index(best) if best in methods else np.nan
         ax.text(x, y, best + (" *" if sig else ""), ha="center", va="center", fontsize=7,
                 fontweight="bold" if sig else "normal")
     ax.imshow(win, origin="lower", cmap=colours, vmin=0, vmax=9, aspect="auto", alpha=0.5)
@@ -249,9 +262,11 @@ def _tables(family: str, axes: list[str], grid: tuple, methods: list[str],
         return f"**{best}** *" if sig else best
 
     out = [f"## Regime map: {family}", "",
-           "Winner by mean success (ties: faster to all detected); **bold *** where the lead "
+           "Winner by mean success (ties: faster to all detected; none: no method "
+           "succeeded); **bold *** where the lead "
            "over the runner-up is significant (95 % bootstrap interval of the paired "
-           "difference excludes 0):", "", *table(win)]
+           f"difference excludes 0, over at least {MIN_PAIRS} paired episodes):", "",
+           *table(win)]
     for method in methods:
         def cell_text(cell: int, m: str = method) -> str:
             c = stats.get((cell, m))
@@ -264,9 +279,26 @@ def _tables(family: str, axes: list[str], grid: tuple, methods: list[str],
     return out
 
 
-def regime_maps(run: Path, df: pd.DataFrame, methods: list[str], figures: bool = True
-                ) -> list[str]:
-    """The markdown sections (with figures) of every swept family in ``df`` (raw rows)."""
+def sweeps_of(suite: dict) -> dict[str, list[str]]:
+    """The swept parameter names of each family entry of a resolved suite, by family name
+    (a family file that cannot be read any more is left to the columns' inference)."""
+    from toolkit.errors import ScenarioError
+    from toolkit.families import load_family
+
+    out = {}
+    for entry in suite.get("families", []) or []:
+        try:
+            fam = load_family(entry["family"])
+        except (ScenarioError, KeyError, TypeError):
+            continue
+        out[fam.name] = list(fam.model.sweep)
+    return out
+
+
+def regime_maps(run: Path, df: pd.DataFrame, methods: list[str], figures: bool = True,
+                sweeps: dict[str, list[str]] | None = None) -> list[str]:
+    """The markdown sections (with figures) of every swept family in ``df`` (raw rows);
+    ``sweeps`` names each family's swept parameters (:func:`sweeps_of`)."""
     if not _has_families(df) or "cell" not in df:
         return []
     out: list[str] = []
@@ -274,7 +306,7 @@ def regime_maps(run: Path, df: pd.DataFrame, methods: list[str], figures: bool =
         rows = df[(df["family"] == family) & df["cell"].notna()]
         if rows.empty or rows["cell"].nunique() < 2:
             continue
-        axes = _axes(rows)
+        axes = _axes(rows, (sweeps or {}).get(family))
         if not axes:
             continue
         present = [m for m in methods if m in set(rows["method"])]

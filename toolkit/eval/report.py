@@ -399,7 +399,7 @@ def write_report(
 
 def _write_report(run: Path, figures: bool, cfg: BootstrapConfig | None) -> Path:
     """:func:`write_report` in the locked folder ``run``."""
-    from toolkit.eval.regimes import by_family, family_view, regime_maps
+    from toolkit.eval.regimes import by_family, family_view, regime_maps, sweeps_of
 
     drawn = load_frame(run / "results.csv")
     df = by_family(drawn)  # family draws are aggregated per family
@@ -432,7 +432,8 @@ def _write_report(run: Path, figures: bool, cfg: BootstrapConfig | None) -> Path
     text = render_markdown(df, summary, suite=family_view(suite), figures=figs, cfg=cfg,
                            versions=versions, statistics=stats, run_time=timing_line(run),
                            notes=notes)
-    regimes = regime_maps(run, in_suite_order(drawn, suite), method_order(df), figures)
+    regimes = regime_maps(run, in_suite_order(drawn, suite), method_order(df), figures,
+                          sweeps_of(suite))
     if regimes:
         text = text.rstrip() + "\n\n" + "\n".join(regimes).rstrip() + "\n"
     path = run / "report.md"

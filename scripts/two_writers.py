@@ -92,12 +92,16 @@ def train_try(base: Path, at_once: bool) -> tuple[bool, str]:
             "--set", "num_envs=1", "--out", str(out), "--no-progress"]
     results = _pair([*args, "--seed", "3"], [*args, "--seed", "4"], out, at_once)
     ran = [code == 0 for code, _ in results]
-    refused = [_refused(code, err) for code, err in results]
+    # refused by the lock, or (it came second, after the end) by the finished run's files
+    refused = [_refused(code, err) or (code == 2 and "holds a run already" in err)
+               for code, err in results]
     with open(out / "curve.csv", newline="") as fh:
         episodes = [r["episode"] for r in csv.DictReader(fh)]
     ok = sum(ran) == 1 and sum(refused) == 1 and len(episodes) == len(set(episodes))
+    said = [err.strip().splitlines()[-1][:120] if err.strip() else "" for code, err in results
+            if code != 0]
     return ok, f"ran {ran}, refused {refused}, curve rows {len(episodes)} (unique " \
-               f"{len(set(episodes))})"
+               f"{len(set(episodes))}); {said}"
 
 
 def main() -> None:

@@ -114,3 +114,24 @@ def test_a_worker_killed_by_its_method_gives_a_failed_row_and_the_bench_goes_on(
     assert {s: r["status"] for s, r in rows.items()} == {1: "failed"}
     assert rows[1]["reason"] == WORKER_DIED and rows[1]["steps"] == 0
     assert [r["seed"] for r in run.flagged] == [1]
+
+
+def test_a_simulation_that_cannot_go_on_ends_the_episode_with_a_failed_row(monkeypatch):
+    import numpy as np
+
+    from toolkit.sim.simulation import Simulation
+
+    real = Simulation.step
+    calls = []
+
+    def step(self, commands):
+        calls.append(1)
+        if len(calls) > 3:  # values the integrator cannot take (a turbulence at 1e9 m)
+            raise np.linalg.LinAlgError("Matrix is not positive definite")
+        return real(self, commands)
+
+    monkeypatch.setattr(Simulation, "step", step)
+    row = run_episode(TINY, "sweep", 1).row
+    assert (row["status"], row["steps"], row["success"]) == ("failed", 3, 0)
+    assert row["reason"] == ("the simulation raised LinAlgError: Matrix is not positive "
+                             "definite")

@@ -14,7 +14,7 @@ from toolkit.eval.benchmark import run_benchmark
 from toolkit.eval.metrics import COLUMNS
 from toolkit.eval.regimes import by_family, regime_maps
 from toolkit.eval.report import write_report
-from toolkit.eval.results import read_results
+from toolkit.eval.results import RESULT_COLUMNS, read_results
 from toolkit.eval.suite import suite_from_dict
 from toolkit.eval.workers import Task
 from toolkit.families import load_family
@@ -64,7 +64,7 @@ def test_a_family_suite_writes_draw_columns_and_reports_per_family(tmp_path: Pat
     assert run.ran == 5 * 2 * 3 * 2  # cells × draws × seeds × methods
     rows = read_results(tmp_path / "results.csv")
     header = (tmp_path / "results.csv").read_text().splitlines()[0].split(",")
-    assert header[:len(COLUMNS)] == list(COLUMNS)
+    assert header[:len(RESULT_COLUMNS)] == list(RESULT_COLUMNS)
     assert {"family", "draw", "cell", "p_report_sigma", "p_n_uavs"} <= set(header)
     name = "report_uncertainty-c03-110001"
     row = next(r for r in rows if r["scenario"] == name)

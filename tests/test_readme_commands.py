@@ -30,7 +30,7 @@ ROOT = Path(__file__).resolve().parents[1]
 README = ROOT / "README.md"
 BASE_VENV = ROOT / os.environ.get("RECON_BASE_VENV", ".venv-base")  # relative: to the repo
 VERBS = ("validate", "train", "bench", "compare", "report", "show", "perf", "scenarios", "init",
-         "warmup", "evaluate")
+         "warmup", "evaluate", "generate")
 SMALL_EPISODES = "3"
 
 

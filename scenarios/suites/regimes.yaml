@@ -10,6 +10,7 @@ name: regimes
 description: >-
   Clutter × report error and team size × target speed, 10 test draws per cell, for the
   sweep, the classical pipeline and the shielded paper VDN policy.
+scenarios: []                   # none: the worlds are the families' draws
 families:
   - {family: clutter, draws: 10, split: test}
   - {family: team_size, draws: 10, split: test}

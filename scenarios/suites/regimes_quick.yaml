@@ -5,6 +5,7 @@ name: regimes_quick
 description: >-
   Clutter × report error and team size × target speed, 1 test draw per cell, for the
   sweep, the classical pipeline and the shielded paper VDN policy.
+scenarios: []                   # none: the worlds are the families' draws
 families:
   - {family: clutter, draws: 1, split: test}
   - {family: team_size, draws: 1, split: test}

@@ -37,7 +37,7 @@ def recon(monkeypatch, capsys, *args: str) -> tuple[int, str]:
         ("tau=1.5", "--set: tau: must be <= 1, got 1.5"),
         ("lr=nan", "--set: lr: value is NaN"),
         ("double_q=maybe", "--set: double_q: expected true or false, got text 'maybe'"),
-        ("network=rnn", "--set: network: must be one of 'mlp' or 'gru', got text 'rnn'"),
+        ("network=rnn", "--set: network: must be one of 'mlp', 'gru' or 'entities', got text 'rnn'"),
         ("hiden=32", "--set: hiden: unknown option (did you mean 'hidden'?)"),
         ("epsilon_min=1.0", "--set: epsilon_min: must not exceed epsilon_max"),
         ("gamma", "--set: gamma: expected key=value"),

@@ -20,7 +20,7 @@ from toolkit.config import FieldRuleError, Settings
 from toolkit.errors import ConfigError
 from toolkit.learn.protocol import learner_target
 
-NETWORKS = ("mlp", "gru")
+NETWORKS = ("mlp", "gru", "entities")
 LOSSES = ("mse", "huber")
 TEAM_REWARDS = ("sum", "mean")
 SELECT_ON = ("success", "return")
@@ -50,7 +50,9 @@ class LearnerConfig(Settings):
     state), ``idqn`` (independent Q-learners)."""
 
     network: Literal[NETWORKS] = "mlp"
-    """Agent network: ``mlp`` (observation + previous action) or ``gru`` (recurrent history)."""
+    """Agent network: ``mlp`` (observation + previous action), ``gru`` (recurrent history)
+    or ``entities`` (entity attention over the observation's sets, REFIL / UPDeT; needs
+    ``env.observation: entities``, see :mod:`toolkit.learn.entity_network`)."""
 
     hidden: PositiveInt = 64
     """Width of the agent network's hidden layers (the paper gives no size)."""

@@ -23,6 +23,14 @@ if TYPE_CHECKING:
     from toolkit.allocation import Allocator
 
 
+def entity_sets(builder: object) -> tuple[tuple[str, int, int, int], ...]:
+    """An observation builder's entity sets for :attr:`EnvSpec.entities` (empty for Eq. 22)."""
+    sets = getattr(builder, "entities", None)
+    if sets is None:
+        return ()
+    return tuple((name, *layout) for name, layout in sets.entity_layout.items())
+
+
 class ReconAdapter:
     """``num_envs`` recon_v0 copies of one scenario; a finished copy waits (idle) until the
     trainer resets it (``reset`` or ``reset_copies``)."""
@@ -43,6 +51,7 @@ class ReconAdapter:
             n_actions=self.env.n_actions, max_steps=self.env.max_steps,
             reward_terms=tuple(f"r_{t}" for t in self.terms),
             task=tuple(bool(f) for f in self.env.builder.task),
+            entities=entity_sets(self.env.builder),
         )
 
     def reset(self, seed: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

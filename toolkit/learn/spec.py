@@ -24,6 +24,9 @@ class EnvSpec:
     Eq. 23 task flag; empty where the env has none): a trained policy flies with them."""
     masked: bool = False
     """Some actions can be unavailable (action masks, padded action ranges)."""
+    entities: tuple[tuple[str, int, int, int], ...] = ()
+    """The observation's entity sets (``env.observation: entities``): per set its name,
+    start, rows and row width (the mask last); empty for a flat observation."""
 
     def to_dict(self) -> dict[str, object]:
         """Plain dict (JSON / checkpoint)."""
@@ -36,6 +39,8 @@ class EnvSpec:
             out["task"] = list(self.task)
         if self.masked:  # absent when False, so that earlier files read the same
             out["masked"] = True
+        if self.entities:
+            out["entities"] = [list(e) for e in self.entities]
         return out
 
     @classmethod
@@ -48,4 +53,6 @@ class EnvSpec:
             reward_terms=tuple(str(t) for t in data.get("reward_terms", ())),
             task=tuple(bool(t) for t in data.get("task", ())),
             masked=bool(data.get("masked", False)),
+            entities=tuple((str(n), int(s), int(r), int(w))
+                           for n, s, r, w in data.get("entities", ())),
         )

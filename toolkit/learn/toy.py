@@ -3,6 +3,7 @@
 ``MatrixGame``: one state, one step; every agent picks an action, the team receives
 ``payoff[a_1, …, a_N]`` (split equally between the agents, so the summed team reward is
 the payoff). Factories ``matrix_game`` and ``additive_game`` serve ``recon train --env``.
+``FlagGameBatch``: teams of varying size whose agents read their teammates as a padded set.
 """
 
 from __future__ import annotations
@@ -196,6 +197,75 @@ class StopGameBatch:
         rewards = np.repeat(0.5 * stop[:, None], 2, axis=1).astype(np.float32)
         return StepResult(obs=obs, state=state, alive=alive, rewards=rewards, terminated=stop,
                           truncated=~stop & (self._t >= self.spec.max_steps))
+
+
+class FlagGameBatch:
+    """One step, a team of 2 to ``max_agents`` drawn per episode, padded: ``num_envs`` copies.
+
+    Every present agent carries a flag with probability 0.3 and sees its teammates as an
+    entity set (``EnvSpec.entities``): ``max_agents − 1`` rows of (flag, mask), the real
+    teammates first, padded rows all zeros; its own values are (present, own flag). Each
+    present agent is paid 1/n when its action says whether any teammate carries a flag, so
+    the optimum team return is 1 for every team size n, a constant answer earns about 0.6
+    and a random one 0.5. Absent agents are not alive and are paid nothing. Copy b's draw
+    comes from ``np.random.default_rng(seed)`` of its reset seed (copy b of ``reset(seed)``:
+    ``seed + b``).
+    """
+
+    def __init__(self, num_envs: int, max_agents: int = 4) -> None:
+        self.num_envs = num_envs
+        self.max_agents = max_agents
+        rows = max_agents - 1
+        self.spec = EnvSpec(n_agents=max_agents, obs_dim=2 + 2 * rows, state_dim=max_agents,
+                            n_actions=2, max_steps=1, entities=(("teammates", 2, rows, 2),))
+        self._size = np.zeros(num_envs, np.int64)
+        self._flags = np.zeros((num_envs, max_agents), bool)
+
+    def _draw(self, copies: np.ndarray, seeds: list[int]) -> None:
+        for b, seed in zip(np.flatnonzero(copies), seeds, strict=True):
+            rng = np.random.default_rng(int(seed))
+            self._size[b] = rng.integers(2, self.max_agents + 1)
+            self._flags[b] = (rng.random(self.max_agents) < 0.3) & (
+                np.arange(self.max_agents) < self._size[b])
+
+    def _observe(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        b, n = self.num_envs, self.max_agents
+        present = np.arange(n)[None] < self._size[:, None]
+        obs = np.zeros((b, n, self.spec.obs_dim), np.float32)
+        obs[..., 0] = present
+        obs[..., 1] = self._flags
+        for i in range(n):
+            others = [k for k in range(n) if k != i]
+            obs[:, i, 2::2] = self._flags[:, others]
+            obs[:, i, 3::2] = present[:, others]
+        obs *= present[..., None]
+        return obs, self._flags.astype(np.float32), present
+
+    def answer(self) -> np.ndarray:
+        """The right action of every agent (B, N): 1 where a teammate carries a flag."""
+        count = self._flags.sum(axis=1, keepdims=True)
+        return (count - self._flags > 0).astype(np.int64)
+
+    def reset(self, seed: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Draw every copy's team and flags (copy b from seed + b)."""
+        self._draw(np.ones(self.num_envs, bool), [seed + b for b in range(self.num_envs)])
+        return self._observe()
+
+    def reset_copies(
+        self, mask: np.ndarray, seeds: list[int]
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Draw the copies in ``mask`` anew from ``seeds``."""
+        self._draw(np.asarray(mask, bool), seeds)
+        return self._observe()
+
+    def step(self, actions: np.ndarray) -> StepResult:
+        """Pay each present agent 1/n for the right answer; every episode ends."""
+        obs, state, present = self._observe()
+        right = (np.asarray(actions) == self.answer()) & present
+        rewards = (right / self._size[:, None]).astype(np.float32)
+        b = self.num_envs
+        return StepResult(obs=obs, state=state, alive=np.zeros_like(present), rewards=rewards,
+                          terminated=np.ones(b, bool), truncated=np.zeros(b, bool))
 
 
 def matrix_game() -> MatrixGame:

@@ -1,0 +1,88 @@
+"""The entity-attention agent network (network: entities): sets in, order and padding out."""
+
+from __future__ import annotations
+
+import numpy as np
+import torch
+
+from toolkit.learn.config import LearnerConfig
+from toolkit.learn.entity_network import EntityAgentNetwork
+from toolkit.learn.toy import FlagGameBatch
+from toolkit.learn.train import Trainer
+
+OWN = 5
+
+
+def _net(rows: tuple[int, int], seed: int = 0) -> EntityAgentNetwork:
+    torch.manual_seed(seed)
+    sets = (("teammates", OWN, rows[0], 4), ("targets", OWN + 4 * rows[0], rows[1], 3))
+    dim = OWN + 4 * rows[0] + 3 * rows[1]
+    return EntityAgentNetwork(dim, 3, 6, 16, sets, agent_id_input=True)
+
+
+def _obs(rows: tuple[int, int], real: tuple[int, int], seed: int = 1) -> np.ndarray:
+    """(2, 3, D) observations: real rows first with mask 1, padded rows zero."""
+    rng = np.random.default_rng(seed)
+    parts = [rng.normal(size=(2, 3, OWN))]
+    for width, count, n in ((4, rows[0], real[0]), (3, rows[1], real[1])):
+        block = np.zeros((2, 3, count, width))
+        block[:, :, :n, :-1] = rng.normal(size=(2, 3, n, width - 1))
+        block[:, :, :n, -1] = 1.0
+        parts.append(block.reshape(2, 3, -1))
+    return np.concatenate(parts, axis=-1).astype(np.float32)
+
+
+def _q(net: EntityAgentNetwork, obs: np.ndarray) -> torch.Tensor:
+    with torch.no_grad():
+        return net(torch.from_numpy(obs), torch.tensor([[0, -1, 5]] * 2))[0]
+
+
+def test_output_does_not_depend_on_the_order_of_a_sets_rows() -> None:
+    net = _net((4, 3))
+    obs = _obs((4, 3), (3, 3))
+    moved = obs.copy()
+    mates = moved[..., OWN:OWN + 16].reshape(2, 3, 4, 4)
+    mates[:] = mates[:, :, [2, 0, 3, 1]]  # a padded row moves between real ones too
+    targets = moved[..., OWN + 16:].reshape(2, 3, 3, 3)
+    targets[:] = targets[:, :, [1, 2, 0]]
+    assert not np.array_equal(moved, obs)
+    torch.testing.assert_close(_q(net, moved), _q(net, obs), rtol=0, atol=1e-5)
+
+
+def test_masked_rows_change_nothing_and_padding_is_free() -> None:
+    small, large = _net((2, 2)), _net((5, 4))
+    large.load_state_dict(small.state_dict())  # the weights do not depend on the rows
+    obs_small = _obs((2, 2), (2, 1))
+    q = _q(small, obs_small)
+    # garbage in the features of a masked row changes nothing
+    noisy = obs_small.copy()
+    noisy[..., OWN + 8 + 3:OWN + 8 + 5] = (7.0, -3.0)  # target row 1: features, mask 0
+    torch.testing.assert_close(_q(small, noisy), q, rtol=0, atol=1e-6)
+    # the same entities with more padded rows
+    obs_large = np.zeros((2, 3, large.obs_dim), np.float32)
+    obs_large[..., :OWN + 8] = obs_small[..., :OWN + 8]
+    obs_large[..., OWN + 20:OWN + 26] = obs_small[..., OWN + 8:]
+    torch.testing.assert_close(_q(large, obs_large), q, rtol=0, atol=1e-5)
+    # a real row does change the output (the test above could not pass trivially)
+    obs_small[..., OWN + 8 + 5] = 1.0
+    assert (_q(small, obs_small) - q).abs().max() > 1e-4
+
+
+def test_vdn_with_entity_attention_answers_for_every_team_size(tmp_path) -> None:
+    cfg = LearnerConfig(
+        method="vdn", network="entities", agent_id_input=False, last_action_input=False,
+        max_steps=1, replay_size=2048, batch_size=128, train_every=64, updates_per_train=4,
+        learning_starts=128, epsilon_decay=1 / 1000, epsilon_min=0.05, hidden=32,
+        lr_decay=1.0, gamma=0.9, checkpoint_every=10**6, eval_every=10**6,
+    )
+    trainer = Trainer(cfg, FlagGameBatch(64), tmp_path, seed=0)
+    trainer.run(episodes=64 * 25, progress=False)
+    env = FlagGameBatch(512)
+    obs, _, present = env.reset(seed=10**6)
+    with torch.no_grad():
+        q, _ = trainer.learner.agent(torch.from_numpy(obs), torch.full((512, 4), -1))
+    right = (q.argmax(-1).numpy() == env.answer()) | ~present
+    for size in (2, 3, 4):
+        team = env._size == size
+        assert team.sum() > 50
+        assert right[team].all(axis=1).mean() >= 0.95, size  # optimum 1, constant ~0.6

@@ -1,0 +1,103 @@
+"""An agent Q-network that reads its observation as sets of entities (``network: entities``).
+
+It follows the entity attention of REFIL (Iqbal et al., 2021, "Randomized Entity-wise
+Factorization for Multi-Agent Reinforcement Learning") and UPDeT (Hu et al., 2021): the
+agent's own inputs form one token, every entity row (a teammate, a target, an obstacle)
+another through a linear embedding per entity type; one multi-head attention layer lets the
+agent's token attend to itself and to the real entities (rows whose mask is 0 are left out
+of the attention), and an MLP turns the attended token into Q-values. One set of weights
+serves every agent and every team or target count up to the observation's maxima; the
+output does not depend on the order of the rows of a set, and padded rows change nothing.
+
+The observation's sets are named by ``EnvSpec.entities``: (name, start, rows, width), the
+mask being the last of a row's ``width`` values; every other value is the agent's own.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import torch
+from torch import nn
+
+
+class EntityAgentNetwork(nn.Module):
+    """Q-values for every agent from its own token and its entity sets; weights shared."""
+
+    recurrent = False
+
+    def __init__(self, obs_dim: int, n_agents: int, n_actions: int, hidden: int,
+                 entities: tuple[tuple[str, int, int, int], ...], heads: int = 4,
+                 agent_id_input: bool = False, last_action_input: bool = True) -> None:
+        super().__init__()
+        if not entities:
+            raise ValueError("network 'entities' needs an observation with entity sets "
+                             "(env.observation: entities)")
+        if hidden % heads:
+            raise ValueError(f"hidden ({hidden}) must be a multiple of the {heads} heads")
+        self.obs_dim, self.n_agents, self.n_actions = obs_dim, n_agents, n_actions
+        self.hidden = hidden
+        self.agent_id_input = agent_id_input
+        self.last_action_input = last_action_input
+        self.entities = tuple((str(n), int(s), int(r), int(w)) for n, s, r, w in entities)
+        own = np.ones(obs_dim, bool)
+        for _, start, rows, width in self.entities:
+            own[start:start + rows * width] = False
+        self.register_buffer("own_index", torch.from_numpy(np.flatnonzero(own)),
+                             persistent=False)
+        own_dim = int(own.sum()) + (n_agents if agent_id_input else 0)
+        own_dim += n_actions if last_action_input else 0
+        self.own_embed = nn.Linear(own_dim, hidden)
+        self.entity_embed = nn.ModuleList(nn.Linear(w - 1, hidden) for *_, w in self.entities)
+        self.attention = nn.MultiheadAttention(hidden, heads, batch_first=True)
+        self.core = nn.Sequential(nn.Linear(2 * hidden, hidden), nn.ReLU())
+        self.head = nn.Linear(hidden, n_actions)
+
+    def _own_inputs(self, obs: torch.Tensor, last_action: torch.Tensor) -> torch.Tensor:
+        """The agent's own values, agent-id and previous-action one-hots: (..., N, own)."""
+        parts = [obs.index_select(-1, self.own_index)]
+        lead = obs.shape[:-1]
+        if self.agent_id_input:
+            eye = torch.eye(self.n_agents, dtype=obs.dtype, device=obs.device)
+            parts.append(eye.expand(*lead[:-1], self.n_agents, self.n_agents))
+        if self.last_action_input:
+            onehot = nn.functional.one_hot(last_action.clamp(min=0), self.n_actions)
+            parts.append(onehot.to(obs.dtype) * (last_action >= 0).unsqueeze(-1).to(obs.dtype))
+        return torch.cat(parts, dim=-1)
+
+    def q(self, obs: torch.Tensor, last_action: torch.Tensor) -> torch.Tensor:
+        """Q-values (..., N, A) of observations (..., N, D) and previous actions (..., N)."""
+        lead = obs.shape[:-1]
+        flat = obs.reshape(-1, self.obs_dim)
+        own = torch.relu(self.own_embed(self._own_inputs(obs, last_action))).reshape(-1, 1,
+                                                                                    self.hidden)
+        tokens, keep = [own], [torch.ones(flat.shape[0], 1, dtype=torch.bool,
+                                          device=obs.device)]
+        for (_, start, rows, width), embed in zip(self.entities, self.entity_embed,
+                                                  strict=True):
+            block = flat[:, start:start + rows * width].reshape(-1, rows, width)
+            tokens.append(torch.relu(embed(block[..., :-1])))
+            keep.append(block[..., -1] > 0.5)
+        keys = torch.cat(tokens, dim=1)
+        attended, _ = self.attention(own, keys, keys, key_padding_mask=~torch.cat(keep, dim=1),
+                                     need_weights=False)
+        x = self.core(torch.cat([own, attended], dim=-1).squeeze(1))
+        return self.head(x).reshape(*lead, self.n_actions)
+
+    def initial_hidden(self, batch: int) -> torch.Tensor:
+        """No recurrent state: an empty (batch, N, 0) tensor."""
+        return torch.zeros(batch, self.n_agents, 0)
+
+    def forward(self, obs: torch.Tensor, last_action: torch.Tensor,
+                hidden: torch.Tensor | None = None) -> tuple[torch.Tensor, None]:
+        """One step: Q (..., N, A) and no hidden state."""
+        return self.q(obs, last_action), None
+
+    def sequence(self, obs: torch.Tensor, last_action: torch.Tensor) -> torch.Tensor:
+        """Q over whole episodes (B, T, N, D) → (B, T, N, A) (no recurrence)."""
+        return self.q(obs, last_action)
+
+    @torch.no_grad()
+    def numpy_q(self, obs: np.ndarray, last_action: np.ndarray) -> np.ndarray:
+        """:meth:`q` for numpy inputs (acting), as a numpy array."""
+        return self.q(torch.from_numpy(np.asarray(obs, np.float32)),
+                      torch.from_numpy(np.asarray(last_action, np.int64))).numpy()

@@ -1,0 +1,52 @@
+"""Training over a family: every vector-env copy takes a new world of the split at reset."""
+
+from __future__ import annotations
+
+import copy
+
+import numpy as np
+import pytest
+import yaml
+
+from toolkit.errors import ConfigError
+from toolkit.families.loading import FAMILY_DIR, SCENARIO_DIR, family_from_dict
+from toolkit.families.source import DrawSource
+from toolkit.learn.family_adapter import FamilyAdapter
+
+
+def _family(observation: str = "entities"):
+    data = yaml.safe_load((FAMILY_DIR / "team_size.yaml").read_text())
+    base = yaml.safe_load((SCENARIO_DIR / "swarm10.yaml").read_text())
+    base.setdefault("env", {})["observation"] = observation
+    data["base"] = copy.deepcopy(base)
+    return family_from_dict(data, "team_size (entities)")
+
+
+@pytest.fixture(scope="module")
+def family():
+    return _family()
+
+
+def test_each_reset_takes_the_next_train_world_padded_to_the_family(family) -> None:
+    source = DrawSource(family, "train", seed=3)
+    adapter = FamilyAdapter(source, 3)
+    obs, state, alive = adapter.reset(seed=0)
+    sizes = [source.scenario(k).n_uavs for k in range(5)]
+    assert [c.n_agents for c in adapter.copies] == sizes[:3]
+    assert obs.shape == (3, 10, adapter.spec.obs_dim) and state.shape == (3, adapter.spec.state_dim)
+    for b, n in enumerate(sizes[:3]):
+        assert alive[b].tolist() == [True] * n + [False] * (10 - n)
+        assert (obs[b, n:] == 0).all() and (obs[b, :n] != 0).any()
+    train = family.model.split_range("train")
+    assert all(source.index(k) in train for k in range(6))
+    # copy 1 alone restarts: it takes world 3 of the stream, the others keep theirs
+    adapter.reset_copies(np.array([False, True, False]), [7])
+    assert [c.n_agents for c in adapter.copies] == [sizes[0], sizes[3], sizes[2]]
+    step = adapter.step(np.zeros((3, 10), np.int64))
+    assert step.rewards.shape == (3, 10) and (step.rewards[~step.alive] == 0).all()
+    assert step.obs.shape == obs.shape
+
+
+def test_a_family_without_the_entity_observation_is_refused() -> None:
+    with pytest.raises(ConfigError, match="env.observation"):
+        FamilyAdapter(DrawSource(_family("eq22"), "train"), 2)

@@ -25,6 +25,7 @@ from toolkit.errors import CheckpointError
 from toolkit.learn.checkpoint import load_checkpoint
 from toolkit.learn.config import LearnerConfig
 from toolkit.learn.protocol import ActingPolicy, learner_class
+from toolkit.learn.recon_adapter import entity_sets
 from toolkit.learn.spec import EnvSpec
 
 if TYPE_CHECKING:
@@ -70,6 +71,10 @@ class LearnedPolicy:
                 str(self.path), "agent", f"cannot rebuild the network: {exc}"
             ) from None
         self.name = self.cfg.method
+        self.count_free = (self.cfg.network == "entities" and not self.cfg.agent_id_input
+                           and bool(self.spec.entities))
+        """Whether the policy flies any team size: entity attention over the entity
+        observation without agent ids (a scenario with the same entity sets)."""
         self._builder = None
         self._briefing: Briefing | None = None
         self._hidden = self.policy.initial_hidden(1)
@@ -87,7 +92,9 @@ class LearnedPolicy:
         if task is not None and len(task) != briefing.n_uavs:
             task = None  # the team-size check below refuses it
         builder = ObservationBuilder(briefing, task=task)
-        if builder.obs_dim != self.spec.obs_dim or briefing.n_uavs != self.spec.n_agents:
+        any_team = self.count_free and entity_sets(builder) == self.spec.entities
+        if builder.obs_dim != self.spec.obs_dim or (
+                briefing.n_uavs != self.spec.n_agents and not any_team):
             raise CheckpointError(
                 str(self.path), "spec",
                 f"trained for {self.spec.n_agents} UAVs with {self.spec.obs_dim} observation "
@@ -97,7 +104,7 @@ class LearnedPolicy:
         self._builder = builder
         self._briefing = briefing
         self._hidden = self.policy.initial_hidden(1)
-        self._last = np.full((1, self.spec.n_agents), -1, np.int64)
+        self._last = np.full((1, briefing.n_uavs), -1, np.int64)
 
     @torch.no_grad()
     def greedy_actions(self, obs: np.ndarray, alive: np.ndarray) -> np.ndarray:

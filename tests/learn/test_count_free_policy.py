@@ -1,0 +1,53 @@
+"""A policy trained with the entity observation and network flies another team size."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import torch
+import yaml
+
+from toolkit.envs.vector import ReconVectorEnv
+from toolkit.errors import CheckpointError
+from toolkit.inform import make_briefing
+from toolkit.learn.config import LearnerConfig
+from toolkit.learn.policy import LearnedPolicy
+from toolkit.learn.recon_adapter import ReconAdapter
+from toolkit.learn.train import CHECKPOINT_FILE, Trainer
+from toolkit.scenario.loading import scenario_from_dict
+
+
+def _tiny(path, observation: str, extra_uav: bool):
+    data = yaml.safe_load(path.read_text())
+    data.setdefault("env", {})["observation"] = observation
+    if extra_uav:
+        data["uavs"]["starts"].append({"position": [6.0, 2.0, 0.0], "yaw_deg": 45.0})
+    return scenario_from_dict(data, f"tiny ({observation}, extra UAV {extra_uav})")
+
+
+def _checkpoint(tmp_path, scenario, network: str, agent_id: bool):
+    cfg = LearnerConfig(method="vdn", network=network, agent_id_input=agent_id, num_envs=2,
+                        hidden=16, eval_episodes=2, learning_starts=10**6, max_steps=5,
+                        checkpoint_every=1)
+    out = tmp_path / f"{network}-{agent_id}"
+    Trainer(cfg, ReconAdapter(scenario, 2), out, seed=0).run(episodes=2, progress=False)
+    return out / CHECKPOINT_FILE
+
+
+def test_entity_policy_flies_a_larger_team_and_the_others_are_refused(tmp_path,
+                                                                       tiny_scenario) -> None:
+    two = _tiny(tiny_scenario, "entities", extra_uav=False)
+    three = _tiny(tiny_scenario, "entities", extra_uav=True)
+    policy = LearnedPolicy(_checkpoint(tmp_path, two, "entities", agent_id=False))
+    env = ReconVectorEnv(three, 1, seed=0)
+    obs, _, _ = env.reset(seed=0)
+    briefing = make_briefing(env.sim)
+    policy.reset(briefing, seed=0)
+    actions = policy.greedy_actions(obs[0], np.ones(3, bool))
+    with torch.no_grad():
+        q, _ = policy.policy.agent(torch.from_numpy(obs), torch.full((1, 3), -1))
+    assert actions.tolist() == q[0].argmax(-1).tolist()  # three UAVs, one network
+    for network, agent_id in (("entities", True), ("mlp", False)):
+        other = LearnedPolicy(_checkpoint(tmp_path, two, network, agent_id))
+        with pytest.raises(CheckpointError, match="trained for 2 UAVs"):
+            other.reset(briefing, seed=0)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 import torch
 
 from toolkit.learn.config import LearnerConfig
@@ -86,3 +87,15 @@ def test_vdn_with_entity_attention_answers_for_every_team_size(tmp_path) -> None
         team = env._size == size
         assert team.sum() > 50
         assert right[team].all(axis=1).mean() >= 0.95, size  # optimum 1, constant ~0.6
+
+
+def test_a_flat_observation_or_an_odd_width_is_one_located_line() -> None:
+    from toolkit.errors import ConfigError
+    from toolkit.learn.learner import build_agent
+    from toolkit.learn.spec import EnvSpec
+
+    flat = EnvSpec(n_agents=2, obs_dim=4, state_dim=1, n_actions=2, max_steps=1)
+    with pytest.raises(ConfigError, match="learner: network: 'entities' needs an observation"):
+        build_agent(LearnerConfig(network="entities"), flat)
+    with pytest.raises(ConfigError, match="learner: hidden: must be a multiple of the 4"):
+        EntityAgentNetwork(9, 2, 2, 18, (("teammates", 5, 2, 2),))

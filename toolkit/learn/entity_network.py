@@ -19,6 +19,8 @@ import numpy as np
 import torch
 from torch import nn
 
+from toolkit.errors import ConfigError
+
 
 class EntityAgentNetwork(nn.Module):
     """Q-values for every agent from its own token and its entity sets; weights shared."""
@@ -30,10 +32,11 @@ class EntityAgentNetwork(nn.Module):
                  agent_id_input: bool = False, last_action_input: bool = True) -> None:
         super().__init__()
         if not entities:
-            raise ValueError("network 'entities' needs an observation with entity sets "
-                             "(env.observation: entities)")
+            raise ConfigError("learner", "network", "'entities' needs an observation with "
+                              "entity sets (set env.observation: entities in the scenario)")
         if hidden % heads:
-            raise ValueError(f"hidden ({hidden}) must be a multiple of the {heads} heads")
+            raise ConfigError("learner", "hidden", f"must be a multiple of the {heads} "
+                              f"attention heads of network 'entities', got {hidden}")
         self.obs_dim, self.n_agents, self.n_actions = obs_dim, n_agents, n_actions
         self.hidden = hidden
         self.agent_id_input = agent_id_input

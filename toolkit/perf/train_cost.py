@@ -117,7 +117,7 @@ def measure_scenarios(names: tuple[str, ...]) -> list[Figure]:
         old = probe(old_root, scenario) if old_root is not None else None
         new = probe(ROOT, scenario)
         parts = projected_s(new)
-        now_total.append(parts["total"])
+        now_total.append(parts["total"] / 60)
         figures.append(Figure(
             f"train_run_min_{name}", parts["total"] / 60, "min",
             f"one-core time of a {EPISODES}-episode VDN run ('paper' preset) on "
@@ -126,7 +126,7 @@ def measure_scenarios(names: tuple[str, ...]) -> list[Figure]:
         if old is None:
             continue
         before = projected_s(old)
-        old_total.append(before["total"])
+        old_total.append(before["total"] / 60)
         figures.append(Figure(
             f"train_run_min_{name}_before", before["total"] / 60, "min",
             f"the same projection for the code at {BASELINE} (before the training-cost "

@@ -1,14 +1,14 @@
-# The regime maps of scenarios/suites/regimes.yaml with 1 draw per cell instead of 10: what
+# The regime maps of scenarios/suites/regimes.yaml with 2 draws per cell instead of 10: what
 # the committed reports/regimes/ ran in the time it had (the intervals are wide; the full
 # run is `recon bench --suite scenarios/suites/regimes.yaml --out DIR --workers 2`).
 name: regimes_quick
 description: >-
-  Clutter × report error and team size × target speed, 1 test draw per cell, for the
+  Clutter × report error and team size × target speed, 2 test draws per cell, for the
   sweep, the classical pipeline and the shielded paper VDN policy.
 scenarios: []                   # none: the worlds are the families' draws
 families:
-  - {family: clutter, draws: 1, split: test}
-  - {family: team_size, draws: 1, split: test}
+  - {family: clutter, draws: 2, split: test}
+  - {family: team_size, draws: 2, split: test}
 methods:
   - sweep
   - classical

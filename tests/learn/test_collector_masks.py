@@ -1,5 +1,5 @@
 """The one collector honours action masks on every path: exploring and greedy acting, both
-restart policies, and the replay.
+restart policies, an off-policy and an on-policy learner, and the replay.
 
 :class:`MaskedRuns` is a BatchEnv whose episodes last 2-5 steps (so auto-reset restarts
 copies while others run) and whose available actions change every step, drawn from the
@@ -87,23 +87,27 @@ class MaskedRuns:
                           terminated=done & running, truncated=np.zeros(b, bool))
 
 
-def _config(restart: str) -> LearnerConfig:
+def _config(restart: str, method: str = "vdn") -> LearnerConfig:
     return LearnerConfig(
-        method="vdn", vector_reset=restart, num_envs=3, hidden=16, lr=0.01, lr_min=0.01,
+        method=method, vector_reset=restart, rollout_episodes=6, num_envs=3, hidden=16,
+        lr=0.01, lr_min=0.01,
         batch_size=32, learning_starts=20, train_every=10, updates_per_train=2,
         epsilon_max=1.0, epsilon_min=0.2, epsilon_anneal_steps=200, eval_every=6,
         eval_episodes=5, checkpoint_every=6, replay_size=400,
     )
 
 
+@pytest.mark.parametrize("method", ["vdn", "mappo"])
 @pytest.mark.parametrize("restart", ["lockstep", "auto"])
-def test_a_masked_env_never_takes_a_masked_action(tmp_path, restart) -> None:
+def test_a_masked_env_never_takes_a_masked_action(tmp_path, restart, method) -> None:
     env = MaskedRuns(num_envs=3)
-    trainer = Trainer(_config(restart), env, tmp_path, seed=0)
+    trainer = Trainer(_config(restart, method), env, tmp_path, seed=0)
     trainer.run(episodes=60, progress=False)
-    # exploring, greedy training and the greedy evaluations all stepped the env
+    # exploring (ε-greedy or sampled) and deterministic evaluation all stepped the env
     assert env.checked > 400 and trainer.learner.updates > 0
     assert env.violations == 0
+    if method != "vdn":
+        return
     # the replay holds each stored episode's masks as the env gave them
     replay = trainer.replay
     for slot in range(replay.size):

@@ -26,6 +26,7 @@ TEAM_REWARDS = ("sum", "mean")
 SELECT_ON = ("success", "return")
 OPTIMIZERS = ("adam", "rmsprop")
 VECTOR_RESETS = ("auto", "lockstep")
+CRITICS = ("auto", "state", "state_obs", "obs")
 
 #: Values that a saved config (config.json, checkpoint) written before the option existed
 #: was trained with; :meth:`LearnerConfig.from_saved` fills them in instead of the defaults.
@@ -212,6 +213,51 @@ class LearnerConfig(Settings):
     ``baselines.hybrid:MilpAllocator``. None: the scenario's fixed split
     (``env.task_allocation``)."""
 
+    rollout_episodes: PositiveInt = 10
+    """On-policy learners (``mappo``, ``ippo``): finished episodes per update, collected
+    with the current policy (EPyMARL's ``batch_size`` of the parallel runner)."""
+
+    ppo_epochs: PositiveInt = 4
+    """On-policy: passes over each batch of episodes (EPyMARL's ``epochs``)."""
+
+    ppo_minibatches: PositiveInt = 1
+    """On-policy: minibatches of whole episodes per pass."""
+
+    ppo_clip: Unit = 0.2
+    """On-policy: clip range ε of the probability ratio (EPyMARL's ``eps_clip``)."""
+
+    gae_lambda: Unit = 0.95
+    """On-policy: λ of the GAE(λ) advantages (1: Monte-Carlo returns minus the value)."""
+
+    entropy_coef: Annotated[float, Field(ge=0.0)] = 0.01
+    """On-policy: weight of the policy-entropy bonus."""
+
+    value_coef: Annotated[float, Field(ge=0.0)] = 0.5
+    """On-policy: weight of the value loss in the joint loss."""
+
+    value_clip: Annotated[float, Field(ge=0.0)] = 0.2
+    """On-policy: the value moves at most this far from the rollout's value per update, in
+    the critic's (normalised) units, the loss taking the worse of clipped and unclipped;
+    0: unclipped."""
+
+    value_norm: bool = True
+    """On-policy: the critic predicts value targets standardised by their running mean and
+    variance (the MAPPO paper's value normalisation)."""
+
+    advantage_norm: bool = True
+    """On-policy: standardise each batch's advantages (over the steps of alive agents)."""
+
+    critic: Literal[CRITICS] = "auto"
+    """On-policy critic input: ``state`` (the env's global state, MAPPO's centralised
+    value), ``state_obs`` (the state and the agent's own observation: EPyMARL's and the
+    MAPPO paper's agent-specific variant), ``obs`` (the agent's observation alone, IPPO);
+    ``auto``: ``state`` for ``mappo``, ``obs`` for ``ippo``. An agent id one-hot is always
+    appended."""
+
+    death_mask: bool = True
+    """On-policy: a lost agent's critic input is zeros but its id (the MAPPO paper's death
+    masking); its steps after the loss count in no loss either way."""
+
     torch_threads: PositiveInt = 1
     """torch intra-op threads during training (1: this machine has 2 shared cores)."""
 
@@ -293,6 +339,14 @@ METHOD_PRESETS: dict[str, dict[str, dict[str, Any]]] = {
 }
 
 
+#: Per-learner options under every preset (the Table 1 learning rate suits the value
+#: learners only; 5e-4 is the MAPPO paper's MPE and SMAC rate).
+LEARNER_DEFAULTS: dict[str, dict[str, Any]] = {
+    "mappo": {"lr": 0.0005, "lr_min": 0.0005, "lr_decay": 1.0},
+    "ippo": {"lr": 0.0005, "lr_min": 0.0005, "lr_decay": 1.0},
+}
+
+
 #: Presets whose values are not tuned for recon_v0 (the rest are; see describe.py).
 GENERIC_PRESETS = ("epymarl",)
 
@@ -309,4 +363,5 @@ def preset_options(name: str, method: str) -> dict[str, Any]:
     """The options preset ``name`` sets for ``method`` (unknown names: ConfigError)."""
     if name not in PRESETS:
         raise ConfigError("--preset", name, f"unknown preset (known: {', '.join(PRESETS)})")
-    return {**PRESETS[name], **METHOD_PRESETS.get(name, {}).get(method, {})}
+    return {**LEARNER_DEFAULTS.get(method, {}), **PRESETS[name],
+            **METHOD_PRESETS.get(name, {}).get(method, {})}

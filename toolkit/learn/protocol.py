@@ -44,6 +44,8 @@ LEARNERS: dict[str, str] = {
     "vdn": "toolkit.learn.value:ValueLearner",
     "qmix": "toolkit.learn.value:ValueLearner",
     "idqn": "toolkit.learn.value:ValueLearner",
+    "mappo": "toolkit.learn.onpolicy.ppo:PPOLearner",
+    "ippo": "toolkit.learn.onpolicy.ppo:PPOLearner",
 }
 
 #: What a class must offer to count as a learner (checked when a plug-in is imported).

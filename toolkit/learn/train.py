@@ -43,7 +43,7 @@ from toolkit.errors import CheckpointError, ConfigError
 from toolkit.learn.adapters import BatchEnv
 from toolkit.learn.checkpoint import KIND_POLICY, KIND_TRAINING, load_checkpoint, save_atomic
 from toolkit.learn.collector import evaluate, train_episodes
-from toolkit.learn.config import LEGACY_DEFAULTS, LearnerConfig
+from toolkit.learn.config import LearnerConfig
 from toolkit.learn.curve import CurveWriter, curve_columns, plot_curve
 from toolkit.learn.loggers import open_sink
 from toolkit.learn.protocol import make_learner
@@ -212,7 +212,8 @@ class Trainer:
         data = load_checkpoint(path, kinds=(KIND_TRAINING,))
         if json.loads(data["spec"]) != self.spec.to_dict():
             raise CheckpointError(str(path), "spec", "checkpoint was made on another environment")
-        if {**LEGACY_DEFAULTS, **json.loads(data["config"])} != self.cfg.to_dict():
+        saved = LearnerConfig.from_saved(json.loads(data["config"]), str(path))
+        if saved.to_dict() != self.cfg.to_dict():
             raise CheckpointError(str(path), "config", "checkpoint was made with another config")
         try:
             progress = data["progress"]

@@ -1,0 +1,147 @@
+"""MAPPO and IPPO: PPO's pieces against hand-computed values, a cooperative matrix game with
+a known optimum, the centralised value, and an exact resume."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+import torch
+
+from toolkit.learn.config import LearnerConfig
+from toolkit.learn.onpolicy.ppo import PPOLearner, sample
+from toolkit.learn.onpolicy.ppo_math import (
+    ValueNormaliser,
+    clipped_surrogate,
+    clipped_value_loss,
+    gae,
+)
+from toolkit.learn.spec import EnvSpec
+from toolkit.learn.toy import CueGameBatch, MatrixGameBatch
+from toolkit.learn.train import CURVE_CSV, Trainer
+
+F64 = torch.float64
+
+
+def test_gae_matches_the_hand_computed_advantages() -> None:
+    """γ = 0.9, λ = 0.8; rewards 1, 0, 2 and values 0.5, 0.2, 0.1 (+ 0.4 after the end).
+    Terminated: δ = (0.68, −0.11, 1.9), A_2 = 1.9, A_1 = −0.11 + 0.72·1.9 = 1.258,
+    A_0 = 0.68 + 0.72·1.258 = 1.58576. Truncated: the last step bootstraps 0.9·0.4, so
+    A_2 = 2.26, A_1 = 1.5172, A_0 = 1.772384. Two steps then terminated (one step padding):
+    A_1 = −0.2, A_0 = 0.68 − 0.72·0.2 = 0.536, A_2 = 0."""
+    reward = torch.tensor([[1.0, 0.0, 2.0], [1.0, 0.0, 2.0], [1.0, 0.0, 0.0]], dtype=F64)
+    value = torch.tensor([[0.5, 0.2, 0.1, 0.4]] * 3, dtype=F64).unsqueeze(-1)
+    terminated = torch.tensor([[0, 0, 1], [0, 0, 0], [0, 1, 0]], dtype=torch.bool)
+    mask = torch.tensor([[1, 1, 1], [1, 1, 1], [1, 1, 0]], dtype=torch.bool)
+    adv, target = gae(reward, value, terminated, mask, gamma=0.9, lam=0.8)
+    want = torch.tensor([[1.58576, 1.258, 1.9], [1.772384, 1.5172, 2.26], [0.536, -0.2, 0.0]],
+                        dtype=F64)
+    torch.testing.assert_close(adv[..., 0], want, rtol=0, atol=1e-12)
+    torch.testing.assert_close(target[..., 0], (want + value[:, :3, 0]) * mask, rtol=0,
+                               atol=1e-12)
+
+
+def test_clipped_surrogate_matches_the_hand_computed_loss() -> None:
+    """Ratios 1.5, 0.5, 1.1 with advantages 1, −1, 2 and ε = 0.2: the terms are
+    min(1.5, 1.2) = 1.2, min(−0.5, −0.8) = −0.8 and 2.2; the loss is minus their mean."""
+    logp_old = torch.zeros(3, dtype=F64)
+    logp = torch.log(torch.tensor([1.5, 0.5, 1.1], dtype=F64))
+    adv = torch.tensor([1.0, -1.0, 2.0], dtype=F64)
+    loss = clipped_surrogate(logp, logp_old, adv, 0.2, torch.ones(3, dtype=F64))
+    assert float(loss) == pytest.approx(-(1.2 - 0.8 + 2.2) / 3, abs=1e-12)
+    masked = clipped_surrogate(logp, logp_old, adv, 0.2, torch.tensor([1.0, 1.0, 0.0], dtype=F64))
+    assert float(masked) == pytest.approx(-0.2, abs=1e-12)
+
+
+def test_clipped_value_loss_takes_the_worse_of_clipped_and_unclipped() -> None:
+    """v_old 1, v 2, target 1.5: (0.5² vs 0.3²) → 0.25; v_old 1, v 1.1, target 2: inside the
+    clip → 0.81; v_old 0, v 1, target 1: unclipped 0, clipped to 0.2 → 0.64."""
+    v_old = torch.tensor([1.0, 1.0, 0.0], dtype=F64)
+    v = torch.tensor([2.0, 1.1, 1.0], dtype=F64)
+    target = torch.tensor([1.5, 2.0, 1.0], dtype=F64)
+    ones = torch.ones(3, dtype=F64)
+    assert float(clipped_value_loss(v, v_old, target, 0.2, ones)) == pytest.approx(
+        (0.25 + 0.81 + 0.64) / 3, abs=1e-12)
+    assert float(clipped_value_loss(v, v_old, target, 0.0, ones)) == pytest.approx(
+        (0.25 + 0.81 + 0.0) / 3, abs=1e-12)
+
+
+def test_value_normalisation_standardises_by_the_running_moments() -> None:
+    """Targets 1, 2, 3, 4 (mean 2.5, variance 1.25) folded into the prior (mean 0, variance
+    1, count 1e-4): mean 10 / 4.0001, variance (1e-4·1 + 4·1.25 + 2.5²·1e-4·4 / 4.0001) /
+    4.0001 (Chan et al.); 4 normalises to (4 − mean) / √variance, and back exactly."""
+    norm = ValueNormaliser()
+    norm.update(torch.tensor([1.0, 2.0, 3.0, 4.0]))
+    total = 4.0001
+    mean, var = 10.0 / total, (1e-4 + 5.0 + 6.25 * 4e-4 / total) / total
+    assert float(norm.stats.mean) == pytest.approx(mean, rel=1e-12)
+    assert float(norm.stats.var) == pytest.approx(var, rel=1e-12)
+    assert var == pytest.approx(1.25, rel=2e-4)
+    x = torch.tensor([4.0, -3.0], dtype=F64)
+    assert float(norm.normalise(x)[0]) == pytest.approx((4.0 - mean) / math.sqrt(var),
+                                                        rel=1e-12)
+    torch.testing.assert_close(norm.denormalise(norm.normalise(x)), x, rtol=0, atol=1e-12)
+
+
+def test_sampling_follows_the_probabilities_and_never_draws_a_zero() -> None:
+    logp = torch.log(torch.tensor([[[0.2, 0.0, 0.8]]])).expand(4000, 1, 3)
+    draws = sample(logp, np.random.default_rng(0))
+    assert not (draws == 1).any()
+    assert (draws == 2).mean() == pytest.approx(0.8, abs=0.03)  # 4.7 s.d. of 4000 draws
+
+
+#: Coordination game with its optimum at (0, 0) paying 5 (the others pay 1 or 2).
+PAYOFF = np.array([[5.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 2.0]])
+
+
+def _cfg(method: str, **changes) -> LearnerConfig:
+    opts = dict(method=method, lr=0.001, lr_min=0.001, lr_decay=1.0, hidden=16,
+                rollout_episodes=16, eval_every=0, checkpoint_every=10**6)
+    opts.update(changes)
+    return LearnerConfig(**opts)
+
+
+@pytest.mark.parametrize("method", ["mappo", "ippo"])
+def test_ppo_finds_the_optimum_of_a_cooperative_matrix_game(tmp_path, method) -> None:
+    trainer = Trainer(_cfg(method), MatrixGameBatch(PAYOFF, 8), tmp_path, seed=0)
+    result = trainer.run(episodes=800, progress=False)
+    policy = trainer.learner.policy()
+    actions, _ = policy.act(np.ones((1, 2, 1), np.float32), np.full((1, 2), -1),
+                            policy.initial_hidden(1))
+    assert tuple(actions[0]) == (0, 0)
+    # sampled actions: above the 2 of the next-best equilibrium (uniform play earns 8 / 9)
+    assert np.mean(result.returns[-80:]) > 3.0
+
+
+def test_mappo_values_read_the_state_and_ippo_values_the_observation() -> None:
+    spec = EnvSpec(n_agents=2, obs_dim=3, state_dim=5, n_actions=2, max_steps=2)
+    batch = {"obs": torch.rand(1, 3, 2, 3), "state": torch.rand(1, 3, 5),
+             "alive": torch.tensor([[[True, True], [True, False], [True, False]]])}
+    rng = np.random.default_rng(0)
+    mappo = PPOLearner(_cfg("mappo"), spec, rng, 0)._critic_inputs(batch)
+    ippo = PPOLearner(_cfg("ippo"), spec, rng, 0)._critic_inputs(batch)
+    both = PPOLearner(_cfg("mappo", critic="state_obs"), spec, rng, 0)._critic_inputs(batch)
+    torch.testing.assert_close(mappo[0, 0, 1], batch["state"][0, 0])
+    torch.testing.assert_close(ippo[0, 0, 1], batch["obs"][0, 0, 1])
+    torch.testing.assert_close(both[0, 0, 0], torch.cat([batch["state"][0, 0],
+                                                        batch["obs"][0, 0, 0]]))
+    assert float(mappo[0, 1, 1].abs().sum()) == 0.0  # death masking: a lost agent sees zeros
+    assert PPOLearner.uses_state(_cfg("mappo")) and not PPOLearner.uses_state(_cfg("ippo"))
+
+
+@pytest.mark.parametrize("restart", ["lockstep", "auto"])
+def test_a_killed_mappo_run_resumes_bit_for_bit(tmp_path, restart) -> None:
+    cfg = _cfg("mappo", network="gru", rollout_episodes=5, checkpoint_every=8,
+               vector_reset=restart)
+    full, cut = tmp_path / "full", tmp_path / "cut"
+    Trainer(cfg, CueGameBatch(4), full, seed=3).run(episodes=40, progress=False)
+    # killed after 32 episodes: the checkpoint at 24 holds 4 episodes waiting for an update
+    Trainer(cfg, CueGameBatch(4), cut, seed=3).run(episodes=40, progress=False, stop_after=28)
+    resumed = Trainer(cfg, CueGameBatch(4), cut, seed=3)
+    resumed.run(episodes=40, resume=True, progress=False)
+    assert (full / CURVE_CSV).read_text() == (cut / CURVE_CSV).read_text()
+    again = Trainer(cfg, CueGameBatch(4), full, seed=3)
+    again.load_checkpoint(full / "checkpoint.pt")
+    for key, value in again.learner.actor.state_dict().items():
+        assert torch.equal(value, resumed.learner.actor.state_dict()[key])

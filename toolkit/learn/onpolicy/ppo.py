@@ -1,0 +1,306 @@
+"""MAPPO and IPPO behind the Learner protocol (Yu et al. 2022; de Witt et al. 2020).
+
+One actor shared by every agent (parameter sharing: the agent id one-hot is an input, and
+optionally the previous action; ``network: gru`` makes it recurrent) gives each agent's
+action logits from its own observation history; unavailable actions get probability 0 in
+acting and in the update. One critic, shared the same way, gives each agent's value:
+
+* ``mappo``: on the env's global state (``critic: state``), or on the state and the
+  agent's own observation (``state_obs``, the agent-specific variant);
+* ``ippo``: on the agent's own observation (``critic: obs``).
+
+Training collects ``rollout_episodes`` whole episodes with the current policy (sampled
+actions, their log-probabilities kept by the collector), then runs ``ppo_epochs`` passes of
+``ppo_minibatches`` minibatches of whole episodes: the clipped surrogate, the clipped value
+loss on GAE(λ) targets (standardised by running moments with ``value_norm``), minus an
+entropy bonus, one Adam step per minibatch with gradient-norm clipping
+(:mod:`toolkit.learn.onpolicy.ppo_math`). The team reward is every agent's reward; a lost
+agent's steps count in no loss, and with ``death_mask`` its critic input is zeros but its id.
+Sampling draws from the trainer's one Generator, so a run is a pure function of its seed
+and a resumed run repeats the uninterrupted one.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+import torch
+from torch import nn
+
+from toolkit.learn.config import LearnerConfig
+from toolkit.learn.networks import AgentNetwork
+from toolkit.learn.onpolicy.ppo_math import (
+    ValueNormaliser,
+    clipped_surrogate,
+    clipped_value_loss,
+    gae,
+    masked_mean,
+)
+from toolkit.learn.protocol import Acted, Episodes
+from toolkit.learn.schedule import lr_at
+from toolkit.learn.spec import EnvSpec
+
+#: The fields of :class:`~toolkit.learn.protocol.Episodes` kept between updates.
+_FIELDS = ("obs", "state", "alive", "actions", "reward", "terminated", "length", "avail")
+
+
+def critic_input(cfg: LearnerConfig) -> str:
+    """The critic's input (``state``, ``state_obs`` or ``obs``) for ``cfg``."""
+    if cfg.critic != "auto":
+        return cfg.critic
+    return "obs" if cfg.method == "ippo" else "state"
+
+
+def build_actor(cfg: LearnerConfig, spec: EnvSpec) -> AgentNetwork:
+    """The shared actor: logits over the actions from each agent's own inputs."""
+    return AgentNetwork(spec.obs_dim, spec.n_agents, spec.n_actions, cfg.hidden, cfg.network,
+                        cfg.agent_id_input, cfg.last_action_input)
+
+
+def _masked_logits(logits: torch.Tensor, avail: torch.Tensor | None) -> torch.Tensor:
+    """Unavailable actions at −inf (an agent with none keeps its logits: it is gone)."""
+    if avail is None:
+        return logits
+    av = avail | ~avail.any(dim=-1, keepdim=True)
+    return logits.masked_fill(~av, -torch.inf)
+
+
+class ActorPolicy:
+    """The actor's most probable available action per agent (deterministic), or, with a
+    Generator, a sampled one."""
+
+    def __init__(self, actor: AgentNetwork, rng: np.random.Generator | None = None) -> None:
+        self.actor = actor
+        self.rng = rng
+
+    def initial_hidden(self, batch: int) -> torch.Tensor:
+        """Zero recurrent state for ``batch`` episode copies."""
+        return self.actor.initial_hidden(batch)
+
+    @torch.no_grad()
+    def distribution(self, obs: np.ndarray, last_action: np.ndarray, hidden: torch.Tensor,
+                     avail: np.ndarray | None) -> tuple[torch.Tensor, torch.Tensor]:
+        """Masked log-probabilities (B, N, A) and the next hidden state."""
+        logits, h_next = self.actor(torch.from_numpy(np.asarray(obs, np.float32)),
+                                    torch.from_numpy(np.asarray(last_action, np.int64)), hidden)
+        av = torch.from_numpy(np.asarray(avail, np.bool_)) if avail is not None else None
+        logp = torch.log_softmax(_masked_logits(logits, av), dim=-1)
+        return logp, (h_next if h_next is not None else hidden)
+
+    def act(self, obs: np.ndarray, last_action: np.ndarray, hidden: torch.Tensor,
+            avail: np.ndarray | None = None) -> tuple[np.ndarray, torch.Tensor]:
+        """Actions (B, N) and the next hidden state."""
+        logp, hidden = self.distribution(obs, last_action, hidden, avail)
+        if self.rng is None:
+            return logp.argmax(dim=-1).numpy(), hidden
+        return sample(logp, self.rng), hidden
+
+    def state_dict(self) -> dict[str, Any]:
+        """The actor's weights (a ``policy.pt``'s ``agent``)."""
+        return self.actor.state_dict()
+
+
+def sample(logp: torch.Tensor, rng: np.random.Generator) -> np.ndarray:
+    """One action per (copy, agent) drawn from ``exp(logp)`` by inverting the CDF with one
+    uniform draw each; an action of probability 0 is never drawn."""
+    probs = logp.exp().to(torch.float64).numpy()
+    cdf = np.cumsum(probs, axis=-1)
+    u = rng.random(probs.shape[:-1]) * cdf[..., -1]
+    pick = (cdf <= u[..., None]).sum(axis=-1)
+    # rounding can leave u at the top of the CDF: take the last action that has mass
+    last = probs.shape[-1] - 1 - np.argmax(probs[..., ::-1] > 0, axis=-1)
+    return np.minimum(pick, last).astype(np.int64)
+
+
+class PPOLearner:
+    """MAPPO (``method: mappo``) and IPPO (``method: ippo``): the module doc."""
+
+    replay = None
+
+    def __init__(self, cfg: LearnerConfig, spec: EnvSpec, rng: np.random.Generator,
+                 torch_seed: int) -> None:
+        self.cfg, self.spec, self.rng = cfg, spec, rng
+        self.view = critic_input(cfg)
+        width = {"state": spec.state_dim, "state_obs": spec.state_dim + spec.obs_dim,
+                 "obs": spec.obs_dim}[self.view]
+        with torch.random.fork_rng(devices=[]):
+            torch.manual_seed(torch_seed)
+            self.actor = build_actor(cfg, spec)
+            self.critic = AgentNetwork(width, spec.n_agents, 1, cfg.hidden, cfg.network,
+                                       agent_id_input=True, last_action_input=False)
+        self.params = list(self.actor.parameters()) + list(self.critic.parameters())
+        self.optimizer = torch.optim.Adam(self.params, lr=cfg.lr)
+        self.value_norm = ValueNormaliser() if cfg.value_norm else None
+        self.pending: list[dict[str, np.ndarray]] = []
+        """Finished episodes waiting for the next update."""
+        self.updates = 0
+        self._lr_episodes = -1
+
+    @classmethod
+    def uses_state(cls, cfg: LearnerConfig) -> bool:
+        """Whether the critic reads the global state (MAPPO's, not IPPO's)."""
+        return critic_input(cfg) != "obs"
+
+    @classmethod
+    def load_policy(cls, cfg: LearnerConfig, spec: EnvSpec,
+                    state: dict[str, Any]) -> ActorPolicy:
+        """The deterministic policy of saved actor weights."""
+        actor = build_actor(cfg, spec)
+        actor.load_state_dict(state)
+        actor.eval()
+        return ActorPolicy(actor)
+
+    # ----------------------------------------------------------------- acting
+    def initial_hidden(self, batch: int) -> torch.Tensor:
+        """Zero recurrent state for ``batch`` episode copies."""
+        return self.actor.initial_hidden(batch)
+
+    def set_progress(self, env_steps: int, episodes: int) -> None:
+        """The learning rate of the finished episodes (``lr_decay``, floored)."""
+        if episodes != self._lr_episodes:
+            self._lr_episodes = episodes
+            for group in self.optimizer.param_groups:
+                group["lr"] = lr_at(self.cfg, episodes)
+
+    def act(self, obs: np.ndarray, last_action: np.ndarray, hidden: torch.Tensor,
+            avail: np.ndarray | None = None) -> Acted:
+        """Sampled actions and their log-probabilities (``extras["logp"]``)."""
+        logp, hidden = ActorPolicy(self.actor).distribution(obs, last_action, hidden, avail)
+        actions = sample(logp, self.rng)
+        chosen = logp.gather(-1, torch.from_numpy(actions).unsqueeze(-1)).squeeze(-1)
+        return Acted(actions, hidden, {"logp": chosen.numpy().astype(np.float32)})
+
+    def policy(self) -> ActorPolicy:
+        """The deterministic policy of the current actor."""
+        return ActorPolicy(self.actor)
+
+    # ----------------------------------------------------------------- learning
+    def observe(self, episodes: Episodes) -> None:
+        """Keep finished episodes (with their log-probabilities) for the next update."""
+        for k in range(len(episodes.length)):
+            item = {name: getattr(episodes, name)[k] for name in _FIELDS
+                    if getattr(episodes, name) is not None}
+            item["logp"] = episodes.extras["logp"][k]
+            self.pending.append(item)
+
+    def update(self, env_steps: int, stored: bool) -> list[float]:
+        """A PPO update once ``rollout_episodes`` episodes are waiting; its losses."""
+        if not stored or len(self.pending) < self.cfg.rollout_episodes:
+            return []
+        batch = self._batch(self.pending)
+        self.pending = []
+        return self._train(batch)
+
+    def _batch(self, items: list[dict[str, np.ndarray]]) -> dict[str, torch.Tensor]:
+        """Episodes as padded tensors cut after the longest, with the previous actions."""
+        width = int(max(int(item["length"]) for item in items))
+        out: dict[str, torch.Tensor] = {}
+        for name in items[0]:
+            arr = np.stack([item[name] for item in items])
+            if arr.ndim > 1:
+                arr = arr[:, : width + 1] if name in ("obs", "state", "alive", "avail") \
+                    else arr[:, :width]
+            out[name] = torch.from_numpy(np.ascontiguousarray(arr))
+        actions = out["actions"]
+        prev = torch.full((len(items), width + 1, self.spec.n_agents), -1, dtype=torch.int64)
+        prev[:, 1:] = actions
+        out["last_action"] = prev
+        out["mask"] = torch.arange(width)[None, :] < out["length"][:, None]
+        return out
+
+    def _critic_inputs(self, b: dict[str, torch.Tensor]) -> torch.Tensor:
+        """(K, T + 1, N, width): what the critic sees at every step."""
+        n = self.spec.n_agents
+        state = b["state"].unsqueeze(2).expand(-1, -1, n, -1)
+        x = {"state": state, "obs": b["obs"],
+             "state_obs": torch.cat([state, b["obs"]], dim=-1)}[self.view]
+        if self.cfg.death_mask:
+            x = x * b["alive"].unsqueeze(-1).to(x.dtype)
+        return x
+
+    def _values(self, b: dict[str, torch.Tensor]) -> torch.Tensor:
+        """The critic's (normalised) values (K, T + 1, N)."""
+        x = self._critic_inputs(b)
+        no_action = torch.full(x.shape[:-1], -1, dtype=torch.int64)
+        return self.critic.sequence(x, no_action).squeeze(-1)
+
+    def _train(self, b: dict[str, torch.Tensor]) -> list[float]:
+        """Epochs × minibatches of PPO steps on one batch of episodes."""
+        cfg = self.cfg
+        t_len = b["actions"].shape[1]
+        with torch.no_grad():
+            v_old = self._values(b)
+            v_raw = self.value_norm.denormalise(v_old) if self.value_norm else v_old
+            adv, target = gae(b["reward"], v_raw, b["terminated"], b["mask"], cfg.gamma,
+                              cfg.gae_lambda)
+            weight = b["mask"].unsqueeze(-1).to(adv.dtype) * b["alive"][:, :t_len].to(adv.dtype)
+            if self.value_norm is not None:
+                self.value_norm.update(target[weight > 0])
+                target = self.value_norm.normalise(target)
+            if cfg.advantage_norm:
+                mean = masked_mean(adv, weight)
+                std = masked_mean((adv - mean).pow(2), weight).sqrt()
+                adv = (adv - mean) / (std + 1e-8)
+        count = len(b["length"])
+        size = max(1, math.ceil(count / cfg.ppo_minibatches))
+        losses = []
+        for _ in range(cfg.ppo_epochs):
+            order = self.rng.permutation(count)
+            for start in range(0, count, size):
+                idx = torch.from_numpy(order[start: start + size])
+                mb = {k: v[idx] for k, v in b.items()}
+                losses.append(self._step(mb, adv[idx], target[idx], v_old[idx], weight[idx]))
+        self.updates += 1
+        return losses
+
+    def _step(self, mb: dict[str, torch.Tensor], adv: torch.Tensor, target: torch.Tensor,
+              v_old: torch.Tensor, weight: torch.Tensor) -> float:
+        """One gradient step on a minibatch of episodes; the joint loss."""
+        cfg = self.cfg
+        t_len = mb["actions"].shape[1]
+        logits = self.actor.sequence(mb["obs"][:, :t_len], mb["last_action"][:, :t_len])
+        avail = mb["avail"][:, :t_len] if "avail" in mb else None
+        logp_all = torch.log_softmax(_masked_logits(logits, avail), dim=-1)
+        logp = logp_all.gather(-1, mb["actions"].unsqueeze(-1)).squeeze(-1)
+        probs = logp_all.exp()
+        entropy = -(probs * logp_all.masked_fill(probs == 0, 0.0)).sum(-1)
+        policy_loss = clipped_surrogate(logp, mb["logp"], adv, cfg.ppo_clip, weight)
+        v = self._values(mb)[:, :t_len]
+        value_loss = clipped_value_loss(v, v_old[:, :t_len], target, cfg.value_clip, weight)
+        loss = policy_loss + cfg.value_coef * value_loss - cfg.entropy_coef * masked_mean(
+            entropy, weight)
+        self.optimizer.zero_grad(set_to_none=True)
+        loss.backward()
+        nn.utils.clip_grad_norm_(self.params, cfg.grad_clip)
+        self.optimizer.step()
+        return float(loss.detach())
+
+    def curve_values(self, env_steps: int, episodes: int) -> dict[str, float]:
+        """No ε; the learning rate in force."""
+        return {"epsilon": math.nan, "lr": lr_at(self.cfg, episodes)}
+
+    # ----------------------------------------------------------------- persistence
+    def state_dict(self) -> dict[str, Any]:
+        """Networks, optimiser, value moments, counters and the waiting episodes."""
+        out: dict[str, Any] = {
+            "actor": self.actor.state_dict(), "critic": self.critic.state_dict(),
+            "optimizer": self.optimizer.state_dict(), "updates": self.updates,
+            "pending": [{k: torch.from_numpy(np.ascontiguousarray(v)) for k, v in item.items()}
+                        for item in self.pending],
+        }
+        if self.value_norm is not None:
+            out["value_norm"] = self.value_norm.state_dict()
+        return out
+
+    def load_state_dict(self, data: dict[str, Any]) -> None:
+        """Restore from :meth:`state_dict`."""
+        self.actor.load_state_dict(data["actor"])
+        self.critic.load_state_dict(data["critic"])
+        self.optimizer.load_state_dict(data["optimizer"])
+        self.updates = int(data["updates"])
+        self.pending = [{k: np.asarray(v.numpy()) for k, v in item.items()}
+                        for item in data["pending"]]
+        if self.value_norm is not None:
+            self.value_norm.load_state_dict(data["value_norm"])

@@ -1,0 +1,91 @@
+"""The pieces of PPO as pure functions: GAE(λ), the clipped surrogate, the clipped value
+loss and value normalisation (Schulman et al. 2017; Yu et al. 2022 for the multi-agent
+choices: a shared team reward, per-agent values, losses masked for lost agents).
+
+Shapes: K episodes padded to T steps, N agents. ``reward`` (K, T) is the team reward,
+``value`` (K, T + 1, N) the value of every observation including the one after the last
+step (the bootstrap of a truncated episode), ``terminated`` (K, T) and ``mask`` (K, T)
+(real, unpadded steps).
+"""
+
+from __future__ import annotations
+
+import torch
+
+from toolkit.learn.normalise import RunningMeanStd
+
+
+def gae(reward: torch.Tensor, value: torch.Tensor, terminated: torch.Tensor,
+        mask: torch.Tensor, gamma: float, lam: float) -> tuple[torch.Tensor, torch.Tensor]:
+    """Advantages and value targets (K, T, N) by GAE(λ).
+
+    δ_t = r_t + γ·(1 − d_t)·V(s_{t+1}) − V(s_t), A_t = δ_t + γλ·(1 − d_t)·A_{t+1}; a
+    terminated step bootstraps nothing, a truncated episode's last step bootstraps the value
+    of the observation after it, and padded steps get zero advantage. Targets: A_t + V(s_t).
+    """
+    t_len = reward.shape[1]
+    live = mask.to(value.dtype).unsqueeze(-1)
+    cont = (1.0 - terminated.to(value.dtype)).unsqueeze(-1)
+    r = reward.to(value.dtype).unsqueeze(-1)
+    adv = torch.zeros_like(value[:, :t_len])
+    running = torch.zeros_like(value[:, 0])
+    for t in reversed(range(t_len)):
+        delta = r[:, t] + gamma * cont[:, t] * value[:, t + 1] - value[:, t]
+        # padded steps hold zero, so an episode's last step accumulates nothing after it
+        running = (delta + gamma * lam * cont[:, t] * running) * live[:, t]
+        adv[:, t] = running
+    return adv, (adv + value[:, :t_len]) * live
+
+
+def masked_mean(x: torch.Tensor, weight: torch.Tensor) -> torch.Tensor:
+    """Σ w·x / Σ w (0 when every weight is 0)."""
+    return (x * weight).sum() / weight.sum().clamp(min=1e-12)
+
+
+def clipped_surrogate(logp: torch.Tensor, logp_old: torch.Tensor, adv: torch.Tensor,
+                      clip: float, weight: torch.Tensor) -> torch.Tensor:
+    """PPO's policy loss −E[min(ρ·A, clip(ρ, 1 − ε, 1 + ε)·A)], ρ = exp(logp − logp_old),
+    averaged with ``weight``."""
+    ratio = torch.exp(logp - logp_old)
+    surrogate = torch.minimum(ratio * adv, ratio.clamp(1.0 - clip, 1.0 + clip) * adv)
+    return -masked_mean(surrogate, weight)
+
+
+def clipped_value_loss(v: torch.Tensor, v_old: torch.Tensor, target: torch.Tensor,
+                       clip: float, weight: torch.Tensor) -> torch.Tensor:
+    """Squared error of the value, pessimistic over the clipped and the unclipped value
+    (v_old + clip(v − v_old, −ε, ε)); ``clip`` 0: the plain squared error."""
+    err = (v - target).pow(2)
+    if clip > 0:
+        clipped = v_old + (v - v_old).clamp(-clip, clip)
+        err = torch.maximum(err, (clipped - target).pow(2))
+    return masked_mean(err, weight)
+
+
+class ValueNormaliser:
+    """Value targets standardised by the running mean and variance of every target seen
+    (the MAPPO paper's value normalisation): the critic predicts standardised values."""
+
+    def __init__(self) -> None:
+        self.stats = RunningMeanStd()
+
+    def update(self, targets: torch.Tensor) -> None:
+        """Fold a batch of (real, unpadded) targets into the moments."""
+        self.stats.update(targets)
+
+    def normalise(self, x: torch.Tensor) -> torch.Tensor:
+        """(x − mean) / std."""
+        return self.stats.standardise(x)
+
+    def denormalise(self, x: torch.Tensor) -> torch.Tensor:
+        """x · std + mean (the inverse of :meth:`normalise`)."""
+        std = self.stats.var.sqrt().clamp(min=1e-8)
+        return (x.to(torch.float64) * std + self.stats.mean).to(x.dtype)
+
+    def state_dict(self) -> dict[str, torch.Tensor]:
+        """The moments."""
+        return self.stats.state_dict()
+
+    def load_state_dict(self, data: dict[str, torch.Tensor]) -> None:
+        """Restore from :meth:`state_dict`."""
+        self.stats.load_state_dict(data)

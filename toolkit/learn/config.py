@@ -335,9 +335,34 @@ METHOD_PRESETS: dict[str, dict[str, dict[str, Any]]] = {
     "epymarl": {
         "idqn": {"network": "gru", "hidden": 128, "lr": 0.0003, "lr_min": 0.0003,
                  "epsilon_anneal_steps": 200_000},
+        # EPyMARL's mappo.yaml / ippo.yaml (docs/learning.md maps each name): a recurrent
+        # actor and critic, 10 episodes per update, 4 epochs on the whole batch, ε_clip 0.2,
+        # entropy 0.01, no advantage or value normalisation, no value clipping.
+        "mappo": {"network": "gru", "hidden": 64, "lr": 0.0005, "lr_min": 0.0005,
+                  "rollout_episodes": 10, "ppo_epochs": 4, "ppo_minibatches": 1,
+                  "ppo_clip": 0.2, "entropy_coef": 0.01, "value_norm": False,
+                  "advantage_norm": False, "value_clip": 0.0, "critic": "state"},
+        "ippo": {"network": "gru", "hidden": 64, "lr": 0.0003, "lr_min": 0.0003,
+                 "rollout_episodes": 10, "ppo_epochs": 4, "ppo_minibatches": 1,
+                 "ppo_clip": 0.2, "entropy_coef": 0.01, "value_norm": False,
+                 "advantage_norm": False, "value_clip": 0.0, "critic": "obs"},
     },
 }
 
+
+#: Options only the on-policy learners (MAPPO, IPPO) read.
+ON_POLICY_OPTIONS = frozenset({
+    "rollout_episodes", "ppo_epochs", "ppo_minibatches", "ppo_clip", "gae_lambda",
+    "entropy_coef", "value_coef", "value_clip", "value_norm", "advantage_norm", "critic",
+    "death_mask",
+})
+#: Options only the value learners (VDN, QMIX, IDQN) read.
+VALUE_OPTIONS = frozenset({
+    "mixer_embed", "hypernet_hidden", "optimizer", "loss", "double_q", "tau", "epsilon_max",
+    "epsilon_min", "epsilon_decay", "epsilon_anneal_steps", "replay_size", "batch_size",
+    "learning_starts", "train_every", "updates_per_train", "episode_batch", "replay_episodes",
+    "standardise_rewards", "target_update_every", "learn_after_store", "numpy_acting",
+})
 
 #: Per-learner options under every preset (the Table 1 learning rate suits the value
 #: learners only; 5e-4 is the MAPPO paper's MPE and SMAC rate).

@@ -9,6 +9,7 @@ from __future__ import annotations
 from collections.abc import Mapping
 
 from toolkit.learn.config import GENERIC_PRESETS, LearnerConfig
+from toolkit.learn.protocol import learner_class
 
 #: Options that steer bookkeeping (files, evaluation, threads), not the learning problem.
 BOOKKEEPING = frozenset({
@@ -31,8 +32,8 @@ def recon_tuned(name: str, sources: Mapping[str, str]) -> bool:
 
 
 def unused_options(cfg: LearnerConfig) -> set[str]:
-    """Options that other options switch off in this config."""
-    out = set()
+    """Options that other options, or the learner (its ``ignores``), switch off."""
+    out = set(getattr(learner_class(cfg.method), "ignores", ()))
     if cfg.episode_batch > 0:
         out.add("batch_size")
     if cfg.replay_episodes > 0:
@@ -68,7 +69,9 @@ def describe_config(
             mark = "  RECON DEFAULT"
             flagged.append(name)
         lines.append(f"  {name:<{width}} = {value!r:<12} [{source}]{mark}")
-    lines.append(f"  replay: {cfg.capacity_episodes} episodes of up to {cfg.max_steps} steps")
+    if "replay_size" not in getattr(learner_class(cfg.method), "ignores", ()):
+        lines.append(f"  replay: {cfg.capacity_episodes} episodes of up to {cfg.max_steps} "
+                     "steps")
     if foreign and cfg.select_on == "success" and cfg.eval_every > 0:
         lines.append("note: select_on = 'success', but this env defines no success measure: "
                      "the best evaluation (policy_best.pt) is chosen on eval_return instead")

@@ -100,7 +100,9 @@ class ActingPolicy(Protocol):
 
 
 class Learner(Protocol):
-    """What the trainer, the collector and the harness use of a learner."""
+    """What the trainer, the collector and the harness use of a learner. A learner class
+    may also name the config options it never reads (``ignores``, a set of field names),
+    which ``recon train`` then marks unused."""
 
     spec: EnvSpec
     updates: int

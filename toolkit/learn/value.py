@@ -24,7 +24,7 @@ import numpy as np
 import torch
 
 from toolkit.learn.buffer import EpisodeReplay
-from toolkit.learn.config import LearnerConfig
+from toolkit.learn.config import ON_POLICY_OPTIONS, LearnerConfig
 from toolkit.learn.learner import ValueDecompositionLearner, build_agent
 from toolkit.learn.networks import AgentNetwork
 from toolkit.learn.protocol import Acted, Episodes
@@ -71,6 +71,9 @@ class GreedyValuePolicy:
 class ValueLearner:
     """VDN / QMIX / IDQN (``cfg.method``): ε-greedy acting, an episode replay, learning
     phases on the Table 1 schedule."""
+
+    ignores = ON_POLICY_OPTIONS
+    """Options of the config this learner never reads."""
 
     def __init__(self, cfg: LearnerConfig, spec: EnvSpec, rng: np.random.Generator,
                  torch_seed: int) -> None:

@@ -29,7 +29,7 @@ import numpy as np
 import torch
 from torch import nn
 
-from toolkit.learn.config import LearnerConfig
+from toolkit.learn.config import VALUE_OPTIONS, LearnerConfig
 from toolkit.learn.networks import AgentNetwork
 from toolkit.learn.onpolicy.ppo_math import (
     ValueNormaliser,
@@ -118,6 +118,8 @@ class PPOLearner:
     """MAPPO (``method: mappo``) and IPPO (``method: ippo``): the module doc."""
 
     replay = None
+    ignores = VALUE_OPTIONS
+    """Options of the config this learner never reads."""
 
     def __init__(self, cfg: LearnerConfig, spec: EnvSpec, rng: np.random.Generator,
                  torch_seed: int) -> None:

@@ -145,3 +145,53 @@ def test_a_killed_mappo_run_resumes_bit_for_bit(tmp_path, restart) -> None:
     again.load_checkpoint(full / "checkpoint.pt")
     for key, value in again.learner.actor.state_dict().items():
         assert torch.equal(value, resumed.learner.actor.state_dict()[key])
+
+
+class ReachGame:
+    """One-step continuous game, ``num_envs`` copies: each of 2 agents outputs one value
+    a_i, clipped to [−1, 1]; the team earns −Σ_i (a_i − g_i)² with g = (0.5, −0.3), so the
+    optimum is a = g (return 0)."""
+
+    GOAL = np.array([0.5, -0.3])
+
+    def __init__(self, num_envs: int) -> None:
+        self.num_envs = num_envs
+        self.spec = EnvSpec(n_agents=2, obs_dim=1, state_dim=1, n_actions=1, max_steps=1,
+                            action_dim=1)
+
+    def reset(self, seed: int):
+        b = self.num_envs
+        return np.ones((b, 2, 1), np.float32), np.ones((b, 1), np.float32), np.ones((b, 2), bool)
+
+    def reset_copies(self, mask, seeds):
+        return self.reset(0)
+
+    def step(self, actions: np.ndarray):
+        from toolkit.learn.adapters import StepResult
+
+        b = self.num_envs
+        pay = -((np.clip(actions[..., 0], -1.0, 1.0) - self.GOAL) ** 2).sum(axis=1)
+        return StepResult(
+            obs=np.ones((b, 2, 1), np.float32), state=np.ones((b, 1), np.float32),
+            alive=np.zeros((b, 2), bool), rewards=np.repeat((pay / 2)[:, None], 2, axis=1),
+            terminated=np.ones(b, bool), truncated=np.zeros(b, bool))
+
+
+def test_continuous_mappo_reaches_the_known_optimum_of_a_one_step_task(tmp_path) -> None:
+    cfg = _cfg("mappo", lr=0.01, lr_min=0.01, entropy_coef=0.0)
+    trainer = Trainer(cfg, ReachGame(8), tmp_path, seed=0)
+    result = trainer.run(episodes=800, progress=False)
+    policy = trainer.learner.policy()
+    actions, _ = policy.act(np.ones((1, 2, 1), np.float32), np.zeros((1, 2, 1), np.float32),
+                            policy.initial_hidden(1))
+    np.testing.assert_allclose(actions[0, :, 0], ReachGame.GOAL, atol=0.1)
+    # the sampled returns rise from a unit-variance Gaussian's (about −2.3) towards 0
+    assert np.mean(result.returns[:80]) < -0.5 < np.mean(result.returns[-80:])
+    assert float(trainer.learner.log_std.detach().max()) < -0.5  # the exploration narrowed
+
+
+def test_value_learners_refuse_continuous_actions(tmp_path) -> None:
+    from toolkit.errors import ConfigError
+
+    with pytest.raises(ConfigError, match="continuous"):
+        Trainer(_cfg("vdn"), ReachGame(2), tmp_path, seed=0)

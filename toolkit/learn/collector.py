@@ -102,7 +102,8 @@ class _Copies:
             self.obs = np.zeros((b, t_max + 1, n, spec.obs_dim), np.float32)
             self.state = np.zeros((b, t_max + 1, spec.state_dim), np.float32)
             self.alive = np.zeros((b, t_max + 1, n), np.bool_)
-            self.act = np.zeros((b, t_max, n), np.int64)
+            self.act = (np.zeros((b, t_max, n, spec.action_dim), np.float32)
+                        if spec.continuous else np.zeros((b, t_max, n), np.int64))
             self.rew = np.zeros((b, t_max), np.float32)
             self.term = np.zeros((b, t_max), np.bool_)
             self.avail = (np.zeros((b, t_max + 1, n, spec.n_actions), np.bool_)
@@ -195,6 +196,14 @@ class _Sink(Protocol):
     def commit(self, rows: np.ndarray, episode: np.ndarray, copies: _Copies) -> None: ...
 
 
+def no_action(spec: EnvSpec, b: int) -> np.ndarray:
+    """The "previous action" of a first step: −1 (discrete, (B, N)) or zeros (continuous,
+    (B, N, K))."""
+    if spec.continuous:
+        return np.zeros((b, spec.n_agents, spec.action_dim), np.float32)
+    return np.full((b, spec.n_agents), -1, np.int64)
+
+
 def _zero_rows(hidden: Any, rows: np.ndarray) -> Any:
     """``hidden`` with the recurrent state of copies ``rows`` cleared (a new tensor)."""
     if not isinstance(hidden, torch.Tensor):
@@ -240,7 +249,7 @@ def play(env: BatchEnv, spec: EnvSpec, restart: str, plan: Plan, actor: _Actor,
     obs = np.array(obs)
     avail = mask()
     start(np.arange(first), obs, state, alive, avail)
-    last_action = np.full((b, spec.n_agents), -1, np.int64)
+    last_action = no_action(spec, b)
     hidden = actor.initial_hidden(b)
     while active.any():
         sink.before_act()
@@ -264,7 +273,7 @@ def play(env: BatchEnv, spec: EnvSpec, restart: str, plan: Plan, actor: _Actor,
             obs = np.array(obs)
             avail = mask()
             start(np.arange(b), obs, state, alive, avail)
-            last_action[:] = -1
+            last_action = no_action(spec, b)
             hidden = actor.initial_hidden(b)
             continue
         go = np.flatnonzero(done)[: max(0, end - nxt)]
@@ -275,7 +284,8 @@ def play(env: BatchEnv, spec: EnvSpec, restart: str, plan: Plan, actor: _Actor,
         obs[go] = new_obs[go]
         avail = mask()
         start(go, new_obs, new_state, new_alive, avail)
-        last_action[go] = -1
+        last_action = last_action.copy()
+        last_action[go] = no_action(spec, len(go))
         hidden = _zero_rows(hidden, go)
 
 
@@ -305,7 +315,7 @@ class _PolicyActor:
     def act(self, obs: np.ndarray, last_action: np.ndarray, hidden: Any,
             avail: np.ndarray | None) -> Acted:
         actions, hidden = self.policy.act(obs, last_action, hidden, avail)
-        return Acted(np.asarray(actions, np.int64), hidden)
+        return Acted(np.asarray(actions), hidden)
 
 
 class _TrainSink:

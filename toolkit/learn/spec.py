@@ -27,6 +27,14 @@ class EnvSpec:
     entities: tuple[tuple[str, int, int, int], ...] = ()
     """The observation's entity sets (``env.observation: entities``): per set its name,
     start, rows and row width (the mask last); empty for a flat observation."""
+    action_dim: int = 0
+    """0: one of ``n_actions`` discrete actions per agent; K > 0: a continuous action of K
+    values in [−1, 1] per agent (the env scales them; ``n_actions`` is then K too)."""
+
+    @property
+    def continuous(self) -> bool:
+        """Whether actions are continuous vectors rather than discrete choices."""
+        return self.action_dim > 0
 
     def to_dict(self) -> dict[str, object]:
         """Plain dict (JSON / checkpoint)."""
@@ -41,6 +49,8 @@ class EnvSpec:
             out["masked"] = True
         if self.entities:
             out["entities"] = [list(e) for e in self.entities]
+        if self.action_dim:
+            out["action_dim"] = self.action_dim
         return out
 
     @classmethod
@@ -55,4 +65,5 @@ class EnvSpec:
             masked=bool(data.get("masked", False)),
             entities=tuple((str(n), int(s), int(r), int(w))
                            for n, s, r, w in data.get("entities", ())),
+            action_dim=int(data.get("action_dim", 0)),
         )

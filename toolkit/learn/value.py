@@ -23,6 +23,7 @@ from typing import Any
 import numpy as np
 import torch
 
+from toolkit.errors import ConfigError
 from toolkit.learn.buffer import EpisodeReplay
 from toolkit.learn.config import ON_POLICY_OPTIONS, LearnerConfig
 from toolkit.learn.learner import ValueDecompositionLearner, build_agent
@@ -77,6 +78,9 @@ class ValueLearner:
 
     def __init__(self, cfg: LearnerConfig, spec: EnvSpec, rng: np.random.Generator,
                  torch_seed: int) -> None:
+        if spec.continuous:
+            raise ConfigError("method", "method", f"{cfg.method} picks one of finitely many "
+                              "actions; this env's actions are continuous (try mappo or ippo)")
         self.cfg = cfg
         self.spec = spec
         self.rng = rng

@@ -18,6 +18,12 @@ entropy bonus, one Adam step per minibatch with gradient-norm clipping
 agent's steps count in no loss, and with ``death_mask`` its critic input is zeros but its id.
 Sampling draws from the trainer's one Generator, so a run is a pure function of its seed
 and a resumed run repeats the uninterrupted one.
+
+Continuous actions (an env whose spec has ``action_dim`` K > 0): the actor gives the mean of
+a diagonal Gaussian over the K values, with a learned state-independent log standard
+deviation (starting at 0); training samples from it and the env clips to [−1, 1] (the
+clipped-Gaussian variant: the log-probability is of the unclipped sample); the
+deterministic policy is the clipped mean. The previous action is then no actor input.
 """
 
 from __future__ import annotations
@@ -54,9 +60,30 @@ def critic_input(cfg: LearnerConfig) -> str:
 
 
 def build_actor(cfg: LearnerConfig, spec: EnvSpec) -> AgentNetwork:
-    """The shared actor: logits over the actions from each agent's own inputs."""
+    """The shared actor: logits over the actions (discrete) or the Gaussian's mean
+    (continuous) from each agent's own inputs."""
+    if spec.continuous:
+        return AgentNetwork(spec.obs_dim, spec.n_agents, spec.action_dim, cfg.hidden,
+                            cfg.network, cfg.agent_id_input, last_action_input=False)
     return AgentNetwork(spec.obs_dim, spec.n_agents, spec.n_actions, cfg.hidden, cfg.network,
                         cfg.agent_id_input, cfg.last_action_input)
+
+
+def _actor_last(last_action: np.ndarray | torch.Tensor, continuous: bool) -> torch.Tensor:
+    """The actor's previous-action input: the actions (discrete), or −1 placeholders
+    (continuous, where the actor does not read it)."""
+    last = torch.as_tensor(np.asarray(last_action))
+    if continuous:
+        return torch.full(last.shape[:-1], -1, dtype=torch.int64)
+    return last.to(torch.int64)
+
+
+def gaussian_logp(mean: torch.Tensor, log_std: torch.Tensor,
+                  actions: torch.Tensor) -> torch.Tensor:
+    """Σ_k log N(a_k; μ_k, σ_k²) over the last axis."""
+    var = torch.exp(2.0 * log_std)
+    per = -0.5 * ((actions - mean).pow(2) / var + 2.0 * log_std + math.log(2.0 * math.pi))
+    return per.sum(-1)
 
 
 def _masked_logits(logits: torch.Tensor, avail: torch.Tensor | None) -> torch.Tensor:
@@ -71,9 +98,11 @@ class ActorPolicy:
     """The actor's most probable available action per agent (deterministic), or, with a
     Generator, a sampled one."""
 
-    def __init__(self, actor: AgentNetwork, rng: np.random.Generator | None = None) -> None:
+    def __init__(self, actor: AgentNetwork, rng: np.random.Generator | None = None,
+                 continuous: bool = False) -> None:
         self.actor = actor
         self.rng = rng
+        self.continuous = continuous
 
     def initial_hidden(self, batch: int) -> torch.Tensor:
         """Zero recurrent state for ``batch`` episode copies."""
@@ -82,9 +111,12 @@ class ActorPolicy:
     @torch.no_grad()
     def distribution(self, obs: np.ndarray, last_action: np.ndarray, hidden: torch.Tensor,
                      avail: np.ndarray | None) -> tuple[torch.Tensor, torch.Tensor]:
-        """Masked log-probabilities (B, N, A) and the next hidden state."""
+        """Masked log-probabilities (B, N, A), or the Gaussian's mean (B, N, K) when
+        continuous, and the next hidden state."""
         logits, h_next = self.actor(torch.from_numpy(np.asarray(obs, np.float32)),
-                                    torch.from_numpy(np.asarray(last_action, np.int64)), hidden)
+                                    _actor_last(last_action, self.continuous), hidden)
+        if self.continuous:
+            return logits, (h_next if h_next is not None else hidden)
         av = torch.from_numpy(np.asarray(avail, np.bool_)) if avail is not None else None
         logp = torch.log_softmax(_masked_logits(logits, av), dim=-1)
         return logp, (h_next if h_next is not None else hidden)
@@ -93,6 +125,8 @@ class ActorPolicy:
             avail: np.ndarray | None = None) -> tuple[np.ndarray, torch.Tensor]:
         """Actions (B, N) and the next hidden state."""
         logp, hidden = self.distribution(obs, last_action, hidden, avail)
+        if self.continuous:
+            return logp.clamp(-1.0, 1.0).numpy(), hidden
         if self.rng is None:
             return logp.argmax(dim=-1).numpy(), hidden
         return sample(logp, self.rng), hidden
@@ -132,7 +166,11 @@ class PPOLearner:
             self.actor = build_actor(cfg, spec)
             self.critic = AgentNetwork(width, spec.n_agents, 1, cfg.hidden, cfg.network,
                                        agent_id_input=True, last_action_input=False)
+        self.log_std = nn.Parameter(torch.zeros(max(spec.action_dim, 1)))
+        """Log standard deviation of the continuous actions (unused when discrete)."""
         self.params = list(self.actor.parameters()) + list(self.critic.parameters())
+        if spec.continuous:
+            self.params.append(self.log_std)
         self.optimizer = torch.optim.Adam(self.params, lr=cfg.lr)
         self.value_norm = ValueNormaliser() if cfg.value_norm else None
         self.pending: list[dict[str, np.ndarray]] = []
@@ -152,7 +190,7 @@ class PPOLearner:
         actor = build_actor(cfg, spec)
         actor.load_state_dict(state)
         actor.eval()
-        return ActorPolicy(actor)
+        return ActorPolicy(actor, continuous=spec.continuous)
 
     # ----------------------------------------------------------------- acting
     def initial_hidden(self, batch: int) -> torch.Tensor:
@@ -169,14 +207,21 @@ class PPOLearner:
     def act(self, obs: np.ndarray, last_action: np.ndarray, hidden: torch.Tensor,
             avail: np.ndarray | None = None) -> Acted:
         """Sampled actions and their log-probabilities (``extras["logp"]``)."""
-        logp, hidden = ActorPolicy(self.actor).distribution(obs, last_action, hidden, avail)
+        out, hidden = self.policy().distribution(obs, last_action, hidden, avail)
+        if self.spec.continuous:
+            noise = torch.from_numpy(self.rng.standard_normal(out.shape).astype(np.float32))
+            with torch.no_grad():
+                actions_t = out + torch.exp(self.log_std) * noise
+                logp_c = gaussian_logp(out, self.log_std, actions_t)
+            return Acted(actions_t.numpy(), hidden, {"logp": logp_c.numpy()})
+        logp = out
         actions = sample(logp, self.rng)
         chosen = logp.gather(-1, torch.from_numpy(actions).unsqueeze(-1)).squeeze(-1)
         return Acted(actions, hidden, {"logp": chosen.numpy().astype(np.float32)})
 
     def policy(self) -> ActorPolicy:
         """The deterministic policy of the current actor."""
-        return ActorPolicy(self.actor)
+        return ActorPolicy(self.actor, continuous=self.spec.continuous)
 
     # ----------------------------------------------------------------- learning
     def observe(self, episodes: Episodes) -> None:
@@ -205,9 +250,9 @@ class PPOLearner:
                 arr = arr[:, : width + 1] if name in ("obs", "state", "alive", "avail") \
                     else arr[:, :width]
             out[name] = torch.from_numpy(np.ascontiguousarray(arr))
-        actions = out["actions"]
         prev = torch.full((len(items), width + 1, self.spec.n_agents), -1, dtype=torch.int64)
-        prev[:, 1:] = actions
+        if not self.spec.continuous:  # the continuous actor reads no previous action
+            prev[:, 1:] = out["actions"]
         out["last_action"] = prev
         out["mask"] = torch.arange(width)[None, :] < out["length"][:, None]
         return out
@@ -263,11 +308,16 @@ class PPOLearner:
         cfg = self.cfg
         t_len = mb["actions"].shape[1]
         logits = self.actor.sequence(mb["obs"][:, :t_len], mb["last_action"][:, :t_len])
-        avail = mb["avail"][:, :t_len] if "avail" in mb else None
-        logp_all = torch.log_softmax(_masked_logits(logits, avail), dim=-1)
-        logp = logp_all.gather(-1, mb["actions"].unsqueeze(-1)).squeeze(-1)
-        probs = logp_all.exp()
-        entropy = -(probs * logp_all.masked_fill(probs == 0, 0.0)).sum(-1)
+        if self.spec.continuous:
+            logp = gaussian_logp(logits, self.log_std, mb["actions"])
+            entropy = (self.log_std + 0.5 * math.log(2.0 * math.pi * math.e)).sum().expand(
+                logp.shape)
+        else:
+            avail = mb["avail"][:, :t_len] if "avail" in mb else None
+            logp_all = torch.log_softmax(_masked_logits(logits, avail), dim=-1)
+            logp = logp_all.gather(-1, mb["actions"].unsqueeze(-1)).squeeze(-1)
+            probs = logp_all.exp()
+            entropy = -(probs * logp_all.masked_fill(probs == 0, 0.0)).sum(-1)
         policy_loss = clipped_surrogate(logp, mb["logp"], adv, cfg.ppo_clip, weight)
         v = self._values(mb)[:, :t_len]
         value_loss = clipped_value_loss(v, v_old[:, :t_len], target, cfg.value_clip, weight)
@@ -288,6 +338,7 @@ class PPOLearner:
         """Networks, optimiser, value moments, counters and the waiting episodes."""
         out: dict[str, Any] = {
             "actor": self.actor.state_dict(), "critic": self.critic.state_dict(),
+            "log_std": self.log_std.detach().clone(),
             "optimizer": self.optimizer.state_dict(), "updates": self.updates,
             "pending": [{k: torch.from_numpy(np.ascontiguousarray(v)) for k, v in item.items()}
                         for item in self.pending],
@@ -300,6 +351,8 @@ class PPOLearner:
         """Restore from :meth:`state_dict`."""
         self.actor.load_state_dict(data["actor"])
         self.critic.load_state_dict(data["critic"])
+        with torch.no_grad():
+            self.log_std.copy_(data["log_std"])
         self.optimizer.load_state_dict(data["optimizer"])
         self.updates = int(data["updates"])
         self.pending = [{k: np.asarray(v.numpy()) for k, v in item.items()}

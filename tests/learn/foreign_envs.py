@@ -70,7 +70,9 @@ class _OneStep(ParallelEnv):
             space = self._obs_spaces[agent]
             if isinstance(space, spaces.Dict) and not MASKS[agent][act]:
                 raise ValueError(f"{agent} got masked action {act}")
-        joint = tuple(int(actions[a]) for a in self.possible_agents)
+        joint = tuple(float(np.asarray(actions[a]).reshape(-1)[0])
+                      if isinstance(self._act_spaces[a], spaces.Box) else int(actions[a])
+                      for a in self.possible_agents)
         self.taken.append(joint)
         share = float(self._payoff(joint)) / len(self.agents)
         agents, self.agents = self.agents, []
@@ -95,10 +97,22 @@ def hetero_game() -> _OneStep:
 
 
 def continuous_game() -> _OneStep:
-    """Box actions: refused by the learners."""
+    """Box actions with a Discrete game's payoff: refused by the value learners."""
     env = hetero_game()
     env._act_spaces = {a: spaces.Box(-1.0, 1.0, (2,), np.float32) for a in env.possible_agents}
     return env
+
+
+#: Reach game: Box(0, 2) actions; the team earns −Σ_i (a_i − REACH_GOAL_i)².
+REACH_GOAL = np.array([1.5, 0.5])
+
+
+def reach_game() -> _OneStep:
+    """Both agents: Box(1) observation, Box(0, 2, (1,)) action; the optimum is REACH_GOAL."""
+    obs = {a: spaces.Box(0.0, 1.0, (1,), np.float32) for a in ("agent_0", "agent_1")}
+    act = {a: spaces.Box(0.0, 2.0, (1,), np.float32) for a in obs}
+    return _OneStep(obs, act, lambda joint: -float(
+        ((np.array(joint) - REACH_GOAL) ** 2).sum()))
 
 
 class CountdownAEC(AECEnv):

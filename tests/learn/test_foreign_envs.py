@@ -149,7 +149,7 @@ def test_cli_reads_the_limit_passes_args_and_flags_recon_defaults(
 
 
 @pytest.mark.parametrize(("args", "expect"), [
-    (("--env", "foreign_envs:continuous_game"), "continuous (Box) actions"),
+    (("--env", "foreign_envs:continuous_game"), "actions are continuous (try mappo or ippo)"),
     (("--env", "foreign_envs:masked_game", "--env-arg", "nope=1"), "does not take"),
     (("--env", "foreign_envs:masked_game", "--preset", "nope"), "unknown preset"),
 ])
@@ -168,3 +168,23 @@ def test_preset_help_lists_every_preset(monkeypatch, capsys) -> None:
     for name in PRESETS:
         assert name in flat
     assert {"paper", "fast", "literal", "epymarl"} <= set(PRESETS)
+
+
+def test_box_actions_are_scaled_onto_the_bounds_and_mappo_learns_the_reach_game(tmp_path) -> None:
+    from foreign_envs import REACH_GOAL, reach_game
+
+    env = PettingZooAdapter(reach_game(), max_steps=None)
+    assert env.spec.continuous and env.spec.action_dim == 1 and not env.spec.masked
+    lay = env.layouts[0]
+    assert lay.env_action(np.array([-1.0]))[0] == 0.0 and lay.env_action(np.array([3.0]))[0] == 2.0
+    assert lay.env_action(np.array([0.5]))[0] == pytest.approx(1.5)
+    cfg = LearnerConfig(method="mappo", lr=0.01, lr_min=0.01, lr_decay=1.0, hidden=16,
+                        rollout_episodes=16, entropy_coef=0.0, max_steps=1, eval_every=0,
+                        checkpoint_every=10**6)
+    trainer = Trainer(cfg, env, tmp_path, seed=0)
+    trainer.run(episodes=800, progress=False)
+    policy = trainer.learner.policy()
+    obs, _, _ = env.reset(0)
+    actions, _ = policy.act(obs, np.zeros((1, 2, 1), np.float32), policy.initial_hidden(1))
+    flown = np.array([lay.env_action(actions[0, i])[0] for i, lay in enumerate(env.layouts)])
+    np.testing.assert_allclose(flown, REACH_GOAL, atol=0.15)

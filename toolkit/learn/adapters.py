@@ -3,7 +3,7 @@
 :class:`BatchEnv` is the one interface the training loop drives; an env whose ``spec`` says
 ``masked`` also has ``action_mask()`` (B, N, A) bool. Two adapters exist:
 :class:`PettingZooAdapter` wraps any PettingZoo ``ParallelEnv`` or AEC env with Discrete
-actions (one copy at a time; ``state()`` if the env has one, else the concatenated
+or Box actions (one copy at a time; ``state()`` if the env has one, else the concatenated
 observations; spaces read by :mod:`toolkit.learn.pz_spaces`), and
 :class:`toolkit.learn.recon_adapter.ReconAdapter` wraps the recon vector env.
 """
@@ -134,7 +134,13 @@ class PettingZooAdapter:
 
     def __init__(self, env: Any, max_steps: int | None, source: str = "--env",
                  default_max_steps: int = 400, use_state: bool = True) -> None:
-        from toolkit.learn.pz_spaces import AgentLayout, as_parallel, declared_limit, padded_sizes
+        from toolkit.learn.pz_spaces import (
+            AgentLayout,
+            as_parallel,
+            continuous_size,
+            declared_limit,
+            padded_sizes,
+        )
 
         self.env = env = as_parallel(env, source)
         self.agents = list(env.possible_agents)
@@ -143,6 +149,7 @@ class PettingZooAdapter:
         self.layouts = [AgentLayout.of(a, env.observation_space(a), env.action_space(a), source)
                         for a in self.agents]
         self.obs_dim, n_actions, padded = padded_sizes(self.layouts)
+        action_dim = continuous_size(self.layouts, source)
         limit = declared_limit(env)
         if max_steps is not None:
             self.max_steps, self.limit_source = int(max_steps), "config"
@@ -160,13 +167,17 @@ class PettingZooAdapter:
         self._base_avail = np.arange(n_actions)[None, :] < np.array(
             [lay.n_actions for lay in self.layouts])[:, None]
         obs, infos = env.reset(seed=0)
-        self.masked = padded or any(lay.dict_obs for lay in self.layouts) or any(
-            isinstance(infos.get(a), dict) and "action_mask" in infos[a] for a in self.agents)
+        # continuous actions have no availability to mask
+        self.masked = not action_dim and (
+            padded or any(lay.dict_obs for lay in self.layouts) or any(
+                isinstance(infos.get(a), dict) and "action_mask" in infos[a]
+                for a in self.agents))
         arr, _ = self._obs(obs, infos, set(obs))
         state_dim = len(self._state(arr))
         self.spec = EnvSpec(
             n_agents=len(self.agents), obs_dim=self.obs_dim, state_dim=state_dim,
             n_actions=n_actions, max_steps=self.max_steps, masked=self.masked,
+            action_dim=action_dim,
         )
 
     def _obs(self, obs: dict[str, Any], infos: dict[str, Any],
@@ -233,7 +244,7 @@ class PettingZooAdapter:
         """Step the live agents with ``actions[0]``."""
         live = list(self.env.agents)
         row = actions[0]
-        act = {a: int(row[i]) + self.layouts[i].action_start
+        act = {a: self.layouts[i].env_action(row[i])
                for i, a in enumerate(self.agents) if a in live}
         obs, rewards, terms, truncs, infos = self.env.step(act)
         self._t += 1

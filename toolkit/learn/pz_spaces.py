@@ -3,7 +3,8 @@
 ``as_parallel`` turns an AEC env into a ParallelEnv (PettingZoo's ``aec_to_parallel``).
 ``AgentLayout`` reads one agent's observation and action spaces: a Box (any shape,
 flattened), a Discrete observation (one-hot) or a Dict of ``observation`` and
-``action_mask``, and a Discrete action space. Agents with different sizes are padded as
+``action_mask``, and a Discrete or a Box action space (Box: every agent's of the same size,
+the learners' [−1, 1] scaled onto its bounds). Agents with different sizes are padded as
 EPyMARL pads them: observations with zeros up to the largest size, actions up to the
 largest count with the padded actions unavailable. ``declared_limit`` finds the episode
 limit an env declares. Anything else, image observations included, is refused with one
@@ -83,14 +84,22 @@ class AgentLayout:
     """``box`` or ``discrete`` (one-hot)."""
     dict_obs: bool
     """The observation is a Dict of ``observation`` and ``action_mask``."""
+    action_low: np.ndarray | None = None
+    """A Box action space's lower bounds, flat (None: Discrete)."""
+    action_high: np.ndarray | None = None
+    """A Box action space's upper bounds, flat."""
+    action_shape: tuple[int, ...] = ()
+    """A Box action space's shape."""
 
     @classmethod
     def of(cls, agent: str, obs_space: Any, act_space: Any, source: str) -> AgentLayout:
         """Read ``agent``'s spaces; ConfigError for any the learners cannot use."""
-        if isinstance(act_space, spaces.Box):
-            raise ConfigError(source, f"action_space({agent})", "continuous (Box) actions are "
-                              "not supported: VDN, QMIX and IDQN need Discrete actions")
-        if not isinstance(act_space, spaces.Discrete):
+        box = isinstance(act_space, spaces.Box)
+        if box and not (np.all(np.isfinite(act_space.low))
+                        and np.all(np.isfinite(act_space.high))):
+            raise ConfigError(source, f"action_space({agent})",
+                              "continuous (Box) actions need finite bounds")
+        if not box and not isinstance(act_space, spaces.Discrete):
             raise ConfigError(source, f"action_space({agent})",
                               f"{type(act_space).__name__} actions are not supported "
                               "(Discrete only)")
@@ -118,8 +127,28 @@ class AgentLayout:
                               "(Box, Discrete, or a Dict of them with an action_mask)")
         if size < 1:
             raise ConfigError(source, f"observation_space({agent})", "is empty")
+        if box:
+            low = np.asarray(act_space.low, np.float64).reshape(-1)
+            return cls(obs_size=size, n_actions=len(low), action_start=0, obs_kind=kind,
+                       dict_obs=dict_obs, action_low=low,
+                       action_high=np.asarray(act_space.high, np.float64).reshape(-1),
+                       action_shape=tuple(act_space.shape))
         return cls(obs_size=size, n_actions=int(act_space.n), action_start=int(act_space.start),
                    obs_kind=kind, dict_obs=dict_obs)
+
+    @property
+    def continuous(self) -> bool:
+        """Whether the agent's actions are a Box."""
+        return self.action_low is not None
+
+    def env_action(self, action: np.ndarray) -> Any:
+        """The env's action for the learner's: a Discrete index shifted by ``start``, or a
+        Box vector mapped from [−1, 1] (clipped) onto the bounds."""
+        if self.action_low is None or self.action_high is None:
+            return int(action) + self.action_start
+        unit = (np.clip(np.asarray(action, np.float64).reshape(-1), -1.0, 1.0) + 1.0) / 2.0
+        value = self.action_low + unit * (self.action_high - self.action_low)
+        return value.astype(np.float32).reshape(self.action_shape)
 
     def write_obs(self, row: np.ndarray, obs: Any) -> np.ndarray | None:
         """Write the observation into ``row`` (zeros beyond the agent's size); return the
@@ -134,6 +163,19 @@ class AgentLayout:
         else:
             row[: self.obs_size] = np.asarray(obs, np.float32).reshape(-1)
         return mask
+
+
+def continuous_size(layouts: list[AgentLayout], source: str) -> int:
+    """The continuous action size every agent shares (0: all Discrete); ConfigError for a
+    mix of Discrete and Box, or Boxes of different sizes."""
+    kinds = {lay.continuous for lay in layouts}
+    if kinds == {False}:
+        return 0
+    sizes = {lay.n_actions for lay in layouts}
+    if len(kinds) > 1 or len(sizes) > 1:
+        raise ConfigError(source, "action_space", "agents must all have Discrete actions or "
+                          "all Box actions of one size")
+    return sizes.pop()
 
 
 def padded_sizes(layouts: list[AgentLayout]) -> tuple[int, int, bool]:

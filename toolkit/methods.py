@@ -32,11 +32,11 @@ import importlib
 import inspect
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from importlib import metadata
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from toolkit.errors import CheckpointError, ConfigError, ReconError
+from toolkit.plugins import entry_point_targets, import_class, missing_methods, resolve_target
 
 if TYPE_CHECKING:
     from toolkit.controller import Controller
@@ -146,10 +146,7 @@ TrainHook = Callable[[TrainRequest], Path]
 
 def plugins() -> dict[str, str]:
     """Installed plug-in methods: entry-point name → ``"module:Class"`` (first one wins)."""
-    found: dict[str, str] = {}
-    for ep in metadata.entry_points(group=ENTRY_POINT_GROUP):
-        found.setdefault(ep.name, f"{ep.module}:{ep.attr}")
-    return found
+    return entry_point_targets(ENTRY_POINT_GROUP)
 
 
 def known_names() -> list[str]:
@@ -162,48 +159,13 @@ def target_of(name: str, source: str = "<method>") -> str:
     entry = builtin(name)
     if entry is not None:
         return entry.target
-    if ":" in name:
-        module, _, attr = name.partition(":")
-        if not module.strip() or not attr.strip():
-            raise ConfigError(source, "method", f"{name!r} is not of the form module:Class")
-        return name
-    found = plugins().get(name)
-    if found is None:
-        known = ", ".join(known_names())
-        raise ConfigError(
-            source,
-            "method",
-            f"unknown method {name!r} (known: {known}; or give module:Class)",
-        )
-    return found
+    return resolve_target(name, {}, ENTRY_POINT_GROUP, "method", known_names, source)
 
 
 def _import_class(name: str, target: str, source: str) -> type:
     """Import the class at ``target`` and check that it is a Controller class."""
-    module_name, _, attr = target.partition(":")
-    try:
-        module = importlib.import_module(module_name.strip())
-    except ModuleNotFoundError as exc:
-        raise ConfigError(
-            source, "method", f"{name!r}: cannot import module {module_name!r} ({exc})"
-        ) from None
-    except Exception as exc:  # a plug-in module that fails while it is imported
-        raise ConfigError(
-            source,
-            "method",
-            f"{name!r}: importing module {module_name!r} failed: {type(exc).__name__}: {exc}",
-        ) from None
-    obj: Any = module
-    for part in attr.strip().split("."):
-        try:
-            obj = getattr(obj, part)
-        except AttributeError:
-            raise ConfigError(
-                source, "method", f"{name!r}: module {module_name!r} has no {attr!r}"
-            ) from None
-    if not inspect.isclass(obj):
-        raise ConfigError(source, "method", f"{name!r}: {target} is not a class")
-    missing = [m for m in ("reset", "act") if not callable(getattr(obj, m, None))]
+    obj = import_class(name, target, source)
+    missing = missing_methods(obj, ("reset", "act"))
     if missing:
         raise ConfigError(
             source,

@@ -21,16 +21,14 @@ learner gives (bare, ``-shield``, ``assign-``) composes from that one name
 
 from __future__ import annotations
 
-import importlib
-import inspect
 from dataclasses import dataclass, field
-from importlib import metadata
 from typing import TYPE_CHECKING, Any, Protocol
 
 import numpy as np
 
 from toolkit.errors import ConfigError
 from toolkit.learn.spec import EnvSpec
+from toolkit.plugins import entry_point_targets, import_class, missing_methods, resolve_target
 
 if TYPE_CHECKING:
     from toolkit.learn.buffer import EpisodeReplay
@@ -167,10 +165,7 @@ class Learner(Protocol):
 
 def plugins() -> dict[str, str]:
     """Installed plug-in learners: entry-point name → ``"module:Class"`` (first one wins)."""
-    found: dict[str, str] = {}
-    for ep in metadata.entry_points(group=ENTRY_POINT_GROUP):
-        found.setdefault(ep.name, f"{ep.module}:{ep.attr}")
-    return found
+    return entry_point_targets(ENTRY_POINT_GROUP)
 
 
 def learner_names() -> list[str]:
@@ -180,40 +175,14 @@ def learner_names() -> list[str]:
 
 def learner_target(name: str, source: str = "<learner>") -> str:
     """The ``"module:Class"`` that learner ``name`` stands for; ConfigError if unknown."""
-    if name in LEARNERS:
-        return LEARNERS[name]
-    if ":" in name:
-        module, _, attr = name.partition(":")
-        if not module.strip() or not attr.strip():
-            raise ConfigError(source, "method", f"{name!r} is not of the form module:Class")
-        return name
-    found = plugins().get(name)
-    if found is None:
-        raise ConfigError(source, "method", f"unknown learner {name!r} (known: "
-                          f"{', '.join(learner_names())}; or give module:Class)")
-    return found
+    return resolve_target(name, LEARNERS, ENTRY_POINT_GROUP, "learner", learner_names, source)
 
 
 def learner_class(name: str, source: str = "<learner>") -> type:
     """Import the class of learner ``name`` and check that it implements the protocol."""
     target = learner_target(name, source)
-    module_name, _, attr = target.partition(":")
-    try:
-        obj: Any = importlib.import_module(module_name.strip())
-    except ModuleNotFoundError as exc:
-        raise ConfigError(source, "method",
-                          f"{name!r}: cannot import module {module_name!r} ({exc})") from None
-    except Exception as exc:  # a plug-in module that fails while it is imported
-        raise ConfigError(source, "method", f"{name!r}: importing module {module_name!r} "
-                          f"failed: {type(exc).__name__}: {exc}") from None
-    for part in attr.strip().split("."):
-        obj = getattr(obj, part, None)
-        if obj is None:
-            raise ConfigError(source, "method",
-                              f"{name!r}: module {module_name!r} has no {attr!r}")
-    if not inspect.isclass(obj):
-        raise ConfigError(source, "method", f"{name!r}: {target} is not a class")
-    missing = [m for m in REQUIRED if not callable(getattr(obj, m, None))]
+    obj = import_class(name, target, source)
+    missing = missing_methods(obj, REQUIRED)
     if missing:
         raise ConfigError(source, "method",
                           f"{name!r}: {target} is not a Learner (no {', '.join(missing)})")

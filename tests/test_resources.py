@@ -12,13 +12,12 @@ from __future__ import annotations
 import fnmatch
 import importlib.util
 import shutil
-import sys
 from pathlib import Path
 
 import pytest
+from cli_driver import run_recon as _recon
 
 from toolkit import resources
-from toolkit.cli.app import main
 from toolkit.errors import ScenarioError
 from toolkit.eval.suite import load_suite
 from toolkit.learn.checkpoint import load_checkpoint
@@ -32,15 +31,6 @@ def _setup_module():
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)  # setup() itself runs only as __main__
     return module
-
-
-def _recon(monkeypatch, capsys, *args: str) -> tuple[int, str, str]:
-    monkeypatch.setattr(sys, "argv", ["recon", *args])
-    with pytest.raises(SystemExit) as info:
-        main()
-        raise SystemExit(0)
-    out = capsys.readouterr()
-    return int(info.value.code or 0), out.out, out.err
 
 
 @pytest.fixture

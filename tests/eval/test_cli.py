@@ -7,22 +7,13 @@ import sys
 from pathlib import Path
 
 import pytest
+from cli_driver import run_recon as _recon
 
-from toolkit.cli.app import main
 from toolkit.eval.results import read_results
 
 ROOT = Path(__file__).resolve().parents[2]
 TINY = ROOT / "scenarios" / "tiny.yaml"
 QUICK = ROOT / "scenarios" / "suites" / "quick.yaml"
-
-
-def _recon(monkeypatch, capsys, *args: str) -> tuple[int, str, str]:
-    monkeypatch.setattr(sys, "argv", ["recon", *args])
-    with pytest.raises(SystemExit) as info:
-        main()
-        raise SystemExit(0)
-    out = capsys.readouterr()
-    return int(info.value.code or 0), out.out, out.err
 
 
 def test_compare_report_and_show_write_their_files(monkeypatch, capsys, tmp_path):

@@ -3,25 +3,15 @@ files they write, and one line with exit code 2 for what a user can get wrong.""
 
 from __future__ import annotations
 
-import sys
 from pathlib import Path
 
 import pytest
+from cli_driver import run_recon as _recon
 
-from toolkit.cli.app import main
 from toolkit.families import draw, load_family
 from toolkit.scenario import load_scenario
 
 ROOT = Path(__file__).resolve().parents[2]
-
-
-def _recon(monkeypatch, capsys, *args: str) -> tuple[int, str, str]:
-    monkeypatch.setattr(sys, "argv", ["recon", *args])
-    with pytest.raises(SystemExit) as info:
-        main()
-        raise SystemExit(0)
-    out = capsys.readouterr()
-    return int(info.value.code or 0), out.out, out.err
 
 
 def test_generate_writes_the_draws_commented_with_family_and_index(monkeypatch, capsys,

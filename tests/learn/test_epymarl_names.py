@@ -4,12 +4,11 @@ where it does not; ``recon evaluate`` plays a trained policy on a PettingZoo tas
 from __future__ import annotations
 
 import json
-import sys
 
 import pandas as pd
 import pytest
+from cli_driver import run_recon as _recon
 
-from toolkit.cli.app import main
 from toolkit.errors import ConfigError
 from toolkit.learn.epymarl_names import episodes_for, translate_options
 from toolkit.learn.toy import ADDITIVE
@@ -55,15 +54,6 @@ def test_t_max_covers_the_budget_in_whole_episodes_as_epymarl_runs():
     assert episodes_for(200_000, 25) == 8001  # t_env 200,025 > t_max after 8001 episodes
     assert episodes_for(24, 25) == 1
     assert episodes_for(0, 25) == 1
-
-
-def _recon(monkeypatch, capsys, *args: str) -> tuple[int, str, str]:
-    monkeypatch.setattr(sys, "argv", ["recon", *args])
-    with pytest.raises(SystemExit) as info:
-        main()
-        raise SystemExit(0)
-    out = capsys.readouterr()
-    return int(info.value.code or 0), out.out, out.err
 
 
 def test_iql_with_epymarl_names_trains_then_evaluates_at_the_optimum(monkeypatch, capsys,

@@ -7,25 +7,14 @@ a zero-sum task trains with a warning that a team return is 0 whatever the agent
 
 from __future__ import annotations
 
-import sys
-
 import numpy as np
 import pytest
+from cli_driver import run_recon as _recon
 from unfit_envs import cooperative_task, image_task, zero_sum_task
 
-from toolkit.cli.app import main
 from toolkit.errors import ConfigError
 from toolkit.learn.adapters import PettingZooAdapter
 from toolkit.learn.buffer import EpisodeReplay, check_replay_fits, replay_bytes
-
-
-def _recon(monkeypatch, capsys, *args: str) -> tuple[int, str, str]:
-    monkeypatch.setattr(sys, "argv", ["recon", *args])
-    with pytest.raises(SystemExit) as info:
-        main()
-        raise SystemExit(0)
-    out = capsys.readouterr()
-    return int(info.value.code or 0), out.out, out.err
 
 
 def test_image_observations_are_refused_by_shape() -> None:

@@ -3,15 +3,14 @@ flights, and bad requests refused in one line."""
 
 from __future__ import annotations
 
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
+from cli_driver import run_recon as _recon
 from handlogs import straight_line
 from PIL import Image
 
-from toolkit.cli.app import main
 from toolkit.eval.harness import run_episode
 from toolkit.show.animate import (
     UAV_COLOURS,
@@ -26,15 +25,6 @@ from toolkit.sim.log import EpisodeLog
 ROOT = Path(__file__).resolve().parents[2]
 TINY = ROOT / "scenarios" / "tiny.yaml"
 FLAT = AnimationSettings(three_d=False)
-
-
-def _recon(monkeypatch, capsys, *args: str) -> tuple[int, str, str]:
-    monkeypatch.setattr(sys, "argv", ["recon", *args])
-    with pytest.raises(SystemExit) as info:
-        main()
-        raise SystemExit(0)
-    out = capsys.readouterr()
-    return int(info.value.code or 0), out.out, out.err
 
 
 def test_frame_times_follow_the_speedup_and_end_on_the_last_sample(make_log):

@@ -1,0 +1,2 @@
+"""Shared test set-up: this folder is on ``sys.path``, so helper modules here (such as
+:mod:`cli_driver`) import from every test folder."""

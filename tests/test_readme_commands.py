@@ -153,8 +153,10 @@ def _imported_roots(path: Path) -> set[str]:
 def test_every_imported_package_is_declared(base_venv: Path) -> None:
     """Each third-party module the code imports is in the base install or behind an extra."""
     # the [ray] extra: used only with --backend ray, which says so; the [pettingzoo] extra:
-    # mpe2, used only by the MPE measurement (toolkit/perf/mpe.py), which skips without it
-    optional = {"ray", "mpe2"}
+    # mpe2, used only by the MPE measurement (toolkit/perf/mpe.py), which skips without it;
+    # the [video] extra: imageio and imageio_ffmpeg, only for MP4 animations, which say how to
+    # get them (GIFs need neither); wandb, only for --logger wandb, which says the same
+    optional = {"ray", "mpe2", "imageio", "imageio_ffmpeg", "wandb"}
     first_party = {"toolkit", "baselines"}
     roots: set[str] = set()
     for package in first_party:

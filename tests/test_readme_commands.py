@@ -91,6 +91,10 @@ def as_run(command: str) -> list[str]:
     command = command.replace("--suite ...", "--suite scenarios/suites/quick.yaml")
     command = command.replace("--out ...", "--out runs/ray")
     command = re.sub(r" \[--address ADDR\]", "", command)
+    if command == "recon perf":
+        # the whole benchmark projects training runs and times 10-UAV decisions: tens of
+        # minutes; two providers show that the verb runs in the base install
+        command = "recon perf --only physics --only disturbances"
     return shlex.split(command)
 
 

@@ -25,9 +25,10 @@ ALL_ON: dict[str, Any] = {
     "downwash": {"enabled": True},
     "motors": {"noise_std": 0.05,
                "efficiency": [{"uav": 0, "motor": 1, "factor": 0.9, "from_s": 5.0}]},
-    # a failure after the episode's end and a rate too low to strike: the checks run every
-    # sensor period, but every episode keeps its three UAVs, so both sides fly as long
-    "faults": {"scheduled": [{"uav": 2, "at_s": 1000.0}], "rate_per_s": 1e-9},
+    # a failure rate too low to strike: the checks run every sensor period, but every
+    # episode keeps its three UAVs, so both sides fly as long (a scheduled failure must fall
+    # inside the episode, where it would end a UAV's flight)
+    "faults": {"scheduled": [], "rate_per_s": 1e-9},
     "sensing": {"position_std": 0.2, "velocity_std": 0.1, "attitude_std_deg": 1.0,
                 "range_dropout": 0.05, "detection_probability": 0.9,
                 "false_detection_rate": 0.01},

@@ -165,3 +165,38 @@ def test_bad_show_requests_exit_2_with_one_line(monkeypatch, capsys, tmp_path, a
     assert message in err, err
     assert len(err.strip().splitlines()) == 1 and "Traceback" not in err
     assert not list(tmp_path.glob("x.*"))
+
+
+def _garbage(path: Path) -> None:
+    path.write_bytes(bytes(range(256)) * 3)
+
+
+def _plain_npy(path: Path) -> None:
+    with open(path, "wb") as fh:
+        np.save(fh, np.arange(4))
+
+
+def _other_npz(path: Path) -> None:
+    with open(path, "wb") as fh:
+        np.savez(fh, weights=np.ones(3))
+
+
+def _object_npz(path: Path) -> None:
+    with open(path, "wb") as fh:
+        np.savez(fh, t=np.array([{"t": 0.0}], dtype=object))
+
+
+@pytest.mark.parametrize("write", [_garbage, _plain_npy, _other_npz, _object_npz])
+def test_show_refuses_a_file_that_is_no_episode_log_in_one_line(monkeypatch, capsys, tmp_path,
+                                                                   write):
+    """Whatever else the file is, the user reads which file and that recon did not write it,
+    never numpy's advice on pickled data."""
+    monkeypatch.chdir(tmp_path)
+    write(tmp_path / "stranger.npz")
+    code, _, err = _recon(monkeypatch, capsys, "show", "--log", "stranger.npz",
+                          "--animate", "x.gif")
+    assert code == 2
+    assert "stranger.npz" in err and "not an episode log written by recon" in err, err
+    assert "allow_pickle" not in err and "If you trust" not in err
+    assert len(err.strip().splitlines()) == 1 and "Traceback" not in err
+    assert not list(tmp_path.glob("x.*"))

@@ -6,6 +6,7 @@ import json
 import os
 import tempfile
 import zipfile
+import zlib
 from dataclasses import dataclass, field, fields
 from pathlib import Path
 from typing import Any
@@ -142,33 +143,63 @@ class EpisodeLog:
     def load(cls, path: str | os.PathLike[str]) -> EpisodeLog:
         """Read a log written by :meth:`save`; a bad file raises :class:`LogError`."""
         path = Path(path)
-        if not path.is_file():
-            raise LogError(str(path), "-", "file not found")
-        try:
-            with np.load(path, allow_pickle=False) as data:
-                raw = {k: data[k] for k in data.files}
-        except (OSError, ValueError, zipfile.BadZipFile) as exc:
-            raise LogError(str(path), "-", f"not an episode log ({exc})") from None
+        raw = _read_arrays(path)
         kwargs: dict[str, Any] = {}
         for f in fields(cls):
             if f.name not in raw and f.name in _ADDED_LATER:
                 continue
             if f.name not in raw:
-                raise LogError(str(path), f.name, "missing from the log")
-            value = raw[f.name]
-            if f.name == "events":
-                kwargs[f.name] = json.loads(str(value))
-            elif f.name == "target_ids":
-                kwargs[f.name] = [str(v) for v in value]
-            elif f.name in ("scenario_name",):
-                kwargs[f.name] = str(value)
-            elif f.name in ("seed", "steps"):
-                kwargs[f.name] = int(value)
-            elif f.name == "camera_gimbal":
-                kwargs[f.name] = bool(value)
-            elif f.name in ("min_separation", "grid_cell", "decision_dt", "physics_dt",
-                            "view_angle_deg"):
-                kwargs[f.name] = float(value)
-            else:
-                kwargs[f.name] = value
+                raise LogError(str(path), f.name, f"{NOT_A_LOG} (it has no {f.name!r} array)")
+            try:
+                kwargs[f.name] = _field_value(f.name, raw[f.name])
+            except (ValueError, TypeError):
+                raise LogError(str(path), f.name,
+                               f"{NOT_A_LOG} (its {f.name!r} array has the wrong form)") from None
         return cls(**kwargs)
+
+
+#: The reason every file that is not an episode log is refused with.
+NOT_A_LOG = "not an episode log written by recon"
+
+#: The first bytes of a zip archive (an .npz is one): a local file header or, when empty,
+#: an end-of-archive record.
+_ZIP_MAGIC = (b"PK\x03\x04", b"PK\x05\x06")
+
+
+def _read_arrays(path: Path) -> dict[str, np.ndarray]:
+    """Every array of the .npz at ``path``; a file that is missing, unreadable or not an
+    archive of plain arrays raises :class:`LogError` (never numpy's pickle advice)."""
+    if not path.is_file():
+        raise LogError(str(path), "-", "file not found")
+    try:
+        with open(path, "rb") as fh:
+            head = fh.read(4)
+    except OSError as exc:
+        raise LogError(str(path), "-", f"cannot be read ({exc.strerror})") from None
+    if head not in _ZIP_MAGIC:
+        raise LogError(str(path), "-", f"{NOT_A_LOG} (not an .npz archive)")
+    try:
+        with np.load(path, allow_pickle=False) as data:
+            return {k: data[k] for k in data.files}
+    except ValueError:
+        raise LogError(str(path), "-",
+                       f"{NOT_A_LOG} (its arrays hold Python objects or are malformed)") from None
+    except (OSError, EOFError, KeyError, zipfile.BadZipFile, zlib.error):
+        raise LogError(str(path), "-", f"{NOT_A_LOG} (a damaged .npz archive)") from None
+
+
+def _field_value(name: str, value: np.ndarray) -> Any:
+    """The :class:`EpisodeLog` field ``name`` from its saved array."""
+    if name == "events":
+        return json.loads(str(value))
+    if name == "target_ids":
+        return [str(v) for v in value]
+    if name == "scenario_name":
+        return str(value)
+    if name in ("seed", "steps"):
+        return int(value)
+    if name == "camera_gimbal":
+        return bool(value)
+    if name in ("min_separation", "grid_cell", "decision_dt", "physics_dt", "view_angle_deg"):
+        return float(value)
+    return value

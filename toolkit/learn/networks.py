@@ -8,9 +8,22 @@ whole history.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+from typing import Any, TypeVar
+
 import numpy as np
 import torch
 from torch import nn
+
+Network = TypeVar("Network", bound=nn.Module)
+
+
+def with_weights(network: Network, state: Mapping[str, Any]) -> Network:
+    """``network`` holding the saved weights ``state``, switched to evaluation mode (the
+    form a policy loaded from a checkpoint acts with)."""
+    network.load_state_dict(state)
+    network.eval()
+    return network
 
 
 class AgentNetwork(nn.Module):

@@ -27,7 +27,7 @@ from toolkit.errors import ConfigError
 from toolkit.learn.buffer import EpisodeReplay
 from toolkit.learn.config import ON_POLICY_OPTIONS, LearnerConfig
 from toolkit.learn.learner import ValueDecompositionLearner, build_agent
-from toolkit.learn.networks import AgentNetwork
+from toolkit.learn.networks import AgentNetwork, with_weights
 from toolkit.learn.protocol import Acted, Episodes
 from toolkit.learn.schedule import epsilon_at, lr_at
 from toolkit.learn.spec import EnvSpec
@@ -104,10 +104,7 @@ class ValueLearner:
     def load_policy(cls, cfg: LearnerConfig, spec: EnvSpec,
                     state: dict[str, Any]) -> GreedyValuePolicy:
         """The greedy policy of saved agent weights (torch acting, one step at a time)."""
-        agent = build_agent(cfg, spec)
-        agent.load_state_dict(state)
-        agent.eval()
-        return GreedyValuePolicy(agent)
+        return GreedyValuePolicy(with_weights(build_agent(cfg, spec), state))
 
     @property
     def updates(self) -> int:

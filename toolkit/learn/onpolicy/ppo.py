@@ -36,7 +36,7 @@ import torch
 from torch import nn
 
 from toolkit.learn.config import VALUE_OPTIONS, LearnerConfig
-from toolkit.learn.networks import AgentNetwork
+from toolkit.learn.networks import AgentNetwork, with_weights
 from toolkit.learn.onpolicy.ppo_math import (
     ValueNormaliser,
     clipped_surrogate,
@@ -187,10 +187,8 @@ class PPOLearner:
     def load_policy(cls, cfg: LearnerConfig, spec: EnvSpec,
                     state: dict[str, Any]) -> ActorPolicy:
         """The deterministic policy of saved actor weights."""
-        actor = build_actor(cfg, spec)
-        actor.load_state_dict(state)
-        actor.eval()
-        return ActorPolicy(actor, continuous=spec.continuous)
+        return ActorPolicy(with_weights(build_actor(cfg, spec), state),
+                           continuous=spec.continuous)
 
     # ----------------------------------------------------------------- acting
     def initial_hidden(self, batch: int) -> torch.Tensor:

@@ -130,6 +130,33 @@ def test_mappo_values_read_the_state_and_ippo_values_the_observation() -> None:
     assert PPOLearner.uses_state(_cfg("mappo")) and not PPOLearner.uses_state(_cfg("ippo"))
 
 
+@pytest.mark.parametrize("action_dim", [0, 2])
+def test_a_policy_rebuilt_from_saved_actor_weights_acts_as_the_learner_does(action_dim) -> None:
+    """load_policy gives the deterministic policy of the weights it is handed: the same
+    actions and recurrent states over two steps, from a fresh network built with another
+    seed (so unloaded weights would show)."""
+    spec = EnvSpec(n_agents=3, obs_dim=4, state_dim=5, n_actions=4, max_steps=2,
+                   action_dim=action_dim)
+    cfg = _cfg("mappo", network="gru")
+    learner = PPOLearner(cfg, spec, np.random.default_rng(0), 7)
+    own = learner.policy()
+    with torch.random.fork_rng(devices=[]):
+        torch.manual_seed(99)
+        rebuilt = PPOLearner.load_policy(cfg, spec, own.state_dict())
+    obs = np.random.default_rng(1).standard_normal((2, 3, 4)).astype(np.float32)
+    last = (np.zeros((2, 3, action_dim), np.float32) if action_dim
+            else np.full((2, 3), -1))
+    h_own, h_new = own.initial_hidden(2), rebuilt.initial_hidden(2)
+    for _ in range(2):
+        a_own, h_own = own.act(obs, last, h_own)
+        a_new, h_new = rebuilt.act(obs, last, h_new)
+        np.testing.assert_array_equal(a_new, a_own)
+        torch.testing.assert_close(h_new, h_own, rtol=0, atol=0)
+        last = a_own
+        obs = obs[:, ::-1].copy()
+    assert not rebuilt.actor.training
+
+
 @pytest.mark.parametrize("restart", ["lockstep", "auto"])
 def test_a_killed_mappo_run_resumes_bit_for_bit(tmp_path, restart) -> None:
     cfg = _cfg("mappo", network="gru", rollout_episodes=5, checkpoint_every=8,

@@ -19,12 +19,18 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
-from matplotlib.patches import Circle, Patch, Polygon, Rectangle  # noqa: E402
+from matplotlib.patches import Circle, Patch  # noqa: E402
 
 from toolkit.eval.columns import ALL, METRICS, method_order  # noqa: E402
 from toolkit.eval.metrics import DIRECTIONS, popcount  # noqa: E402
 from toolkit.methods import learned_parts  # noqa: E402
 from toolkit.show.animate import AnimationSettings, write_animation  # noqa: E402
+from toolkit.show.layers import (  # noqa: E402
+    box_corners,
+    draw_arena_and_obstacles,
+    draw_obstacles,
+    frame_axes,
+)
 from toolkit.sim.log import EpisodeLog  # noqa: E402
 
 #: Pixels per inch of saved figures.
@@ -33,22 +39,9 @@ DPI = 110
 _COLOURS = plt.get_cmap("tab10").colors
 
 
-def _box_corners(row: np.ndarray) -> np.ndarray:
-    """The four ground corners (4,2) of a box row ``cx, cy, cz, hx, hy, hz, yaw, _``."""
-    cx, cy, _, hx, hy, _, yaw = row[:7]
-    c, s = math.cos(yaw), math.sin(yaw)
-    local = np.array([[-hx, -hy], [hx, -hy], [hx, hy], [-hx, hy]])
-    return local @ np.array([[c, s], [-s, c]]) + np.array([cx, cy])
-
-
 def draw_top_view(ax: Any, log: EpisodeLog, title: str = "") -> None:
     """Top view (paper Fig. 11): arena, obstacles, threat zones, targets, reports, paths."""
-    (x0, x1), (y0, y1) = log.bounds[0], log.bounds[1]
-    ax.add_patch(Rectangle((x0, y0), x1 - x0, y1 - y0, fill=False, ec="black", lw=1))
-    for row in np.asarray(log.boxes).reshape(-1, 8):
-        ax.add_patch(Polygon(_box_corners(row), closed=True, fc="0.55", ec="0.3"))
-    for row in np.asarray(log.cylinders).reshape(-1, 5):
-        ax.add_patch(Circle((row[0], row[1]), row[2], fc="0.55", ec="0.3"))
+    draw_arena_and_obstacles(ax, log)
     final_targets = log.target_pos[-1]
     for j in range(log.n_targets):
         tx, ty = final_targets[j, 0], final_targets[j, 1]
@@ -71,18 +64,14 @@ def draw_top_view(ax: Any, log: EpisodeLog, title: str = "") -> None:
         ax.plot(path[:, 0], path[:, 1], color=colour, lw=1.2, label=f"UAV{i + 1}")
         ax.plot(*path[0], marker="o", color=colour, ms=5)
         ax.plot(*path[-1], marker="X" if not log.alive[-1, i] else "s", color=colour, ms=6)
-    ax.set_xlim(x0 - 1, x1 + 1)
-    ax.set_ylim(y0 - 1, y1 + 1)
-    ax.set_aspect("equal")
-    ax.set_xlabel("x east (m)")
-    ax.set_ylabel("y north (m)")
+    frame_axes(ax, log)
     ax.set_title(title, fontsize=9)
 
 
 def draw_3d(ax: Any, log: EpisodeLog, title: str = "") -> None:
     """3-D trajectories with obstacle outlines and targets."""
     for row in np.asarray(log.boxes).reshape(-1, 8):
-        corners = _box_corners(row)
+        corners = box_corners(row)
         z_lo, z_hi = row[2] - row[5], row[2] + row[5]
         ring = np.vstack([corners, corners[:1]])
         for z in (z_lo, z_hi):
@@ -141,10 +130,7 @@ def draw_coverage(ax: Any, log: EpisodeLog, title: str = "", colorbar: bool = Tr
         counts.T, origin="lower", extent=(ox, ox + gx * cell, oy, oy + gy * cell),
         cmap="viridis", vmin=0, vmax=vmax, interpolation="nearest",
     )
-    for row in np.asarray(log.boxes).reshape(-1, 8):
-        ax.add_patch(Polygon(_box_corners(row), closed=True, fill=False, ec="white", lw=0.8))
-    for row in np.asarray(log.cylinders).reshape(-1, 5):
-        ax.add_patch(Circle((row[0], row[1]), row[2], fill=False, ec="white", lw=0.8))
+    draw_obstacles(ax, log, fill=False, ec="white", lw=0.8)
     ax.set_aspect("equal")
     ax.set_title(title, fontsize=9)
     if colorbar:
@@ -407,11 +393,7 @@ def show_belief(log: EpisodeLog, snapshots: list[tuple[float, np.ndarray]], out:
             ax = axes[j, c]
             ax.imshow(np.sqrt(maps[j]).T, origin="lower", extent=extent, cmap="magma",
                       interpolation="nearest")
-            for row in np.asarray(log.boxes).reshape(-1, 8):
-                ax.add_patch(Polygon(_box_corners(row), closed=True, fill=False, ec="cyan",
-                                     lw=0.6))
-            for row in np.asarray(log.cylinders).reshape(-1, 5):
-                ax.add_patch(Circle((row[0], row[1]), row[2], fill=False, ec="cyan", lw=0.6))
+            draw_obstacles(ax, log, fill=False, ec="cyan", lw=0.6)
             for i in range(log.n_uavs):
                 path = log.pos[recent, i, :2]
                 ax.plot(path[:, 0], path[:, 1], color=_COLOURS[i % len(_COLOURS)], lw=0.9)

@@ -23,14 +23,20 @@ def box_corners(row: np.ndarray) -> np.ndarray:
     return local @ np.array([[c, s], [-s, c]]) + np.array([cx, cy])
 
 
+def draw_obstacles(ax: Any, log: EpisodeLog, **style: Any) -> None:
+    """Boxes and cylinders seen from above on a 2-D axis, every outline drawn in ``style``
+    (matplotlib patch keywords: filled in grey on a top view, outlined on a map)."""
+    for row in np.asarray(log.boxes).reshape(-1, 8):
+        ax.add_patch(Polygon(box_corners(row), closed=True, **style))
+    for row in np.asarray(log.cylinders).reshape(-1, 5):
+        ax.add_patch(Circle((row[0], row[1]), row[2], **style))
+
+
 def draw_arena_and_obstacles(ax: Any, log: EpisodeLog) -> None:
     """Arena outline, boxes and cylinders (seen from above) on a 2-D axis."""
     (x0, x1), (y0, y1) = log.bounds[0], log.bounds[1]
     ax.add_patch(Rectangle((x0, y0), x1 - x0, y1 - y0, fill=False, ec="black", lw=1))
-    for row in np.asarray(log.boxes).reshape(-1, 8):
-        ax.add_patch(Polygon(box_corners(row), closed=True, fc=OBSTACLE_FILL, ec=OBSTACLE_EDGE))
-    for row in np.asarray(log.cylinders).reshape(-1, 5):
-        ax.add_patch(Circle((row[0], row[1]), row[2], fc=OBSTACLE_FILL, ec=OBSTACLE_EDGE))
+    draw_obstacles(ax, log, fc=OBSTACLE_FILL, ec=OBSTACLE_EDGE)
 
 
 def frame_axes(ax: Any, log: EpisodeLog) -> None:

@@ -73,3 +73,53 @@ def test_no_progress_prints_plain_lines_only(monkeypatch, capsys, tmp_path):
     assert int(info.value.code or 0) == 0, out.err
     assert "episodes run" in out.out
     assert "━" not in out.out + out.err  # no bar drawn
+
+
+def test_each_poll_reads_only_the_rows_appended_since_the_last(tmp_path):
+    """Rows already read are not read again: blanking the first hundred in place (no
+    size change, far before the end) leaves the count where it was, as a reader that starts
+    over each time would not."""
+    run = _run_folder(tmp_path, "vdn", "paper", total=5000)
+    _add_rows(run / "curve.csv", [f"{k},1.0" for k in range(1, 2001)])
+    watcher = TrainingWatcher(tmp_path)
+    assert watcher.poll()[0].done == 2000
+    text = (run / "curve.csv").read_text()
+    head = len("episode,team_return\n")
+    early = len("".join(f"{k},1.0\n" for k in range(1, 101)))
+    (run / "curve.csv").write_text(text[:head] + " " * early + text[head + early:])
+    _add_rows(run / "curve.csv", ["2001,1.0", "2002,1.0"])
+    _add_rows(run / "eval.csv", ["2002,4.0,0.75"])
+    polled, = watcher.poll()
+    assert polled.done == 2002 and polled.last_success == 0.75
+    assert TrainingWatcher(tmp_path).poll()[0].done == 1902  # a fresh reader reads it all
+
+
+def test_a_rewritten_or_truncated_file_is_read_again_from_the_start(tmp_path):
+    run = _run_folder(tmp_path, "vdn", "paper", total=100)
+    _add_rows(run / "curve.csv", [f"{k},1.0" for k in range(1, 41)])
+    _add_rows(run / "eval.csv", ["20,5.0,0.25", "40,6.0,0.5"])
+    watcher = TrainingWatcher(tmp_path)
+    assert watcher.poll()[0].done == 40
+    # a resumed run keeps the rows of its checkpoint and writes the file anew ...
+    (run / "curve.csv").write_text("episode,team_return\n"
+                                   + "".join(f"{k},2.0\n" for k in range(1, 31)))
+    (run / "eval.csv").write_text("episode,eval_return,eval_success\n20,5.0,0.25\n")
+    polled, = watcher.poll()
+    assert (polled.done, polled.last_success) == (30, 0.25)
+    # ... and a rewrite longer than what was read before is told from an append too
+    (run / "curve.csv").write_text("episode,team_return\n"
+                                   + "".join(f"{k},3.0\n" for k in range(1, 51)))
+    assert watcher.poll()[0].done == 50
+    (run / "curve.csv").unlink()
+    assert watcher.poll()[0].done == 0
+
+
+def test_a_row_still_being_written_counts_once_it_is_whole(tmp_path):
+    run = _run_folder(tmp_path, "vdn", "paper", total=100)
+    watcher = TrainingWatcher(tmp_path)
+    with open(run / "eval.csv", "a") as fh:
+        fh.write("10,5.0,0.2")  # no line end yet
+    assert math.isnan(watcher.poll()[0].last_success)
+    with open(run / "eval.csv", "a") as fh:
+        fh.write("5\n")
+    assert watcher.poll()[0].last_success == 0.25

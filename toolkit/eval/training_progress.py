@@ -3,7 +3,8 @@
 A suite's training runs write ``DIR/train/LABEL/SCENARIO[/...]/`` as they go (``config.json``
 first, then ``curve.csv`` rows as episodes end, ``eval.csv`` rows as greedy evaluations end,
 ``trained.json`` once finished). The bench's progress display polls them, so it works the
-same whichever process or node-local worker trains, and costs the training nothing.
+same whichever process or node-local worker trains, and costs the training nothing; each
+poll reads only the bytes appended since the one before (:class:`CsvTail`).
 """
 
 from __future__ import annotations
@@ -11,10 +12,12 @@ from __future__ import annotations
 import csv
 import json
 import math
+import os
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
+from typing import BinaryIO
 
 #: Files of a training run folder read here.
 CONFIG, CURVE, EVAL, FINISHED = "config.json", "curve.csv", "eval.csv", "trained.json"
@@ -33,28 +36,74 @@ class RunProgress:
     finished: bool  #: trained.json written
 
 
-def _rows(path: Path) -> int:
-    """Data rows of a CSV file with a header (0 when missing)."""
-    try:
-        with open(path, "rb") as fh:
-            return max(0, sum(1 for line in fh if line.strip()) - 1)
-    except OSError:
-        return 0
+#: Bytes kept from just before the read offset, to tell an appended file from a rewritten one.
+_MARK_BYTES = 64
 
 
-def _last_success(path: Path) -> float:
-    """``eval_success`` of the last row of ``eval.csv`` (NaN when none)."""
-    try:
-        with open(path, newline="") as fh:
-            rows = list(csv.DictReader(fh))
-    except OSError:
-        return math.nan
-    if not rows:
-        return math.nan
-    try:
-        return float(rows[-1].get("eval_success") or "nan")
-    except ValueError:
-        return math.nan
+class CsvTail:
+    """Follows a CSV file with a header as rows are appended, reading only the new bytes.
+
+    It remembers how far it has read (up to the last complete line), how many data rows it
+    has seen and the last one. A file that shrank, or whose bytes before that offset
+    changed (rewritten, as a resumed run rewrites its curve), is read again from the start;
+    a missing file reads as no rows.
+    """
+
+    def __init__(self, path: Path) -> None:
+        self.path = Path(path)
+        self._reset()
+
+    def _reset(self) -> None:
+        """Forget everything read."""
+        self.offset = 0
+        self.header: list[str] | None = None
+        self.rows = 0
+        self.last: list[str] | None = None
+        self._mark = b""
+
+    def _unchanged(self, fh: BinaryIO, size: int) -> bool:
+        """Whether the bytes read so far are still where they were."""
+        if size < self.offset:
+            return False
+        fh.seek(self.offset - len(self._mark))
+        return fh.read(len(self._mark)) == self._mark
+
+    def update(self) -> CsvTail:
+        """Read what was appended since the last call (everything, after a rewrite)."""
+        try:
+            with open(self.path, "rb") as fh:
+                size = os.fstat(fh.fileno()).st_size
+                if not self._unchanged(fh, size):
+                    self._reset()
+                fh.seek(self.offset)
+                chunk = fh.read(size - self.offset)
+        except OSError:
+            self._reset()
+            return self
+        end = chunk.rfind(b"\n") + 1  # a line still being written waits for the next call
+        if end == 0:
+            return self
+        lines = chunk[:end].decode("utf-8", errors="replace").splitlines()
+        for row in csv.reader(line for line in lines if line.strip()):
+            if self.header is None:
+                self.header = row
+                continue
+            self.rows += 1
+            self.last = row
+        self.offset += end
+        self._mark = chunk[max(0, end - _MARK_BYTES):end]
+        return self
+
+    def last_value(self, column: str) -> float:
+        """``column`` of the last data row as a number (NaN: no row, no such column, empty or
+        not a number)."""
+        if self.last is None or self.header is None or column not in self.header:
+            return math.nan
+        k = self.header.index(column)
+        try:
+            return float((self.last[k] if k < len(self.last) else "") or "nan")
+        except ValueError:
+            return math.nan
 
 
 class TrainingWatcher:
@@ -64,6 +113,14 @@ class TrainingWatcher:
         self.root = Path(out) / "train"
         self.clock = clock
         self._first: dict[Path, tuple[float, int]] = {}
+        self._tails: dict[Path, CsvTail] = {}
+
+    def _tail(self, path: Path) -> CsvTail:
+        """``path``'s follower, brought up to date."""
+        tail = self._tails.get(path)
+        if tail is None:
+            tail = self._tails[path] = CsvTail(path)
+        return tail.update()
 
     def poll(self) -> list[RunProgress]:
         """Every run folder found, in path order."""
@@ -77,7 +134,7 @@ class TrainingWatcher:
                 total = int(json.loads(config.read_text()).get("episodes", 0))
             except (OSError, ValueError, TypeError, AttributeError):
                 continue
-            done = _rows(run / CURVE)
+            done = self._tail(run / CURVE).rows
             finished = (run / FINISHED).is_file()
             first = self._first.setdefault(run, (now, done))
             elapsed, gained = now - first[0], done - first[1]
@@ -86,7 +143,8 @@ class TrainingWatcher:
             parts = run.relative_to(self.root).parts
             out.append(RunProgress(
                 label=parts[0], scenario="/".join(parts[1:]) or "-", done=done, total=total,
-                last_success=_last_success(run / EVAL), eta_s=0.0 if finished else eta,
+                last_success=self._tail(run / EVAL).last_value("eval_success"),
+                eta_s=0.0 if finished else eta,
                 finished=finished,
             ))
         return out

@@ -138,12 +138,18 @@ def draw_coverage(ax: Any, log: EpisodeLog, title: str = "", colorbar: bool = Tr
     return im
 
 
+def _write(fig: Any, path: Path) -> Path:
+    """Save a figure at ``path`` (its folder made where missing), close it, return ``path``."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=DPI, bbox_inches="tight")
+    plt.close(fig)
+    return path
+
+
 def _save(fig: Any, run: Path, name: str) -> str:
     """Save a figure under ``run/figures`` and return its path relative to ``run``."""
-    (run / "figures").mkdir(parents=True, exist_ok=True)
     rel = f"figures/{name}"
-    fig.savefig(run / rel, dpi=DPI, bbox_inches="tight")
-    plt.close(fig)
+    _write(fig, run / rel)
     return rel
 
 
@@ -367,11 +373,7 @@ def show_episode(log: EpisodeLog, out: str | Path, title: str = "") -> Path:
     for ax in rate_axes:
         ax.set_xlabel("t (s)")
     fig.suptitle(title or f"{log.scenario_name}, seed {log.seed}")
-    out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out, dpi=DPI, bbox_inches="tight")
-    plt.close(fig)
-    return out
+    return _write(fig, Path(out))
 
 
 def show_belief(log: EpisodeLog, snapshots: list[tuple[float, np.ndarray]], out: str | Path,
@@ -407,8 +409,4 @@ def show_belief(log: EpisodeLog, snapshots: list[tuple[float, np.ndarray]], out:
             if c == 0:
                 ax.set_ylabel(f"target {j + 1}", fontsize=9)
     fig.suptitle(title or f"{log.scenario_name}, seed {log.seed}: belief (√p) per target")
-    out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out, dpi=DPI, bbox_inches="tight")
-    plt.close(fig)
-    return out
+    return _write(fig, Path(out))

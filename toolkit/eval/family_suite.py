@@ -33,7 +33,7 @@ if TYPE_CHECKING:
     from toolkit.scenario import Scenario
 
 __all__ = ["DRAW_COLUMNS", "FamilyDraws", "FamilySpec", "check_family_entries",
-           "expand_families"]
+           "expand_families", "relative_path"]
 
 #: The columns every family suite's rows add before the drawn parameters.
 DRAW_COLUMNS: tuple[str, ...] = ("family", "draw", "cell")
@@ -72,12 +72,13 @@ def check_family_entries(specs: tuple[FamilySpec, ...], file: str, suite_dir: Pa
         if spec.start + spec.draws > size:
             raise SuiteError(file, f"families.{i}.draws", f"split {spec.split!r} holds {size} "
                              f"draws; {spec.start}+{spec.draws} do not fit")
-        out.append(spec.model_copy(update={"family": _relative(path)}))
+        out.append(spec.model_copy(update={"family": relative_path(path)}))
     return tuple(out)
 
 
-def _relative(path: Path) -> str:
-    """``path`` relative to the current directory when it lies below it, else absolute."""
+def relative_path(path: Path) -> str:
+    """``path`` relative to the current directory when it lies below it, else absolute (how
+    suites write the files they name)."""
     try:
         return str(path.resolve().relative_to(Path.cwd().resolve()))
     except ValueError:
@@ -192,7 +193,7 @@ def expand_families(suite: Suite, out_dir: Path,
     if not suite.families:
         return FamilyDraws(suite)
     found = FamilyDraws(suite)
-    root = _relative(out_dir / "draws")
+    root = relative_path(out_dir / "draws")
     per_entry: list[list[str]] = []
     for spec in suite.families:
         fam = load_family(spec.family)

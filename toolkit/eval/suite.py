@@ -48,7 +48,7 @@ from pydantic import (
 )
 
 from toolkit.errors import ConfigError, SuiteError
-from toolkit.eval.family_suite import FamilySpec, check_family_entries
+from toolkit.eval.family_suite import FamilySpec, check_family_entries, relative_path
 from toolkit.names import MAX_SEED, label_problem, seed_problem
 from toolkit.resources import data_root, find_shipped
 
@@ -274,16 +274,8 @@ def _find_file(entry: str, suite_dir: Path) -> str:
         return entry
     for base in (suite_dir, data_root()):
         if (base / raw).exists():
-            return _relative(base / raw)
+            return relative_path(base / raw)
     return entry
-
-
-def _relative(path: Path) -> str:
-    """``path`` relative to the current directory when it lies below it, else absolute."""
-    try:
-        return str(path.resolve().relative_to(Path.cwd().resolve()))
-    except ValueError:
-        return str(path.resolve())
 
 
 def _scenario_name(path: str) -> object:
@@ -351,7 +343,7 @@ def suite_from_dict(data: Any, file: str | Path = "<suite>") -> Suite:
         path = _resolve_scenario(entry, suite_dir)
         if path is None:
             raise SuiteError(file, f"scenarios.{i}", f"no scenario file found for {entry!r}")
-        resolved.append(_relative(path))
+        resolved.append(relative_path(path))
     families = check_family_entries(suite.families, file, suite_dir)
 
     if suite.axis is not None:
@@ -391,7 +383,7 @@ def suite_from_dict(data: Any, file: str | Path = "<suite>") -> Suite:
             only = []
             for j, entry in enumerate(method.scenarios):
                 path = _resolve_scenario(entry, suite_dir)
-                rel = _relative(path) if path is not None else None
+                rel = relative_path(path) if path is not None else None
                 if rel not in resolved:
                     raise SuiteError(file, f"methods.{i}.scenarios.{j}",
                                      f"{entry!r} is not one of the suite's scenarios")

@@ -12,8 +12,6 @@ from __future__ import annotations
 
 import csv
 import math
-import os
-import tempfile
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -21,6 +19,7 @@ from typing import Any
 
 import numpy as np
 
+from toolkit.atomic import atomic_file
 from toolkit.errors import CheckpointError, ConfigError
 from toolkit.learn.adapters import BatchEnv
 from toolkit.learn.collector import evaluate
@@ -98,18 +97,11 @@ def evaluate_checkpoint(checkpoint: str | Path, factory: str,
 def write_csv(evaluation: Evaluation, path: str | Path) -> Path:
     """Write the per-episode rows to ``path`` atomically (a temporary file moved there)."""
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".csv.tmp")
-    try:
-        with os.fdopen(fd, "w", newline="") as fh:
-            writer = csv.writer(fh, lineterminator="\n")
-            writer.writerow(COLUMNS)
-            for row in evaluation.rows:
-                writer.writerow(["" if math.isnan(row[c]) else
-                                 (int(row[c]) if c in ("episode", "steps") else repr(float(row[c])))
-                                 for c in COLUMNS])
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
+    with atomic_file(path, "w", newline="") as fh:
+        writer = csv.writer(fh, lineterminator="\n")
+        writer.writerow(COLUMNS)
+        for row in evaluation.rows:
+            writer.writerow(["" if math.isnan(row[c]) else
+                             (int(row[c]) if c in ("episode", "steps") else repr(float(row[c])))
+                             for c in COLUMNS])
     return path

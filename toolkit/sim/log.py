@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import json
 import os
-import tempfile
 import zipfile
 import zlib
 from dataclasses import dataclass, field, fields
@@ -13,6 +12,7 @@ from typing import Any
 
 import numpy as np
 
+from toolkit.atomic import atomic_file
 from toolkit.errors import LocatedError
 
 #: Per-sample series, each with a leading time axis T.
@@ -118,7 +118,6 @@ class EpisodeLog:
     def save(self, path: str | os.PathLike[str]) -> Path:
         """Write the log as a compressed .npz (no pickled objects), atomically."""
         path = Path(path)
-        path.parent.mkdir(parents=True, exist_ok=True)
         arrays: dict[str, np.ndarray] = {}
         for f in fields(self):
             value = getattr(self, f.name)
@@ -128,15 +127,8 @@ class EpisodeLog:
                 arrays[f.name] = np.array(list(value), dtype=str)
             else:
                 arrays[f.name] = np.asarray(value)
-        fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".npz.tmp")
-        os.close(fd)
-        try:
-            with open(tmp, "wb") as fh:
-                np.savez_compressed(fh, **arrays)
-            os.replace(tmp, path)
-        finally:
-            if os.path.exists(tmp):
-                os.unlink(tmp)
+        with atomic_file(path, "wb") as fh:
+            np.savez_compressed(fh, **arrays)
         return path
 
     @classmethod

@@ -20,6 +20,7 @@ import torch
 from torch import nn
 
 from toolkit.errors import ConfigError
+from toolkit.learn.networks import agent_extras
 
 
 class EntityAgentNetwork(nn.Module):
@@ -57,15 +58,9 @@ class EntityAgentNetwork(nn.Module):
 
     def _own_inputs(self, obs: torch.Tensor, last_action: torch.Tensor) -> torch.Tensor:
         """The agent's own values, agent-id and previous-action one-hots: (..., N, own)."""
-        parts = [obs.index_select(-1, self.own_index)]
-        lead = obs.shape[:-1]
-        if self.agent_id_input:
-            eye = torch.eye(self.n_agents, dtype=obs.dtype, device=obs.device)
-            parts.append(eye.expand(*lead[:-1], self.n_agents, self.n_agents))
-        if self.last_action_input:
-            onehot = nn.functional.one_hot(last_action.clamp(min=0), self.n_actions)
-            parts.append(onehot.to(obs.dtype) * (last_action >= 0).unsqueeze(-1).to(obs.dtype))
-        return torch.cat(parts, dim=-1)
+        extras = agent_extras(obs, last_action, self.n_agents, self.n_actions,
+                              self.agent_id_input, self.last_action_input)
+        return torch.cat([obs.index_select(-1, self.own_index), *extras], dim=-1)
 
     def q(self, obs: torch.Tensor, last_action: torch.Tensor) -> torch.Tensor:
         """Q-values (..., N, A) of observations (..., N, D) and previous actions (..., N)."""

@@ -26,6 +26,21 @@ def with_weights(network: Network, state: Mapping[str, Any]) -> Network:
     return network
 
 
+def agent_extras(obs: torch.Tensor, last_action: torch.Tensor, n_agents: int, n_actions: int,
+                 agent_id: bool, previous_action: bool) -> list[torch.Tensor]:
+    """What a shared agent network reads besides its observation (..., N, D), as asked: the
+    agent-id one-hot (..., N, N) and the previous action's one-hot (..., N, A), all zeros
+    where ``last_action`` (..., N) is -1 (none yet)."""
+    extras = []
+    if agent_id:
+        eye = torch.eye(n_agents, dtype=obs.dtype, device=obs.device)
+        extras.append(eye.expand(*obs.shape[:-2], n_agents, n_agents))
+    if previous_action:
+        onehot = nn.functional.one_hot(last_action.clamp(min=0), n_actions).to(obs.dtype)
+        extras.append(onehot * (last_action >= 0).unsqueeze(-1).to(obs.dtype))
+    return extras
+
+
 class AgentNetwork(nn.Module):
     """Q-values for every agent from its own inputs; weights shared between agents."""
 
@@ -68,16 +83,9 @@ class AgentNetwork(nn.Module):
 
         ``obs`` is (..., N, D); ``last_action`` (..., N) int64 with -1 for "none yet".
         """
-        parts = [obs]
-        lead = obs.shape[:-1]
-        if self.agent_id_input:
-            eye = torch.eye(self.n_agents, dtype=obs.dtype, device=obs.device)
-            parts.append(eye.expand(*lead[:-1], self.n_agents, self.n_agents))
-        if self.last_action_input:
-            idx = last_action.clamp(min=0)
-            onehot = nn.functional.one_hot(idx, self.n_actions).to(obs.dtype)
-            parts.append(onehot * (last_action >= 0).unsqueeze(-1).to(obs.dtype))
-        return torch.cat(parts, dim=-1)
+        extras = agent_extras(obs, last_action, self.n_agents, self.n_actions,
+                              self.agent_id_input, self.last_action_input)
+        return torch.cat([obs, *extras], dim=-1)
 
     def encode(self, obs: torch.Tensor, last_action: torch.Tensor) -> torch.Tensor:
         """The first layer and its ReLU on :meth:`inputs`, computed blockwise: the

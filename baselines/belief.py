@@ -1,4 +1,5 @@
-"""Where each target may be: a probability map per target on the coverage grid.
+"""Where each target may be: a probability map per target on the coverage grid, each cell
+cut into ``subdivision``² belief cells.
 
 Built from the :class:`~toolkit.knowledge.Briefing` and updated from the
 :class:`~toolkit.knowledge.Percept` alone (no ground truth), as in classical search theory
@@ -7,8 +8,10 @@ Built from the :class:`~toolkit.knowledge.Briefing` and updated from the
 * **Prior**: the report's Gaussian (its sigma per horizontal axis) integrated over each
   cell, clipped to the arena (the grid is the arena) and zero on cells whose centre lies
   inside an obstacle; a sigma of 0 puts all mass on the report's cell.
-* **Bayes update** at every decision step: a cell that a camera looked at is searched with
-  probability ``g = detection_probability · footprint_confidence``; if the target was not
+* **Bayes update** at every decision step: a belief cell whose centre a camera sees (the
+  simulation's camera kernel on the estimated poses, so a tilted body camera's footprint is
+  where it really is) is searched with probability
+  ``g = detection_probability · footprint_confidence``; if the target was not
   reported there, ``p(c) ← p(c)·(1 − g·seen(c)) / Σ`` (the posterior given no detection).
 * **Sighting**: the map collapses onto the sighting's cell. Where the scenario declares
   false detections, a sighting is true with the posterior probability
@@ -56,11 +59,23 @@ class BeliefConfig(Settings):
     confirm_probability: Annotated[float, Field(gt=0.0, le=1.0)] = 0.9
     """Where false detections are declared: posterior probability of a sighting from which
     its target counts as found (below it, the search goes on)."""
+    subdivision: Annotated[int, Field(ge=1, le=8)] = 2
+    """Belief cells per coverage-grid cell edge: a look marks the belief cells whose centre
+    the camera sees, so a cell much larger than a footprint's edge error would count ground
+    outside the footprint as searched, or leave ground inside it unsearched."""
 
 
-def obstacle_free_cells(briefing: Briefing) -> np.ndarray:
-    """(gx, gy) bool: cells whose centre (on the ground) lies outside every obstacle."""
-    grid = briefing.grid
+def belief_grid(grid: GridSpec, subdivision: int) -> GridSpec:
+    """The grid ``grid`` with every cell cut into ``subdivision``² equal cells."""
+    k = int(subdivision)
+    return GridSpec(np.asarray(grid.origin, float), float(grid.cell) / k,
+                    (grid.shape[0] * k, grid.shape[1] * k))
+
+
+def obstacle_free_cells(briefing: Briefing, grid: GridSpec | None = None) -> np.ndarray:
+    """(gx, gy) bool: cells of ``grid`` (default: the coverage grid) whose centre (on the
+    ground) lies outside every obstacle."""
+    grid = grid if grid is not None else briefing.grid
     c = grid.centres().reshape(-1, 2)
     pts = np.column_stack([c, np.full(len(c), 0.05)])
     return (briefing.world.fast_distance(pts) > 0.0).reshape(grid.shape)
@@ -232,8 +247,9 @@ class TeamBelief:
     def __init__(self, briefing: Briefing, cfg: BeliefConfig | None = None, seed: int = 0) -> None:
         self.cfg = cfg if cfg is not None else BeliefConfig()
         self.brief = briefing
-        self.spec = briefing.grid
-        self.free = obstacle_free_cells(briefing)
+        self.spec = belief_grid(briefing.grid, self.cfg.subdivision)
+        """The belief's grid: the coverage grid, subdivided (``subdivision``)."""
+        self.free = obstacle_free_cells(briefing, self.spec)
         self.rng = np.random.default_rng([int(seed), 26])
         self.g = float(briefing.detection_probability) * self.cfg.footprint_confidence
         self.targets: list[GridBelief | ParticleBelief] = []
@@ -251,7 +267,6 @@ class TeamBelief:
         self.confidence = np.zeros(m)
         """(M,) posterior probability that the target is where it was last sighted."""
         self._seen_time = np.full(m, np.nan)
-        self._coverage = np.asarray(briefing.initial.coverage_bits).copy()
         self._time = float(briefing.initial.time)
         self.change = np.zeros(m)
         """(M,) probability mass searched away since `reset_change` (per target)."""
@@ -271,8 +286,12 @@ class TeamBelief:
         return self.targets[j].grid(ahead)
 
     def looked(self, percept: Percept) -> np.ndarray:
-        """(gx, gy) bool: cells the cameras saw at this step (the current footprints, and the
-        cells first covered since the previous percept)."""
+        """(gx, gy) bool: belief cells whose centre a camera sees at this step (each alive
+        UAV's footprint at its estimated pose, by the simulation's camera kernel).
+
+        Only the footprints at the decision steps count: the coverage grid's cells seen in
+        between are coarser than the belief's, and counting them whole would empty ground
+        that no camera saw."""
         b = self.brief
         n = b.n_uavs
         bits = np.zeros((1, *self.spec.shape), dtype=np.int64)
@@ -286,10 +305,7 @@ class TeamBelief:
             np.array([float(percept.time)]), np.zeros((1, 0, 3)), none.copy(),
             np.zeros((1, 0), dtype=np.bool_), np.zeros((1, 0)), none.copy(), none.copy(),
         )
-        cover = np.asarray(percept.coverage_bits)
-        fresh = cover != self._coverage
-        self._coverage = cover.copy()
-        return (bits[0] != 0) | fresh
+        return bits[0] != 0
 
     def update(self, percept: Percept) -> None:
         """Propagate to the percept's time, then take in its looks and sightings."""

@@ -260,6 +260,16 @@ class ClassicalPipeline:
         """Estimated target positions (M, 3) at time ``t`` (`TargetEstimator`)."""
         return self.targets.at(t)
 
+    def _aims(self) -> np.ndarray:
+        """(M, 3) where to head for each target: its estimate, or, where the search keeps a
+        belief, the belief's centre of mass (a report clipped onto the arena's edge lies
+        outside every route; the mass it stands for lies inside)."""
+        est = np.array(self.estimates(self.now), dtype=float)
+        centres = self.search.centres()
+        if centres is not None:
+            est[:, :2] = centres
+        return est
+
     def _open_targets(self) -> np.ndarray:
         """Targets still to find: neither detected nor unreachable."""
         return np.flatnonzero(~self._detected & ~self.unreachable)
@@ -275,7 +285,7 @@ class ClassicalPipeline:
             for i in uavs:
                 self._start_sweep(int(i))
             return
-        est = self.estimates(self.now)[open_targets]
+        est = self._aims()[open_targets]
         inputs = GainInputs(
             starts=np.array(pc.pos)[uavs],
             reports=est,
@@ -487,9 +497,14 @@ class ClassicalPipeline:
                     self._start_sweep(i)
                 return
             choices = self.search.preferred(i, open_targets)
-            est = self.estimates(self.now)[choices]
+            est = self._aims()[choices]
             gap = np.linalg.norm(est[:, :2] - self.percept.pos[i, :2], axis=1)
             j = int(choices[np.argmin(gap)])
+            if not self.search.transit_first:
+                # the search plans its own transits to free legs (a report clipped onto the
+                # arena's edge has no route to it, but the ground around it does)
+                route = np.zeros((0, 3))
+                break
             goal = self._intercept(i, j)
             route = self._route(i, j, goal)
             if route is not None:

@@ -50,8 +50,11 @@ class BeliefSearchConfig(Settings):
     belief_sigma: Annotated[float, Field(ge=0.0)] = 3.0
     """Report sigma (m) from which ``search_strategy: auto`` searches on the belief (a
     declared speed bound always does)."""
-    stride: Annotated[int, Field(ge=1)] = 4
-    """Cells between candidate leg ends along a lane."""
+    stride: Annotated[int, Field(ge=1)] = 8
+    """Belief cells between candidate leg ends along a lane."""
+    lane_overlap: Annotated[float, Field(ge=0.0, lt=1.0)] = 0.1
+    """Fraction of a UAV's footprint width shared by neighbouring lanes: the belief records
+    what each pass saw, so a lane needs only the margin for the tracking error."""
     min_leg: Annotated[float, Field(gt=0.0)] = 2.0
     """Shortest leg, m."""
     max_leg: Annotated[float, Field(gt=0.0)] = 20.0
@@ -61,6 +64,9 @@ class BeliefSearchConfig(Settings):
     lookahead: Annotated[float, Field(ge=0.0)] = 1.5
     """For a moving target, legs are chosen on its belief this long after the UAV could
     reach the belief's centre (a leg takes seconds to fly), s."""
+    climb_slope: Annotated[float, Field(ge=0.0)] = 0.5
+    """Steepest climb (rise over run) flown straight from the UAV onto a leg's start, where
+    that segment is free; a steeper or blocked one climbs in place first."""
     lead_time: Annotated[float, Field(ge=0.0)] = 0.6
     """Time before a leg's end at which the next one is chosen, s."""
     replan_drop: Annotated[float, Field(gt=0.0, lt=1.0)] = 0.5
@@ -103,6 +109,10 @@ class SearchStrategy:
 
     def maps(self) -> np.ndarray | None:
         """(M, gx, gy) the targets' beliefs, where the strategy keeps them."""
+        return None
+
+    def centres(self) -> np.ndarray | None:
+        """(M, 2) the centres of mass of the targets' beliefs, where the strategy keeps them."""
         return None
 
 
@@ -261,7 +271,7 @@ class BeliefSearch(SearchStrategy):
         self.cfg: BeliefSearchConfig = host.cfg.belief_search
         b = host.brief
         self.belief = TeamBelief(b, self.cfg.belief, host.seed)
-        self.centres = b.grid.centres()
+        self.centres_grid = self.belief.spec.centres()
         n = b.n_uavs
         self.claims: list[np.ndarray | None] = [None] * n
         """Each UAV's current leg cells (gx, gy) bool, or None."""
@@ -282,6 +292,11 @@ class BeliefSearch(SearchStrategy):
             self._maps = self.belief.maps()
         return self._maps
 
+    def centres(self) -> np.ndarray:
+        """(M, 2) the centres of mass of the targets' beliefs now."""
+        maps = self.maps()
+        return np.einsum("mxy,xyk->mk", maps, self.centres_grid) / maps.sum(axis=(1, 2))[:, None]
+
     def detected(self, reported: np.ndarray) -> np.ndarray:
         """Reported detections, confirmed by the belief where false ones are declared."""
         if self.host.brief.false_detection_rate <= 0.0:
@@ -301,13 +316,13 @@ class BeliefSearch(SearchStrategy):
     def detection_probability(self, j: int, area: float) -> float:
         """Probability that searching ``area`` m² of target j's densest cells finds it."""
         p = np.sort(self.maps()[j].ravel())[::-1]
-        cells = int(area / self.host.brief.grid.cell ** 2)
+        cells = int(area / self.belief.spec.cell ** 2)
         return self.belief.g * float(p[: max(0, cells)].sum())
 
     def _free_at(self, space: PlanningSpace, alt: float) -> np.ndarray:
         key = id(space)
         if key not in self._free:
-            self._free[key] = free_cells(space, self.centres, alt)
+            self._free[key] = free_cells(space, self.centres_grid, alt)
         return self._free[key]
 
     def _planning_mass(self, i: int, j: int) -> np.ndarray:
@@ -315,7 +330,7 @@ class BeliefSearch(SearchStrategy):
         one's as it will be when UAV i gets there (``lookahead``)."""
         mass = self.maps()[j].copy()
         if self.belief.moving[j]:
-            centre = (mass[..., None] * self.centres).sum(axis=(0, 1))
+            centre = (mass[..., None] * self.centres_grid).sum(axis=(0, 1))
             gap = float(np.linalg.norm(centre - np.asarray(self.host.percept.pos[i, :2])))
             ahead = gap / self.host.speed + self.cfg.lookahead
             mass = self.belief.predicted(j, ahead)
@@ -333,26 +348,32 @@ class BeliefSearch(SearchStrategy):
         alt = search_altitude(h, i, True)
         space = h._space(alt, j)
         free = self._free_at(space, alt)
-        spacing = lane_spacing(footprint_width(alt, h.view), hc.search)
+        spacing = footprint_width(alt, h.view) * (1.0 - self.cfg.lane_overlap)
         pos = np.asarray(h.percept.pos[i], float)
         mass = self._planning_mass(i, j)
-        legs = best_leg(mass, free, self.centres, b.grid.cell, spacing, pos[:2], h.speed,
-                        hc.wide_search_speed, float(b.target_value[j]) * self.belief.g,
+        legs = best_leg(mass, free, self.centres_grid, self.belief.spec.cell, spacing, pos[:2],
+                        h.speed, hc.wide_search_speed, float(b.target_value[j]) * self.belief.g,
                         self.cfg)
         here = np.array([*pos[:2], alt])
-        # climb (or descend) in place to the search altitude first, where that is free
         climb = abs(pos[2] - alt) > 0.3
-        if climb and not space.segment_valid(pos, here):
-            legs = []
+        # where a straight climb onto the leg is not flown, climb (or descend) in place first
+        in_place = not climb or space.segment_valid(pos, here)
         for _, a, z in legs:
             p_a, p_z = np.array([*a, alt]), np.array([*z, alt])
             if not space.segment_valid(p_a, p_z):
                 continue
-            route = self._transit(i, space, here, p_a)
-            if route is None:
+            run = float(np.linalg.norm(p_a[:2] - pos[:2]))
+            if climb and abs(pos[2] - alt) <= self.cfg.climb_slope * run \
+                    and space.segment_valid(pos, p_a):
+                route = p_a[None]
+            elif in_place:
+                route = self._transit(i, space, here, p_a)
+                if route is None:
+                    continue
+                if climb:
+                    route = np.vstack([here[None], route])
+            else:
                 continue
-            if climb:
-                route = np.vstack([here[None], route])
             h._set(i, "search", j, np.vstack([route, p_z[None]]), hc.wide_search_speed,
                    hc.wide_searching, space)
             self.claims[i] = self._leg_cells(a, z, spacing)
@@ -376,7 +397,7 @@ class BeliefSearch(SearchStrategy):
 
     def _leg_cells(self, a: np.ndarray, z: np.ndarray, spacing: float) -> np.ndarray:
         """(gx, gy) bool: cells within half a lane spacing of the leg a → z."""
-        c = self.centres
+        c = self.centres_grid
         ab = z - a
         denom = max(float(ab @ ab), 1e-12)
         t = np.clip(((c[..., 0] - a[0]) * ab[0] + (c[..., 1] - a[1]) * ab[1]) / denom, 0.0, 1.0)

@@ -73,7 +73,7 @@ def test_no_search_leg_enters_an_obstacle_or_leaves_the_arena() -> None:
     radius = float(b.params.collision_radius)
     for trial in range(6):
         # mass everywhere, most of it on and around the buildings and at the walls
-        maps = rng.random((b.n_targets, *b.grid.shape)) ** 8
+        maps = rng.random((b.n_targets, *search.belief.spec.shape)) ** 8
         maps /= maps.sum(axis=(1, 2), keepdims=True)
         search._maps = maps
         i = trial % b.n_uavs
@@ -116,7 +116,7 @@ def test_belief_snapshots_are_kept_and_drawn(tmp_path: Path) -> None:
     kept = pipe.belief_snapshots()
     assert [round(t, 6) for t, _ in kept] == [0.0, 1.0, 2.0]
     for _, maps in kept:
-        assert maps.shape == (scenario.n_targets, *make_briefing(sim).grid.shape)
+        assert maps.shape == (scenario.n_targets, *pipe.search.belief.spec.shape)
         np.testing.assert_allclose(maps.sum(axis=(1, 2)), 1.0, rtol=1e-5)
     out = show_belief(sim.log, kept, tmp_path / "strip.png")
     assert out.stat().st_size > 10_000

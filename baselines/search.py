@@ -65,8 +65,9 @@ class BeliefSearchConfig(Settings):
     """For a moving target, legs are chosen on its belief this long after the UAV could
     reach the belief's centre (a leg takes seconds to fly), s."""
     climb_slope: Annotated[float, Field(ge=0.0)] = 0.5
-    """Steepest climb (rise over run) flown straight from the UAV onto a leg's start, where
-    that segment is free; a steeper or blocked one climbs in place first."""
+    """Slope (rise over run) at which a UAV below (or above) its search altitude climbs
+    towards its next leg, where that segment is free; where the leg is too near for it, or
+    the climb is blocked, it climbs in place first."""
     lead_time: Annotated[float, Field(ge=0.0)] = 0.6
     """Time before a leg's end at which the next one is chosen, s."""
     replan_drop: Annotated[float, Field(gt=0.0, lt=1.0)] = 0.5
@@ -362,10 +363,9 @@ class BeliefSearch(SearchStrategy):
             p_a, p_z = np.array([*a, alt]), np.array([*z, alt])
             if not space.segment_valid(p_a, p_z):
                 continue
-            run = float(np.linalg.norm(p_a[:2] - pos[:2]))
-            if climb and abs(pos[2] - alt) <= self.cfg.climb_slope * run \
-                    and space.segment_valid(pos, p_a):
-                route = p_a[None]
+            route = self._climb_onto(i, space, pos, p_a) if climb else None
+            if route is not None:
+                pass
             elif in_place:
                 route = self._transit(i, space, here, p_a)
                 if route is None:
@@ -382,6 +382,34 @@ class BeliefSearch(SearchStrategy):
             return
         self.claims[i] = None
         h._start_sweep(i)
+
+    def _climb_onto(self, i: int, space: PlanningSpace, pos: np.ndarray,
+                    goal: np.ndarray) -> np.ndarray | None:
+        """Polyline (K, 3) from ``pos`` to ``goal`` (at the search altitude) that climbs (or
+        descends) at ``climb_slope`` towards it, in place first only for what the slope
+        cannot make up over the distance, then flies level (straight where free, else
+        OMPL); None where that climb is blocked."""
+        rise = float(goal[2]) - float(pos[2])
+        gap = goal[:2] - pos[:2]
+        run = float(np.linalg.norm(gap))
+        slope = self.cfg.climb_slope
+        if run <= 0.0 or slope <= 0.0:
+            return None
+        along = min(run, abs(rise) / slope)
+        top = np.array([*(pos[:2] + gap * (along / run)), goal[2]])
+        pts = [top]
+        lift = abs(rise) - slope * along
+        if lift > 1e-6:  # too near for the slope: rise the rest in place first
+            pts.insert(0, np.array([*pos[:2], pos[2] + math.copysign(lift, rise)]))
+        legs = [pos, *pts]
+        if not all(space.segment_valid(a, b) for a, b in zip(legs[:-1], legs[1:], strict=True)):
+            return None
+        if np.linalg.norm(goal - top) > 1e-6:
+            rest = self._transit(i, space, top, goal)
+            if rest is None:
+                return None
+            pts += list(rest)
+        return np.array(pts)
 
     def _transit(self, i: int, space: PlanningSpace, here: np.ndarray,
                  goal: np.ndarray) -> np.ndarray | None:

@@ -145,3 +145,27 @@ def test_a_sighting_under_declared_false_detections_is_weighed_by_bayes() -> Non
     for p in (0.0, 0.01, 0.3):
         assert team.sighting_weight(p) == pytest.approx(g * p / (g * p + f), rel=1e-12)
     assert team.sighting_weight(0.3) > 0.9 > team.sighting_weight(0.001)
+
+
+def test_a_look_marks_exactly_the_belief_cells_inside_the_footprint() -> None:
+    from toolkit.inform import make_briefing, make_percept
+    from toolkit.scenario import load_scenario
+    from toolkit.sim.simulation import Simulation
+
+    uncertain = Path(__file__).resolve().parents[2] / "scenarios" / "uncertain_reports.yaml"
+    sim = Simulation(load_scenario(uncertain), seed=0, log=False)
+    team = TeamBelief(make_briefing(sim), BeliefConfig(subdivision=4))
+    assert team.spec.cell == pytest.approx(0.125) and team.spec.shape == (320, 320)
+    # level at 9 m, yaw 0: the ground square of half-width 9·tan(4°) = 0.629 m
+    x0, y0, h = 10.06, 20.31, 9.0
+    sim.place_uav(0, [x0, y0, h])
+    half = h * math.tan(math.radians(4.0))
+    c = team.spec.centres()
+    inside = (np.abs(c[..., 0] - x0) <= half) & (np.abs(c[..., 1] - y0) <= half)
+    looked = team.looked(make_percept(sim))
+    far = np.hypot(c[..., 0] - x0, c[..., 1] - y0) > 3.0  # the other UAVs, on the ground
+    np.testing.assert_array_equal(looked & ~far, inside)
+    # x 9.43-10.69 and y 19.68-20.94 hold 11 centres each (0.0625 + 0.125·k): the seen area is
+    # the footprint's 1.58 m² to within a cell along its rim
+    assert int(inside.sum()) == 121
+    assert abs(inside.sum() * 0.125**2 - (2 * half) ** 2) < 4 * 2 * half * 0.125

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import numpy as np
@@ -56,10 +57,11 @@ def test_a_leg_over_more_mass_wins_when_it_pays_for_its_length() -> None:
     np.testing.assert_allclose(last, [0.5, 3.5])
 
 
-def _pipeline(name: str, strategy: str = "belief") -> tuple[ClassicalPipeline, Simulation]:
-    sim = Simulation(load_scenario(SCENARIOS / name), seed=0, log=False)
+def _pipeline(name: str, strategy: str = "belief", seed: int = 0
+              ) -> tuple[ClassicalPipeline, Simulation]:
+    sim = Simulation(load_scenario(SCENARIOS / name), seed=seed, log=False)
     pipe = ClassicalPipeline(search_strategy=strategy)
-    pipe.reset(make_briefing(sim), 0)
+    pipe.reset(make_briefing(sim), seed)
     return pipe, sim
 
 
@@ -135,3 +137,31 @@ def test_a_freed_uav_prefers_a_moving_target_nobody_searches() -> None:
     # static targets keep every open target as a choice
     static, _ = _pipeline("uncertain_reports.yaml")
     np.testing.assert_array_equal(static.search.preferred(0, np.array([1, 2])), [1, 2])
+
+
+def test_a_report_clipped_into_the_corner_is_searched_around_its_mass() -> None:
+    # seed 9 draws the bike's report (sigma 8 m) beyond the arena's corner: clipped to (0, 40)
+    pipe, _ = _pipeline("uncertain_reports.yaml", seed=9)
+    brief = pipe.brief
+    bike = 2
+    np.testing.assert_allclose(np.asarray(brief.reports[bike])[:2], [0.0, 40.0])
+    assert not pipe.unreachable.any()
+    # the prior's centre of mass: a normal truncated at its mean has its mean σ·√(2/π) inside
+    inset = 8.0 * math.sqrt(2.0 / math.pi)
+    np.testing.assert_allclose(pipe.search.centres()[bike], [inset, 40.0 - inset], atol=0.02)
+
+
+def test_the_uavs_climb_towards_their_first_legs() -> None:
+    pipe, _ = _pipeline("uncertain_reports.yaml")
+    slope = pipe.cfg.belief_search.climb_slope
+    for task in pipe.tasks:
+        p, _, _ = task.ref.sample(np.linspace(0.0, task.ref.duration, 600))
+        alt = p[:, 2].max()
+        climbing = p[:, 2] < alt - 0.3
+        run = np.linalg.norm(p[:, :2] - p[0, :2], axis=1)
+        # on the way up the UAV already flies towards its leg: at the slope, from where it
+        # leaves the take-off point (corners are rounded by up to 0.3 m)
+        assert run[climbing][-1] > 1.0
+        moving = climbing & (run > 0.3)
+        lift = p[moving, 2][0] - p[0, 2]
+        assert (p[moving, 2] - p[0, 2] <= lift + slope * run[moving] + 0.3).all()

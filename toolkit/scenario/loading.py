@@ -15,6 +15,7 @@ import difflib
 import re
 import types
 import typing
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -106,14 +107,19 @@ def _step(node: Any, comp: str | int) -> tuple[Any, bool]:
     return None, False
 
 
-def field_path(loc: tuple[str | int, ...], data: Any) -> str:
-    """Render a pydantic loc as ``targets[1].motion.points[0]``, dropping union tags."""
-    out = ""
+def _walk(loc: tuple[str | int, ...], data: Any) -> Iterator[tuple[str | int, Any]]:
+    """Each component of a loc that is not a union tag, with the input it leads to."""
     node = data
     for comp in loc:
         node, is_tag = _step(node, comp)
-        if is_tag:
-            continue
+        if not is_tag:
+            yield comp, node
+
+
+def field_path(loc: tuple[str | int, ...], data: Any) -> str:
+    """Render a pydantic loc as ``targets[1].motion.points[0]``, dropping union tags."""
+    out = ""
+    for comp, _ in _walk(loc, data):
         if isinstance(comp, int):
             out += f"[{comp}]"
         else:
@@ -150,10 +156,7 @@ def _model_at(root: type[BaseModel], loc: tuple[str | int, ...], data: Any) -> t
     model: Any = root
     tp: Any = root
     node = data
-    for comp in loc:
-        node, is_tag = _step(node, comp)
-        if is_tag:
-            continue
+    for comp, node in _walk(loc, data):  # the last node is read after the loop
         if isinstance(comp, int):
             args = typing.get_args(_strip(tp))
             tp = args[0] if args else None

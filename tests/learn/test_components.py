@@ -132,7 +132,7 @@ def test_cli_trains_any_pettingzoo_factory(tmp_path, monkeypatch) -> None:
         "--set", "learning_starts=8", "--set", "batch_size=8", "--set", "train_every=4"])
     main()
     curve = pd.read_csv(out / "curve.csv")
-    assert len(curve) == 40 and curve["coverage"].isna().all()
+    assert len(curve) == 40 and "coverage" not in curve.columns  # no recon-only columns
     assert set(curve["team_return"].round(6)) <= set(ADDITIVE.reshape(-1).round(6))
 
 

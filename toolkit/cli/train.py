@@ -138,10 +138,22 @@ def register(app: typer.Typer) -> None:
 
 
 def _report(result: TrainResult) -> None:
-    """Print what a finished run did and its best greedy evaluation."""
+    """Print what a finished run did, its throughput, its last greedy evaluation and its
+    best one (when the run kept it)."""
     typer.echo(f"trained {result.episodes} episodes ({result.env_steps} env steps, "
                f"{result.updates} updates) into {result.out_dir}")
-    if math.isfinite(result.best_eval):
+    speed = result.throughput
+    if speed.get("env_steps"):
+        typer.echo(f"throughput: {speed['env_steps_per_cpu_s']:.0f} env steps per CPU second, "
+                   f"{speed['env_steps_per_wall_s']:.0f} per wall second ({speed['env_steps']:.0f}"
+                   f" training steps, {speed['eval_env_steps']:.0f} evaluation steps, "
+                   f"{speed['cpu_s']:.1f} CPU s; {result.out_dir / 'throughput.json'})")
+    last = result.last_eval
+    if last and "eval_return_but_last" in last and not math.isnan(last["eval_return_but_last"]):
+        typer.echo(f"last greedy evaluation (episode {last['episode']:.0f}): mean team return "
+                   f"{last['eval_return']:.2f}, {last['eval_return_but_last']:.2f} without each "
+                   "episode's last step (EPyMARL's count)")
+    if math.isfinite(result.best_eval) and (result.out_dir / "policy_best.pt").exists():
         won = (f"success {result.best_success:.0%}, "
                if math.isfinite(result.best_success) else "")
         typer.echo(f"best greedy evaluation: {won}mean team return {result.best_eval:.1f} "

@@ -131,6 +131,8 @@ class PettingZooAdapter:
     """
 
     num_envs = 1
+    recon_metrics = False
+    """No coverage, targets or success: the run's CSVs leave recon's columns out."""
 
     def __init__(self, env: Any, max_steps: int | None, source: str = "--env",
                  default_max_steps: int = 400, use_state: bool = True) -> None:

@@ -25,7 +25,12 @@ after every step the run counts the environment steps of the copies that were in
 episode and the learner's due ``update`` runs, its losses going to every episode not yet
 committed. A committed episode enters the learner (``observe``, then ``update`` with
 ``stored``), writes its curve row and advances the episode counter, in (step, copy index)
-order.
+order. A call may also stop starting episodes once the run has done ``stop_steps``
+environment steps (a step-counted evaluation or checkpoint is due), draining the copies
+in flight. The episodes the learner gets follow the run's ``time_limit``: an episode cut
+by its step limit keeps its last step non-terminal (``bootstrap``), or has it terminal
+(``terminal``), or terminal with reward 0 (``terminal_zero``, EPyMARL's); the curve rows
+count the real rewards.
 
 Evaluation (:func:`evaluate`) plays the ``eval_episodes`` episodes of the run's evaluation
 seeds with the learner's deterministic policy; it touches neither the learner, the curve
@@ -61,6 +66,7 @@ class Run(Protocol):
     restart: str
     episodes: int
     env_steps: int
+    time_limit: str
 
     def team_reward(self, rewards: np.ndarray) -> np.ndarray:
         """Team reward (B,) from per-agent rewards (B, N)."""
@@ -96,6 +102,7 @@ class _Copies:
         self.coverage = np.full(b, math.nan)
         self.detected = np.full(b, math.nan)
         self.terms = {name: np.zeros(b) for name in spec.reward_terms}
+        self.cut = np.zeros(b, np.bool_)  # the episode ended by its step limit
         self.losses: list[list[float]] = [[] for _ in range(b)]
         self.extras: dict[str, np.ndarray] = {}
         if keep_steps:
@@ -124,6 +131,7 @@ class _Copies:
         self.alive_count[rows] = float(self.spec.n_agents)
         self.coverage[rows] = math.nan
         self.detected[rows] = math.nan
+        self.cut[rows] = False
         for arr in self.terms.values():
             arr[rows] = 0.0
         for c in rows.tolist():
@@ -168,11 +176,21 @@ class _Copies:
                 self.extras[name][rows, t] = value[rows]
         self.t[rows] += 1
 
-    def episodes(self, rows: np.ndarray) -> Episodes:
-        """The recorded episodes of copies ``rows``, in that order."""
+    def episodes(self, rows: np.ndarray, time_limit: str = "bootstrap") -> Episodes:
+        """The recorded episodes of copies ``rows``, in that order, an episode cut by its
+        step limit told to the learner as ``time_limit`` says (module doc)."""
+        reward, term = self.rew[rows], self.term[rows]
+        cut = np.flatnonzero(self.cut[rows])
+        if time_limit != "bootstrap" and len(cut):
+            last = self.t[rows][cut] - 1
+            term = term.copy()
+            term[cut, last] = True
+            if time_limit == "terminal_zero":
+                reward = reward.copy()
+                reward[cut, last] = 0.0
         return Episodes(
             obs=self.obs[rows], state=self.state[rows], alive=self.alive[rows],
-            actions=self.act[rows], reward=self.rew[rows], terminated=self.term[rows],
+            actions=self.act[rows], reward=reward, terminated=term,
             length=self.t[rows].copy(),
             avail=self.avail[rows] if self.avail is not None else None,
             extras={name: arr[rows] for name, arr in self.extras.items()},
@@ -194,6 +212,8 @@ class _Sink(Protocol):
     def stepped(self, active: np.ndarray, in_flight: np.ndarray, copies: _Copies) -> None: ...
 
     def commit(self, rows: np.ndarray, episode: np.ndarray, copies: _Copies) -> None: ...
+
+    def more(self) -> bool: ...
 
 
 def no_action(spec: EnvSpec, b: int) -> np.ndarray:
@@ -257,7 +277,9 @@ def play(env: BatchEnv, spec: EnvSpec, restart: str, plan: Plan, actor: _Actor,
         res = env.step(acted.actions)
         avail = mask()
         copies.record(active, acted, team_reward(res.rewards), res, avail)
-        done = active & (res.terminated | res.truncated | (copies.t >= spec.max_steps))
+        limit = res.truncated | (copies.t >= spec.max_steps)
+        done = active & (res.terminated | limit)
+        copies.cut |= done & limit & ~res.terminated
         sink.stepped(active, active | waiting, copies)
         active &= ~done
         waiting |= done
@@ -267,7 +289,7 @@ def play(env: BatchEnv, spec: EnvSpec, restart: str, plan: Plan, actor: _Actor,
             sink.commit(np.flatnonzero(commit), episode, copies)
             waiting &= ~commit
         if lock:
-            if active.any() or nxt >= end:
+            if active.any() or nxt >= end or not sink.more():
                 continue
             obs, state, alive = env.reset(plan.round_seed(nxt))
             obs = np.array(obs)
@@ -276,7 +298,7 @@ def play(env: BatchEnv, spec: EnvSpec, restart: str, plan: Plan, actor: _Actor,
             last_action = no_action(spec, b)
             hidden = actor.initial_hidden(b)
             continue
-        go = np.flatnonzero(done)[: max(0, end - nxt)]
+        go = np.flatnonzero(done)[: max(0, end - nxt) if sink.more() else 0]
         if not len(go):
             continue
         new_obs, new_state, new_alive = env.reset_copies(
@@ -324,9 +346,13 @@ class _TrainSink:
 
     keep_steps = True
 
-    def __init__(self, run: Run) -> None:
+    def __init__(self, run: Run, stop_steps: int | None = None) -> None:
         self.run = run
+        self.stop_steps = stop_steps
         self.rows: list[dict[str, float]] = []
+
+    def more(self) -> bool:
+        return self.stop_steps is None or self.run.env_steps < self.stop_steps
 
     def before_act(self) -> None:
         self.run.learner.set_progress(self.run.env_steps, self.run.episodes)
@@ -341,7 +367,7 @@ class _TrainSink:
 
     def commit(self, rows: np.ndarray, episode: np.ndarray, copies: _Copies) -> None:
         run = self.run
-        run.learner.observe(copies.episodes(rows))
+        run.learner.observe(copies.episodes(rows, run.time_limit))
         losses = run.learner.update(run.env_steps, stored=True)
         values = run.learner.curve_values(run.env_steps, run.episodes)
         for c in rows.tolist():
@@ -370,6 +396,9 @@ class _EvalSink:
     def before_act(self) -> None:
         pass
 
+    def more(self) -> bool:
+        return True
+
     def stepped(self, active: np.ndarray, in_flight: np.ndarray, copies: _Copies) -> None:
         pass
 
@@ -390,14 +419,16 @@ class _EvalSink:
             out["lost"][e] = math.nan if math.isnan(won) else self.n - copies.alive_count[c]
 
 
-def train_episodes(run: Run, target: int) -> list[dict[str, float]]:
+def train_episodes(run: Run, target: int, stop_steps: int | None = None
+                   ) -> list[dict[str, float]]:
     """Play training episodes ``run.episodes … target − 1`` (lock-step: whole rounds),
-    learning on the learner's schedule; the curve rows in the order they were committed."""
+    learning on the learner's schedule, none started once ``stop_steps`` env steps are done;
+    the curve rows in the order they were committed."""
     b = run.env.num_envs
     plan = Plan(run.episodes, target - run.episodes,
                 round_seed=lambda e: episode_seed(run.seed, e),
                 env_seed=lambda e: train_env_seed(run.seed, e, b))
-    sink = _TrainSink(run)
+    sink = _TrainSink(run, stop_steps)
     play(run.env, run.spec, run.restart, plan, _LearnerActor(run.learner), run.team_reward,
          sink)
     return sink.rows

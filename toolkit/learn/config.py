@@ -27,10 +27,13 @@ SELECT_ON = ("success", "return")
 OPTIMIZERS = ("adam", "rmsprop")
 VECTOR_RESETS = ("auto", "lockstep")
 CRITICS = ("auto", "state", "state_obs", "obs")
+TIME_LIMITS = ("bootstrap", "terminal", "terminal_zero")
 
 #: Values that a saved config (config.json, checkpoint) written before the option existed
 #: was trained with; :meth:`LearnerConfig.from_saved` fills them in instead of the defaults.
-LEGACY_DEFAULTS: dict[str, Any] = {"vector_reset": "lockstep", "allocator": None}
+LEGACY_DEFAULTS: dict[str, Any] = {"vector_reset": "lockstep", "allocator": None,
+                                   "time_limit": "bootstrap", "keep_best": True,
+                                   "eval_every_steps": 0, "checkpoint_every_steps": 0}
 
 PositiveInt = Annotated[int, Field(ge=1)]
 NonNegativeInt = Annotated[int, Field(ge=0)]
@@ -164,6 +167,22 @@ class LearnerConfig(Settings):
     scores of ±9 points overstates the chosen network less; each evaluation keeps its 32
     episodes. Saved configs keep the value they were trained with."""
 
+    eval_every_steps: NonNegativeInt = 0
+    """Environment steps between greedy evaluations (EPyMARL's ``test_interval``); 0: every
+    ``eval_every`` episodes. When set, ``eval_every`` is unused and an evaluation runs after
+    the first episode that ends at least this many steps after the last one, the first
+    after the run's first episode (as EPyMARL's loop tests at t_env = 25)."""
+
+    checkpoint_every_steps: NonNegativeInt = 0
+    """Environment steps between checkpoints (EPyMARL's ``save_model_interval``), on the
+    rule of ``eval_every_steps``; 0: every ``checkpoint_every`` episodes. The run's last
+    episode always writes one."""
+
+    keep_best: bool = True
+    """Keep the network of the best greedy evaluation as ``policy_best.pt`` (model
+    selection, ``select_on``). False: EPyMARL's choice, no selection: only the final
+    ``policy.pt`` is written, and suites fly the final network."""
+
     eval_episodes: PositiveInt = 32
     """Greedy episodes per evaluation (32: a success rate to about ±9 points, one s.d.)."""
 
@@ -254,6 +273,16 @@ class LearnerConfig(Settings):
     ``auto``: ``state`` for ``mappo``, ``obs`` for ``ippo``. An agent id one-hot is always
     appended."""
 
+    time_limit: Literal[TIME_LIMITS] = "bootstrap"
+    """What the learner is told about an episode cut by its step limit (the env's
+    truncation or ``max_steps``): ``bootstrap`` (recon's: a truncation, not an end; the
+    target of the last step bootstraps from the value of the next observation, which is
+    right for a limit the agents cannot see), ``terminal`` (the last step is learned as
+    terminal, its reward kept) or ``terminal_zero`` (EPyMARL's on PettingZoo tasks: terminal
+    and reward 0, since its wrapper drops the rewards of the step on which the env's agents
+    leave; EPyMARL also does so when all agents terminate, which recon does not copy). The
+    curve, eval.csv and every printed return count the real rewards either way."""
+
     death_mask: bool = True
     """On-policy: a lost agent's critic input is zeros but its id (the MAPPO paper's death
     masking); its steps after the loss count in no loss either way."""
@@ -327,8 +356,18 @@ PRESETS: dict[str, dict[str, Any]] = {
         "replay_episodes": 5000, "episode_batch": 32, "learning_starts": 0,
         "updates_per_train": 1, "learn_after_store": True, "standardise_rewards": True,
         "team_reward": "sum", "num_envs": 1, "numpy_acting": True,
+        # EPyMARL's cadence (gymma.yaml: test_interval 50000, test_nepisode 100; default.yaml
+        # save_model_interval 50000) and its PettingZoo time-limit handling; no model
+        # selection (EPyMARL reports its last test and keeps the final network)
+        "eval_every_steps": 50_000, "eval_episodes": 100, "checkpoint_every_steps": 50_000,
+        "keep_best": False, "select_on": "return", "time_limit": "terminal_zero",
     },
 }
+
+#: Values of the ``epymarl`` preset that are recon's own choice, not EPyMARL's (flagged
+#: at start-up as the defaults are): ``numpy_acting`` (the same Q-values to float32
+#: rounding, computed faster).
+NOT_FROM_EPYMARL = frozenset({"numpy_acting"})
 
 #: Per-method changes on top of a preset (EPyMARL's iql.yaml differs from vdn/qmix).
 METHOD_PRESETS: dict[str, dict[str, dict[str, Any]]] = {

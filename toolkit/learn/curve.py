@@ -14,13 +14,18 @@ from toolkit.learn.loggers import ScalarSink
 #: Columns every curve has, before the reward terms; the metric columns come after them.
 LEAD_COLUMNS = ("episode", "team_return")
 TAIL_COLUMNS = ("coverage", "targets_detected", "epsilon", "lr", "loss")
+#: Tail columns only an env with recon's metrics fills.
+RECON_COLUMNS = ("coverage", "targets_detected")
 #: Longer curves are drawn decimated (every k-th episode) to keep plotting fast.
 MAX_PLOT_POINTS = 5000
 
 
-def curve_columns(reward_terms: Sequence[str]) -> list[str]:
-    """Column order: episode, team_return, each reward term, then the tail columns."""
-    return [*LEAD_COLUMNS, *reward_terms, *TAIL_COLUMNS]
+def curve_columns(reward_terms: Sequence[str], recon_metrics: bool = True) -> list[str]:
+    """Column order: episode, team_return, each reward term, then the tail columns (without
+    recon's coverage and targets when the env reports no ``recon_metrics``)."""
+    tail = TAIL_COLUMNS if recon_metrics else tuple(c for c in TAIL_COLUMNS
+                                                    if c not in RECON_COLUMNS)
+    return [*LEAD_COLUMNS, *reward_terms, *tail]
 
 
 class CurveWriter:

@@ -11,13 +11,11 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from pydantic import ValidationError
-
 from toolkit.errors import ScenarioError
 from toolkit.families.model import Family
 from toolkit.resources import shipped_path
 from toolkit.scenario import load_scenario, scenario_from_dict
-from toolkit.scenario.loading import located_error, read_yaml
+from toolkit.scenario.loading import read_yaml, validate_sections
 
 __all__ = ["FAMILY_DIR", "SCENARIO_DIR", "LoadedFamily", "family_from_dict", "is_family_file",
            "load_family", "resolve_family"]
@@ -66,13 +64,7 @@ def family_from_dict(data: Any, source: str = "<memory>", folder: Path | None = 
                      ) -> LoadedFamily:
     """Validate a family mapping (base paths resolve from ``folder``); one located
     ScenarioError on any problem."""
-    if not isinstance(data, dict):
-        got = "an empty document" if data is None else type(data).__name__
-        raise ScenarioError(source, "<top level>", f"expected a mapping of sections, got {got}")
-    try:
-        model = Family.model_validate(data)
-    except ValidationError as exc:
-        raise located_error(exc, data, source, root=Family) from None
+    model = validate_sections(Family, data, source)
     return LoadedFamily(model, source, _base(model, folder or Path.cwd(), source))
 
 

@@ -17,7 +17,7 @@ import types
 import typing
 from collections.abc import Iterator
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 import yaml
 from pydantic import BaseModel, ValidationError
@@ -31,7 +31,7 @@ from toolkit.scenario.types import ScenarioCheckError
 
 __all__ = [
     "field_path", "load_scenario", "located_error", "read_yaml", "resolve_scenario_file",
-    "scenario_from_dict",
+    "scenario_from_dict", "validate_sections",
 ]
 
 
@@ -250,16 +250,25 @@ def located_error(exc: ValidationError, data: Any, source: str,
 
 
 # ------------------------------------------------------------------------------- loading
-def scenario_from_dict(data: Any, source: str | Path = MEMORY_SOURCE) -> Scenario:
-    """Validate a mapping as a scenario; raise one located ScenarioError on any problem."""
-    source = str(source)
+Model = TypeVar("Model", bound=BaseModel)
+
+
+def validate_sections(model: type[Model], data: Any, source: str) -> Model:
+    """Validate a document of sections (a scenario's, a family's) as ``model``; anything but
+    a mapping, or any field pydantic refuses, raises one located ScenarioError."""
     if not isinstance(data, dict):
         got = "an empty document" if data is None else type(data).__name__
         raise ScenarioError(source, "<top level>", f"expected a mapping of sections, got {got}")
     try:
-        scenario = Scenario.model_validate(data)
+        return model.model_validate(data)
     except ValidationError as exc:
-        raise located_error(exc, data, source) from None
+        raise located_error(exc, data, source, root=model) from None
+
+
+def scenario_from_dict(data: Any, source: str | Path = MEMORY_SOURCE) -> Scenario:
+    """Validate a mapping as a scenario; raise one located ScenarioError on any problem."""
+    source = str(source)
+    scenario = validate_sections(Scenario, data, source)
     try:
         check_scenario(scenario)
     except ScenarioCheckError as exc:

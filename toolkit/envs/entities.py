@@ -12,12 +12,16 @@ from __future__ import annotations
 
 import numpy as np
 
+from toolkit.envs.parts import OWN_PARTS, TARGET_SIZE, TEAMMATE_SIZE, lay_out
+
 ENTITY_PARTS: tuple[tuple[str, int, str], ...] = (
-    ("teammates", 7, "max_teammates"),
-    ("targets", 5, "max_targets"),
+    ("teammates", TEAMMATE_SIZE, "max_teammates"),
+    ("targets", TARGET_SIZE + 1, "max_targets"),
     ("obstacles", 4, "max_obstacles"),
 )
 """(set name, features per row with the mask last, env field giving the number of rows)."""
+KEPT_PARTS = (*(name for name, _ in OWN_PARTS), "task", "ranges", "coverage")
+"""The Eq. 22 parts this form keeps as they are, in order."""
 
 
 def nearest_obstacle_points(pos: np.ndarray, boxes: np.ndarray,
@@ -69,17 +73,9 @@ class EntitySets:
         self.extent = np.asarray(extent, dtype=np.float64)
         self.maxima = dict(maxima)
         self.clip = float(clip)
-        sizes = [("own_pos", 3), ("own_vel", 3), ("own_att", 3), ("own_rate", 3)]
-        for name in ("task", "ranges", "coverage"):
-            part = flat_layout[name]
-            sizes.append((name, part.stop - part.start))
-        sizes += [(name, width * self.maxima[name]) for name, width, _ in ENTITY_PARTS]
-        self.layout: dict[str, slice] = {}
-        start = 0
-        for name, size in sizes:
-            self.layout[name] = slice(start, start + size)
-            start += size
-        self.obs_dim = start
+        kept = [(name, flat_layout[name].stop - flat_layout[name].start) for name in KEPT_PARTS]
+        self.layout, self.obs_dim = lay_out(
+            kept + [(name, width * self.maxima[name]) for name, width, _ in ENTITY_PARTS])
         self.entity_layout: dict[str, tuple[int, int, int]] = {
             name: (self.layout[name].start, self.maxima[name], width)
             for name, width, _ in ENTITY_PARTS
@@ -92,12 +88,12 @@ class EntitySets:
         zeros."""
         B, N = rows.shape
         out = np.zeros((B, N, self.obs_dim), dtype=np.float32)
-        for name in ("own_pos", "own_vel", "own_att", "own_rate", "task", "ranges", "coverage"):
+        for name in KEPT_PARTS:
             out[..., self.layout[name]] = flat[..., self.flat[name]]
         # teammates: Eq. 22's 7 values whose alive flag is the mask (a lost one is all zeros)
-        mates = flat[..., self.flat["teammates"]].reshape(B, N, N - 1, 7)
+        mates = flat[..., self.flat["teammates"]].reshape(B, N, N - 1, TEAMMATE_SIZE)
         self._fill(out, "teammates", mates)
-        targets = flat[..., self.flat["targets"]].reshape(B, N, -1, 4)
+        targets = flat[..., self.flat["targets"]].reshape(B, N, -1, TARGET_SIZE)
         self._fill(out, "targets", self._with_mask(targets))
         self._fill(out, "obstacles", self._obstacles(pos))
         out *= rows[..., None]

@@ -55,6 +55,7 @@ import numpy as np
 from numba import njit
 
 from toolkit.envs.entities import ENTITY_PARTS, EntitySets
+from toolkit.envs.parts import OWN_PARTS, OWN_SIZE, TARGET_SIZE, TEAMMATE_SIZE, lay_out
 from toolkit.envs.reward import task_flags
 from toolkit.sim.world import World
 
@@ -62,13 +63,6 @@ if TYPE_CHECKING:
     from toolkit.knowledge import Briefing, Percept
     from toolkit.scenario import Scenario
     from toolkit.sim.simulation import BatchSimulation
-
-OWN_SIZE = 12
-"""Length of a UAV's own part (position, velocity, attitude, body rates)."""
-TEAMMATE_SIZE = 7
-"""Length of one teammate's part (relative position, relative velocity, alive)."""
-TARGET_SIZE = 4
-"""Length of one target's part (vector to its report, detected flag)."""
 
 
 @njit(cache=True)
@@ -265,17 +259,11 @@ class ObservationBuilder:
         self.origin = scenario.arena.grid_origin
         self.cell = scenario.arena.cell_size
         N, M = self.n_uavs, self.n_targets
-        sizes = [
-            ("own_pos", 3), ("own_vel", 3), ("own_att", 3), ("own_rate", 3),
-            ("teammates", TEAMMATE_SIZE * (N - 1)), ("task", 1), ("ranges", self.n_beams),
-            ("targets", TARGET_SIZE * M), ("coverage", self.window * self.window),
-        ]
-        self.layout: dict[str, slice] = {}
-        start = 0
-        for name, size in sizes:
-            self.layout[name] = slice(start, start + size)
-            start += size
-        self.obs_dim = start
+        self.layout, self.obs_dim = lay_out([
+            *OWN_PARTS, ("teammates", TEAMMATE_SIZE * (N - 1)), ("task", 1),
+            ("ranges", self.n_beams), ("targets", TARGET_SIZE * M),
+            ("coverage", self.window * self.window),
+        ])
         self.state_dim = N * (OWN_SIZE + 2) + M * 7 + 2
         # index of each UAV's teammates, in index order: (N, N-1)
         self.state_layout: dict[str, slice] = {

@@ -198,6 +198,9 @@ class _Copies:
 
 
 class _Actor(Protocol):
+    """What ``play`` acts with: a :class:`Learner` (its exploring ``act``) or a policy
+    through :class:`_PolicyActor`."""
+
     def initial_hidden(self, batch: int) -> Any: ...
 
     def act(self, obs: np.ndarray, last_action: np.ndarray, hidden: Any,
@@ -311,22 +314,8 @@ def play(env: BatchEnv, spec: EnvSpec, restart: str, plan: Plan, actor: _Actor,
         hidden = _zero_rows(hidden, go)
 
 
-class _LearnerActor:
-    """The learner's exploring ``act``."""
-
-    def __init__(self, learner: Learner) -> None:
-        self.learner = learner
-
-    def initial_hidden(self, batch: int) -> Any:
-        return self.learner.initial_hidden(batch)
-
-    def act(self, obs: np.ndarray, last_action: np.ndarray, hidden: Any,
-            avail: np.ndarray | None) -> Acted:
-        return self.learner.act(obs, last_action, hidden, avail)
-
-
 class _PolicyActor:
-    """A deterministic policy's ``act``."""
+    """A deterministic policy's ``act``, returning :class:`Acted` as a learner's does."""
 
     def __init__(self, policy: ActingPolicy) -> None:
         self.policy = policy
@@ -429,8 +418,7 @@ def train_episodes(run: Run, target: int, stop_steps: int | None = None
                 round_seed=lambda e: episode_seed(run.seed, e),
                 env_seed=lambda e: train_env_seed(run.seed, e, b))
     sink = _TrainSink(run, stop_steps)
-    play(run.env, run.spec, run.restart, plan, _LearnerActor(run.learner), run.team_reward,
-         sink)
+    play(run.env, run.spec, run.restart, plan, run.learner, run.team_reward, sink)
     return sink.rows
 
 

@@ -174,6 +174,13 @@ class PettingZooAdapter:
             padded or any(lay.dict_obs for lay in self.layouts) or any(
                 isinstance(infos.get(a), dict) and "action_mask" in infos[a]
                 for a in self.agents))
+        self._dict_obs = any(lay.dict_obs for lay in self.layouts)
+        # every agent a Discrete actor with a Box observation of the padded size and no
+        # masks: a step then needs no per-agent layout work
+        self._plain = not self.masked and not action_dim and all(
+            lay.obs_kind == "box" and lay.obs_size == self.obs_dim and not lay.dict_obs
+            for lay in self.layouts)
+        self._starts = [lay.action_start for lay in self.layouts]
         arr, _ = self._obs(obs, infos, set(obs))
         state_dim = len(self._state(arr))
         self.spec = EnvSpec(
@@ -190,11 +197,15 @@ class PettingZooAdapter:
         alive = np.zeros(len(self.agents), np.bool_)
         avail = self._avail
         avail[:] = False
+        # an unmasked env's availability is never read (its Dict observations still are)
+        track = self.masked or self._dict_obs
         for i, agent in enumerate(self.agents):
             if agent not in present or agent not in obs:
                 continue
             mask = self.layouts[i].write_obs(arr[i], obs[agent])
             alive[i] = True
+            if not track:
+                continue
             info = infos.get(agent)
             if mask is None and isinstance(info, dict) and "action_mask" in info:
                 mask = np.asarray(info["action_mask"]).reshape(-1)
@@ -214,6 +225,8 @@ class PettingZooAdapter:
     def _watch_zero_sum(self, rewards: np.ndarray, episode_end: bool) -> None:
         """Track whether the agents' rewards cancel at every step; at the end of the first
         episode that had rewards, warn once (stderr) if they did: a zero-sum task."""
+        if self.zero_sum is False:
+            return  # settled for good: rewards that did not cancel
         total = float(np.abs(rewards).sum())
         if total > 0 and self.zero_sum is not False:
             self.zero_sum = abs(float(rewards.sum())) <= 1e-6 * total
@@ -246,13 +259,23 @@ class PettingZooAdapter:
         """Step the live agents with ``actions[0]``."""
         live = list(self.env.agents)
         row = actions[0]
-        act = {a: self.layouts[i].env_action(row[i])
-               for i, a in enumerate(self.agents) if a in live}
+        everyone = self._plain and len(live) == len(self.agents)
+        if everyone:
+            act = {a: int(x) + s for a, x, s in zip(self.agents, row.tolist(), self._starts,
+                                                    strict=True)}
+        else:
+            act = {a: self.layouts[i].env_action(row[i])
+                   for i, a in enumerate(self.agents) if a in live}
         obs, rewards, terms, truncs, infos = self.env.step(act)
         self._t += 1
         # the final observation of a truncated agent is bootstrapped from; a terminated one's not
-        present = {a for a in live if not terms.get(a, False)}
-        arr, alive = self._obs(obs, infos, present)
+        if everyone and not any(terms.values()) and all(a in obs for a in self.agents):
+            arr = np.array([obs[a] for a in self.agents], np.float32).reshape(
+                len(self.agents), self.obs_dim)
+            alive = np.ones(len(self.agents), np.bool_)
+        else:
+            present = {a for a in live if not terms.get(a, False)}
+            arr, alive = self._obs(obs, infos, present)
         rew = np.array([[float(rewards.get(a, 0.0)) for a in self.agents]], np.float32)
         terminated = bool(live) and all(terms.get(a, False) for a in live)
         truncated = (any(truncs.get(a, False) for a in live) or self._t >= self.max_steps

@@ -2,6 +2,8 @@
 
 Episodes are stored step-aligned so the MLP learner can draw single transitions (uniform
 over every stored step) and the GRU learner can draw whole episodes with padding masks.
+A replay of ``state_dim`` 0 keeps no global state (for learners that never read it): the
+states it is given are dropped, and its batches carry a (B, T + 1, 0) ``state``.
 """
 
 from __future__ import annotations
@@ -158,9 +160,11 @@ class EpisodeReplay:
         keep_next = steps <= length[:, None]
         keep = keep_next[:, :-1] & (steps[:, :-1] < length[:, None])
         items = [
-            ("obs", obs, keep_next), ("state", state, keep_next), ("alive", alive, keep_next),
+            ("obs", obs, keep_next), ("alive", alive, keep_next),
             ("actions", actions, keep), ("reward", reward, keep), ("terminated", terminated, keep),
         ]
+        if self.state.shape[-1]:
+            items.append(("state", state, keep_next))
         if self.avail is not None:
             items.append(("avail", avail, keep_next))
         for name, src, m in items:
@@ -193,7 +197,8 @@ class EpisodeReplay:
         prev.masked_fill_(torch.from_numpy(t_next == 0).transpose(0, 1).unsqueeze(-1), -1)
         return Batch(
             obs=take(self.obs, flat_next),
-            state=take(self.state, flat_next),
+            state=(take(self.state, flat_next) if self.state.shape[-1] else
+                   torch.zeros(len(ep), width + 1, 0)),
             alive=take(self.alive, flat_next),
             last_action=prev,
             actions=take(self.actions, flat),
@@ -248,6 +253,8 @@ class EpisodeReplay:
         for name in self._arrays:
             src = data[name].numpy()
             dst = getattr(self, name)
+            if name == "state" and not dst.shape[-1]:
+                continue  # a replay without state drops what an older checkpoint kept
             width = src.shape[1] if name in _TIMED else None
             inner = (src.shape[2:] == dst.shape[2:] and width <= dst.shape[1]
                      if width is not None else src.shape[1:] == dst.shape[1:])

@@ -148,6 +148,11 @@ class _Copies:
     def record(self, a: np.ndarray, acted: Acted, team: np.ndarray, res: StepResult,
                avail: np.ndarray | None) -> None:
         """Store the step of the copies ``a`` (bool) that are in an episode."""
+        if self.keep_steps and self.avail is None and not self.terms and a.all():
+            t0 = int(self.t[0])
+            if (self.t == t0).all():
+                self._record_all(t0, acted, team, res)
+                return
         rows = np.flatnonzero(a)
         t = self.t[rows]
         self.ret[rows] += team[rows]
@@ -175,6 +180,30 @@ class _Copies:
                         (len(self.t), self.spec.max_steps, *value.shape[1:]), value.dtype)
                 self.extras[name][rows, t] = value[rows]
         self.t[rows] += 1
+
+    def _record_all(self, t0: int, acted: Acted, team: np.ndarray, res: StepResult) -> None:
+        """:meth:`record` when every copy is in an episode at step ``t0`` (an unmasked env
+        without reward terms): the same writes as whole slices."""
+        self.ret += team
+        self.last[:] = team
+        if res.success is not None:
+            self.won[:] = res.success
+        self.alive_count[:] = res.alive.sum(axis=1)
+        if res.coverage is not None:
+            self.coverage[:] = res.coverage
+        if res.targets_detected is not None:
+            self.detected[:] = res.targets_detected
+        self.act[:, t0], self.rew[:, t0], self.term[:, t0] = (
+            acted.actions, team, res.terminated)
+        self.obs[:, t0 + 1], self.state[:, t0 + 1], self.alive[:, t0 + 1] = (
+            res.obs, res.state, res.alive)
+        for name, value in acted.extras.items():
+            value = np.asarray(value)
+            if name not in self.extras:
+                self.extras[name] = np.zeros(
+                    (len(self.t), self.spec.max_steps, *value.shape[1:]), value.dtype)
+            self.extras[name][:, t0] = value
+        self.t += 1
 
     def episodes(self, rows: np.ndarray, time_limit: str = "bootstrap") -> Episodes:
         """The recorded episodes of copies ``rows``, in that order, an episode cut by its

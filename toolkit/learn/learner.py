@@ -72,7 +72,6 @@ class ValueDecompositionLearner:
         """Zero recurrent state for ``batch`` episode copies."""
         return self.agent.initial_hidden(batch)
 
-    @torch.inference_mode()
     def act(
         self,
         obs: np.ndarray,
@@ -89,6 +88,21 @@ class ValueDecompositionLearner:
         not depend on the Q-values, so the Generator advances the same way whatever the
         network says.
         """
+        if avail is None and self.cfg.numpy_acting and not self.agent.recurrent:
+            # numpy from end to end (argmax keeps the first maximum, as torch's does)
+            greedy = self.agent.numpy_q(np.asarray(obs, np.float32),
+                                        np.asarray(last_action, np.int64)).argmax(axis=-1)
+            explore = rng.random(greedy.shape) < epsilon
+            random_actions = rng.integers(0, self.spec.n_actions, size=greedy.shape)
+            return np.where(explore, random_actions, greedy).astype(np.int64), hidden
+        return self._act_torch(obs, last_action, hidden, epsilon, rng, avail)
+
+    @torch.inference_mode()
+    def _act_torch(
+        self, obs: np.ndarray, last_action: np.ndarray, hidden: torch.Tensor, epsilon: float,
+        rng: np.random.Generator, avail: np.ndarray | None,
+    ) -> tuple[np.ndarray, torch.Tensor]:
+        """:meth:`act` through torch (a GRU, masks, or ``numpy_acting`` off)."""
         if self.cfg.numpy_acting and not self.agent.recurrent:
             q, h_next = torch.from_numpy(self.agent.numpy_q(
                 np.asarray(obs, np.float32), np.asarray(last_action, np.int64))), None

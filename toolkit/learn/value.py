@@ -86,9 +86,11 @@ class ValueLearner:
         self.rng = rng
         self.core = ValueDecompositionLearner(cfg, spec, torch_seed)
         """The networks and the TD update."""
+        # VDN and IDQN never read the global state: their replay keeps none
         self.replay: EpisodeReplay | None = EpisodeReplay(
             cfg.capacity_episodes, spec.max_steps, spec.n_agents, spec.obs_dim,
-            spec.state_dim, rng, n_actions=spec.n_actions if spec.masked else None,
+            spec.state_dim if self.uses_state(cfg) else 0, rng,
+            n_actions=spec.n_actions if spec.masked else None,
         )
         self.next_train = cfg.train_every
         """Environment-step count at which the next learning phase is due."""

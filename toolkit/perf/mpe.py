@@ -17,7 +17,11 @@ thread. As a script it trains for ``--steps`` environment steps, then plays
 
 As a ``recon perf`` provider (``recon perf --only mpe``) it times a short run (4,000
 steps after 1,000 of warm-up) and reports the throughput only; it reports nothing when
-``mpe2`` is not installed (``pip install -e .[pettingzoo]``).
+``mpe2`` is not installed (``pip install -e .[pettingzoo]``). With ``RECON_EPYMARL=DIR``
+(an EPyMARL checkout) it instead runs EPyMARL and recon's user command side by side
+(:mod:`toolkit.perf.epymarl_side`: ``RECON_EPYMARL_STEPS`` env steps each, default 20,000,
+on the seeds of ``RECON_EPYMARL_SEEDS``, default ``0,1,2``, alternating) and reports both
+sides' env steps per CPU second and recon's ratio.
 """
 
 from __future__ import annotations
@@ -95,11 +99,16 @@ def greedy_returns(trainer: Any, episodes: int) -> dict[str, float]:
 
 
 def measure() -> list[Figure]:
-    """Steady-state VDN throughput on simple_spread (nothing without mpe2)."""
+    """Steady-state VDN throughput on simple_spread (nothing without mpe2), or the
+    side-by-side with EPyMARL when ``RECON_EPYMARL`` names a checkout."""
     try:
         import mpe2  # noqa: F401
     except ImportError:
         return []
+    import os
+
+    if os.environ.get("RECON_EPYMARL"):
+        return _side_by_side(Path(os.environ["RECON_EPYMARL"]))
     with tempfile.TemporaryDirectory() as tmp:
         trainer = build("vdn", 0, Path(tmp))
         train_steps(trainer, 1000)  # warm-up: the replay holds a minibatch of episodes
@@ -110,6 +119,28 @@ def measure() -> list[Figure]:
            "the process (acting, env, replay, learning, checkpoints)")
     return [Figure("mpe_spread_vdn_env_steps_per_cpu_s", stats["env_steps_per_cpu_s"],
                    "env steps/s", how)]
+
+
+def _side_by_side(root: Path) -> list[Figure]:
+    """The figures of :func:`toolkit.perf.epymarl_side.side_by_side`."""
+    import os
+
+    from toolkit.perf.epymarl_side import epymarl_python, side_by_side, summary
+
+    t_max = int(os.environ.get("RECON_EPYMARL_STEPS", "20000"))
+    seeds = [int(s) for s in os.environ.get("RECON_EPYMARL_SEEDS", "0,1,2").split(",")]
+    runs = side_by_side(root, epymarl_python(root), t_max, seeds)
+    total = summary(runs)
+    how = (f"VDN on mpe2 simple_spread_v3 (N=3, 25 steps), t_max={t_max} env steps each, "
+           f"seeds {seeds}, EPyMARL ({root}: vdn.yaml, gymma.yaml) and recon train --preset "
+           "epymarl alternating; training env steps per CPU second of the whole process "
+           "(startup and the 100-episode tests included). Per seed (recon/EPyMARL): "
+           + ", ".join(f"{r.steps_per_cpu_s:.0f}" for r in runs))
+    return [Figure("mpe_spread_vdn_recon_env_steps_per_cpu_s", total["recon_steps_per_cpu_s"],
+                   "env steps/s", how),
+            Figure("mpe_spread_vdn_epymarl_env_steps_per_cpu_s",
+                   total["epymarl_steps_per_cpu_s"], "env steps/s", how),
+            Figure("mpe_spread_vdn_ratio_to_epymarl", total["ratio"], "x", how)]
 
 
 def main(argv: list[str] | None = None) -> None:

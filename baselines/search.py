@@ -32,6 +32,7 @@ from pydantic import Field
 
 from baselines.belief import BeliefConfig, TeamBelief
 from baselines.coverage import expanding_square, lane_spacing, search_radius
+from baselines.moving_search import best_moving_legs, seen_by_legs
 from baselines.paths import PlanningSpace, connect_waypoints, plan_path
 from baselines.reference import moving_frame, truncated
 from toolkit.config import Settings
@@ -73,6 +74,16 @@ class BeliefSearchConfig(Settings):
     replan_drop: Annotated[float, Field(gt=0.0, lt=1.0)] = 0.5
     """A leg is replaced when the mass still under it falls below this fraction of what
     was planned for the part not yet flown."""
+    moving_horizon: Annotated[float, Field(gt=0.0)] = 1.5
+    """A leg for a target with a speed bound (`baselines.moving_search`) is replaced after
+    this long (a receding horizon), s."""
+    headings: Annotated[int, Field(ge=4)] = 24
+    """Directions of the candidate legs for a target with a speed bound."""
+    moving_max_leg: Annotated[float, Field(gt=0.0)] = 40.0
+    """Longest candidate leg for a target with a speed bound, m; the lengths tried run
+    geometrically from twice ``min_leg`` to it in ``moving_leg_steps`` steps."""
+    moving_leg_steps: Annotated[int, Field(ge=1)] = 5
+    """Number of candidate leg lengths for a target with a speed bound."""
 
 
 class SearchStrategy:
@@ -281,6 +292,8 @@ class BeliefSearch(SearchStrategy):
         self._free: dict[int, np.ndarray] = {}
         self._maps: np.ndarray | None = None
         self.legs = 0
+        self.heading_legs: list[tuple[np.ndarray, float] | None] = [None] * n
+        """Each UAV's current leg for a moving target: its end (2,) and when it was chosen."""
 
     def update(self) -> None:
         """Propagate the belief and take in the percept's looks and sightings."""
@@ -348,6 +361,10 @@ class BeliefSearch(SearchStrategy):
         j = task.target
         alt = search_altitude(h, i, True)
         space = h._space(alt, j)
+        self.heading_legs[i] = None
+        if self.belief.moving[j]:
+            self._start_moving(i, j, alt, space)
+            return
         free = self._free_at(space, alt)
         spacing = footprint_width(alt, h.view) * (1.0 - self.cfg.lane_overlap)
         pos = np.asarray(h.percept.pos[i], float)
@@ -382,6 +399,60 @@ class BeliefSearch(SearchStrategy):
             return
         self.claims[i] = None
         h._start_sweep(i)
+
+    def _start_moving(self, i: int, j: int, alt: float, space: PlanningSpace) -> None:
+        """Fly UAV i along the heading of most expected value per second over target j's
+        particles in motion (`baselines.moving_search`), its teammates' legs counted."""
+        h = self.host
+        pc, g = h.percept, self.belief.g
+        cloud = self.belief.targets[j]
+        pos, vel = cloud.pos, cloud.vel
+        weight = np.array(cloud.w, dtype=float)
+        speed = h.cfg.wide_search_speed
+        for k, leg in enumerate(self.heading_legs):
+            if k != i and leg is not None and pc.alive[k]:
+                here_k = np.asarray(pc.pos[k, :2], float)
+                seen = seen_by_legs(pos, vel, here_k[None], leg[0][None], speed,
+                                    self._reach(k))[0]
+                weight[seen] *= 1.0 - g
+        me = np.asarray(pc.pos[i], float)
+        legs = best_moving_legs(pos, vel, weight, me[:2], speed, self._reach(i),
+                                float(h.brief.target_value[j]) * g, self.cfg.headings,
+                                self._moving_lengths(), self.cfg.turn_time)
+        level = np.array([*me[:2], alt])
+        climb = abs(me[2] - alt) > 0.3
+        space = space.without_discs_containing(me)  # a threat zone it searched in: fly out
+        for _, end in legs:
+            goal = np.array([*end, alt])
+            if not space.point_valid(goal):
+                continue
+            if climb:
+                route = self._climb_onto(i, space, me, goal)
+                if route is None and space.segment_valid(me, level) \
+                        and space.segment_valid(level, goal):
+                    route = np.vstack([level[None], goal[None]])
+            else:
+                route = goal[None] if space.segment_valid(me, goal) else None
+            if route is None:
+                continue
+            h._set(i, "search", j, route, speed, h.cfg.wide_searching, space)
+            self.claims[i] = None
+            self.heading_legs[i] = (np.asarray(end, float), h.now)
+            self.legs += 1
+            return
+        self.claims[i] = None
+        h._start_sweep(i)
+
+    def _moving_lengths(self) -> tuple[float, ...]:
+        """Candidate leg lengths for a target with a speed bound, m."""
+        c = self.cfg
+        short = min(2.0 * c.min_leg, c.moving_max_leg)
+        return tuple(float(x) for x in np.geomspace(short, c.moving_max_leg, c.moving_leg_steps))
+
+    def _reach(self, i: int) -> float:
+        """Half the footprint width of UAV i at its search altitude, less the lane overlap."""
+        alt = search_altitude(self.host, i, True)
+        return 0.5 * footprint_width(alt, self.host.view) * (1.0 - self.cfg.lane_overlap)
 
     def _climb_onto(self, i: int, space: PlanningSpace, pos: np.ndarray,
                     goal: np.ndarray) -> np.ndarray | None:
@@ -443,8 +514,10 @@ class BeliefSearch(SearchStrategy):
         if left <= self.cfg.lead_time:
             return True
         claim = self.claims[i]
-        if claim is None or self.planned[i] <= 0.0 or self.belief.moving[task.target]:
-            return False  # a moving target's leg was planned on its predicted map
+        if self.belief.moving[task.target]:
+            return h.now - task.t0 >= self.cfg.moving_horizon
+        if claim is None or self.planned[i] <= 0.0:
+            return False
         expected = self.planned[i] * left / max(task.ref.duration, 1e-9)
         now = float(self.maps()[task.target][claim].sum())
         return now < self.cfg.replan_drop * expected

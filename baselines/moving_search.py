@@ -27,15 +27,31 @@ def seen_by_legs(pos: np.ndarray, vel: np.ndarray, starts: np.ndarray, ends: np.
     ``speed``, pass within ``reach`` of particles at ``pos`` (K, 2) driving ``vel`` (K, 2)."""
     gap = ends - starts
     length = np.linalg.norm(gap, axis=1)
-    duration = length / speed
-    u = np.where(length[:, None] > 0.0, gap / np.maximum(length, 1e-12)[:, None] * speed, 0.0)
-    d0 = pos[None, :, :] - starts[:, None, :]  # (C, K, 2)
-    dv = vel[None, :, :] - u[:, None, :]
-    dvv = np.einsum("ckj,ckj->ck", dv, dv)
-    tau = -np.einsum("ckj,ckj->ck", d0, dv) / np.maximum(dvv, 1e-12)
-    tau = np.clip(tau, 0.0, duration[:, None])
-    closest = d0 + dv * tau[..., None]
-    return np.einsum("ckj,ckj->ck", closest, closest) <= reach * reach
+    duration = (length / speed)[:, None]
+    scale = np.where(length > 0.0, speed / np.maximum(length, 1e-12), 0.0)
+    ux, uy = (gap[:, 0] * scale)[:, None], (gap[:, 1] * scale)[:, None]
+    dx = pos[None, :, 0] - starts[:, 0, None]  # (C, K): relative position at the start
+    dy = pos[None, :, 1] - starts[:, 1, None]
+    vx = vel[None, :, 0] - ux  # relative velocity
+    vy = vel[None, :, 1] - uy
+    tau = -(dx * vx + dy * vy) / np.maximum(vx * vx + vy * vy, 1e-12)
+    tau = np.clip(tau, 0.0, duration)
+    cx, cy = dx + vx * tau, dy + vy * tau
+    return cx * cx + cy * cy <= reach * reach
+
+def thinned(pos: np.ndarray, vel: np.ndarray, weight: np.ndarray, count: int
+            ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """At most ``count`` particles standing for ``pos``/``vel``/``weight`` (K, ·): a
+    systematic resample at a fixed offset (no random draw), equal weights summing to the
+    original total."""
+    k = len(weight)
+    total = float(weight.sum())
+    if k <= count or total <= 0.0:
+        return pos, vel, weight
+    edges = np.cumsum(weight) / total
+    edges[-1] = 1.0
+    pick = np.searchsorted(edges, (0.5 + np.arange(count)) / count)
+    return pos[pick], vel[pick], np.full(count, total / count)
 
 
 def heading_legs(start: np.ndarray, headings: int, lengths: tuple[float, ...]

@@ -32,7 +32,7 @@ from pydantic import Field
 
 from baselines.belief import BeliefConfig, TeamBelief
 from baselines.coverage import expanding_square, lane_spacing, search_radius
-from baselines.moving_search import best_moving_legs, seen_by_legs
+from baselines.moving_search import best_moving_legs, seen_by_legs, thinned
 from baselines.paths import PlanningSpace, connect_waypoints, plan_path
 from baselines.reference import moving_frame, truncated
 from toolkit.config import Settings
@@ -84,6 +84,9 @@ class BeliefSearchConfig(Settings):
     geometrically from twice ``min_leg`` to it in ``moving_leg_steps`` steps."""
     moving_leg_steps: Annotated[int, Field(ge=1)] = 5
     """Number of candidate leg lengths for a target with a speed bound."""
+    scored_particles: Annotated[int, Field(ge=10)] = 500
+    """Particles (a systematic resample of the belief's) over which the legs for a target
+    with a speed bound are scored."""
 
 
 class SearchStrategy:
@@ -415,6 +418,7 @@ class BeliefSearch(SearchStrategy):
                 seen = seen_by_legs(pos, vel, here_k[None], leg[0][None], speed,
                                     self._reach(k))[0]
                 weight[seen] *= 1.0 - g
+        pos, vel, weight = thinned(pos, vel, weight, self.cfg.scored_particles)
         me = np.asarray(pc.pos[i], float)
         legs = best_moving_legs(pos, vel, weight, me[:2], speed, self._reach(i),
                                 float(h.brief.target_value[j]) * g, self.cfg.headings,

@@ -7,7 +7,8 @@ footprint's reach: with the UAV at ``p0 + u·τ`` and the particle at ``x_k + v_
 relative position ``d(τ) = x_k − p0 + (v_k − u)·τ`` comes closest at
 ``τ* = clip(−d(0)·(v_k − u) / |v_k − u|², 0, T)``, and the particle counts as seen when
 ``|d(τ*)| ≤ r`` (``r`` the half-width of the footprint). The leg of most expected detected
-value per second (``g · Σ w_k · seen_k / (T + turn time)``) is flown, and replaced after
+value per second (``g · Σ w_k · seen_k / (T + turn time + |u − v_uav| / a)``) is flown, and
+replaced after
 ``moving_horizon`` seconds: the receding-horizon myopic search of Bourgault, Furukawa and
 Durrant-Whyte (IROS 2003), with the target's motion inside the look-ahead rather than
 frozen at the time of arrival. Teammates' current legs count as already flown: the
@@ -65,15 +66,22 @@ def heading_legs(start: np.ndarray, headings: int, lengths: tuple[float, ...]
 
 
 def best_moving_legs(pos: np.ndarray, vel: np.ndarray, weight: np.ndarray, start: np.ndarray,
-                     speed: float, reach: float, gain: float, headings: int,
-                     lengths: tuple[float, ...], turn_time: float
+                     velocity: np.ndarray, speed: float, accel: float, reach: float,
+                     gain: float, headings: int, lengths: tuple[float, ...], turn_time: float
                      ) -> list[tuple[float, np.ndarray]]:
     """Candidate leg ends best first, as (score, end (2,)): the expected detected value per
     second of each straight leg from ``start`` over particles ``pos``/``vel`` with weights
-    ``weight`` (K,) (``gain`` = the target's value times the chance a look detects it)."""
+    ``weight`` (K,) (``gain`` = the target's value times the chance a look detects it).
+
+    A leg's time is its length at ``speed``, plus ``turn_time``, plus the time to change the
+    UAV's ``velocity`` (2,) to the leg's at ``accel`` (a reversal costs ``2·speed/accel``),
+    so the receding horizon does not trade a steady leg for a zigzag."""
     starts, ends = heading_legs(np.asarray(start, float), headings, lengths)
     seen = seen_by_legs(pos, vel, starts, ends, speed, reach)
-    duration = np.linalg.norm(ends - starts, axis=1) / speed
-    score = gain * (seen @ weight) / (duration + turn_time)
+    gap = ends - starts
+    length = np.linalg.norm(gap, axis=1)
+    u = gap / np.maximum(length, 1e-12)[:, None] * speed
+    change = np.linalg.norm(u - np.asarray(velocity, float)[None, :2], axis=1) / accel
+    score = gain * (seen @ weight) / (length / speed + turn_time + change)
     order = np.argsort(-score, kind="stable")
     return [(float(score[k]), ends[k]) for k in order]

@@ -74,7 +74,7 @@ class BeliefSearchConfig(Settings):
     replan_drop: Annotated[float, Field(gt=0.0, lt=1.0)] = 0.5
     """A leg is replaced when the mass still under it falls below this fraction of what
     was planned for the part not yet flown."""
-    moving_horizon: Annotated[float, Field(gt=0.0)] = 1.5
+    moving_horizon: Annotated[float, Field(gt=0.0)] = 2.0
     """A leg for a target with a speed bound (`baselines.moving_search`) is replaced after
     this long (a receding horizon), s."""
     headings: Annotated[int, Field(ge=4)] = 24
@@ -420,7 +420,9 @@ class BeliefSearch(SearchStrategy):
                 weight[seen] *= 1.0 - g
         pos, vel, weight = thinned(pos, vel, weight, self.cfg.scored_particles)
         me = np.asarray(pc.pos[i], float)
-        legs = best_moving_legs(pos, vel, weight, me[:2], speed, self._reach(i),
+        accel = h.cfg.wide_searching.max_accel
+        legs = best_moving_legs(pos, vel, weight, me[:2], np.asarray(pc.vel[i], float)[:2],
+                                speed, accel, self._reach(i),
                                 float(h.brief.target_value[j]) * g, self.cfg.headings,
                                 self._moving_lengths(), self.cfg.turn_time)
         level = np.array([*me[:2], alt])

@@ -24,17 +24,29 @@ def test_the_best_leg_counts_where_the_particles_will_be(
     north_speed: float, expected: tuple[float, float]
 ) -> None:
     # weight 0.3 static 4 m east, 0.7 at 12 m north (static, or driving south at 5 m/s);
-    # headings E, N, W, S; lengths 4 and 8 m at 5 m/s; 1 s per leg; reach 0.5 m.
-    # static: east 4 m scores 0.3/(0.8 + 1) = 0.167, and no northern leg reaches 12 m;
-    # driving at the UAV: the gap closes at 10 m/s, so the 8 m north leg (1.6 s) meets it
-    # after 1.2 s: 0.7/(1.6 + 1) = 0.269 beats the east leg
+    # headings E, N, W, S; lengths 4 and 8 m at 5 m/s; 1 s per leg and 1 s to speed up;
+    # reach 0.5 m. Static: east 4 m scores 0.3/(0.8 + 2) = 0.107, and no northern leg
+    # reaches 12 m; driving at the UAV: the gap closes at 10 m/s, so the 8 m north leg
+    # (1.6 s) meets it after 1.2 s: 0.7/(1.6 + 2) = 0.194 beats the east leg
     pos = np.array([[4.0, 0.0], [0.0, 12.0]])
     vel = np.array([[0.0, 0.0], [0.0, -north_speed]])
-    legs = best_moving_legs(pos, vel, np.array([0.3, 0.7]), np.zeros(2), 5.0, 0.5, 1.0, 4,
-                            (4.0, 8.0), 1.0)
+    legs = best_moving_legs(pos, vel, np.array([0.3, 0.7]), np.zeros(2), np.zeros(2), 5.0,
+                            5.0, 0.5, 1.0, 4, (4.0, 8.0), 1.0)
     score, end = legs[0]
     np.testing.assert_allclose(end, expected, atol=1e-9)
-    assert score == pytest.approx(0.3 / 1.8 if north_speed == 0.0 else 0.7 / 2.6, rel=1e-12)
+    # from hover, reaching 5 m/s at 5 m/s² adds 1 s to every leg
+    assert score == pytest.approx(0.3 / 2.8 if north_speed == 0.0 else 0.7 / 3.6, rel=1e-12)
+
+
+def test_a_reversal_costs_the_time_to_turn_the_velocity_round() -> None:
+    # one static particle 4 m east and one 4 m west, equal weights, the UAV flying east at
+    # 5 m/s: east costs 0.8 + 1 s, west 0.8 + 1 + 10/5 s
+    pos = np.array([[4.0, 0.0], [-4.0, 0.0]])
+    legs = best_moving_legs(pos, np.zeros((2, 2)), np.array([0.5, 0.5]), np.zeros(2),
+                            np.array([5.0, 0.0]), 5.0, 5.0, 0.5, 1.0, 2, (4.0,), 1.0)
+    (s_east, e_east), (s_west, e_west) = legs
+    np.testing.assert_allclose([e_east, e_west], [[4.0, 0.0], [-4.0, 0.0]], atol=1e-9)
+    assert (s_east, s_west) == pytest.approx((0.5 / 1.8, 0.5 / 3.8), rel=1e-12)
 
 
 def test_thinning_keeps_the_mass_where_it_was() -> None:

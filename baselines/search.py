@@ -441,6 +441,7 @@ class BeliefSearch(SearchStrategy):
                 route = goal[None] if space.segment_valid(me, goal) else None
             if route is None:
                 continue
+            route = self._braked(i, space, me, route, accel)
             h._set(i, "search", j, route, speed, h.cfg.wide_searching, space)
             self.claims[i] = None
             self.heading_legs[i] = (np.asarray(end, float), h.now)
@@ -448,6 +449,22 @@ class BeliefSearch(SearchStrategy):
             return
         self.claims[i] = None
         h._start_sweep(i)
+
+    def _braked(self, i: int, space: PlanningSpace, me: np.ndarray, route: np.ndarray,
+                accel: float) -> np.ndarray:
+        """``route`` with a stop ahead first where it turns back on the UAV's velocity: the
+        reference then brakes along the way the UAV flies (at ``accel``) before turning,
+        instead of starting from rest while the UAV still moves the other way."""
+        v = np.asarray(self.host.percept.vel[i], float)
+        ahead = route[0] - me
+        speed = float(np.linalg.norm(v[:2]))
+        if speed < 0.5 or float(v[:2] @ ahead[:2]) >= 0.0:
+            return route
+        stop = me + np.array([*(v[:2] * (0.5 * speed / accel)), 0.0])
+        stop[2] = route[0][2]
+        if not (space.segment_valid(me, stop) and space.segment_valid(stop, route[0])):
+            return route
+        return np.vstack([stop[None], route])
 
     def _moving_lengths(self) -> tuple[float, ...]:
         """Candidate leg lengths for a target with a speed bound, m."""

@@ -8,8 +8,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from baselines.lanes import best_leg
 from baselines.pipeline import ClassicalPipeline
-from baselines.search import BeliefSearch, BeliefSearchConfig, ExpandingSquare, best_leg
+from baselines.search import BeliefSearch, BeliefSearchConfig, ExpandingSquare
 from toolkit.inform import make_briefing
 from toolkit.scenario import load_scenario
 from toolkit.sim.sensors import GridSpec
@@ -165,3 +166,21 @@ def test_the_uavs_climb_towards_their_first_legs() -> None:
         moving = climbing & (run > 0.3)
         lift = p[moving, 2][0] - p[0, 2]
         assert (p[moving, 2] - p[0, 2] <= lift + slope * run[moving] + 0.3).all()
+
+
+def test_a_leg_that_turns_back_first_brakes_along_the_uav_s_velocity() -> None:
+    from toolkit.inform import make_percept
+
+    pipe, sim = _pipeline("moving_targets_bounded.yaml")
+    search = pipe.search
+    assert isinstance(search, BeliefSearch)
+    # UAV 0 at 9 m flying east at 4 m/s; a leg due west: stop 4²/(2·4) = 2 m east first
+    sim.place_uav(0, [20.0, 20.0, 9.0], velocity=[4.0, 0.0, 0.0])
+    pipe.percept = make_percept(sim)
+    space = pipe._space(9.0, 0)
+    me = np.array([20.0, 20.0, 9.0])
+    back = search._braked(0, space, me, np.array([[10.0, 20.0, 9.0]]), 4.0)
+    np.testing.assert_allclose(back, [[22.0, 20.0, 9.0], [10.0, 20.0, 9.0]], atol=1e-9)
+    # a leg ahead (or to the side) is flown as it is
+    ahead = np.array([[20.0, 30.0, 9.0]])
+    np.testing.assert_array_equal(search._braked(0, space, me, ahead, 4.0), ahead)

@@ -309,17 +309,19 @@ def play(env: BatchEnv, spec: EnvSpec, restart: str, plan: Plan, actor: _Actor,
         res = env.step(acted.actions)
         avail = mask()
         copies.record(active, acted, team_reward(res.rewards), res, avail)
-        limit = res.truncated | (copies.t >= spec.max_steps)
-        done = active & (res.terminated | limit)
-        copies.cut |= done & limit & ~res.terminated
+        done = active & (res.terminated | res.truncated | (copies.t >= spec.max_steps))
+        ended = bool(done.any())
+        if ended:  # cut by the limit: done without terminating
+            copies.cut |= done & ~res.terminated
         sink.stepped(active, active | waiting, copies)
+        obs, last_action, hidden = res.obs, acted.actions, acted.hidden
+        if not ended and not waiting.any():
+            continue
         active &= ~done
         waiting |= done
-        obs, last_action, hidden = np.array(res.obs), acted.actions, acted.hidden
-        commit = waiting.copy() if (not lock or not active.any()) else np.zeros(b, np.bool_)
-        if commit.any():
-            sink.commit(np.flatnonzero(commit), episode, copies)
-            waiting &= ~commit
+        if not lock or not active.any():
+            sink.commit(np.flatnonzero(waiting), episode, copies)
+            waiting[:] = False
         if lock:
             if active.any() or nxt >= end or not sink.more():
                 continue
@@ -335,6 +337,7 @@ def play(env: BatchEnv, spec: EnvSpec, restart: str, plan: Plan, actor: _Actor,
             continue
         new_obs, new_state, new_alive = env.reset_copies(
             np.isin(np.arange(b), go), [plan.env_seed(nxt + k) for k in range(len(go))])
+        obs = np.array(obs)  # a copy: the env's own array stays as it gave it
         obs[go] = new_obs[go]
         avail = mask()
         start(go, new_obs, new_state, new_alive, avail)

@@ -78,19 +78,29 @@ def smooth(values: np.ndarray, factor: float) -> np.ndarray:
     return out
 
 
+def _read_returns(csv_path: Path) -> tuple[np.ndarray, np.ndarray]:
+    """The ``episode`` and ``team_return`` columns of a curve CSV."""
+    with open(csv_path, newline="") as fh:
+        rows = csv.reader(fh)
+        header = next(rows, [])
+        if "episode" not in header or "team_return" not in header:
+            return np.zeros(0), np.zeros(0)
+        e, r = header.index("episode"), header.index("team_return")
+        pairs = [(float(row[e]), float(row[r])) for row in rows if row]
+    data = np.array(pairs, dtype=float).reshape(-1, 2)
+    return data[:, 0], data[:, 1]
+
+
 def plot_curve(csv_path: Path, png_path: Path, smoothing: float, title: str = "") -> None:
     """Raw team return as a light band, smoothed as a solid line (paper Fig. 10)."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    import pandas as pd
 
-    data = pd.read_csv(csv_path)
+    ep, ret = _read_returns(csv_path)
     fig, ax = plt.subplots(figsize=(7, 4))
-    if len(data):
-        ep = data["episode"].to_numpy()
-        ret = data["team_return"].to_numpy(dtype=float)
+    if len(ep):
         every = max(1, len(ep) // MAX_PLOT_POINTS)
         ax.plot(ep[::every], ret[::every], color="tab:blue", alpha=0.25, linewidth=0.8,
                 label="team return")

@@ -52,6 +52,7 @@ class ValueDecompositionLearner:
         for p in self._target_params():
             p.requires_grad_(False)
         params = self._online_params()
+        self._clipped = params  # the same tensors for the whole run: listed once
         if cfg.optimizer == "adam":
             self.optimizer: torch.optim.Optimizer = torch.optim.Adam(params, lr=cfg.lr)
         else:
@@ -211,7 +212,7 @@ class ValueDecompositionLearner:
         loss = self.td_loss(batch)
         self.optimizer.zero_grad(set_to_none=True)
         loss.backward()
-        nn.utils.clip_grad_norm_(self._online_params(), self.cfg.grad_clip)
+        nn.utils.clip_grad_norm_(self._clipped, self.cfg.grad_clip)
         self.optimizer.step()
         self.updates += 1
         every = self.cfg.target_update_every

@@ -59,6 +59,9 @@ class GreedyValuePolicy:
     def act(self, obs: np.ndarray, last_action: np.ndarray, hidden: torch.Tensor,
             avail: np.ndarray | None = None) -> tuple[np.ndarray, torch.Tensor]:
         """Greedy actions (B, N) and the next hidden state."""
+        if self.numpy_acting and avail is None:  # argmax keeps the first maximum, as torch's
+            return self.agent.numpy_q(np.asarray(obs, np.float32),
+                                      np.asarray(last_action, np.int64)).argmax(axis=-1), hidden
         q, h_next = self.q_values(obs, last_action, hidden)
         if avail is not None:
             q = q.masked_fill(~torch.from_numpy(np.asarray(avail, np.bool_)), -torch.inf)

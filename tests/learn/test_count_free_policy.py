@@ -51,3 +51,22 @@ def test_entity_policy_flies_a_larger_team_and_the_others_are_refused(tmp_path,
         other = LearnedPolicy(_checkpoint(tmp_path, two, network, agent_id))
         with pytest.raises(CheckpointError, match="trained for 2 UAVs"):
             other.reset(briefing, seed=0)
+
+
+def test_entity_policy_reads_an_eq22_scenario_as_the_entity_env_does(tmp_path,
+                                                                      tiny_scenario) -> None:
+    """Zero-shot on a shipped (Eq. 22) scenario: the policy builds the entity observation
+    with its own set rows, the very numbers an entity-observation env gives."""
+    from toolkit.inform import make_percept
+
+    two = _tiny(tiny_scenario, "entities", extra_uav=False)
+    policy = LearnedPolicy(_checkpoint(tmp_path, two, "entities", agent_id=False))
+    flat = ReconVectorEnv(_tiny(tiny_scenario, "eq22", extra_uav=True), 1, seed=0)
+    sets = ReconVectorEnv(_tiny(tiny_scenario, "entities", extra_uav=True), 1, seed=0)
+    flat.reset(seed=4)
+    want, _, _ = sets.reset(seed=4)
+    assert flat.obs_dim != policy.spec.obs_dim  # the Eq. 22 form would be refused
+    briefing = make_briefing(flat.sim)
+    policy.reset(briefing, seed=4)
+    got = policy._builder.observe(make_percept(flat.sim), briefing.reports)
+    np.testing.assert_array_equal(got, want[0])

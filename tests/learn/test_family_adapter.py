@@ -27,11 +27,12 @@ def family():
     return _family()
 
 
-def test_each_reset_takes_the_next_train_world_padded_to_the_family(family) -> None:
+def test_each_reset_takes_the_train_world_of_its_seed_padded_to_the_family(family) -> None:
     source = DrawSource(family, "train", seed=3)
     adapter = FamilyAdapter(source, 3)
     obs, state, alive = adapter.reset(seed=0)
-    sizes = [source.scenario(k).n_uavs for k in range(5)]
+    sizes = [source.scenario(k).n_uavs for k in range(8)]
+    assert adapter.worlds == [0, 1, 2]
     assert [c.n_agents for c in adapter.copies] == sizes[:3]
     assert obs.shape == (3, 10, adapter.spec.obs_dim) and state.shape == (3, adapter.spec.state_dim)
     for b, n in enumerate(sizes[:3]):
@@ -39,9 +40,10 @@ def test_each_reset_takes_the_next_train_world_padded_to_the_family(family) -> N
         assert (obs[b, n:] == 0).all() and (obs[b, :n] != 0).any()
     train = family.model.split_range("train")
     assert all(source.index(k) in train for k in range(6))
-    # copy 1 alone restarts: it takes world 3 of the stream, the others keep theirs
+    # copy 1 alone restarts with seed 7: it takes world 7 of the stream, the others keep theirs
     adapter.reset_copies(np.array([False, True, False]), [7])
-    assert [c.n_agents for c in adapter.copies] == [sizes[0], sizes[3], sizes[2]]
+    assert adapter.worlds == [0, 7, 2]
+    assert [c.n_agents for c in adapter.copies] == [sizes[0], sizes[7], sizes[2]]
     step = adapter.step(np.zeros((3, 10), np.int64))
     assert step.rewards.shape == (3, 10) and (step.rewards[~step.alive] == 0).all()
     assert step.obs.shape == obs.shape

@@ -1,5 +1,5 @@
 """``recon train``: train a registered learner (VDN, QMIX, IDQN, or a plug-in's module:Class)
-on a scenario or on any PettingZoo env."""
+on a scenario, over a scenario family, or on any PettingZoo env."""
 
 from __future__ import annotations
 
@@ -26,6 +26,12 @@ def register(app: typer.Typer) -> None:
             help="Learner: " + " | ".join(LEARNERS) + ", or a plug-in's module:Class.")] = "vdn",
         scenario: Annotated[
             Path | None, typer.Option(help="Scenario file (recon_v0 vector env).")
+        ] = None,
+        family: Annotated[
+            str | None,
+            typer.Option(help="Train over a family (a file or shipped name): every episode "
+                         "a new world of its train split; the best policy is chosen on its "
+                         "validation split."),
         ] = None,
         episodes: Annotated[
             int | None, typer.Option(help="Episodes in total [2000; a resumed run: its own].")
@@ -94,7 +100,8 @@ def register(app: typer.Typer) -> None:
         if logger is not None:
             overrides.append(f"logger={logger}")
         if resume is not None:
-            if overrides or env or scenario or env_arg or seeds or names.t_max is not None:
+            if (overrides or env or scenario or family or env_arg or seeds
+                    or names.t_max is not None):
                 raise ConfigError("--resume", "options", "a resumed run keeps its own options; "
                                   "only --episodes may change")
             if not (resume / "config.json").exists() and any(resume.glob("seed*/config.json")):
@@ -110,7 +117,7 @@ def register(app: typer.Typer) -> None:
                 raise ConfigError("--allow-changed", "flag", "only goes with --resume")
             if out is None:
                 raise ConfigError("recon train", "--out", "give a folder for the seeds' runs")
-            if env is not None or scenario is None:
+            if env is not None or family is not None or scenario is None:
                 raise ConfigError("recon train", "--seeds", "several seeds train together on "
                                   "a --scenario only")
             if seed != 0:
@@ -132,7 +139,7 @@ def register(app: typer.Typer) -> None:
                 episodes=2000 if episodes is None else episodes, seed=seed,
                 preset_name=preset, overrides=overrides, progress=progress,
                 env_args=parse_env_args(list(env_arg or [])), echo=typer.echo,
-                t_max=names.t_max,
+                t_max=names.t_max, family=family,
             )
         _report(result)
 

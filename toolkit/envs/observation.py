@@ -49,6 +49,7 @@ elapsed fraction of the episode (``state_layout`` names the slices).
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -237,7 +238,8 @@ class ObservationBuilder:
     (a method); ``task`` defaults to :func:`toolkit.envs.reward.task_flags` of it.
     """
 
-    def __init__(self, scenario: Scenario | Briefing, task: np.ndarray | None = None) -> None:
+    def __init__(self, scenario: Scenario | Briefing, task: np.ndarray | None = None,
+                 entity_rows: Mapping[str, int] | None = None) -> None:
         env = scenario.env
         uav = scenario.uavs
         self.n_uavs = scenario.n_uavs
@@ -278,12 +280,14 @@ class ObservationBuilder:
         self._offsets = np.array([L["teammates"].start, L["task"].start, L["ranges"].start,
                                   L["targets"].start], dtype=np.int64)
         self._flat_dim = self.obs_dim
-        self.form = env.observation
+        self.form = "entities" if entity_rows is not None else env.observation
         self.entities: EntitySets | None = None
-        """The entity form's rewriter (``env.observation: entities``), else None."""
+        """The entity form's rewriter (``env.observation: entities``, or ``entity_rows``
+        given: the rows of each set a count-free policy was trained with), else None."""
         if self.form == "entities":
             world = scenario if hasattr(scenario, "boxes") else World(scenario)
-            maxima = {name: getattr(env, field) for name, _, field in ENTITY_PARTS}
+            maxima = ({name: getattr(env, field) for name, _, field in ENTITY_PARTS}
+                      if entity_rows is None else dict(entity_rows))
             self.entities = EntitySets(self.layout, world.boxes, world.cylinders, self.extent,
                                        maxima, self.clip)
             self.layout, self.obs_dim = self.entities.layout, self.entities.obs_dim

@@ -43,8 +43,26 @@ class LoadedFamily:
         return self.model.name
 
 
+def _with_env(model: Family, base: dict[str, Any], source: str) -> dict[str, Any]:
+    """The base mapping with the family's ``env`` fields in its env section, checked as a
+    scenario (an error names the family file and the field)."""
+    if not model.env:
+        return base
+    merged = {**base, "env": {**(base.get("env") or {}), **model.env}}
+    try:
+        scenario_from_dict(merged, source)
+    except ScenarioError as exc:
+        raise ScenarioError(source, exc.field, exc.reason) from None
+    return merged
+
+
 def _base(model: Family, folder: Path, source: str) -> dict[str, Any]:
-    """The base scenario's mapping, checked as a scenario."""
+    """The base scenario's mapping (with the family's env fields), checked as a scenario."""
+    return _with_env(model, _base_mapping(model, folder, source), source)
+
+
+def _base_mapping(model: Family, folder: Path, source: str) -> dict[str, Any]:
+    """The base scenario's mapping as written, checked as a scenario."""
     if isinstance(model.base, dict):
         scenario_from_dict(model.base, f"{source} (base)")
         return dict(model.base)

@@ -15,6 +15,7 @@ A family file (``scenarios/families/*.yaml``)::
     team: {start_area: {x: [1.5, 7.5], y: [1.5, 7.5]}}
     targets: {classes: {...}, min_start_distance: 10.0}
     validity: {margin: 0.3, wall_margin: 0.5, grid_step: 0.2, max_tries: 200}
+    env: {observation: entities}      # fields that replace the base's env section ones
     sweep: {obstacle_count: [0, 10, 20, 30], report_sigma: [0.5, 2, 5, 10]}
 
 Parameters left out keep the base scenario's value. Every model is frozen and rejects
@@ -337,6 +338,10 @@ class Family(ScenarioModel):
     """Target placement and motion."""
     validity: Validity = Validity()
     """Validity checks and tries."""
+    env: dict[StrictStr, Any] = {}
+    """Fields of the scenario's ``env`` section that replace the base's in every draw (for
+    example ``observation: entities``, so that a learner reads every world at one length);
+    checked with the base as a scenario."""
     sweep: dict[StrictStr, Annotated[list[Real], Field(min_length=1)]] = {}
     """One or two parameters over a grid of values (the regime map's axes)."""
 

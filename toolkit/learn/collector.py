@@ -99,6 +99,7 @@ class _Copies:
         self.last = np.zeros(b)  # the team reward of each copy's latest step
         self.won = np.full(b, math.nan)
         self.alive_count = np.full(b, float(n))
+        self.alive_start = np.full(b, float(n))  # a family's padded agents are never alive
         self.coverage = np.full(b, math.nan)
         self.detected = np.full(b, math.nan)
         self.terms = {name: np.zeros(b) for name in spec.reward_terms}
@@ -128,7 +129,8 @@ class _Copies:
         self.ret[rows] = 0.0
         self.last[rows] = 0.0
         self.won[rows] = math.nan
-        self.alive_count[rows] = float(self.spec.n_agents)
+        self.alive_start[rows] = alive[rows].sum(axis=1)
+        self.alive_count[rows] = self.alive_start[rows]
         self.coverage[rows] = math.nan
         self.detected[rows] = math.nan
         self.cut[rows] = False
@@ -436,8 +438,9 @@ class _EvalSink:
             out["steps"][e] = float(copies.t[c])
             out["detected"][e], out["coverage"][e] = copies.detected[c], copies.coverage[c]
             # only an env that defines success keeps lost agents apart from finished ones
-            # (a PettingZoo env drops both), so only there is n − alive a loss count
-            out["lost"][e] = math.nan if math.isnan(won) else self.n - copies.alive_count[c]
+            # (a PettingZoo env drops both), so only there is a fall in alive a loss count
+            out["lost"][e] = (math.nan if math.isnan(won)
+                              else copies.alive_start[c] - copies.alive_count[c])
 
 
 def train_episodes(run: Run, target: int, stop_steps: int | None = None
@@ -454,15 +457,18 @@ def train_episodes(run: Run, target: int, stop_steps: int | None = None
     return sink.rows
 
 
-def evaluate(run: Run, episodes: int, policy: ActingPolicy | None = None) -> dict[str, list[float]]:
+def evaluate(run: Run, episodes: int, policy: ActingPolicy | None = None,
+             env: BatchEnv | None = None) -> dict[str, list[float]]:
     """Play evaluation episodes ``0 … episodes − 1`` of the run's evaluation seeds with
-    ``policy`` (default: the learner's); per-episode return (also without its last step,
-    as EPyMARL counts), steps, targets detected, coverage, success and agents lost (NaN
-    where the env has no such notion), by episode number."""
-    b = run.env.num_envs
+    ``policy`` (default: the learner's) on ``env`` (default: the run's own; a run over a
+    family evaluates on its validation worlds); per-episode return (also without its last
+    step, as EPyMARL counts), steps, targets detected, coverage, success and agents lost
+    (NaN where the env has no such notion), by episode number."""
+    env = run.env if env is None else env
+    b = env.num_envs
     plan = Plan(0, episodes, round_seed=lambda e: eval_seed(run.seed, e // b),
                 env_seed=lambda e: eval_env_seed(run.seed, e, b))
     sink = _EvalSink(episodes, run.spec.n_agents)
     actor = _PolicyActor(policy if policy is not None else run.learner.policy())
-    play(run.env, run.spec, run.restart, plan, actor, run.team_reward, sink)
+    play(env, run.spec, run.restart, plan, actor, run.team_reward, sink)
     return sink.out

@@ -5,7 +5,8 @@ copies. Each reset of a copy takes the next world of a
 :class:`~toolkit.families.source.DrawSource` (so the worlds depend on the source's seed and
 the order of resets alone, never on ``test``) and builds a one-copy recon_v0 for it. The
 worlds must use ``env.observation: entities`` so that every observation has one length;
-agents are padded to ``env.max_teammates + 1``: a padded agent is never alive and sees zeros.
+agents are padded to the family's largest team (at most ``env.max_teammates + 1``): a padded
+agent is never alive and sees zeros.
 The global state is padded the same way (UAV slot i = UAV i, target slot j = target j,
 zeros past the world's counts), so its length is the family's too.
 """
@@ -17,6 +18,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from toolkit.errors import ConfigError
+from toolkit.families.loading import LoadedFamily
 from toolkit.families.source import DrawSource
 from toolkit.learn.adapters import StepResult
 from toolkit.learn.recon_adapter import entity_sets
@@ -29,6 +31,18 @@ if TYPE_CHECKING:
 UAV_STATE, TARGET_STATE = 14, 7
 
 
+def largest_team(family: LoadedFamily) -> int:
+    """The most UAVs a draw of ``family`` can have (its team-size range and sweep, else the
+    base's team)."""
+    model = family.model
+    sizes = [float(v) for v in model.sweep.get("team_size", [])]
+    if model.parameters.team_size is not None:
+        sizes.append(model.parameters.team_size.high)
+    if not sizes:
+        sizes.append(len(family.base["uavs"]["starts"]))
+    return int(max(sizes))
+
+
 class FamilyAdapter:
     """``num_envs`` recon_v0 copies, each on its own world drawn anew at every reset."""
 
@@ -38,14 +52,14 @@ class FamilyAdapter:
         self._env_class = ReconVectorEnv
         self.source = source
         self.num_envs = int(num_envs)
-        self._next = 0
         first = self._build(source.scenario(0))
         env = first.scenario.env
         if env.observation != "entities":
             raise ConfigError(source.family.source, "env.observation",
                               "training over a family needs 'entities' (one observation "
                               "length for every world)")
-        self.max_uavs, self.max_targets = env.max_teammates + 1, env.max_targets
+        self.max_uavs = min(env.max_teammates + 1, largest_team(source.family))
+        self.max_targets = env.max_targets
         self.spec = EnvSpec(
             n_agents=self.max_uavs, obs_dim=first.obs_dim,
             state_dim=self.max_uavs * UAV_STATE + self.max_targets * TARGET_STATE + 2,
@@ -53,6 +67,8 @@ class FamilyAdapter:
             entities=entity_sets(first.builder),
         )
         self.copies = [first] * self.num_envs
+        self.worlds = [0] * self.num_envs
+        """Each copy's stream position (the seed of the episode it flies)."""
         self._last: list[tuple[np.ndarray, np.ndarray, np.ndarray]] = [()] * self.num_envs
 
     def _build(self, scenario: Scenario) -> ReconVectorEnv:
@@ -80,9 +96,9 @@ class FamilyAdapter:
         return p_obs, p_state, p_alive
 
     def _start(self, b: int, seed: int) -> None:
-        """Copy ``b`` takes the source's next world and starts it with ``seed``."""
-        env = self._build(self.source.scenario(self._next))
-        self._next += 1
+        """Copy ``b`` takes the world at stream position ``seed`` and starts it with ``seed``."""
+        env = self._build(self.source.scenario(int(seed)))
+        self.worlds[b] = int(seed)
         obs, state, info = env.reset(seed=int(seed))
         self.copies[b] = env
         self._last[b] = self._pad(env, obs, state, info["alive"])
@@ -92,14 +108,15 @@ class FamilyAdapter:
         return tuple(np.stack([last[k] for last in self._last]) for k in range(3))
 
     def reset(self, seed: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Every copy takes a new world; copy b's episode is seeded ``seed + b``."""
+        """Every copy takes a new world; copy b's episode (and world) is seeded ``seed + b``."""
         for b in range(self.num_envs):
             self._start(b, seed + b)
         return self._stack()
 
     def reset_copies(self, mask: np.ndarray, seeds: list[int]
                      ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """The copies in ``mask`` take new worlds, seeded ``seeds``; the others fly on."""
+        """The copies in ``mask`` take the worlds of ``seeds`` and start them with those
+        seeds; the others fly on."""
         for b, seed in zip(np.flatnonzero(np.asarray(mask, bool)), seeds, strict=True):
             self._start(int(b), int(seed))
         return self._stack()

@@ -73,8 +73,9 @@ class LearnedPolicy:
         self.name = self.cfg.method
         self.count_free = (self.cfg.network == "entities" and not self.cfg.agent_id_input
                            and bool(self.spec.entities))
-        """Whether the policy flies any team size: entity attention over the entity
-        observation without agent ids (a scenario with the same entity sets)."""
+        """Whether the policy flies any team size and any world: entity attention over the
+        entity observation without agent ids. It reads every scenario in that form, with
+        the rows it was trained with (the range beams and coverage window must match)."""
         self._builder = None
         self._briefing: Briefing | None = None
         self._hidden = self.policy.initial_hidden(1)
@@ -91,7 +92,10 @@ class LearnedPolicy:
         task = np.array(self.spec.task, dtype=np.bool_) if self.spec.task else None
         if task is not None and len(task) != briefing.n_uavs:
             task = None  # the team-size check below refuses it
-        builder = ObservationBuilder(briefing, task=task)
+        # A count-free policy reads any scenario in its own entity form (the set rows it
+        # was trained with), whatever the scenario's env.observation says.
+        rows = {name: n for name, _, n, _ in self.spec.entities} if self.count_free else None
+        builder = ObservationBuilder(briefing, task=task, entity_rows=rows)
         any_team = self.count_free and entity_sets(builder) == self.spec.entities
         if builder.obs_dim != self.spec.obs_dim or (
                 briefing.n_uavs != self.spec.n_agents and not any_team):

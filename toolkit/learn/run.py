@@ -38,12 +38,40 @@ def file_sha256(path: Path) -> str:
     return hashlib.sha256(Path(path).read_bytes()).hexdigest()
 
 
+#: The split a run over a family trains on, and the one its model selection evaluates on.
+TRAIN_SPLIT, SELECTION_SPLIT = "train", "validation"
+#: The env kinds that are recon_v0 worlds (a scenario file, a family's draws).
+RECON_KINDS = ("recon", "family")
+
+
+def family_env_info(family: str | Path) -> dict[str, Any]:
+    """The ``env`` section of config.json for training over a family (a file or a shipped
+    name): its file and SHA-256, the split trained on and the one selection evaluates on."""
+    from toolkit.families import load_family, resolve_family
+
+    path = resolve_family(family)
+    if path is None:
+        raise ConfigError(str(family), "--family", "no such family file or shipped family")
+    loaded = load_family(path)
+    for split in (TRAIN_SPLIT, SELECTION_SPLIT):
+        if split not in loaded.model.splits:
+            raise ConfigError(str(path), "splits", f"training over a family needs a {split!r} "
+                              f"split (model selection evaluates on {SELECTION_SPLIT!r})")
+    return {"kind": "family", "family": str(path), "family_sha256": file_sha256(path),
+            "split": TRAIN_SPLIT, "selection_split": SELECTION_SPLIT}
+
+
 def env_info(
     scenario: str | Path | None, env_factory: str | None,
-    env_args: Mapping[str, Any] | None = None,
+    env_args: Mapping[str, Any] | None = None, family: str | Path | None = None,
 ) -> dict[str, Any]:
-    """The ``env`` section of config.json for a scenario file or a PettingZoo factory
-    (with its keyword arguments)."""
+    """The ``env`` section of config.json for a scenario file, a family or a PettingZoo
+    factory (with its keyword arguments)."""
+    if family is not None:
+        if scenario is not None or env_factory:
+            raise ConfigError("recon train", "--family",
+                              "give one of --scenario, --family or --env")
+        return family_env_info(family)
     if env_factory:
         if scenario is not None:
             raise ConfigError("recon train", "--env", "give either --scenario or --env")
@@ -74,6 +102,8 @@ def make_env(
         return PettingZooAdapter(env, cfg.max_steps if explicit_max_steps else None,
                                  source=factory, default_max_steps=cfg.max_steps,
                                  use_state=learner_class(cfg.method, source).uses_state(cfg))
+    if kind == "family":
+        return _family_env(info, cfg, str(info["split"]), check_hash)
     if kind == "recon":
         path = Path(str(info["scenario"]))
         if check_hash and path.is_file() and file_sha256(path) != info.get("scenario_sha256"):
@@ -85,6 +115,28 @@ def make_env(
         allocator = None if cfg.allocator is None else load_allocator(cfg.allocator, source)
         return ReconAdapter(path, cfg.num_envs, allocator)
     raise ConfigError(CONFIG_FILE, "env.kind", f"unknown environment kind {kind!r}")
+
+
+def _family_env(info: Mapping[str, Any], cfg: LearnerConfig, split: str,
+                check_hash: bool) -> BatchEnv:
+    """The FamilyAdapter of a family run's ``split`` (its file's hash checked on resume)."""
+    from toolkit.families import DrawSource, load_family
+    from toolkit.learn.family_adapter import FamilyAdapter
+
+    path = Path(str(info["family"]))
+    if check_hash and path.is_file() and file_sha256(path) != info.get("family_sha256"):
+        raise ConfigError(str(path), "family_sha256",
+                          "family file changed since the run started; resume refused")
+    return FamilyAdapter(DrawSource(load_family(path), split), cfg.num_envs)
+
+
+def make_eval_env(info: Mapping[str, Any], cfg: LearnerConfig) -> BatchEnv | None:
+    """Where a run's greedy evaluations play when not on its training env: a family run's
+    selection split (so that the best policy is chosen on worlds training never met and
+    that the test split never gives); None otherwise."""
+    if info.get("kind") != "family":
+        return None
+    return _family_env(info, cfg, str(info["selection_split"]), check_hash=False)
 
 
 def resolve_config(
@@ -134,11 +186,13 @@ def start_training(
     env_args: Mapping[str, Any] | None = None,
     echo: Callable[[str], None] | None = None,
     t_max: int | None = None,
+    family: str | Path | None = None,
 ) -> TrainResult:
     """Train a fresh run into ``out_dir`` (an existing checkpoint there is refused);
     ``echo`` receives the resolved config, one line at a time. ``t_max`` (EPyMARL's
     budget in env steps) replaces ``episodes`` by the whole episodes of the env's limit
-    that cover it."""
+    that cover it. ``family`` (instead of ``scenario``) trains over a family's ``train``
+    draws, a new world at every reset, and selects on its ``validation`` draws."""
     out_dir = Path(out_dir)
     if (out_dir / CHECKPOINT_FILE).exists():
         raise ConfigError(str(out_dir), "--out", "holds a run already; use --resume to continue")
@@ -148,7 +202,7 @@ def start_training(
         raise ConfigError("--seed", "seed", str(seed_problem(seed)))
     cfg = resolve_config(method, preset_name, overrides, options)
     sources = config_sources(method, preset_name, overrides, options)
-    info = env_info(scenario, env_factory, env_args)
+    info = env_info(scenario, env_factory, env_args, family)
     env = make_env(info, cfg, explicit_max_steps="max_steps" in sources,
                    source=sources.get("allocator", "config"))
     if env.spec.max_steps != cfg.max_steps or getattr(env, "limit_source", "").startswith("env"):
@@ -167,8 +221,9 @@ def start_training(
                               "holds a run already; use --resume to continue")
         check_inputs(out_dir, _env_files(info), resume=False)
         trainer = Trainer(cfg, env, out_dir, seed,
-                          run_info={"env": info, "preset": preset_name, "sources": sources})
-        foreign = info["kind"] != "recon"
+                          run_info={"env": info, "preset": preset_name, "sources": sources},
+                          eval_env=make_eval_env(info, cfg))
+        foreign = info["kind"] not in RECON_KINDS
         if echo is not None:
             for line in describe_config(trainer.cfg, sources, foreign, preset_name):
                 echo(line)
@@ -176,8 +231,12 @@ def start_training(
 
 
 def _env_files(info: Mapping[str, Any]) -> dict[str, str]:
-    """The input files of a training run: its scenario file (a recon env)."""
-    return {"scenario": str(info["scenario"])} if info.get("kind") == "recon" else {}
+    """The input files of a training run: its scenario file (a recon env) or family file."""
+    if info.get("kind") == "recon":
+        return {"scenario": str(info["scenario"])}
+    if info.get("kind") == "family":
+        return {"family": str(info["family"])}
+    return {}
 
 
 def resume_training(
@@ -209,17 +268,19 @@ def _resume_locked(
         total = int(episodes if episodes is not None else data["episodes"])
     except KeyError as exc:
         raise ConfigError(source, str(exc.args[0]), "missing from config.json") from None
-    if info.get("kind") == "recon" and Path(str(info["scenario"])).is_file():
-        check_inputs(out_dir, _env_files(info), resume=True, allow_changed=allow_changed)
+    files = _env_files(info)
+    if files and all(Path(f).is_file() for f in files.values()):
+        check_inputs(out_dir, files, resume=True, allow_changed=allow_changed)
     env = make_env(info, cfg, check_hash=not allow_changed, source=source)
     preset_name = data.get("preset", "paper")
     trainer = Trainer(cfg, env, out_dir, seed,
                       run_info={"env": info, "preset": preset_name,
-                                "sources": data.get("sources", {})})
+                                "sources": data.get("sources", {})},
+                      eval_env=make_eval_env(info, cfg))
     if echo is not None:
         echo(f"resuming {out_dir} ({source}) to {total} episodes")
         for line in describe_config(trainer.cfg, data.get("sources", {}),
-                                    info.get("kind") != "recon", preset_name):
+                                    info.get("kind") not in RECON_KINDS, preset_name):
             echo(line)
     return trainer.run(total, resume=True, progress=progress, stop_after=stop_after)
 

@@ -102,9 +102,16 @@ class Trainer:
         out_dir: Path,
         seed: int,
         run_info: dict[str, Any] | None = None,
+        eval_env: BatchEnv | None = None,
     ) -> None:
         self.cfg = cfg
         self.env = env
+        self.eval_env = eval_env
+        """Where greedy evaluations play (None: ``env``; a family run: its validation
+        worlds, so that model selection never sees a test world)."""
+        if eval_env is not None and eval_env.spec.to_dict() != env.spec.to_dict():
+            raise ConfigError("eval_env", "spec", "the evaluation env's shapes differ from "
+                              "the training env's")
         self.spec: EnvSpec = env.spec
         if cfg.max_steps != self.spec.max_steps:
             self.cfg = cfg = cfg.replace(max_steps=self.spec.max_steps)
@@ -163,7 +170,7 @@ class Trainer:
         ``eval_episodes`` greedy episodes on the run's evaluation seeds (nothing is learned
         or stored; success and agents lost are NaN when the env defines no success)."""
         m = self.cfg.eval_episodes
-        per = evaluate(self, m)
+        per = evaluate(self, m, env=self.eval_env)
         self.eval_env_steps += int(np.sum(per["steps"]))
         return {"episode": self.episodes, "env_steps": self.env_steps,
                 "eval_return": float(np.mean(per["return"])),

@@ -6,8 +6,9 @@
 # times the paper's, a patrolling half of the targets in one draw of three at up to 1 m/s,
 # and a forest-and-blocks clutter of boxes and tree trunks covering 0-8 % of the ground.
 # Every draw reads its observation as entity sets (`env.observation: entities`), so that one
-# network flies every team and target count; the rows allow up to 10 UAVs and 8 targets, so
-# that swarm10 (10 UAVs, 8 targets, outside the 2-6 trained on) can be flown zero-shot too.
+# network flies every team and target count: 5 teammate rows and 4 target rows fit the
+# family; a count-free policy flown on a larger world (swarm10's 10 UAVs and 8 targets,
+# outside the 2-6 trained on) reads it with as many rows as it needs.
 # `recon train --family mixed` trains on the train split, selects on validation, and the
 # test split is the held-out draws.
 name: mixed
@@ -15,7 +16,7 @@ description: >-
   20-60 m arenas, 2-6 UAVs, 1-4 targets, 0.2-3 m report error, some patrols, 0-8 % clutter
   of boxes and trunks; entity observations.
 base: paper
-env: {observation: entities, max_teammates: 9, max_targets: 8, max_obstacles: 4}
+env: {observation: entities, max_teammates: 5, max_targets: 4, max_obstacles: 4}
 splits: {train: [0, 100000], validation: [100000, 110000], test: [110000, 120000]}
 parameters:
   arena_size: {uniform: [20.0, 60.0]}

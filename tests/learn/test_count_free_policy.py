@@ -70,3 +70,33 @@ def test_entity_policy_reads_an_eq22_scenario_as_the_entity_env_does(tmp_path,
     policy.reset(briefing, seed=4)
     got = policy._builder.observe(make_percept(flat.sim), briefing.reports)
     np.testing.assert_array_equal(got, want[0])
+
+
+def test_a_count_free_policy_grows_its_rows_for_a_larger_team(tmp_path, tiny_scenario) -> None:
+    """Trained with one teammate row (2 UAVs), flown on 3 UAVs: the network is rebuilt with
+    two rows and the trained weights, and acts as that network does on the 3-UAV env."""
+    def scenario(extra_uav: bool, mates: int):
+        data = yaml.safe_load(tiny_scenario.read_text())
+        data.setdefault("env", {}).update(observation="entities", max_teammates=mates)
+        if extra_uav:
+            data["uavs"]["starts"].append({"position": [6.0, 2.0, 0.0], "yaw_deg": 45.0})
+        return scenario_from_dict(data, "tiny")
+
+    cfg = LearnerConfig(method="vdn", network="deepsets", agent_id_input=False, num_envs=2,
+                        hidden=16, eval_episodes=2, learning_starts=10**6, max_steps=5,
+                        checkpoint_every=1)
+    Trainer(cfg, ReconAdapter(scenario(False, 1), 2), tmp_path / "run", seed=0).run(
+        episodes=2, progress=False)
+    policy = LearnedPolicy(tmp_path / "run" / CHECKPOINT_FILE)
+    assert dict((n, r) for n, _, r, _ in policy.spec.entities)["teammates"] == 1
+    env = ReconVectorEnv(scenario(True, 2), 1, seed=0)
+    obs, _, _ = env.reset(seed=2)
+    policy.reset(make_briefing(env.sim), seed=2)
+    assert policy._builder.obs_dim == env.obs_dim
+    actions = policy.greedy_actions(obs[0], np.ones(3, bool))
+    with torch.no_grad():
+        q, _ = policy.policy.agent(torch.from_numpy(obs), torch.full((1, 3), -1))
+    assert actions.tolist() == q[0].argmax(-1).tolist()
+    trained = LearnedPolicy(tmp_path / "run" / CHECKPOINT_FILE)
+    for key, value in trained.policy.agent.state_dict().items():
+        assert torch.equal(value, policy.policy.agent.state_dict()[key])

@@ -1,4 +1,4 @@
-"""The entity-attention agent network (network: entities): sets in, order and padding out."""
+"""The entity agent networks (network: entities, deepsets): sets in, order and padding out."""
 
 from __future__ import annotations
 
@@ -6,19 +6,25 @@ import numpy as np
 import pytest
 import torch
 
-from toolkit.learn.config import LearnerConfig
-from toolkit.learn.entity_network import EntityAgentNetwork
+from toolkit.learn.config import ENTITY_NETWORKS, LearnerConfig
+from toolkit.learn.entity_network import POOLS, EntityAgentNetwork
 from toolkit.learn.toy import FlagGameBatch
 from toolkit.learn.train import Trainer
 
 OWN = 5
 
 
-def _net(rows: tuple[int, int], seed: int = 0) -> EntityAgentNetwork:
+@pytest.fixture(params=POOLS)
+def pool(request) -> str:
+    """Both ways of reading the sets: attention (entities) and Deep Sets (deepsets)."""
+    return request.param
+
+
+def _net(rows: tuple[int, int], seed: int = 0, pool: str = "attention") -> EntityAgentNetwork:
     torch.manual_seed(seed)
     sets = (("teammates", OWN, rows[0], 4), ("targets", OWN + 4 * rows[0], rows[1], 3))
     dim = OWN + 4 * rows[0] + 3 * rows[1]
-    return EntityAgentNetwork(dim, 3, 6, 16, sets, agent_id_input=True)
+    return EntityAgentNetwork(dim, 3, 6, 16, sets, agent_id_input=True, pool=pool)
 
 
 def _obs(rows: tuple[int, int], real: tuple[int, int], seed: int = 1) -> np.ndarray:
@@ -38,8 +44,8 @@ def _q(net: EntityAgentNetwork, obs: np.ndarray) -> torch.Tensor:
         return net(torch.from_numpy(obs), torch.tensor([[0, -1, 5]] * 2))[0]
 
 
-def test_output_does_not_depend_on_the_order_of_a_sets_rows() -> None:
-    net = _net((4, 3))
+def test_output_does_not_depend_on_the_order_of_a_sets_rows(pool) -> None:
+    net = _net((4, 3), pool=pool)
     obs = _obs((4, 3), (3, 3))
     moved = obs.copy()
     mates = moved[..., OWN:OWN + 16].reshape(2, 3, 4, 4)
@@ -50,8 +56,8 @@ def test_output_does_not_depend_on_the_order_of_a_sets_rows() -> None:
     torch.testing.assert_close(_q(net, moved), _q(net, obs), rtol=0, atol=1e-5)
 
 
-def test_masked_rows_change_nothing_and_padding_is_free() -> None:
-    small, large = _net((2, 2)), _net((5, 4))
+def test_masked_rows_change_nothing_and_padding_is_free(pool) -> None:
+    small, large = _net((2, 2), pool=pool), _net((5, 4), pool=pool)
     large.load_state_dict(small.state_dict())  # the weights do not depend on the rows
     obs_small = _obs((2, 2), (2, 1))
     q = _q(small, obs_small)
@@ -69,9 +75,10 @@ def test_masked_rows_change_nothing_and_padding_is_free() -> None:
     assert (_q(small, obs_small) - q).abs().max() > 1e-4
 
 
-def test_vdn_with_entity_attention_answers_for_every_team_size(tmp_path) -> None:
+@pytest.mark.parametrize("network", ENTITY_NETWORKS)
+def test_vdn_with_entity_sets_answers_for_every_team_size(tmp_path, network) -> None:
     cfg = LearnerConfig(
-        method="vdn", network="entities", agent_id_input=False, last_action_input=False,
+        method="vdn", network=network, agent_id_input=False, last_action_input=False,
         max_steps=1, replay_size=2048, batch_size=128, train_every=64, updates_per_train=4,
         learning_starts=128, epsilon_decay=1 / 1000, epsilon_min=0.05, hidden=32,
         lr_decay=1.0, gamma=0.9, checkpoint_every=10**6, eval_every=10**6,

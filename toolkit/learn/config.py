@@ -20,7 +20,9 @@ from toolkit.config import FieldRuleError, Settings
 from toolkit.errors import ConfigError
 from toolkit.learn.protocol import learner_target
 
-NETWORKS = ("mlp", "gru", "entities")
+NETWORKS = ("mlp", "gru", "entities", "deepsets")
+#: The networks that read the observation's entity sets (any team or target count).
+ENTITY_NETWORKS = ("entities", "deepsets")
 LOSSES = ("mse", "huber")
 TEAM_REWARDS = ("sum", "mean")
 SELECT_ON = ("success", "return")
@@ -55,8 +57,9 @@ class LearnerConfig(Settings):
 
     network: Literal[NETWORKS] = "mlp"
     """Agent network: ``mlp`` (observation + previous action), ``gru`` (recurrent history)
-    or ``entities`` (entity attention over the observation's sets, REFIL / UPDeT; needs
-    ``env.observation: entities``, see :mod:`toolkit.learn.entity_network`)."""
+    ``entities`` (entity attention over the observation's sets, REFIL / UPDeT) or
+    ``deepsets`` (the same with Deep Sets pooling, about a tenth of the cost per entity);
+    both need ``env.observation: entities``, see :mod:`toolkit.learn.entity_network`."""
 
     hidden: PositiveInt = 64
     """Width of the agent network's hidden layers (the paper gives no size)."""

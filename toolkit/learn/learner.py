@@ -15,7 +15,7 @@ import torch
 from torch import nn
 
 from toolkit.learn.buffer import Batch
-from toolkit.learn.config import LearnerConfig
+from toolkit.learn.config import ENTITY_NETWORKS, LearnerConfig
 from toolkit.learn.entity_network import EntityAgentNetwork
 from toolkit.learn.mixers import make_mixer
 from toolkit.learn.networks import AgentNetwork
@@ -25,10 +25,11 @@ from toolkit.learn.spec import EnvSpec
 
 def build_agent(cfg: LearnerConfig, spec: EnvSpec) -> AgentNetwork | EntityAgentNetwork:
     """The agent network the config describes for this environment."""
-    if cfg.network == "entities":
+    if cfg.network in ENTITY_NETWORKS:
         return EntityAgentNetwork(spec.obs_dim, spec.n_agents, spec.n_actions, cfg.hidden,
                                   spec.entities, agent_id_input=cfg.agent_id_input,
-                                  last_action_input=cfg.last_action_input)
+                                  last_action_input=cfg.last_action_input,
+                                  pool="attention" if cfg.network == "entities" else "deepsets")
     return AgentNetwork(
         spec.obs_dim, spec.n_agents, spec.n_actions, cfg.hidden, cfg.network,
         cfg.agent_id_input, cfg.last_action_input,

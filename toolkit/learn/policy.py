@@ -14,6 +14,7 @@ UAV's values, and nothing centralised (a mixer, a critic) runs at execution.
 
 from __future__ import annotations
 
+import dataclasses
 import json
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -23,7 +24,7 @@ import torch
 
 from toolkit.errors import CheckpointError
 from toolkit.learn.checkpoint import load_checkpoint
-from toolkit.learn.config import LearnerConfig
+from toolkit.learn.config import ENTITY_NETWORKS, LearnerConfig
 from toolkit.learn.protocol import ActingPolicy, learner_class
 from toolkit.learn.recon_adapter import entity_sets
 from toolkit.learn.spec import EnvSpec
@@ -55,6 +56,15 @@ def shape_difference(builder: object, spec: EnvSpec) -> str:
     return ": it fits a scenario with " + ", or with ".join(found)
 
 
+def _fitting_rows(spec: EnvSpec, briefing: Briefing) -> dict[str, int]:
+    """The entity rows a count-free policy reads a scenario with: its trained rows, raised
+    to the scenario's teammates and targets where those are more (obstacles are the nearest
+    ones, so their rows stay)."""
+    rows = {name: n for name, _, n, _ in spec.entities}
+    need = {"teammates": briefing.n_uavs - 1, "targets": briefing.n_targets}
+    return {name: max(n, need.get(name, 0)) for name, n in rows.items()}
+
+
 class LearnedPolicy:
     """Decentralised execution of a trained learner's deterministic policy."""
 
@@ -66,16 +76,20 @@ class LearnedPolicy:
             self.spec = EnvSpec.from_dict(json.loads(data["spec"]))
             cls = learner_class(self.cfg.method, str(self.path))
             self.policy: ActingPolicy = cls.load_policy(self.cfg, self.spec, data["agent"])
+            self._weights, self._class = data["agent"], cls
         except (ValueError, KeyError, RuntimeError, TypeError) as exc:
             raise CheckpointError(
                 str(self.path), "agent", f"cannot rebuild the network: {exc}"
             ) from None
         self.name = self.cfg.method
-        self.count_free = (self.cfg.network == "entities" and not self.cfg.agent_id_input
+        self.count_free = (self.cfg.network in ENTITY_NETWORKS and not self.cfg.agent_id_input
                            and bool(self.spec.entities))
-        """Whether the policy flies any team size and any world: entity attention over the
+        """Whether the policy flies any team size and any world: an entity network over the
         entity observation without agent ids. It reads every scenario in that form, with
-        the rows it was trained with (the range beams and coverage window must match)."""
+        the set rows it was trained with or more where the scenario has more teammates or
+        targets (the weights do not depend on the rows, and padded rows change nothing);
+        the range beams and coverage window must match."""
+        self._fitted_spec = self.spec
         self._builder = None
         self._briefing: Briefing | None = None
         self._hidden = self.policy.initial_hidden(1)
@@ -92,12 +106,13 @@ class LearnedPolicy:
         task = np.array(self.spec.task, dtype=np.bool_) if self.spec.task else None
         if task is not None and len(task) != briefing.n_uavs:
             task = None  # the team-size check below refuses it
-        # A count-free policy reads any scenario in its own entity form (the set rows it
-        # was trained with), whatever the scenario's env.observation says.
-        rows = {name: n for name, _, n, _ in self.spec.entities} if self.count_free else None
+        # A count-free policy reads any scenario in its own entity form, whatever the
+        # scenario's env.observation says: the rows it was trained with, or as many as the
+        # scenario's teammates and targets need.
+        rows = _fitting_rows(self.spec, briefing) if self.count_free else None
         builder = ObservationBuilder(briefing, task=task, entity_rows=rows)
-        any_team = self.count_free and entity_sets(builder) == self.spec.entities
-        if builder.obs_dim != self.spec.obs_dim or (
+        any_team = self.count_free and self._fit_network(builder)
+        if (builder.obs_dim != self.spec.obs_dim and not any_team) or (
                 briefing.n_uavs != self.spec.n_agents and not any_team):
             raise CheckpointError(
                 str(self.path), "spec",
@@ -109,6 +124,23 @@ class LearnedPolicy:
         self._briefing = briefing
         self._hidden = self.policy.initial_hidden(1)
         self._last = np.full((1, briefing.n_uavs), -1, np.int64)
+
+    def _fit_network(self, builder: object) -> bool:
+        """Whether the count-free policy reads ``builder``'s observation: the same own parts
+        and entity widths as in training (rows may be more). The network is rebuilt for
+        those rows with the trained weights when they differ from the last ones."""
+        sets = entity_sets(builder)
+        trained = self.spec.entities
+        if [(n, w) for n, _, _, w in sets] != [(n, w) for n, _, _, w in trained]:
+            return False
+        own = builder.obs_dim - sum(r * w for _, _, r, w in sets)
+        if own != self.spec.obs_dim - sum(r * w for _, _, r, w in trained):
+            return False
+        if sets != self._fitted_spec.entities:
+            self._fitted_spec = dataclasses.replace(self.spec, obs_dim=builder.obs_dim,
+                                                    entities=sets)
+            self.policy = self._class.load_policy(self.cfg, self._fitted_spec, self._weights)
+        return True
 
     @torch.no_grad()
     def greedy_actions(self, obs: np.ndarray, alive: np.ndarray) -> np.ndarray:

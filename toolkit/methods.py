@@ -138,6 +138,9 @@ class TrainRequest:
     """Training seed."""
     options: dict[str, Any] = field(default_factory=dict)
     """The suite entry's ``train.options``, passed through."""
+    family: str | None = None
+    """A family file to train over instead of ``scenario_path`` (``train.family``): one run
+    whose policy flies every scenario of the entry."""
 
 
 #: A train hook: trains one method on one scenario, returns the path the method is built from.

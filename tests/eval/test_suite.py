@@ -13,7 +13,8 @@ from toolkit.eval.suite import load_suite
 SUITES = Path(__file__).resolve().parents[2] / "scenarios" / "suites"
 
 
-@pytest.mark.parametrize("name", ["quick", "full", "paper_experiment", "robustness"])
+@pytest.mark.parametrize("name", ["quick", "full", "paper_experiment", "robustness",
+                                  "generalist_bench"])
 def test_shipped_suites_load(name):
     suite = load_suite(SUITES / f"{name}.yaml")
     assert suite.name == name

@@ -58,7 +58,9 @@ def register(app: typer.Typer) -> None:
         preset: Annotated[
             str, typer.Option(help="Option preset: " + " | ".join(PRESETS) + ".")
         ] = "paper",
-        network: Annotated[str | None, typer.Option(help="Agent network: mlp | gru.")] = None,
+        network: Annotated[
+            str | None, typer.Option(help="Agent network: mlp | gru | entities | deepsets.")
+        ] = None,
         num_envs: Annotated[
             int | None, typer.Option(help="Episode copies stepped together.")
         ] = None,

@@ -23,7 +23,7 @@ from collections.abc import Callable, Iterator, Sequence
 from pathlib import Path
 from typing import Any
 
-from toolkit.errors import ConfigError, ReconError
+from toolkit.errors import ConfigError, ReconError, SuiteError
 from toolkit.eval.remote import (
     BatchResult,
     EpisodeBatch,
@@ -229,6 +229,9 @@ class RayRunner:
         remote = ray.remote(**TASK_OPTIONS)(run_training)
         pending: dict[Any, tuple[Any, Any]] = {}
         for job in jobs:
+            if job.serves:
+                raise SuiteError(job.entry.column, "train.family", "training over a family "
+                                 "runs on the local backend only (--backend local)")
             entry = job.entry.model_copy(update={"scenarios": None})  # driver paths stay here
             payload = TrainPayload(entry, self.scenario(job.scenario_path))
             pending[self._submit(remote, payload)] = (payload, job)

@@ -72,6 +72,12 @@ class TrainSpec(BaseModel):
     options: dict[str, Any] = Field(
         default_factory=dict, description="Further learner config fields, passed through."
     )
+    family: str | None = Field(
+        default=None, min_length=1,
+        description="Train once over this family (a file from the suite's folder or a "
+        "shipped name: its train split, selected on validation) and fly that one policy on "
+        "every scenario of the entry [none: one run per scenario].",
+    )
 
     @field_validator("seeds", mode="before")
     @classmethod
@@ -95,7 +101,8 @@ class TrainSpec(BaseModel):
 
     def for_seed(self, seed: int) -> TrainSpec:
         """The section of the one run with training seed ``seed``."""
-        return TrainSpec(episodes=self.episodes, seed=seed, options=dict(self.options))
+        return TrainSpec(episodes=self.episodes, seed=seed, options=dict(self.options),
+                         family=self.family)
 
 
 def expand_seeds(value: Any) -> Any:
@@ -322,6 +329,26 @@ def _check_method(method: MethodEntry, file: str, i: int) -> None:
                              ) from None
 
 
+def _with_train_family(method: MethodEntry, file: str, i: int, suite_dir: Path
+                       ) -> MethodEntry:
+    """The entry with its ``train.family`` resolved to the family file (checked: it loads,
+    and has the train and validation splits training over a family needs)."""
+    from toolkit.families import SELECTION_SPLIT, TRAIN_SPLIT, load_family, resolve_family
+
+    assert method.train is not None and method.train.family is not None
+    path = resolve_family(method.train.family, suite_dir)
+    if path is None:
+        raise SuiteError(file, f"methods.{i}.train.family",
+                         f"no family file or shipped family {method.train.family!r}")
+    fam = load_family(path)
+    for split in (TRAIN_SPLIT, SELECTION_SPLIT):
+        if split not in fam.model.splits:
+            raise SuiteError(file, f"methods.{i}.train.family", f"family {fam.name!r} has "
+                             f"no {split!r} split, which training over a family needs")
+    train = method.train.model_copy(update={"family": relative_path(path)})
+    return method.model_copy(update={"train": train})
+
+
 def suite_from_dict(data: Any, file: str | Path = "<suite>") -> Suite:
     """Validate a suite mapping; scenario entries resolve relative to ``file``'s folder."""
     file = str(file)
@@ -375,6 +402,8 @@ def suite_from_dict(data: Any, file: str | Path = "<suite>") -> Suite:
             )
     methods = []
     for i, method in enumerate(suite.methods):
+        if method.train is not None and method.train.family is not None:
+            method = _with_train_family(method, file, i, suite_dir)
         if method.checkpoint is not None:
             method = method.model_copy(
                 update={"checkpoint": _find_file(method.checkpoint, suite_dir)}

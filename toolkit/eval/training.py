@@ -74,6 +74,7 @@ def train_one(entry: MethodEntry, scenario_path: str, run_dir: Path) -> Path:
         episodes=entry.train.episodes,
         seed=entry.train.seed,
         options=dict(entry.train.options),
+        family=entry.train.family,
     )
     return Path(hook(request))
 
@@ -96,6 +97,14 @@ class TrainJob:
     scenario_path: str
     run_dir: str
     shared: tuple[MethodEntry, ...] = ()
+    serves: tuple[str, ...] = ()
+    """The suite scenarios the run's policy flies: a run over a family (``scenario_path``
+    is then the family file) serves every scenario of its entries; empty: its own."""
+
+    @property
+    def served_paths(self) -> tuple[str, ...]:
+        """The scenario paths whose episodes the run's checkpoint flies."""
+        return self.serves or (self.scenario_path,)
 
     @property
     def entries(self) -> tuple[MethodEntry, ...]:
@@ -117,7 +126,10 @@ def run_train_job(job: TrainJob) -> tuple[str, str]:
 
 def _train_section(entry: MethodEntry) -> dict[str, Any]:
     assert entry.train is not None
-    return {"method": trained_name(entry.name), "train": entry.train.model_dump(mode="json")}
+    train = entry.train.model_dump(mode="json")
+    if train.get("family") is None:  # runs marked before train.family existed still match
+        train.pop("family", None)
+    return {"method": trained_name(entry.name), "train": train}
 
 
 def trained_checkpoint(run_dir: Path, entry: MethodEntry) -> Path | None:
@@ -154,6 +166,10 @@ def training_jobs(suite: Suite, out_dir: Path, names: dict[str, str]) -> list[Tr
         several = whole.train.seeds is not None
         for seed, entry in run_entries(whole):
             key_train = json.dumps(_train_section(entry), sort_keys=True)
+            if entry.train is not None and entry.train.family is not None:
+                _add_family_job(jobs, suite, entry, key_train, out_dir,
+                                seed if several else None)
+                continue
             for path in suite.scenarios:
                 if not suite.runs_on(entry, path):
                     continue
@@ -167,6 +183,23 @@ def training_jobs(suite: Suite, out_dir: Path, names: dict[str, str]) -> list[Tr
                     jobs[key] = TrainJob(first.entry, path, first.run_dir,
                                          (*first.shared, entry))
     return list(jobs.values())
+
+
+def _add_family_job(jobs: dict[tuple[str, str], TrainJob], suite: Suite, entry: MethodEntry,
+                    key_train: str, out_dir: Path, seed: int | None) -> None:
+    """The one run of ``entry`` over its family (``DIR/train/LABEL/family-NAME/``), serving
+    every suite scenario the entry runs on; an entry with the same train section shares it."""
+    assert entry.train is not None and entry.train.family is not None
+    family = entry.train.family
+    key = (key_train, family)
+    serves = tuple(p for p in suite.scenarios if suite.runs_on(entry, p))
+    first = jobs.get(key)
+    if first is None:
+        run_dir = str(train_dir(out_dir, entry.column, f"family-{Path(family).stem}", seed))
+        jobs[key] = TrainJob(entry, family, run_dir, serves=serves)
+    else:
+        both = tuple(dict.fromkeys((*first.serves, *serves)))
+        jobs[key] = TrainJob(first.entry, family, first.run_dir, (*first.shared, entry), both)
 
 
 #: Runs training jobs somewhere; yields each job with its checkpoint on the driver's disk.
@@ -198,9 +231,16 @@ def largest_first(jobs: Sequence[TrainJob]) -> list[TrainJob]:
     a run's cost is not known before it runs), suite order among equals: a pool with fewer
     workers than runs then does not start its longest runs last. No run's result depends on
     the order. Each scenario file is read once."""
+    from toolkit.families import load_family
+    from toolkit.families.draw import largest_team
     from toolkit.scenario import load_scenario
 
-    team = {path: load_scenario(path).n_uavs for path in {job.scenario_path for job in jobs}}
+    def team_of(job: TrainJob) -> int:
+        if job.serves:  # a run over a family: its largest team
+            return largest_team(load_family(job.scenario_path))
+        return load_scenario(job.scenario_path).n_uavs
+
+    team = {job.scenario_path: team_of(job) for job in jobs}
 
     def size(job: TrainJob) -> int:
         assert job.entry.train is not None
@@ -233,10 +273,12 @@ def plan_training(
             todo.append(job)
             continue
         for entry in job.entries:
-            specs[(entry.column, job.scenario_path, job.train_seed)] = entry.spec(
-                str(ckpt.resolve()))
+            for path in job.served_paths:
+                if suite.runs_on(entry, path):
+                    specs[(entry.column, path, job.train_seed)] = entry.spec(
+                        str(ckpt.resolve()))
         if say:
-            say(f"reused {_served(job)} on {names[job.scenario_path]}: {ckpt}")
+            say(f"reused {_served(job)} on {_trained_on(job, names)}: {ckpt}")
     return TrainingPlan(specs, largest_first(todo))
 
 
@@ -249,11 +291,14 @@ def record_trained(
     mark_trained(Path(job.run_dir), job.entry, ckpt)
     keys = []
     for entry in job.entries:
-        key = (entry.column, job.scenario_path, job.train_seed)
-        specs[key] = entry.spec(str(ckpt.resolve()))
-        keys.append(key)
+        for path in job.served_paths:
+            if job.serves and entry.scenarios is not None and path not in entry.scenarios:
+                continue
+            key = (entry.column, path, job.train_seed)
+            specs[key] = entry.spec(str(ckpt.resolve()))
+            keys.append(key)
     if say:
-        say(f"trained {_served(job)} on {names[job.scenario_path]}: {ckpt}")
+        say(f"trained {_served(job)} on {_trained_on(job, names)}: {ckpt}")
     return keys
 
 
@@ -285,6 +330,13 @@ def train_methods(
         if on_trained:
             on_trained()
     return plan.specs
+
+
+def _trained_on(job: TrainJob, names: dict[str, str]) -> str:
+    """What a run trained on, for a note: its scenario's name, or its family."""
+    if job.serves:
+        return f"family {Path(job.scenario_path).stem} (flown on {len(job.serves)} scenarios)"
+    return names[job.scenario_path]
 
 
 def _served(job: TrainJob) -> str:

@@ -26,11 +26,13 @@ from toolkit.families.loading import (
 )
 from toolkit.families.model import PARAMETERS, Family
 from toolkit.families.reachability import Reach, reach
-from toolkit.families.source import DrawSource
+from toolkit.families.source import SELECTION_SPLIT, TRAIN_SPLIT, DrawSource
 
 __all__ = [
     "FAMILY_DIR",
     "PARAMETERS",
+    "SELECTION_SPLIT",
+    "TRAIN_SPLIT",
     "Draw",
     "DrawSource",
     "DrawStats",

@@ -33,7 +33,7 @@ from toolkit.families.model import PER_OBSTACLE, Distribution
 from toolkit.families.reachability import reach
 from toolkit.scenario import Scenario, scenario_from_dict
 
-__all__ = ["Draw", "DrawStats", "draw", "draw_many", "draw_name", "draw_rng"]
+__all__ = ["Draw", "DrawStats", "draw", "draw_many", "draw_name", "draw_rng", "largest_team"]
 
 
 def draw_rng(family: LoadedFamily, index: int) -> np.random.Generator:
@@ -206,6 +206,18 @@ def _recorded(p: dict[str, Any], scenario: Scenario) -> dict[str, float]:
     out.update(n_uavs=float(scenario.n_uavs), n_targets=float(scenario.n_targets),
                n_obstacles=float(scenario.n_obstacles))
     return out
+
+
+def largest_team(family: LoadedFamily) -> int:
+    """The most UAVs a draw of ``family`` can have (its team-size range and sweep, else the
+    base's team)."""
+    model = family.model
+    sizes = [float(v) for v in model.sweep.get("team_size", [])]
+    if model.parameters.team_size is not None:
+        sizes.append(model.parameters.team_size.high)
+    if not sizes:
+        sizes.append(len(family.base["uavs"]["starts"]))
+    return int(max(sizes))
 
 
 def draw(family: LoadedFamily, index: int, cell: int | None = None) -> Draw:

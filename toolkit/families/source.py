@@ -18,7 +18,11 @@ from toolkit.families.draw import Draw, draw
 from toolkit.families.loading import LoadedFamily
 from toolkit.scenario import Scenario
 
-__all__ = ["DrawSource"]
+__all__ = ["SELECTION_SPLIT", "TRAIN_SPLIT", "DrawSource"]
+
+#: The split a learner trained over a family trains on, and the one its model selection
+#: evaluates on (never ``test``).
+TRAIN_SPLIT, SELECTION_SPLIT = "train", "validation"
 
 
 @dataclass(frozen=True)

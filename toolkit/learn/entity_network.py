@@ -29,7 +29,6 @@ from torch import nn
 from toolkit.errors import ConfigError
 from toolkit.learn.networks import agent_extras
 
-
 #: How the entity rows reach the agent's token: ``attention`` (network: entities) or Deep
 #: Sets pooling (network: deepsets).
 POOLS = ("attention", "deepsets")

@@ -18,7 +18,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from toolkit.errors import ConfigError
-from toolkit.families.loading import LoadedFamily
+from toolkit.families.draw import largest_team
 from toolkit.families.source import DrawSource
 from toolkit.learn.adapters import StepResult
 from toolkit.learn.recon_adapter import entity_sets
@@ -29,18 +29,6 @@ if TYPE_CHECKING:
     from toolkit.scenario import Scenario
 
 UAV_STATE, TARGET_STATE = 14, 7
-
-
-def largest_team(family: LoadedFamily) -> int:
-    """The most UAVs a draw of ``family`` can have (its team-size range and sweep, else the
-    base's team)."""
-    model = family.model
-    sizes = [float(v) for v in model.sweep.get("team_size", [])]
-    if model.parameters.team_size is not None:
-        sizes.append(model.parameters.team_size.high)
-    if not sizes:
-        sizes.append(len(family.base["uavs"]["starts"]))
-    return int(max(sizes))
 
 
 class FamilyAdapter:

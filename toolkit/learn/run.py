@@ -38,8 +38,6 @@ def file_sha256(path: Path) -> str:
     return hashlib.sha256(Path(path).read_bytes()).hexdigest()
 
 
-#: The split a run over a family trains on, and the one its model selection evaluates on.
-TRAIN_SPLIT, SELECTION_SPLIT = "train", "validation"
 #: The env kinds that are recon_v0 worlds (a scenario file, a family's draws).
 RECON_KINDS = ("recon", "family")
 
@@ -47,7 +45,7 @@ RECON_KINDS = ("recon", "family")
 def family_env_info(family: str | Path) -> dict[str, Any]:
     """The ``env`` section of config.json for training over a family (a file or a shipped
     name): its file and SHA-256, the split trained on and the one selection evaluates on."""
-    from toolkit.families import load_family, resolve_family
+    from toolkit.families import SELECTION_SPLIT, TRAIN_SPLIT, load_family, resolve_family
 
     path = resolve_family(family)
     if path is None:
@@ -292,8 +290,10 @@ def train_for_bench(
     episodes: int,
     seed: int,
     options: Mapping[str, Any] | None = None,
+    family: str | Path | None = None,
 ) -> Path:
-    """Train for a benchmark suite; ``options`` may name a ``preset``. Returns the policy
+    """Train for a benchmark suite (on ``scenario``, or over ``family`` when given);
+    ``options`` may name a ``preset``. Returns the policy
     the suite evaluates: ``policy_best.pt`` (best greedy evaluation) when the run made
     one, else the final checkpoint (resumes an unfinished run in ``out_dir``)."""
     opts = dict(options or {})
@@ -302,8 +302,9 @@ def train_for_bench(
     if (out_dir / CHECKPOINT_FILE).exists():  # the bench checked its own inputs already
         resume_training(out_dir, episodes, progress=False, allow_changed=True)
     else:
-        start_training(algorithm, out_dir, scenario=scenario, episodes=episodes, seed=seed,
-                       preset_name=preset_name, options=opts, progress=False)
+        start_training(algorithm, out_dir, scenario=None if family else scenario,
+                       episodes=episodes, seed=seed, preset_name=preset_name, options=opts,
+                       progress=False, family=family)
     best = out_dir / BEST_POLICY_FILE
     return best if best.exists() else out_dir / CHECKPOINT_FILE
 
@@ -331,4 +332,5 @@ def train_method(request: TrainRequest) -> Path:
         request.episodes,
         request.seed,
         request.options,
+        family=request.family,
     )

@@ -7,7 +7,7 @@ import json
 from pathlib import Path
 
 import pytest
-import yaml
+from training_helpers import fake_runner, write_tiny_family
 
 from toolkit.errors import ScenarioError, SuiteError
 from toolkit.eval.suite import suite_from_dict
@@ -22,20 +22,6 @@ def tiny_scenario() -> Path:
     return shipped_path("scenarios") / "tiny.yaml"
 
 
-def _family(folder: Path, tiny: Path, splits: dict | None = None) -> Path:
-    data = {
-        "name": "tinyfam", "base": str(tiny),
-        "env": {"observation": "entities", "max_teammates": 2, "max_targets": 2},
-        "splits": splits or {"train": [0, 100], "validation": [100, 110], "test": [110, 120]},
-        "parameters": {"team_size": {"integers": [1, 2]}, "target_count": 1},
-        "team": {"start_area": {"x": [2.0, 4.0], "y": [2.0, 3.0]}, "spacing": 2.0},
-        "targets": {"placement": "drawn", "min_start_distance": 6.0},
-    }
-    path = folder / "tinyfam.yaml"
-    path.write_text(yaml.safe_dump(data))
-    return path
-
-
 def _suite(folder: Path, family: str, only: list[str] | None = None):
     entry = {"name": "vdn", "train": {"episodes": 4, "family": family, "seeds": [0, 1]}}
     shielded = {**entry, "name": "vdn-shield"}
@@ -47,24 +33,12 @@ def _suite(folder: Path, family: str, only: list[str] | None = None):
     }, folder / "fam.yaml")
 
 
-def _fake_runner(calls: list):
-    def runner(jobs):
-        for job in jobs:
-            calls.append(job)
-            run_dir = Path(job.run_dir)
-            run_dir.mkdir(parents=True, exist_ok=True)
-            ckpt = run_dir / "policy_best.pt"
-            ckpt.write_text(str(job.train_seed))
-            yield job, ckpt
-    return runner
-
-
 def test_one_run_per_seed_over_the_family_flies_every_scenario(tmp_path, tiny_scenario):
-    _family(tmp_path, tiny_scenario)
+    write_tiny_family(tmp_path, tiny_scenario)
     suite = _suite(tmp_path, "tinyfam.yaml", only=["tiny"])
     names = {p: Path(p).stem for p in suite.scenarios}
     calls: list = []
-    specs = train_methods(suite, tmp_path, names, runner=_fake_runner(calls))
+    specs = train_methods(suite, tmp_path, names, runner=fake_runner(calls))
     assert sorted(job.train_seed for job in calls) == [0, 1]  # vdn-shield shares the runs
     assert {Path(job.run_dir).relative_to(tmp_path).as_posix() for job in calls} == {
         "train/vdn/family-tinyfam/seed0", "train/vdn/family-tinyfam/seed1"}
@@ -79,7 +53,7 @@ def test_one_run_per_seed_over_the_family_flies_every_scenario(tmp_path, tiny_sc
                              ).read_text())
         assert marker["train"]["family"].endswith("tinyfam.yaml")
     again: list = []
-    assert train_methods(suite, tmp_path, names, runner=_fake_runner(again)) == specs
+    assert train_methods(suite, tmp_path, names, runner=fake_runner(again)) == specs
     assert again == []  # both runs reused
 
 
@@ -87,7 +61,7 @@ def test_a_bad_train_family_is_a_located_error(tmp_path, tiny_scenario):
     with pytest.raises(SuiteError) as err:
         _suite(tmp_path, "nofam")
     assert err.value.field == "methods.1.train.family" and "nofam" in err.value.reason
-    _family(tmp_path, tiny_scenario, splits={"train": [0, 100], "test": [100, 110]})
+    write_tiny_family(tmp_path, tiny_scenario, splits={"train": [0, 100], "test": [100, 110]})
     with pytest.raises(SuiteError) as err:
         _suite(tmp_path, "tinyfam.yaml")
     assert err.value.field == "methods.1.train.family" and "validation" in err.value.reason
@@ -97,8 +71,8 @@ def test_a_bad_train_family_is_a_located_error(tmp_path, tiny_scenario):
     assert bad.value.field.startswith("parameters")
 
 
-def test_the_bench_hook_trains_over_the_family(tmp_path, tiny_scenario):
-    family = _family(tmp_path, tiny_scenario)
+def test_the_bench_hook_trains_over_thewrite_tiny_family(tmp_path, tiny_scenario):
+    family = write_tiny_family(tmp_path, tiny_scenario)
     options = {"preset": "fast", "network": "deepsets", "agent_id_input": False,
                "num_envs": 2, "hidden": 16, "eval_every": 2, "eval_episodes": 2,
                "learning_starts": 10**6}

@@ -8,6 +8,7 @@ import json
 from pathlib import Path
 
 import pytest
+from training_helpers import fake_runner
 
 from toolkit.errors import SuiteError
 from toolkit.eval.benchmark import make_tasks, run_benchmark
@@ -60,23 +61,11 @@ def test_seed_and_seeds_together_are_refused_and_an_int_counts_seeds():
     assert one.train_seeds() == (4,) and "seeds" not in one.model_dump(exclude_none=True)
 
 
-def _fake_runner(calls: list):
-    def runner(jobs):
-        for job in jobs:
-            calls.append(job)
-            run_dir = Path(job.run_dir)
-            run_dir.mkdir(parents=True, exist_ok=True)
-            ckpt = run_dir / "policy_best.pt"
-            ckpt.write_text(str(job.train_seed))
-            yield job, ckpt
-    return runner
-
-
 def test_one_run_per_seed_in_its_own_folder_shared_by_the_shielded_entry_and_reused(tmp_path):
     suite = _suite()
     names = {p: Path(p).stem for p in suite.scenarios}
     calls: list = []
-    specs = train_methods(suite, tmp_path, names, runner=_fake_runner(calls))
+    specs = train_methods(suite, tmp_path, names, runner=fake_runner(calls))
     assert sorted(job.train_seed for job in calls) == SEEDS  # vdn-shield shares vdn's runs
     path = suite.scenarios[0]
     for k in SEEDS:
@@ -87,7 +76,7 @@ def test_one_run_per_seed_in_its_own_folder_shared_by_the_shielded_entry_and_reu
             assert specs[(label, path, k)] == f"{label}={(run / 'policy_best.pt').resolve()}"
     assert specs[("sweep", path, None)] == "sweep"
     calls.clear()
-    assert train_methods(suite, tmp_path, names, runner=_fake_runner(calls)) == specs
+    assert train_methods(suite, tmp_path, names, runner=fake_runner(calls)) == specs
     assert calls == []
 
     tasks = make_tasks(suite, tmp_path, specs, names)

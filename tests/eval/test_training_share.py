@@ -8,6 +8,8 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+from training_helpers import fake_runner
+
 from toolkit.eval.suite import suite_from_dict
 from toolkit.eval.training import TrainJob, train_methods, training_jobs
 from toolkit.methods import trained_name
@@ -67,16 +69,7 @@ def test_shared_entries_get_the_same_checkpoint_and_resume_reuses_it(tmp_path: P
     suite = _suite()
     names = {p: Path(p).stem for p in suite.scenarios}
     calls: list[TrainJob] = []
-
-    def runner(jobs):
-        for job in jobs:
-            calls.append(job)
-            run_dir = Path(job.run_dir)
-            run_dir.mkdir(parents=True, exist_ok=True)
-            ckpt = run_dir / "policy_best.pt"
-            ckpt.write_text(job.entry.column)
-            yield job, ckpt
-
+    runner = fake_runner(calls, lambda job: job.entry.column)
     specs = train_methods(suite, tmp_path, names, runner=runner)
     assert len(calls) == 8
     # largest first: paper's 3 UAVs before tiny's 2, the 5-episode runs in suite order

@@ -10,6 +10,7 @@ import pytest
 import torch
 import yaml
 from learn_helpers import TINY_OPTIONS, assert_same_segments
+from training_helpers import write_tiny_family
 
 from toolkit.errors import ConfigError, ScenarioError
 from toolkit.families import DrawSource, load_family
@@ -24,17 +25,7 @@ ENTITY_OPTIONS = TINY_OPTIONS + ("network=entities", "agent_id_input=false")
 @pytest.fixture()
 def tiny_family(tmp_path, tiny_scenario):
     """1-2 UAVs of tiny, the target anywhere 6 m from the start, entity observations."""
-    data = {
-        "name": "tinyfam", "base": str(tiny_scenario),
-        "env": {"observation": "entities", "max_teammates": 2, "max_targets": 2},
-        "splits": {"train": [0, 1000], "validation": [1000, 1100], "test": [1100, 1200]},
-        "parameters": {"team_size": {"integers": [1, 2]}, "target_count": 1},
-        "team": {"start_area": {"x": [2.0, 4.0], "y": [2.0, 3.0]}, "spacing": 2.0},
-        "targets": {"placement": "drawn", "min_start_distance": 6.0},
-    }
-    path = tmp_path / "tinyfam.yaml"
-    path.write_text(yaml.safe_dump(data))
-    return path
+    return write_tiny_family(tmp_path, tiny_scenario)
 
 
 def test_the_family_env_fields_replace_the_base_ones_and_are_checked(tiny_family) -> None:

@@ -184,3 +184,31 @@ def test_a_leg_that_turns_back_first_brakes_along_the_uav_s_velocity() -> None:
     # a leg ahead (or to the side) is flown as it is
     ahead = np.array([[20.0, 30.0, 9.0]])
     np.testing.assert_array_equal(search._braked(0, space, me, ahead, 4.0), ahead)
+
+
+def test_no_moving_target_leg_enters_an_obstacle_or_leaves_the_arena() -> None:
+    pipe, _ = _pipeline("moving_targets_bounded.yaml")
+    search = pipe.search
+    assert isinstance(search, BeliefSearch) and search.belief.moving.all()
+    b = pipe.brief
+    world = b.world
+    radius = float(b.params.collision_radius)
+    rng = np.random.default_rng(5)
+    lo, hi = np.asarray(b.bounds)[:2, 0], np.asarray(b.bounds)[:2, 1]
+    flown = 0
+    for trial in range(6):
+        i = trial % b.n_uavs
+        cloud = search.belief.targets[pipe.tasks[i].target]
+        # particles on the box and the cylinder and out at the walls, driving at random
+        centres = np.array([[31.0, 30.0], [14.0, 14.0], [0.5, 20.0], [39.5, 39.5]])
+        pick = centres[rng.integers(0, len(centres), len(cloud.w))]
+        cloud.pos = np.clip(pick + rng.normal(0.0, 1.5, (len(cloud.w), 2)), lo, hi)
+        cloud.vel = rng.normal(0.0, 1.0, (len(cloud.w), 2))
+        search.start(i)
+        ref = pipe.tasks[i].ref
+        assert ref is not None and pipe.tasks[i].phase in ("search", "sweep")
+        pts, _, _ = ref.sample(np.linspace(0.0, ref.duration, 400))
+        assert world.inside_bounds(pts).all()
+        assert (world.distance(pts) > radius).all()
+        flown += search.heading_legs[i] is not None
+    assert flown >= 4  # the legs on the particles in motion, not the sweep, were checked

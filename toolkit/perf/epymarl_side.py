@@ -88,7 +88,7 @@ def _timed(cmd: list[str], cwd: Path, env: dict[str, str], log: Path) -> tuple[f
 def run_epymarl(root: Path, python: str, t_max: int, seed: int, work: Path) -> SideRun:
     """EPyMARL's VDN on simple_spread for ``t_max`` env steps, seed ``seed``."""
     shim = work / "shim"
-    shim.mkdir(exist_ok=True)
+    shim.mkdir(parents=True, exist_ok=True)
     (shim / "recon_mpe2_alias.py").write_text(_ALIAS)
     (shim / "smaclite.py").write_text(_SMACLITE)
     env = {**os.environ, "PYTHONPATH": str(shim)}
@@ -99,21 +99,27 @@ def run_epymarl(root: Path, python: str, t_max: int, seed: int, work: Path) -> S
     log = work / f"epymarl_s{seed}.log"
     cpu, wall = _timed(cmd, root, env, log)
     return SideRun("epymarl", seed, training_steps(t_max), cpu, wall,
-                   _last_test_return(log.read_text()))
+                   last_test_return(root, log.read_text()))
 
 
-def _last_test_return(text: str) -> float | None:
-    """The last ``test_return_mean`` EPyMARL's console logger printed (None if none)."""
-    value = None
-    for line in text.splitlines():
-        parts = line.split()
-        for i, word in enumerate(parts[:-1]):
-            if word == "test_return_mean:":
-                try:
-                    value = float(parts[i + 1])
-                except ValueError:
-                    pass
-    return value
+def last_test_return(root: Path, log_text: str) -> float | None:
+    """The mean return of the run's last test, from the ``info.json`` that sacred writes
+    under ``DIR/results/sacred/vdn/KEY/ID`` (the ID from the log's "Started run with ID"
+    line; None when either is missing). EPyMARL's console print averages the last five
+    tests instead."""
+    run_id = None
+    for line in log_text.splitlines():
+        if "Started run with ID" in line:
+            run_id = line.rsplit("ID", 1)[1].strip().strip('"')
+    if run_id is None:
+        return None
+    info = root / "results" / "sacred" / "vdn" / ENV_KEY / run_id / "info.json"
+    try:
+        tests = json.loads(info.read_text())["test_return_mean"]
+    except (OSError, KeyError, ValueError):
+        return None
+    last = tests[-1] if tests else None
+    return float(last["value"] if isinstance(last, dict) else last) if last is not None else None
 
 
 def run_recon(t_max: int, seed: int, work: Path) -> SideRun:

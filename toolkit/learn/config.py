@@ -30,6 +30,7 @@ OPTIMIZERS = ("adam", "rmsprop")
 VECTOR_RESETS = ("auto", "lockstep")
 CRITICS = ("auto", "state", "state_obs", "obs")
 TIME_LIMITS = ("bootstrap", "terminal", "terminal_zero")
+MIXER_STATES = ("flat", "sets")
 
 #: Values that a saved config (config.json, checkpoint) written before the option existed
 #: was trained with; :meth:`LearnerConfig.from_saved` fills them in instead of the defaults.
@@ -69,6 +70,11 @@ class LearnerConfig(Settings):
 
     hypernet_hidden: PositiveInt = 64
     """QMIX hypernetwork hidden width."""
+
+    mixer_state: Literal[MIXER_STATES] = "flat"
+    """How QMIX's hypernetworks read the global state: ``flat`` (one vector, sized to the
+    team) or ``sets`` (its UAV and target slots embedded and pooled, any team or target
+    count; needs an env that names its state layout, :mod:`toolkit.learn.set_state`)."""
 
     agent_id_input: bool = True
     """Append a one-hot agent id to each observation (parameter sharing)."""
@@ -352,7 +358,7 @@ PRESETS: dict[str, dict[str, Any]] = {
     # option to EPyMARL's name. Nothing in it is tuned for recon_v0.
     "epymarl": {
         "network": "mlp", "hidden": 64, "agent_id_input": True, "last_action_input": False,
-        "mixer_embed": 32, "hypernet_hidden": 64, "gamma": 0.99,
+        "mixer_embed": 32, "hypernet_hidden": 64, "mixer_state": "flat", "gamma": 0.99,
         "lr": 0.0005, "lr_min": 0.0005, "lr_decay": 1.0, "optimizer": "adam",
         "grad_clip": 10.0, "loss": "mse", "double_q": True, "target_update_every": 200,
         "epsilon_max": 1.0, "epsilon_min": 0.05, "epsilon_anneal_steps": 50_000,
@@ -400,10 +406,11 @@ ON_POLICY_OPTIONS = frozenset({
 })
 #: Options only the value learners (VDN, QMIX, IDQN) read.
 VALUE_OPTIONS = frozenset({
-    "mixer_embed", "hypernet_hidden", "optimizer", "loss", "double_q", "tau", "epsilon_max",
-    "epsilon_min", "epsilon_decay", "epsilon_anneal_steps", "replay_size", "batch_size",
-    "learning_starts", "train_every", "updates_per_train", "episode_batch", "replay_episodes",
-    "standardise_rewards", "target_update_every", "learn_after_store", "numpy_acting",
+    "mixer_embed", "hypernet_hidden", "mixer_state", "optimizer", "loss", "double_q", "tau",
+    "epsilon_max", "epsilon_min", "epsilon_decay", "epsilon_anneal_steps", "replay_size",
+    "batch_size", "learning_starts", "train_every", "updates_per_train", "episode_batch",
+    "replay_episodes", "standardise_rewards", "target_update_every", "learn_after_store",
+    "numpy_acting",
 })
 
 #: Per-learner options under every preset (the Table 1 learning rate suits the value

@@ -50,7 +50,7 @@ def unused_options(cfg: LearnerConfig) -> set[str]:
     if cfg.target_update_every > 0:
         out.add("tau")
     if cfg.method != "qmix":
-        out.update({"mixer_embed", "hypernet_hidden"})
+        out.update({"mixer_embed", "hypernet_hidden", "mixer_state"})
     if cfg.eval_every_steps > 0:
         out.add("eval_every")
     if cfg.checkpoint_every_steps > 0:

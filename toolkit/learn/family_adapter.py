@@ -21,7 +21,7 @@ from toolkit.errors import ConfigError
 from toolkit.families.draw import largest_team
 from toolkit.families.source import DrawSource
 from toolkit.learn.adapters import StepResult
-from toolkit.learn.recon_adapter import entity_sets
+from toolkit.learn.recon_adapter import entity_sets, recon_state_sets
 from toolkit.learn.spec import EnvSpec
 
 if TYPE_CHECKING:
@@ -53,6 +53,8 @@ class FamilyAdapter:
             state_dim=self.max_uavs * UAV_STATE + self.max_targets * TARGET_STATE + 2,
             n_actions=first.n_actions, max_steps=first.max_steps,
             entities=entity_sets(first.builder),
+            state_sets=recon_state_sets(self.max_uavs, self.max_targets, UAV_STATE,
+                                        TARGET_STATE),
         )
         self.copies = [first] * self.num_envs
         self.worlds = [0] * self.num_envs

@@ -46,7 +46,8 @@ class ValueDecompositionLearner:
             torch.manual_seed(seed)
             self.agent = build_agent(cfg, spec)
             self.mixer = make_mixer(
-                cfg.method, spec.n_agents, spec.state_dim, cfg.mixer_embed, cfg.hypernet_hidden
+                cfg.method, spec.n_agents, spec.state_dim, cfg.mixer_embed, cfg.hypernet_hidden,
+                cfg.mixer_state, spec.state_sets,
             )
         self.target_agent = copy.deepcopy(self.agent)
         self.target_mixer = copy.deepcopy(self.mixer)

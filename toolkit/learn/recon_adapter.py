@@ -31,6 +31,28 @@ def entity_sets(builder: object) -> tuple[tuple[str, int, int, int], ...]:
     return tuple((name, *layout) for name, layout in sets.entity_layout.items())
 
 
+#: Where a UAV slot of recon_v0's state holds its alive flag (after the own part's 12 values).
+UAV_ALIVE_COLUMN = 12
+
+
+def recon_state_sets(n_uavs: int, n_targets: int, uav_width: int = 14, target_width: int = 7
+                     ) -> tuple[tuple[str, int, int, int, int], ...]:
+    """:attr:`EnvSpec.state_sets` of a recon_v0 state with ``n_uavs`` UAV slots (masked by
+    their alive flag) and then ``n_targets`` target slots (real where non-zero: a padded
+    slot is all zeros, a real one holds the target's scaled position)."""
+    return (("uavs", 0, n_uavs, uav_width, UAV_ALIVE_COLUMN),
+            ("targets", n_uavs * uav_width, n_targets, target_width, -1))
+
+
+def builder_state_sets(builder: object) -> tuple[tuple[str, int, int, int, int], ...]:
+    """An observation builder's state layout (``state_layout``) as :attr:`EnvSpec.state_sets`."""
+    layout = builder.state_layout
+    n, m = builder.n_uavs, builder.n_targets
+    uavs, targets = layout["uavs"], layout["targets"]
+    return recon_state_sets(n, m, (uavs.stop - uavs.start) // n,
+                            (targets.stop - targets.start) // m if m else 7)
+
+
 class ReconAdapter:
     """``num_envs`` recon_v0 copies of one scenario; a finished copy waits (idle) until the
     trainer resets it (``reset`` or ``reset_copies``)."""
@@ -52,6 +74,7 @@ class ReconAdapter:
             reward_terms=tuple(f"r_{t}" for t in self.terms),
             task=tuple(bool(f) for f in self.env.builder.task),
             entities=entity_sets(self.env.builder),
+            state_sets=builder_state_sets(self.env.builder),
         )
 
     def reset(self, seed: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

@@ -27,6 +27,12 @@ class EnvSpec:
     entities: tuple[tuple[str, int, int, int], ...] = ()
     """The observation's entity sets (``env.observation: entities``): per set its name,
     start, rows and row width (the mask last); empty for a flat observation."""
+    state_sets: tuple[tuple[str, int, int, int, int], ...] = ()
+    """The global state's sets of slots, for a mixer or critic that reads the state as sets:
+    per set its name, start, rows, row width and mask column (the column of a row's real /
+    alive flag, or −1: a row is real where any of its values is non-zero). The first set
+    has one row per agent, in agent order; values outside every set are global scalars.
+    Empty: the state is one flat vector."""
     action_dim: int = 0
     """0: one of ``n_actions`` discrete actions per agent; K > 0: a continuous action of K
     values in [−1, 1] per agent (the env scales them; ``n_actions`` is then K too)."""
@@ -49,6 +55,8 @@ class EnvSpec:
             out["masked"] = True
         if self.entities:
             out["entities"] = [list(e) for e in self.entities]
+        if self.state_sets:  # absent for a flat state, so that earlier files read the same
+            out["state_sets"] = [list(e) for e in self.state_sets]
         if self.action_dim:
             out["action_dim"] = self.action_dim
         return out
@@ -65,5 +73,15 @@ class EnvSpec:
             masked=bool(data.get("masked", False)),
             entities=tuple((str(n), int(s), int(r), int(w))
                            for n, s, r, w in data.get("entities", ())),
+            state_sets=tuple((str(n), int(s), int(r), int(w), int(m))
+                             for n, s, r, w, m in data.get("state_sets", ())),
             action_dim=int(data.get("action_dim", 0)),
         )
+
+    def same_env(self, saved: dict[str, object]) -> bool:
+        """Whether ``saved`` (a :meth:`to_dict` of a checkpoint) describes this environment;
+        a file written before the spec carried ``state_sets`` matches without them."""
+        mine = self.to_dict()
+        if "state_sets" not in saved:
+            mine.pop("state_sets", None)
+        return mine == saved

@@ -207,7 +207,8 @@ class FlagGameBatch:
     teammates first, padded rows all zeros; its own values are (present, own flag). Each
     present agent is paid 1/n when its action says whether any teammate carries a flag, so
     the optimum team return is 1 for every team size n, a constant answer earns about 0.6
-    and a random one 0.5. Absent agents are not alive and are paid nothing. Copy b's draw
+    and a random one 0.5. Absent agents are not alive and are paid nothing. The state is one
+    slot of (present, flag) per agent (``EnvSpec.state_sets``, masked by ``present``). Copy b's draw
     comes from ``np.random.default_rng(seed)`` of its reset seed (copy b of ``reset(seed)``:
     ``seed + b``).
     """
@@ -216,8 +217,10 @@ class FlagGameBatch:
         self.num_envs = num_envs
         self.max_agents = max_agents
         rows = max_agents - 1
-        self.spec = EnvSpec(n_agents=max_agents, obs_dim=2 + 2 * rows, state_dim=max_agents,
-                            n_actions=2, max_steps=1, entities=(("teammates", 2, rows, 2),))
+        self.spec = EnvSpec(n_agents=max_agents, obs_dim=2 + 2 * rows,
+                            state_dim=2 * max_agents, n_actions=2, max_steps=1,
+                            entities=(("teammates", 2, rows, 2),),
+                            state_sets=(("agents", 0, max_agents, 2, 0),))
         self._size = np.zeros(num_envs, np.int64)
         self._flags = np.zeros((num_envs, max_agents), bool)
 
@@ -239,7 +242,7 @@ class FlagGameBatch:
             obs[:, i, 2::2] = self._flags[:, others]
             obs[:, i, 3::2] = present[:, others]
         obs *= present[..., None]
-        return obs, self._flags.astype(np.float32), present
+        return obs, obs[..., :2].reshape(b, 2 * n), present
 
     def answer(self) -> np.ndarray:
         """The right action of every agent (B, N): 1 where a teammate carries a flag."""

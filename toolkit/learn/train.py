@@ -275,7 +275,7 @@ class Trainer:
     def load_checkpoint(self, path: Path) -> None:
         """Restore learner, replay, counters and RNG from a training checkpoint."""
         data = load_checkpoint(path, kinds=(KIND_TRAINING,))
-        if json.loads(data["spec"]) != self.spec.to_dict():
+        if not self.spec.same_env(json.loads(data["spec"])):
             raise CheckpointError(str(path), "spec", "checkpoint was made on another environment")
         saved = LearnerConfig.from_saved(json.loads(data["config"]), str(path))
         if saved.to_dict() != self.cfg.to_dict():

@@ -35,7 +35,9 @@ import numpy as np
 import torch
 from torch import nn
 
-from toolkit.learn.config import VALUE_OPTIONS, LearnerConfig
+from toolkit.errors import ConfigError
+from toolkit.learn.config import ENTITY_NETWORKS, VALUE_OPTIONS, LearnerConfig
+from toolkit.learn.entity_network import EntityAgentNetwork
 from toolkit.learn.networks import AgentNetwork, with_weights
 from toolkit.learn.onpolicy.ppo_math import (
     ValueNormaliser,
@@ -46,6 +48,7 @@ from toolkit.learn.onpolicy.ppo_math import (
 )
 from toolkit.learn.protocol import Acted, Episodes
 from toolkit.learn.schedule import lr_at
+from toolkit.learn.set_state import SetStateCritic
 from toolkit.learn.spec import EnvSpec
 
 #: The fields of :class:`~toolkit.learn.protocol.Episodes` kept between updates.
@@ -59,9 +62,22 @@ def critic_input(cfg: LearnerConfig) -> str:
     return "obs" if cfg.method == "ippo" else "state"
 
 
-def build_actor(cfg: LearnerConfig, spec: EnvSpec) -> AgentNetwork:
+def _entity_network(cfg: LearnerConfig, spec: EnvSpec, n_out: int,
+                    last_action_input: bool) -> EntityAgentNetwork:
+    """An entity network (``network: entities`` / ``deepsets``) over the observation."""
+    return EntityAgentNetwork(spec.obs_dim, spec.n_agents, n_out, cfg.hidden, spec.entities,
+                              agent_id_input=cfg.agent_id_input,
+                              last_action_input=last_action_input,
+                              pool="attention" if cfg.network == "entities" else "deepsets")
+
+
+def build_actor(cfg: LearnerConfig, spec: EnvSpec) -> AgentNetwork | EntityAgentNetwork:
     """The shared actor: logits over the actions (discrete) or the Gaussian's mean
     (continuous) from each agent's own inputs."""
+    if cfg.network in ENTITY_NETWORKS:
+        if spec.continuous:
+            return _entity_network(cfg, spec, spec.action_dim, last_action_input=False)
+        return _entity_network(cfg, spec, spec.n_actions, cfg.last_action_input)
     if spec.continuous:
         return AgentNetwork(spec.obs_dim, spec.n_agents, spec.action_dim, cfg.hidden,
                             cfg.network, cfg.agent_id_input, last_action_input=False)
@@ -92,6 +108,27 @@ def _masked_logits(logits: torch.Tensor, avail: torch.Tensor | None) -> torch.Te
         return logits
     av = avail | ~avail.any(dim=-1, keepdim=True)
     return logits.masked_fill(~av, -torch.inf)
+
+
+def build_critic(cfg: LearnerConfig, spec: EnvSpec, view: str
+                 ) -> AgentNetwork | EntityAgentNetwork | SetStateCritic:
+    """The shared critic for the input ``view``. With an entity network it reads the
+    observation's sets (``obs``) or the state's (``state``, where the env names its state
+    layout; else an MLP on the flat state), so that no weight depends on the team size."""
+    width = {"state": spec.state_dim, "state_obs": spec.state_dim + spec.obs_dim,
+             "obs": spec.obs_dim}[view]
+    if cfg.network not in ENTITY_NETWORKS:
+        return AgentNetwork(width, spec.n_agents, 1, cfg.hidden, cfg.network,
+                            agent_id_input=True, last_action_input=False)
+    if view == "obs":
+        return _entity_network(cfg, spec, 1, last_action_input=False)
+    if view == "state_obs":
+        raise ConfigError("learner", "critic", f"'state_obs' has no critic for network "
+                          f"{cfg.network!r}: use 'state' or 'obs'")
+    if spec.state_sets:
+        return SetStateCritic(spec.state_sets, spec.state_dim, spec.n_agents, cfg.hidden)
+    return AgentNetwork(width, spec.n_agents, 1, cfg.hidden, "mlp", agent_id_input=True,
+                        last_action_input=False)
 
 
 class ActorPolicy:
@@ -159,13 +196,10 @@ class PPOLearner:
                  torch_seed: int) -> None:
         self.cfg, self.spec, self.rng = cfg, spec, rng
         self.view = critic_input(cfg)
-        width = {"state": spec.state_dim, "state_obs": spec.state_dim + spec.obs_dim,
-                 "obs": spec.obs_dim}[self.view]
         with torch.random.fork_rng(devices=[]):
             torch.manual_seed(torch_seed)
             self.actor = build_actor(cfg, spec)
-            self.critic = AgentNetwork(width, spec.n_agents, 1, cfg.hidden, cfg.network,
-                                       agent_id_input=True, last_action_input=False)
+            self.critic = build_critic(cfg, spec, self.view)
         self.log_std = nn.Parameter(torch.zeros(max(spec.action_dim, 1)))
         """Log standard deviation of the continuous actions (unused when discrete)."""
         self.params = list(self.actor.parameters()) + list(self.critic.parameters())
@@ -267,6 +301,12 @@ class PPOLearner:
 
     def _values(self, b: dict[str, torch.Tensor]) -> torch.Tensor:
         """The critic's (normalised) values (K, T + 1, N)."""
+        if isinstance(self.critic, SetStateCritic):
+            v = self.critic(b["state"])
+            if self.cfg.death_mask:  # a lost agent's value is that of an all-zero state
+                gone = self.critic(torch.zeros_like(b["state"][:1, :1]))
+                v = torch.where(b["alive"], v, gone)
+            return v
         x = self._critic_inputs(b)
         no_action = torch.full(x.shape[:-1], -1, dtype=torch.int64)
         return self.critic.sequence(x, no_action).squeeze(-1)

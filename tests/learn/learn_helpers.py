@@ -17,6 +17,22 @@ TINY_OPTIONS = (
 )
 
 
+def logged_scalars(csv: Path, group: str) -> dict[str, list[tuple[int, float]]]:
+    """What a dashboard should hold for a run's CSV: every finite value of each column but
+    ``episode``, tagged ``group/column``, with its row's episode, in row order."""
+    import math
+
+    import pandas as pd
+
+    table = pd.read_csv(csv)
+    out: dict[str, list[tuple[int, float]]] = {}
+    for _, row in table.iterrows():
+        for col in table.columns:
+            if col != "episode" and math.isfinite(row[col]):
+                out.setdefault(f"{group}/{col}", []).append((int(row["episode"]), row[col]))
+    return out
+
+
 def assert_same_segments(a: Path, b: Path) -> None:
     """Both runs hold the same replay segment files with the same episodes."""
     names = sorted(p.name for p in (a / "replay").iterdir())

@@ -3,12 +3,10 @@ read back with TensorBoard's own reader, and a resumed run logs each episode onc
 
 from __future__ import annotations
 
-import math
 from pathlib import Path
 
-import pandas as pd
 import pytest
-from learn_helpers import TINY_OPTIONS
+from learn_helpers import TINY_OPTIONS, logged_scalars
 
 from toolkit.errors import ConfigError
 from toolkit.learn.loggers import open_sink
@@ -26,16 +24,6 @@ def _events(run: Path) -> dict[str, list[tuple[int, float]]]:
     return {tag: [(e.step, e.value) for e in acc.Scalars(tag)] for tag in acc.Tags()["scalars"]}
 
 
-def _expected(csv: Path, group: str) -> dict[str, list[tuple[int, float]]]:
-    table = pd.read_csv(csv)
-    out: dict[str, list[tuple[int, float]]] = {}
-    for _, row in table.iterrows():
-        for col in table.columns:
-            if col != "episode" and math.isfinite(row[col]):
-                out.setdefault(f"{group}/{col}", []).append((int(row["episode"]), row[col]))
-    return out
-
-
 def _assert_same(got, expected) -> None:
     assert set(got) == set(expected)
     for tag, points in expected.items():
@@ -49,7 +37,8 @@ def test_tensorboard_holds_every_logged_scalar(tmp_path, tiny_scenario):
     run = tmp_path / "run"
     start_training("vdn", run, scenario=tiny_scenario, episodes=4, seed=0, progress=False,
                    overrides=(*TINY_OPTIONS, "eval_every=2", "logger=tensorboard"))
-    expected = {**_expected(run / CURVE_CSV, "curve"), **_expected(run / EVAL_CSV, "eval")}
+    expected = {**logged_scalars(run / CURVE_CSV, "curve"),
+                **logged_scalars(run / EVAL_CSV, "eval")}
     assert any(t.startswith("eval/") for t in expected)
     assert {"curve/team_return", "curve/epsilon", "curve/loss"} <= set(expected)
     _assert_same(_events(run), expected)
@@ -63,8 +52,9 @@ def test_a_resumed_run_logs_each_episode_once(tmp_path, tiny_scenario):
     resume_training(run, progress=False)
     got = _events(run)
     assert [s for s, _ in got["curve/team_return"]] == list(range(1, 7))
+    returns = logged_scalars(run / CURVE_CSV, "curve")["curve/team_return"]
     _assert_same({"curve/team_return": got["curve/team_return"]},
-                 {"curve/team_return": _expected(run / CURVE_CSV, "curve")["curve/team_return"]})
+                 {"curve/team_return": returns})
 
 
 def test_an_unknown_logger_is_refused(tmp_path):

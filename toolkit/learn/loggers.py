@@ -20,6 +20,8 @@ from toolkit.errors import ConfigError
 
 #: The logger names ``--logger`` takes.
 LOGGERS = ("csv", "tensorboard", "wandb")
+#: The W&B key every row carries its episode under (the x-axis of its charts).
+WANDB_STEP = "episode"
 
 
 class ScalarSink(Protocol):
@@ -77,24 +79,32 @@ class TensorBoardSink:
 
 
 class WandbSink:
-    """A Weights & Biases run, offline unless an account is configured."""
+    """A Weights & Biases run, offline unless an account is configured.
+
+    Rows are logged with their ``episode`` as W&B's x-axis (``define_metric``), not as its
+    step: evaluation rows come after the curve rows of later episodes, and W&B drops a row
+    whose step went back. A resumed run logs a new W&B run from its checkpoint's episode on.
+    """
 
     def __init__(self, run_dir: Path, name: str, config: Mapping[str, Any]) -> None:
         try:
             import wandb
         except ImportError:
             raise ConfigError("--logger", "wandb", "needs the wandb package: pip install "
-                              "wandb") from None
+                              "'recon-uav[dashboards]'") from None
         mode = "online" if os.environ.get("WANDB_API_KEY") else "offline"
         self.run = wandb.init(dir=str(run_dir), name=name, config=dict(config), mode=mode,
-                              reinit=True)
+                              reinit="create_new")
+        self.run.define_metric(WANDB_STEP)
+        for group in ("curve", "eval"):
+            self.run.define_metric(f"{group}/*", step_metric=WANDB_STEP)
 
     def log_rows(self, group: str, rows: Sequence[Mapping[str, Any]]) -> None:
-        """Log each row's scalars at its episode."""
+        """Log each row's scalars with its episode."""
         for row in rows:
             values = _scalars(row)
             step = int(values.pop("episode", 0))
-            self.run.log({f"{group}/{k}": v for k, v in values.items()}, step=step)
+            self.run.log({WANDB_STEP: step, **{f"{group}/{k}": v for k, v in values.items()}})
 
     def close(self) -> None:
         """Finish the run."""

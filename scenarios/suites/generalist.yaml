@@ -21,7 +21,9 @@ scenarios:
   - narrow_gap
   - tiny
 methods:
-  - {name: vdn, label: vdn-generalist, checkpoint: reports/checkpoints/vdn_generalist_mixed_seed0.pt}
-  - {name: vdn-shield, label: vdn-shield-generalist, checkpoint: reports/checkpoints/vdn_generalist_mixed_seed0.pt}
+  - {name: vdn, label: vdn-generalist,
+     checkpoint: reports/checkpoints/vdn_generalist_mixed_seed0.pt}
+  - {name: vdn-shield, label: vdn-shield-generalist,
+     checkpoint: reports/checkpoints/vdn_generalist_mixed_seed0.pt}
 seeds: 10
 keep_logs: 1

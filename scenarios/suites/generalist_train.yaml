@@ -7,6 +7,7 @@ scenarios: []
 families:
   - {family: mixed, draws: 30, split: train}
 methods:
-  - {name: vdn, label: vdn-generalist, checkpoint: reports/checkpoints/vdn_generalist_mixed_seed0.pt}
+  - {name: vdn, label: vdn-generalist,
+     checkpoint: reports/checkpoints/vdn_generalist_mixed_seed0.pt}
 seeds: 1
 keep_logs: 0

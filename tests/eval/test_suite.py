@@ -14,7 +14,8 @@ SUITES = Path(__file__).resolve().parents[2] / "scenarios" / "suites"
 
 
 @pytest.mark.parametrize("name", ["quick", "full", "paper_experiment", "robustness",
-                                  "generalist_bench"])
+                                  "generalist_bench", "generalist", "generalist_test",
+                                  "generalist_train"])
 def test_shipped_suites_load(name):
     suite = load_suite(SUITES / f"{name}.yaml")
     assert suite.name == name

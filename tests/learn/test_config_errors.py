@@ -38,7 +38,7 @@ def recon(monkeypatch, capsys, *args: str) -> tuple[int, str]:
         ("lr=nan", "--set: lr: value is NaN"),
         ("double_q=maybe", "--set: double_q: expected true or false, got text 'maybe'"),
         ("network=rnn",
-         "--set: network: must be one of 'mlp', 'gru' or 'entities', got text 'rnn'"),
+         "--set: network: must be one of 'mlp', 'gru', 'entities' or 'deepsets', got text 'rnn'"),
         ("hiden=32", "--set: hiden: unknown option (did you mean 'hidden'?)"),
         ("epsilon_min=1.0", "--set: epsilon_min: must not exceed epsilon_max"),
         ("gamma", "--set: gamma: expected key=value"),

@@ -52,3 +52,26 @@ def test_each_reset_takes_the_train_world_of_its_seed_padded_to_the_family(famil
 def test_a_family_without_the_entity_observation_is_refused() -> None:
     with pytest.raises(ConfigError, match="env.observation"):
         FamilyAdapter(DrawSource(_family("eq22"), "train"), 2)
+
+
+def test_the_set_mixer_reads_a_padded_state_as_the_worlds_own(family) -> None:
+    """The family's padded state names its slots (EnvSpec.state_sets); a set mixer with the
+    same weights gives the same Q_tot on it as on the world's own, unpadded state."""
+    import torch
+
+    from toolkit.learn.mixers import SetQMixer
+    from toolkit.learn.recon_adapter import builder_state_sets
+
+    adapter = FamilyAdapter(DrawSource(family, "train", seed=3), 1)
+    _, padded, alive = adapter.reset(seed=0)
+    env = adapter.copies[0]
+    _, own, _ = env.reset(seed=0)
+    n, spec = env.n_agents, adapter.spec
+    assert n < spec.n_agents and alive[0].sum() == n
+    torch.manual_seed(0)
+    big = SetQMixer(spec.n_agents, spec.state_sets, spec.state_dim, 8, 16)
+    small = SetQMixer(n, builder_state_sets(env.builder), env.state_dim, 8, 16)
+    small.load_state_dict(big.state_dict())
+    q = torch.randn(1, spec.n_agents)
+    torch.testing.assert_close(big(q, torch.from_numpy(padded)),
+                               small(q[:, :n], torch.from_numpy(own)))

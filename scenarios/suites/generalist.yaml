@@ -3,16 +3,17 @@
 # "One policy for a family of worlds"), flown bare and inside the safety filter on worlds
 # it never trained on, 10 harness seeds each. The specialists (one training run per
 # scenario) and the pipeline on the same seeds are reports/full's rows. swarm10's 10 UAVs
-# and 8 targets lie outside the family's 2-6 UAVs and 1-4 targets.
+# and 8 targets lie outside the family's 2-6 UAVs and 1-4 targets. forest is left out: its
+# UAVs carry 16 range beams, the family's (the paper airframe's) 8, so the policy cannot
+# read its observation (the checkpoint refuses it, naming the beams).
 # Committed output: reports/generalist/.
 name: generalist
 description: >-
   One VDN policy trained over the mixed family, flown zero-shot (bare and shielded) on the
-  ten shipped scenarios, 10 seeds each.
+  nine shipped scenarios whose sensors it reads (not forest's 16 beams), 10 seeds each.
 scenarios:
   - paper
   - open_field
-  - forest
   - urban
   - swarm10
   - moving_targets

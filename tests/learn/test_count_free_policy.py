@@ -100,3 +100,15 @@ def test_a_count_free_policy_grows_its_rows_for_a_larger_team(tmp_path, tiny_sce
     trained = LearnedPolicy(tmp_path / "run" / CHECKPOINT_FILE)
     for key, value in trained.policy.agent.state_dict().items():
         assert torch.equal(value, policy.policy.agent.state_dict()[key])
+
+
+def test_a_count_free_policy_refuses_other_range_beams_naming_them(tmp_path,
+                                                                  tiny_scenario) -> None:
+    two = _tiny(tiny_scenario, "entities", extra_uav=False)
+    policy = LearnedPolicy(_checkpoint(tmp_path, two, "entities", agent_id=False))
+    data = yaml.safe_load(tiny_scenario.read_text())
+    data["uavs"]["range_sensors"]["count"] = 16
+    env = ReconVectorEnv(scenario_from_dict(data, "tiny (16 beams)"), 1, seed=0)
+    env.reset(seed=0)
+    with pytest.raises(CheckpointError, match=r"it reads 8 range beams \(here 16\)"):
+        policy.reset(make_briefing(env.sim), seed=0)

@@ -118,12 +118,28 @@ class LearnedPolicy:
                 str(self.path), "spec",
                 f"trained for {self.spec.n_agents} UAVs with {self.spec.obs_dim} observation "
                 f"values; scenario {briefing.scenario_name!r} has {briefing.n_uavs} UAVs "
-                f"with {builder.obs_dim}{shape_difference(builder, self.spec)}",
+                f"with {builder.obs_dim}{self._difference(builder)}",
             )
         self._builder = builder
         self._briefing = briefing
         self._hidden = self.policy.initial_hidden(1)
         self._last = np.full((1, briefing.n_uavs), -1, np.int64)
+
+    def _difference(self, builder: object) -> str:
+        """Which shape keeps the checkpoint from reading ``builder``'s observation: for a
+        count-free policy (any team) its own parts (range beams, coverage window), else
+        :func:`shape_difference`."""
+        if not self.count_free:
+            return shape_difference(builder, self.spec)
+        trained = self.spec.obs_dim - sum(r * w for _, _, r, w in self.spec.entities)
+        here = builder.obs_dim - sum(r * w for _, _, r, w in entity_sets(builder))
+        beams = builder.n_beams + trained - here  # if the coverage window is the same
+        if trained == here:
+            return ""
+        if beams >= 1:
+            return (f": it reads {beams} range beams (here {builder.n_beams}), or another "
+                    f"coverage window than the {builder.window}×{builder.window} here")
+        return f": its own parts hold {trained} values, here {here}"
 
     def _fit_network(self, builder: object) -> bool:
         """Whether the count-free policy reads ``builder``'s observation: the same own parts

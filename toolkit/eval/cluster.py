@@ -24,6 +24,7 @@ from pathlib import Path
 from typing import Any
 
 from toolkit.errors import ConfigError, ReconError, SuiteError
+from toolkit.eval.live_training import PERIOD_S, Mirror, new_queue
 from toolkit.eval.remote import (
     BatchResult,
     EpisodeBatch,
@@ -200,14 +201,22 @@ class RayRunner:
                                  if n.get("Alive") and n.get("Resources", {}).get("CPU", 0) > 0)
         return self._nodes
 
-    def _wait(self, pending: dict[Any, tuple[Any, Any]]) -> Iterator[tuple[Any, Any, Any]]:
+    def _wait(
+        self, pending: dict[Any, tuple[Any, Any]], meanwhile: Callable[[], Any] | None = None
+    ) -> Iterator[tuple[Any, Any, Any]]:
         """Yield (payload, context, result) as tasks end, for ``pending``: ref → (payload,
-        context). A task Ray gave up on raises TaskError; the others are then cancelled."""
+        context), calling ``meanwhile`` every :data:`PERIOD_S` seconds and before each yield.
+        A task Ray gave up on raises TaskError; the others are then cancelled."""
         import ray
 
         try:
             while pending:
-                done, _ = ray.wait(list(pending), num_returns=1)
+                timeout = None if meanwhile is None else PERIOD_S
+                done, _ = ray.wait(list(pending), num_returns=1, timeout=timeout)
+                if meanwhile is not None:
+                    meanwhile()
+                if not done:
+                    continue
                 payload, context = pending.pop(done[0])
                 try:
                     result = ray.get(done[0])
@@ -221,30 +230,38 @@ class RayRunner:
 
     def train(self, jobs: Sequence[TrainJob]) -> Iterator[tuple[TrainJob, Path]]:
         """Run training jobs as Ray tasks; unpack each run into its driver folder and yield
-        (job, checkpoint there). An unmarked folder left by a killed run is replaced."""
+        (job, checkpoint there). An unmarked folder left by a killed run is replaced. While
+        they train, their progress files are mirrored into those folders (:class:`Mirror`)."""
         import shutil
 
         import ray
 
         remote = ray.remote(**TASK_OPTIONS)(run_training)
+        if any(job.serves for job in jobs):
+            column = next(job for job in jobs if job.serves).entry.column
+            raise SuiteError(column, "train.family", "training over a family runs on the local "
+                             "backend only (--backend local)")
+        queue = new_queue()
+        mirror = Mirror(queue, {k: Path(job.run_dir) for k, job in enumerate(jobs)})
         pending: dict[Any, tuple[Any, Any]] = {}
-        for job in jobs:
-            if job.serves:
-                raise SuiteError(job.entry.column, "train.family", "training over a family "
-                                 "runs on the local backend only (--backend local)")
-            entry = job.entry.model_copy(update={"scenarios": None})  # driver paths stay here
-            payload = TrainPayload(entry, self.scenario(job.scenario_path))
-            pending[self._submit(remote, payload)] = (payload, job)
-        for _, job, result in self._wait(pending):
-            assert isinstance(result, TrainResult)
-            if result.error:
-                raise TaskError(result.error)
-            run_dir = Path(job.run_dir)
-            if run_dir.exists():
-                shutil.rmtree(run_dir)
-            unpack(result.archive, run_dir)
-            self._count(result.node, "training_runs", 1)
-            yield job, run_dir / result.checkpoint
+        try:
+            for run, job in enumerate(jobs):
+                entry = job.entry.model_copy(update={"scenarios": None})  # driver paths stay
+                payload = TrainPayload(entry, self.scenario(job.scenario_path), run)
+                pending[self._submit(remote, payload, queue)] = (payload, job)
+            for payload, job, result in self._wait(pending, mirror.drain):
+                assert isinstance(result, TrainResult)
+                mirror.close(payload.run)
+                if result.error:
+                    raise TaskError(result.error)
+                run_dir = Path(job.run_dir)
+                if run_dir.exists():
+                    shutil.rmtree(run_dir)
+                unpack(result.archive, run_dir)
+                self._count(result.node, "training_runs", 1)
+                yield job, run_dir / result.checkpoint
+        finally:
+            queue.shutdown(force=True)
 
     def batches(self, tasks: Sequence[Task]) -> list[tuple[EpisodeBatch, list[Task]]]:
         """Group tasks by (scenario, method, training run) into batches of :func:`batch_size`

@@ -24,6 +24,7 @@ from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path, PurePosixPath
+from typing import Any
 
 from toolkit.errors import ReconError
 from toolkit.eval.provenance import versions
@@ -118,6 +119,8 @@ class TrainPayload:
 
     entry: MethodEntry
     scenario: ScenarioData
+    run: int = 0
+    """The run's number among the driver's jobs, naming its live progress pieces."""
 
     def describe(self) -> str:
         """The task in one phrase."""
@@ -229,8 +232,11 @@ def unpack(archive: bytes, folder: Path) -> None:
         tar.extractall(folder, filter="data")
 
 
-def run_training(job: TrainPayload) -> TrainResult:
-    """Run one training job (in a Ray worker) through its method's train hook."""
+def run_training(job: TrainPayload, progress: Any = None) -> TrainResult:
+    """Run one training job (in a Ray worker) through its method's train hook; with a
+    ``progress`` queue, what the trainer writes to its progress files goes there as it
+    goes (:mod:`toolkit.eval.live_training`)."""
+    from toolkit.eval.live_training import follow
     from toolkit.eval.training import train_one
 
     with sandbox() as here:
@@ -238,8 +244,9 @@ def run_training(job: TrainPayload) -> TrainResult:
         job.scenario.write(here)
         run_dir = here / RUN_DIR
         try:
-            # the scenario path is relative, as the suite gives it on the driver
-            ckpt = train_one(job.entry, job.scenario.where, run_dir).resolve()
+            with follow(run_dir, job.run, progress):
+                # the scenario path is relative, as the suite gives it on the driver
+                ckpt = train_one(job.entry, job.scenario.where, run_dir).resolve()
         except Exception as exc:  # the driver stops the run with this line
             return TrainResult(b"", "", node, f"{job.describe()} failed: {one_line(exc)}")
         if not ckpt.is_relative_to(run_dir.resolve()):

@@ -6,7 +6,9 @@ Observation
     The UAVs' recon_v0 observations concatenated in agent order, ``Box`` of N × D float32;
     a lost UAV's part is zeros.
 Action
-    ``MultiDiscrete([9] * N)``: one recon_v0 action per UAV (a lost UAV's is ignored).
+    ``MultiDiscrete([9] * N)``: one recon_v0 action per UAV (a lost UAV's is ignored); with
+    ``env.actions: continuous``, ``Box(-1, 1, (N × 4,))``: the UAVs' ``(vx, vy, altitude,
+    yaw rate)`` commands concatenated in agent order.
 Reward
     The team reward: the sum of the per-UAV rewards of the step.
 Episode end
@@ -16,7 +18,9 @@ Episode end
 :class:`SingleUAVGymEnv` flies one UAV (``uav``); its teammates are scripted.
 
 Observation / Action
-    That UAV's own recon_v0 observation ``Box(D)`` and ``Discrete(9)`` action.
+    That UAV's own recon_v0 observation ``Box(D)`` and ``Discrete(9)`` action
+    (``Box(-1, 1, (4,))`` with ``env.actions: continuous``; a teammate's missing action
+    is then the hold, zeros).
 Teammates
     ``"hold"`` (they hover where they start) or a callable ``(observations, env) ->
     actions`` given the recon_v0 observation dict and the parallel env, returning actions of
@@ -47,7 +51,7 @@ import numpy as np
 from gymnasium import spaces
 
 from toolkit.allocation import Allocator
-from toolkit.envs.actions import HOLD, N_ACTIONS
+from toolkit.envs.actions import CONTINUOUS_DIM, HOLD, N_ACTIONS
 from toolkit.envs.recon_v0 import PAPER_SCENARIO, ReconParallelEnv
 from toolkit.errors import ConfigError
 from toolkit.scenario import Scenario
@@ -70,6 +74,13 @@ class _ReconGym(gym.Env):
         self.metadata = {**type(self).metadata, "render_fps": self.par.metadata["render_fps"]}
         self.agents = list(self.par.possible_agents)
         self._obs_space = self.par.observation_space(self.agents[0])
+        self.continuous = self.par.continuous
+        self._hold: Any = np.zeros(CONTINUOUS_DIM) if self.continuous else HOLD
+
+    def _one(self, action: Any) -> Any:
+        """One UAV's action as recon_v0 takes it (an int, or 4 floats when continuous)."""
+        return np.asarray(action, np.float64).reshape(CONTINUOUS_DIM) if self.continuous \
+            else int(action)
 
     def render(self) -> np.ndarray | None:
         """recon_v0's rendering (``rgb_array`` image, or None in ``human`` mode)."""
@@ -91,7 +102,8 @@ class TeamGymEnv(_ReconGym):
         low = np.tile(self._obs_space.low, n)
         high = np.tile(self._obs_space.high, n)
         self.observation_space = spaces.Box(low, high, shape=(n * d,), dtype=np.float32)
-        self.action_space = spaces.MultiDiscrete([N_ACTIONS] * n)
+        self.action_space = (spaces.Box(-1.0, 1.0, shape=(n * CONTINUOUS_DIM,), dtype=np.float32)
+                             if self.continuous else spaces.MultiDiscrete([N_ACTIONS] * n))
 
     def _joint(self, obs: dict[str, np.ndarray]) -> np.ndarray:
         d = self._obs_space.shape[0]
@@ -110,10 +122,10 @@ class TeamGymEnv(_ReconGym):
 
     def step(self, action: Any) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
         """One decision period for the whole team."""
-        act = np.asarray(action).reshape(-1)
+        act = np.asarray(action).reshape(len(self.agents), -1)
         live = list(self.par.agents)
         obs, rewards, terms, truncs, infos = self.par.step(
-            {a: int(act[i]) for i, a in enumerate(self.agents) if a in live})
+            {a: self._one(act[i]) for i, a in enumerate(self.agents) if a in live})
         reward = float(sum(rewards.values()))
         done = not self.par.agents
         truncated = done and any(truncs.values())
@@ -141,7 +153,7 @@ class SingleUAVGymEnv(_ReconGym):
         self.teammates = teammates
         self.reward_kind = reward
         self.observation_space = self._obs_space
-        self.action_space = spaces.Discrete(N_ACTIONS)
+        self.action_space = self.par.action_space(self.agent)
         self._last_obs: dict[str, np.ndarray] = {}
 
     def reset(self, *, seed: int | None = None,
@@ -153,12 +165,13 @@ class SingleUAVGymEnv(_ReconGym):
 
     def step(self, action: Any) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
         """The UAV acts, the teammates act by their script, one decision period passes."""
-        actions: dict[str, int] = {}
+        actions: dict[str, Any] = {}
         if callable(self.teammates):
-            actions.update({a: int(v) for a, v in self.teammates(self._last_obs, self.par).items()
+            actions.update({a: self._one(v)
+                            for a, v in self.teammates(self._last_obs, self.par).items()
                             if a != self.agent})
-        actions = {a: actions.get(a, HOLD) for a in self.par.agents}
-        actions[self.agent] = int(action)
+        actions = {a: actions.get(a, self._hold) for a in self.par.agents}
+        actions[self.agent] = self._one(action)
         obs, rewards, terms, truncs, infos = self.par.step(actions)
         self._last_obs = obs
         reward = float(rewards[self.agent] if self.reward_kind == "own"

@@ -23,8 +23,11 @@ Observation
 
 Action
     ``Discrete(9)`` per agent (paper Fig. 7): 0 hold, 1..8 = E, NE, N, NW, W, SW, S, SE at
-    cruise speed and cruise altitude (:mod:`toolkit.envs.actions`). A live agent missing
-    from the action dict holds.
+    cruise speed and cruise altitude (:mod:`toolkit.envs.actions`). With the scenario's
+    ``env.actions: continuous``, ``Box(-1, 1, (4,))`` per agent instead: ``(vx, vy,
+    altitude, yaw rate)`` mapped to the same velocity-and-altitude set-points
+    (:func:`toolkit.envs.actions.continuous_commands`; zeros are the hold). A live agent
+    missing from the action dict holds.
 
 Reward
     Per agent, paper Eqs. 26-32 (:mod:`toolkit.envs.reward`); ``infos[agent]`` holds every
@@ -98,7 +101,14 @@ from pettingzoo.utils import wrappers
 from pettingzoo.utils.conversions import parallel_to_aec_wrapper
 
 from toolkit.allocation import Allocator
-from toolkit.envs.actions import HOLD, N_ACTIONS, action_commands
+from toolkit.envs.actions import (
+    CONTINUOUS_DIM,
+    HOLD,
+    ContinuousScale,
+    action_commands,
+    action_space,
+    continuous_commands,
+)
 from toolkit.envs.allocated import CopyTasks
 from toolkit.envs.observation import ObservationBuilder
 from toolkit.envs.reward import TERMS, RewardContext, compute_rewards, snapshot
@@ -178,11 +188,16 @@ class ReconParallelEnv(ParallelEnv):
         clip = np.float32(sc.env.obs_clip)
         obs_space = spaces.Box(-clip, clip, shape=(self.builder.obs_dim,), dtype=np.float32)
         self.observation_spaces = {a: obs_space for a in self.possible_agents}
-        self.action_spaces = {a: spaces.Discrete(N_ACTIONS) for a in self.possible_agents}
+        self.action_spaces = {a: action_space(sc) for a in self.possible_agents}
+        self.continuous = sc.env.actions == "continuous"
+        self._scale = ContinuousScale.of(sc.uavs, sc.env, sc.timing.decision_dt,
+                                         self.sim.gains.att_kp_yaw)
+        self._heading = np.zeros((1, sc.n_uavs))
         self.state_space = spaces.Box(-clip, clip, shape=(self.builder.state_dim,),
                                       dtype=np.float32)
         self._seed_rng = np.random.default_rng(seed)
-        self._actions = np.zeros(sc.n_uavs, dtype=np.int64)
+        self._actions = (np.zeros((sc.n_uavs, CONTINUOUS_DIM)) if self.continuous
+                         else np.zeros(sc.n_uavs, dtype=np.int64))
         self.episode_seed: int | None = None
         self._flown: list[np.ndarray] = []
         """The action vectors of every step since the last reset (what a copy replays)."""
@@ -212,7 +227,7 @@ class ReconParallelEnv(ParallelEnv):
         """The (cached) observation space of ``agent``."""
         return self.observation_spaces[agent]
 
-    def action_space(self, agent: str) -> spaces.Discrete:
+    def action_space(self, agent: str) -> spaces.Space:
         """The (cached) action space of ``agent``."""
         return self.action_spaces[agent]
 
@@ -233,8 +248,9 @@ class ReconParallelEnv(ParallelEnv):
             self.reward_ctx = self._fixed_ctx.with_task(self.allocation.flags)
         self.agents = list(self.possible_agents)
         self._reports = batch_reports(self.sim)
-        obs = self.builder.observe(make_batch_percept(self.sim), self._reports,
-                                   task=self._task())[0]
+        percept = make_batch_percept(self.sim)
+        self._heading = percept.euler[..., 2].copy()
+        obs = self.builder.observe(percept, self._reports, task=self._task())[0]
         return ({a: obs[i] for i, a in enumerate(self.agents)},
                 {a: blank_info(alive=True) for a in self.agents})
 
@@ -250,12 +266,19 @@ class ReconParallelEnv(ParallelEnv):
         acts[:] = HOLD
         for agent, a in actions.items():
             if agent in self._index:
-                acts[self._index[agent]] = int(a)
+                acts[self._index[agent]] = np.asarray(a, np.float64) if self.continuous \
+                    else int(a)
         self._flown.append(acts.copy())
         prev = snapshot(self.sim)
-        self.sim.step(action_commands(acts[None], sc.uavs.cruise_speed, sc.uavs.cruise_altitude))
+        if self.continuous:
+            fly = np.where(prev.alive[0][:, None], acts, 0.0)
+            self.sim.step(continuous_commands(fly[None], self._heading, self._scale))
+        else:
+            self.sim.step(action_commands(acts[None], sc.uavs.cruise_speed,
+                                          sc.uavs.cruise_altitude))
         rewards, terms = compute_rewards(self.sim, prev, ctx=self.reward_ctx)
         percept = make_batch_percept(self.sim)
+        self._heading = percept.euler[..., 2].copy()
         if self.allocation is not None and self.allocation.update(self.sim, percept, [True]):
             self.reward_ctx = self._fixed_ctx.with_task(self.allocation.flags)
         obs = self.builder.observe(percept, self._reports, rows=prev.alive,
@@ -350,7 +373,7 @@ def _rebuild(kwargs: dict[str, Any], episode_seed: int | None = None,
         return env
     env.reset(seed=episode_seed)
     for acts in flown or []:
-        env.step({a: int(acts[i]) for i, a in enumerate(env.possible_agents)})
+        env.step({a: acts[i] for i, a in enumerate(env.possible_agents)})
     if seed_stream is not None:
         env._seed_rng.bit_generator.state = seed_stream
     return env

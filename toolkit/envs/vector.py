@@ -13,7 +13,10 @@ Shapes: ``B = num_envs``, ``N`` UAVs, ``D = obs_dim``, ``S = state_dim``, ``A = 
 ``ReconVectorEnv(scenario, num_envs, seed=0, reset_mode="lockstep", allocator=None)``
 
 ``step(actions (B,N) int, restart=None) -> (obs, state, rewards (B,N) float64,
-terminated (B,) bool, truncated (B,) bool, info)``
+terminated (B,) bool, truncated (B,) bool, info)``; with ``env.actions: continuous`` the
+actions are (B,N,4) floats ``(vx, vy, altitude, yaw rate)`` in [−1, 1]
+(:func:`toolkit.envs.actions.continuous_commands`), ``n_actions`` is 4, and the
+``avail_actions`` arrays are absent (every action is available).
     ``info`` holds (all arrays):
 
     * ``avail_actions``, ``alive``, ``active``: masks for the *returned* ``obs``;
@@ -93,7 +96,15 @@ import numpy as np
 from gymnasium import spaces
 
 from toolkit.allocation import Allocator
-from toolkit.envs.actions import HOLD, N_ACTIONS, action_commands
+from toolkit.envs.actions import (
+    CONTINUOUS_DIM,
+    HOLD,
+    N_ACTIONS,
+    ContinuousScale,
+    action_commands,
+    action_space,
+    continuous_commands,
+)
 from toolkit.envs.allocated import CopyTasks
 from toolkit.envs.observation import ObservationBuilder
 from toolkit.envs.recon_v0 import agent_names, as_scenario, next_seed
@@ -104,6 +115,7 @@ from toolkit.knowledge import frozen_copy
 from toolkit.rules import EpisodeRules
 from toolkit.rules import success as rules_success
 from toolkit.scenario import Scenario
+from toolkit.sim.commands import Commands
 from toolkit.sim.simulation import BatchSimulation
 
 Info = dict[str, np.ndarray]
@@ -128,7 +140,9 @@ class ReconVectorEnv:
         sc = self.scenario
         self.num_envs = int(num_envs)
         self.n_agents = sc.n_uavs
-        self.n_actions = N_ACTIONS
+        self.continuous = sc.env.actions == "continuous"
+        """Whether actions are ``(vx, vy, altitude, yaw rate)`` vectors (``env.actions``)."""
+        self.n_actions = CONTINUOUS_DIM if self.continuous else N_ACTIONS
         self.agents = agent_names(sc.n_uavs)
         self.builder = ObservationBuilder(sc)
         self.rules = EpisodeRules.of(sc)
@@ -142,13 +156,17 @@ class ReconVectorEnv:
         self.observation_space = spaces.Box(-clip, clip, shape=(self.obs_dim,),
                                             dtype=np.float32)
         self.state_space = spaces.Box(-clip, clip, shape=(self.state_dim,), dtype=np.float32)
-        self.action_space = spaces.Discrete(N_ACTIONS)
+        self.action_space = action_space(sc)
         self.max_steps = sc.timing.max_steps
         self._seed = int(seed)
         self._streams = [np.random.default_rng(self._seed + b) for b in range(self.num_envs)]
         self._first = True
         self.sim = BatchSimulation(sc, [self._seed + b for b in range(self.num_envs)])
         B, N = self.num_envs, self.n_agents
+        self.scale = ContinuousScale.of(sc.uavs, sc.env, sc.timing.decision_dt,
+                                        self.sim.gains.att_kp_yaw)
+        self._heading = np.zeros((B, N))
+        """Each UAV's estimated heading at the last observation (continuous yaw rates)."""
         self.active = np.ones(B, dtype=np.bool_)
         self._frozen_obs = np.zeros((B, N, self.obs_dim), dtype=np.float32)
         self._frozen_state = np.zeros((B, self.state_dim), dtype=np.float32)
@@ -165,6 +183,20 @@ class ReconVectorEnv:
         avail = np.repeat(alive[..., None], N_ACTIONS, axis=-1)
         avail[..., HOLD] = True
         return avail
+
+    def _masks(self, alive: np.ndarray) -> Info:
+        """``avail_actions`` of the discrete actions (absent when continuous: every action
+        is available, a lost UAV's ignored)."""
+        return {} if self.continuous else {"avail_actions": self.avail_from_alive(alive)}
+
+    def _commands(self, acts: np.ndarray, fly: np.ndarray) -> Commands:
+        """The set-points of ``acts`` for the UAVs in ``fly`` (B, N); the others hold."""
+        sc = self.scenario
+        if not self.continuous:
+            acts = np.where(fly, np.asarray(acts, dtype=np.int64), HOLD)
+            return action_commands(acts, sc.uavs.cruise_speed, sc.uavs.cruise_altitude)
+        acts = np.where(fly[..., None], acts, 0.0)
+        return continuous_commands(acts, self._heading, self.scale)
 
     def _task(self) -> np.ndarray | None:
         """The copies' task flags (B, N) when an allocator sets them, else None (fixed)."""
@@ -186,12 +218,13 @@ class ReconVectorEnv:
         self._length[:] = 0
         self._reports = batch_reports(self.sim)
         task = self._task()
-        obs = self.builder.observe(make_batch_percept(self.sim), self._reports, task=task)
+        percept = make_batch_percept(self.sim)
+        self._heading = percept.euler[..., 2].copy()
+        obs = self.builder.observe(percept, self._reports, task=task)
         state = self.builder.state(self.sim, task=task)
         alive = self.sim.alive.copy()
         self._last = (obs, state, alive)
-        info = {"avail_actions": self.avail_from_alive(alive), "alive": alive,
-                "active": self.active.copy()}
+        info = {**self._masks(alive), "alive": alive, "active": self.active.copy()}
         return obs, state, info
 
     def _restart(self, mask: np.ndarray, seeds: list[int] | None,
@@ -212,8 +245,9 @@ class ReconVectorEnv:
         reports[rows] = self.sim.reports[rows]
         self._reports = frozen_copy(reports)
         task = self._task()
-        obs[rows] = self.builder.observe(make_batch_percept(self.sim), self._reports,
-                                         task=task)[rows]
+        percept = make_batch_percept(self.sim)
+        self._heading[rows] = percept.euler[rows, :, 2]
+        obs[rows] = self.builder.observe(percept, self._reports, task=task)[rows]
         state[rows] = self.builder.state(self.sim, task=task)[rows]
         alive[rows] = self.sim.alive[rows]
 
@@ -253,8 +287,7 @@ class ReconVectorEnv:
         if mask.any():
             self._restart(mask, None if seeds is None else list(seeds), obs, state, alive)
         self._last = (obs, state, alive)
-        info = {"avail_actions": self.avail_from_alive(alive), "alive": alive.copy(),
-                "active": self.active.copy()}
+        info = {**self._masks(alive), "alive": alive.copy(), "active": self.active.copy()}
         return obs.copy(), state.copy(), info
 
     def step(self, actions: np.ndarray, restart: np.ndarray | None = None) -> tuple[
@@ -262,18 +295,18 @@ class ReconVectorEnv:
     ]:
         """Fly one decision period in every copy (see the module docstring); in ``auto``
         mode ``restart`` (B,) bool limits which finished copies start their next episode."""
-        sc = self.scenario
         B, N = self.num_envs, self.n_agents
-        acts = np.asarray(actions, dtype=np.int64)
-        if acts.shape != (B, N):
-            raise ValueError(f"actions must have shape {(B, N)}, got {acts.shape}")
+        acts = np.asarray(actions, dtype=np.float64 if self.continuous else np.int64)
+        shape = (B, N, CONTINUOUS_DIM) if self.continuous else (B, N)
+        if acts.shape != shape:
+            raise ValueError(f"actions must have shape {shape}, got {acts.shape}")
         was_active = self.active.copy()
         prev = snapshot(self.sim)
-        acts = np.where(was_active[:, None] & prev.alive, acts, HOLD)
-        self.sim.step(action_commands(acts, sc.uavs.cruise_speed, sc.uavs.cruise_altitude))
+        self.sim.step(self._commands(acts, was_active[:, None] & prev.alive))
         rewards, terms = compute_rewards(self.sim, prev, ctx=self.reward_ctx)
         rewards = np.where(was_active[:, None], rewards, 0.0)
         percept = make_batch_percept(self.sim)
+        self._heading = percept.euler[..., 2].copy()
         if self.allocation is not None and self.allocation.update(self.sim, percept, was_active):
             self.reward_ctx = self._fixed_ctx.with_task(self.allocation.flags)
         task = self._task()
@@ -299,14 +332,13 @@ class ReconVectorEnv:
         self._return += team
         self._length += was_active
         self.active &= ~finished
-        avail = self.avail_from_alive(alive)
+        masks = self._masks(alive)
         info: Info = {f"r_{k}": np.where(was_active[:, None], terms[k], 0.0) for k in TERMS}
         info.update(
             team_reward=team,
             next_obs=obs,
             next_state=state,
             next_alive=alive,
-            next_avail_actions=avail,
             was_active=was_active,
             agent_done=lost & was_active[:, None],
             episode_return=self._return.copy(),
@@ -316,9 +348,12 @@ class ReconVectorEnv:
             n_detected=percept.detected.sum(axis=1),
             coverage=(percept.coverage_bits != 0).mean(axis=(1, 2)),
         )
+        if masks:
+            info["next_avail_actions"] = masks["avail_actions"]
         if self.reset_mode == "lockstep" and not self.active.any():
             obs, state, first = self._begin(self._next_seeds())
-            alive, avail = first["alive"], first["avail_actions"]
+            alive = first["alive"]
+            masks = self._masks(alive)
             info["reset"][:] = True
         else:
             obs, state = obs * alive[..., None], state.copy()
@@ -326,8 +361,8 @@ class ReconVectorEnv:
             if self.reset_mode == "auto" and go.any():
                 alive = alive.copy()
                 self._restart(go, None, obs, state, alive)
-                avail = self.avail_from_alive(alive)
+                masks = self._masks(alive)
                 info["reset"] = go.copy()
             self._last = (obs.copy(), state.copy(), alive.copy())
-        info.update(avail_actions=avail, alive=alive, active=self.active.copy())
+        info.update(masks, alive=alive, active=self.active.copy())
         return obs, state, rewards, terminated, truncated, info

@@ -55,6 +55,7 @@ class FamilyAdapter:
             entities=entity_sets(first.builder),
             state_sets=recon_state_sets(self.max_uavs, self.max_targets, UAV_STATE,
                                         TARGET_STATE),
+            action_dim=first.n_actions if first.continuous else 0,
         )
         self.copies = [first] * self.num_envs
         self.worlds = [0] * self.num_envs

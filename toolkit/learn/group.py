@@ -57,7 +57,9 @@ class SharedSteps:
         self.env.reset(0)
         self.copies = copies
         self.spec: EnvSpec = self.env.spec
-        self._actions = np.zeros((copies * seeds, self.spec.n_agents), np.int64)
+        self._actions = (
+            np.zeros((copies * seeds, self.spec.n_agents, self.spec.action_dim), np.float32)
+            if self.spec.continuous else np.zeros((copies * seeds, self.spec.n_agents), np.int64))
         self._cond = threading.Condition()
         self._members = set(range(seeds))
         self._waiting: set[int] = set()
@@ -208,7 +210,7 @@ def train_seeds(
     that holds a checkpoint resumes to ``episodes``. Every run is the one
     :func:`toolkit.learn.run.start_training` (or ``resume_training``) gives that seed
     alone, bit for bit. Returns each seed's TrainResult."""
-    from toolkit.learn.run import config_sources, env_info, resolve_config
+    from toolkit.learn.run import config_sources, env_info, fits_learner, resolve_config
     from toolkit.learn.train import CHECKPOINT_FILE, Trainer
 
     if episodes < 1:
@@ -223,6 +225,7 @@ def train_seeds(
         allocator = load_allocator(cfg.allocator, sources.get("allocator", "config"))
     seeds = list(out_dirs)
     shared = SharedSteps(Path(str(info["scenario"])), cfg.num_envs, len(seeds), allocator)
+    fits_learner(shared.env, cfg, str(info["scenario"]))
     run_info = {"env": info, "preset": preset_name, "sources": sources}
     # every trainer is built here, in one thread: building seeds torch's global generator
     trainers = [Trainer(cfg, shared.view(k), Path(out_dirs[s]), s, run_info=run_info)

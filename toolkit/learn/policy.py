@@ -10,6 +10,13 @@ through the learner registry by the checkpoint's ``method``) picks the action fr
 as in training, from the UAV's previous action and its own recurrent state), and the action
 maps to a velocity-and-altitude command with recon_v0's action table. No UAV sees another
 UAV's values, and nothing centralised (a mixer, a critic) runs at execution.
+
+A policy trained with continuous actions (``env.actions: continuous``, a spec with
+``action_dim`` 4) sends its ``(vx, vy, altitude, yaw rate)`` values through
+:func:`toolkit.envs.actions.continuous_commands`, scaled by the flown scenario's cruise
+speed and altitude, ``env.altitude_span`` and ``env.max_yaw_rate``, and turning from each
+UAV's estimated heading, exactly as the env maps them; the policy's action form, not the
+flown scenario's ``env.actions``, decides which mapping applies.
 """
 
 from __future__ import annotations
@@ -93,7 +100,14 @@ class LearnedPolicy:
         self._builder = None
         self._briefing: Briefing | None = None
         self._hidden = self.policy.initial_hidden(1)
-        self._last = np.full((1, self.spec.n_agents), -1, np.int64)
+        self._last = self._no_action(self.spec.n_agents)
+        self._scale = None
+
+    def _no_action(self, n: int) -> np.ndarray:
+        """The "previous action" of a first step, as the collector gives it in training."""
+        if self.spec.continuous:
+            return np.zeros((1, n, self.spec.action_dim), np.float32)
+        return np.full((1, n), -1, np.int64)
 
     def reset(self, briefing: Briefing, seed: int) -> None:
         """Build the observation builder from the briefing; clear the history.
@@ -123,7 +137,13 @@ class LearnedPolicy:
         self._builder = builder
         self._briefing = briefing
         self._hidden = self.policy.initial_hidden(1)
-        self._last = np.full((1, briefing.n_uavs), -1, np.int64)
+        self._last = self._no_action(briefing.n_uavs)
+        if self.spec.continuous:
+            from toolkit.envs.actions import ContinuousScale
+
+            self._scale = ContinuousScale.of(briefing.uavs, briefing.env,
+                                             briefing.timing.decision_dt,
+                                             briefing.gains.att_kp_yaw)
 
     def _difference(self, builder: object) -> str:
         """Which shape keeps the checkpoint from reading ``builder``'s observation: for a
@@ -160,22 +180,29 @@ class LearnedPolicy:
 
     @torch.no_grad()
     def greedy_actions(self, obs: np.ndarray, alive: np.ndarray) -> np.ndarray:
-        """The policy's actions (N,) from per-UAV observations (N, D); lost UAVs hold."""
+        """The policy's actions (N,) from per-UAV observations (N, D), or (N, 4) when
+        continuous; lost UAVs hold."""
         from toolkit.envs.actions import HOLD
 
         chosen, self._hidden = self.policy.act(obs[None].astype(np.float32), self._last,
                                                self._hidden)
-        actions = np.where(alive, np.asarray(chosen)[0], HOLD).astype(np.int64)
+        if self.spec.continuous:
+            actions = np.where(np.asarray(alive)[:, None], np.asarray(chosen)[0], 0.0)
+            actions = actions.astype(np.float32)
+        else:
+            actions = np.where(alive, np.asarray(chosen)[0], HOLD).astype(np.int64)
         self._last = actions[None].copy()
         return actions
 
     def act(self, percept: Percept) -> Commands:
         """One velocity-and-altitude command per UAV for the next decision period."""
-        from toolkit.envs.actions import action_commands
+        from toolkit.envs.actions import action_commands, continuous_commands
 
         if self._builder is None or self._briefing is None:
             raise RuntimeError("reset() must be called before act()")
         own = self._builder.observe(percept, self._briefing.reports)
         actions = self.greedy_actions(own, np.asarray(percept.alive))
+        if self._scale is not None:
+            return continuous_commands(actions, np.asarray(percept.euler)[:, 2], self._scale)
         uavs = self._briefing.uavs
         return action_commands(actions, uavs.cruise_speed, uavs.cruise_altitude)

@@ -6,7 +6,9 @@ env's unweighted ``r_<term>`` values summed over UAVs; success (:func:`toolkit.r
 the notion the metrics score), targets detected and coverage (covered fraction of the grid)
 are the env's ``info`` fields. With an ``allocator`` the copies' task flags come from it
 (:mod:`toolkit.envs.allocated`); the spec's ``task`` stays the fixed split the allocated
-flags start from.
+flags start from. With the scenario's ``env.actions: continuous`` the spec's
+``action_dim`` is 4 and the learner's actions, (B, N, 4) in [−1, 1], are the env's
+``(vx, vy, altitude, yaw rate)`` commands.
 """
 
 from __future__ import annotations
@@ -75,6 +77,7 @@ class ReconAdapter:
             task=tuple(bool(f) for f in self.env.builder.task),
             entities=entity_sets(self.env.builder),
             state_sets=builder_state_sets(self.env.builder),
+            action_dim=self.env.n_actions if self.env.continuous else 0,
         )
 
     def reset(self, seed: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

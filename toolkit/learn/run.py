@@ -101,7 +101,8 @@ def make_env(
                                  source=factory, default_max_steps=cfg.max_steps,
                                  use_state=learner_class(cfg.method, source).uses_state(cfg))
     if kind == "family":
-        return _family_env(info, cfg, str(info["split"]), check_hash)
+        return fits_learner(_family_env(info, cfg, str(info["split"]), check_hash), cfg,
+                             str(info["family"]))
     if kind == "recon":
         path = Path(str(info["scenario"]))
         if check_hash and path.is_file() and file_sha256(path) != info.get("scenario_sha256"):
@@ -111,8 +112,19 @@ def make_env(
         from toolkit.learn.recon_adapter import ReconAdapter
 
         allocator = None if cfg.allocator is None else load_allocator(cfg.allocator, source)
-        return ReconAdapter(path, cfg.num_envs, allocator)
+        return fits_learner(ReconAdapter(path, cfg.num_envs, allocator), cfg, str(path))
     raise ConfigError(CONFIG_FILE, "env.kind", f"unknown environment kind {kind!r}")
+
+
+def fits_learner(env: BatchEnv, cfg: LearnerConfig, source: str) -> BatchEnv:
+    """``env``, unless its scenario's actions are continuous and the learner picks one of
+    finitely many (a ConfigError naming the scenario or family file and ``env.actions``)."""
+    if env.spec.continuous and not getattr(learner_class(cfg.method, source),
+                                           "continuous_actions", True):
+        raise ConfigError(source, "env.actions", f"continuous, but {cfg.method} picks one of "
+                          "the 9 discrete manoeuvres; train mappo or ippo, or set "
+                          "env.actions: discrete")
+    return env
 
 
 def _family_env(info: Mapping[str, Any], cfg: LearnerConfig, split: str,

@@ -78,6 +78,8 @@ class ValueLearner:
 
     ignores = ON_POLICY_OPTIONS
     """Options of the config this learner never reads."""
+    continuous_actions = False
+    """It picks one of finitely many actions: an env with continuous ones is refused."""
 
     def __init__(self, cfg: LearnerConfig, spec: EnvSpec, rng: np.random.Generator,
                  torch_seed: int) -> None:

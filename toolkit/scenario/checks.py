@@ -17,7 +17,8 @@ Choices made here (the schema leaves them open):
   presets as :mod:`toolkit.sim.quadrotor`).
 - A start pose must keep the airframe's collision radius plus the worst-case start jitter clear of
   every obstacle and inside the arena walls, and the cruise altitude must leave that radius
-  below the ceiling.
+  below the ceiling; with ``env.actions: continuous`` so must every commanded altitude
+  (cruise ± ``env.altitude_span``), and keep it above the ground.
 - Starts closer than ``uavs.safety_distance`` (plus twice the worst-case jitter) are rejected.
 - Ids are unique across targets and obstacles together, so one id names one object.
 - Scheduled failures and motor-efficiency losses must name a UAV of the team (0-based) and
@@ -285,6 +286,7 @@ def _check_uavs(scenario: Scenario) -> None:
                 f"lies inside obstacle {hit!r} inflated by the {_fmt(r)} m collision radius "
                 f"of airframe {uavs.airframe!r}{extra}",
             )
+    _check_altitude_band(scenario, r)
     pos = scenario.start_positions
     for j in range(len(pos)):
         for i in range(j):
@@ -296,6 +298,29 @@ def _check_uavs(scenario: Scenario) -> None:
                     f"{_fmt(d)} m from uavs.starts[{i}], closer than safety_distance "
                     f"{_fmt(uavs.safety_distance)} m{extra}",
                 )
+
+
+def _check_altitude_band(scenario: Scenario, radius: float) -> None:
+    """With continuous actions, every commanded altitude (cruise ± altitude_span) keeps the
+    airframe radius above the ground and below the ceiling."""
+    env, uavs, arena = scenario.env, scenario.uavs, scenario.arena
+    if env.actions != "continuous":
+        return
+    low = uavs.cruise_altitude - env.altitude_span
+    high = uavs.cruise_altitude + env.altitude_span
+    if low < radius - _EDGE_TOL:
+        raise ScenarioCheckError(
+            "env.altitude_span",
+            f"{_fmt(env.altitude_span)} m below the {_fmt(uavs.cruise_altitude)} m cruise "
+            f"altitude leaves less than the {_fmt(radius)} m airframe radius above the ground",
+        )
+    if high + radius > arena.z[1] + _EDGE_TOL:
+        raise ScenarioCheckError(
+            "env.altitude_span",
+            f"{_fmt(env.altitude_span)} m above the {_fmt(uavs.cruise_altitude)} m cruise "
+            f"altitude leaves less than the {_fmt(radius)} m airframe radius below the arena "
+            f"ceiling {_fmt(arena.z[1])} m",
+        )
 
 
 def _check_sizes(scenario: Scenario) -> None:

@@ -184,6 +184,17 @@ class EnvConfig(ScenarioModel):
     """``entities``: rows of the target set (at least the number of targets)."""
     max_obstacles: NonNegativeInt = 4
     """``entities``: rows of the obstacle set: the nearest ones, fewer where there are fewer."""
+    actions: Literal["discrete", "continuous"] = "discrete"
+    """``discrete``: each UAV picks one of the paper's 9 manoeuvres (Fig. 7);
+    ``continuous``: each UAV sends a ``Box(-1, 1, (4,))`` command ``(vx, vy, altitude, yaw
+    rate)`` mapped to the same velocity-and-altitude set-points (the scaling:
+    :mod:`toolkit.envs.actions`, docs/learning.md)."""
+    altitude_span: NonNegative = 2.0
+    """``continuous``: the altitude value a ∈ [−1, 1] commands cruise_altitude + a ·
+    altitude_span, m."""
+    max_yaw_rate: Positive = 1.0
+    """``continuous``: the yaw-rate value r ∈ [−1, 1] turns the heading at r · max_yaw_rate,
+    rad/s (the flight controller's own limit, 2 rad/s, caps it)."""
 
     @field_validator("coverage_window")
     @classmethod

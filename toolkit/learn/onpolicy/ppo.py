@@ -191,6 +191,8 @@ class PPOLearner:
     replay = None
     ignores = VALUE_OPTIONS
     """Options of the config this learner never reads."""
+    continuous_actions = True
+    """It learns Box actions too (the Gaussian head)."""
 
     def __init__(self, cfg: LearnerConfig, spec: EnvSpec, rng: np.random.Generator,
                  torch_seed: int) -> None:

@@ -3,6 +3,7 @@ discrete default untouched."""
 
 from __future__ import annotations
 
+import copy
 import math
 
 import numpy as np
@@ -112,6 +113,8 @@ def _yaw(env) -> float:
 
 
 def test_parallel_env_offers_box_actions_and_holds_a_missing_agent(tiny):
+    from pettingzoo.test import parallel_api_test
+
     from toolkit.envs import recon_v0
 
     env = recon_v0.parallel_env(scenario=continuous(tiny))
@@ -120,9 +123,12 @@ def test_parallel_env_offers_box_actions_and_holds_a_missing_agent(tiny):
     env.reset(seed=0)
     start = env.sim.pos[0, 1].copy()
     for _ in range(20):
-        env.step({"uav_0": np.array([1.0, 0.0, 0.0, 0.0], np.float32)})
-    assert env.sim.vel[0, 0, 0] == pytest.approx(5.0, rel=0.1)
+        env.step({"uav_0": np.array([0.0, 1.0, 0.0, 0.0], np.float32)})
+    assert env.sim.vel[0, 0, 1] == pytest.approx(5.0, rel=0.1)
     np.testing.assert_allclose(env.sim.pos[0, 1, :2], start[:2], atol=0.2)  # held
+    parallel_api_test(recon_v0.parallel_env(scenario=continuous(tiny)), num_cycles=70)
+    copied = copy.deepcopy(env)  # a copy replays the float actions flown so far
+    np.testing.assert_array_equal(copied.sim.pos, env.sim.pos)
 
 
 def test_gym_wrappers_take_box_actions(tiny):
@@ -138,9 +144,9 @@ def test_gym_wrappers_take_box_actions(tiny):
     assert single.action_space.shape == (4,)
     single.reset(seed=0)
     for _ in range(15):
-        single.step(np.array([-1.0, 0.0, 0.0, 0.0]))
-    assert single.par.sim.vel[0, 0, 0] == pytest.approx(-5.0, rel=0.15)
-    assert abs(single.par.sim.vel[0, 1, 0]) < 0.3  # its teammate holds
+        single.step(np.array([0.0, 1.0, 0.0, 0.0]))
+    assert single.par.sim.vel[0, 0, 1] == pytest.approx(5.0, rel=0.15)
+    assert abs(single.par.sim.vel[0, 1, 1]) < 0.3  # its teammate holds
 
 
 def test_an_altitude_band_through_the_ceiling_is_refused(make_variant):

@@ -122,7 +122,7 @@ class TeamGymEnv(_ReconGym):
 
     def step(self, action: Any) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
         """One decision period for the whole team."""
-        act = np.asarray(action).reshape(len(self.agents), -1)
+        act = np.asarray(action).reshape((len(self.agents), -1) if self.continuous else -1)
         live = list(self.par.agents)
         obs, rewards, terms, truncs, infos = self.par.step(
             {a: self._one(act[i]) for i, a in enumerate(self.agents) if a in live})

@@ -9,5 +9,7 @@ families:
 methods:
   - {name: vdn, label: vdn-generalist,
      checkpoint: reports/checkpoints/vdn_generalist_mixed_seed0.pt}
+  - {name: vdn-shield, label: vdn-shield-generalist,
+     checkpoint: reports/checkpoints/vdn_generalist_mixed_seed0.pt}
 seeds: 1
 keep_logs: 0

@@ -1,0 +1,85 @@
+# Draw 11 of family mixed (scenarios/families/mixed.yaml).
+# Drawn parameters: arena_size = 52.2694, team_size = 3, target_count = 2, high_share = 0.5, report_sigma = 1.387, threat_scale = 1.07684, moving_share = 0, target_speed = 0.889031, obstacle_fill = 0.004225, n_uavs = 3, n_targets = 2, n_obstacles = 4.
+# The same draw on every machine: recon generate FAMILY --draws N.
+name: mixed-00011
+description: Draw 11 of family mixed.
+arena:
+  x: [0.0, 52.5]
+  y: [0.0, 52.5]
+  z: [0.0, 10.0]
+  cell_size: 0.5
+timing: {physics_dt: 0.005, sensor_dt: 0.05, decision_dt: 0.1, log_dt: 0.05, max_steps: 400}
+uavs:
+  airframe: airsim_generic
+  starts:
+  - position: [4.0, 4.0, 0.0]
+    yaw_deg: 45.0
+  - position: [6.0, 4.0, 0.0]
+    yaw_deg: 47.7
+  - position: [4.0, 6.0, 0.0]
+    yaw_deg: 42.3
+  start_jitter: 0.3
+  cruise_altitude: 5.0
+  cruise_speed: 5.0
+  safety_distance: 1.0
+  camera: {view_angle_deg: 8.0, mount: body}
+  range_sensors: {count: 8, max_range: 10.0, sees_uavs: true, noise_std: 0.0}
+reward:
+  weights: {safe: 1.0, priority: 1.0, speed: 0.1, guide: 0.02, finish: 1.0}
+  collision_penalty: -5.0
+  out_of_bounds_penalty: -10.0
+  target_proximity_penalty: -1.0
+  obstacle_distance: 1.0
+  teammate_distance_factor: 1.0
+  target_distance: 1.0
+  speed_gain: 0.03
+  backward_penalty: -0.1
+  guide_distance_scale: 10.0
+  finish_reward: 200.0
+  finish_split: flat
+  priority_gain: 5.0
+  priority_split: flat
+  priority_distance: geodesic
+  priority_clearance: 2.0
+  separation_gain: 20.0
+  separation_distance: 3.0
+  priority_when_done: others
+env: {coverage_window: 9, lose_on_collision: true, end_on_loss: false, task_allocation: nearest, observation: entities,
+  max_teammates: 5, max_targets: 4, max_obstacles: 4}
+assignment: {cost: length, objective: weighted, cost_weight: 0.01}
+targets:
+- id: high00
+  value_class: high
+  value: 10.0
+  required_uavs: 2
+  position: [48.47, 46.214, 0.0]
+  threat_radius: 1.615
+  report: {position: null, sigma: 1.387}
+- id: low01
+  value_class: low
+  value: 1.0
+  required_uavs: 1
+  position: [26.699, 6.336, 0.0]
+  threat_radius: 1.077
+  report: {position: null, sigma: 1.387}
+obstacles:
+- id: o001
+  type: box
+  center: [40.199, 46.578, 3.91]
+  size: [4.603, 1.785, 7.82]
+  yaw_deg: 0.0
+- id: o002
+  type: cylinder
+  center: [41.703, 30.804]
+  radius: 0.483
+  height: 11.854
+- id: o003
+  type: cylinder
+  center: [33.499, 20.068]
+  radius: 0.483
+  height: 9.294
+- id: o004
+  type: cylinder
+  center: [22.709, 30.199]
+  radius: 0.888
+  height: 11.494

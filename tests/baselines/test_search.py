@@ -81,11 +81,7 @@ def test_no_search_leg_enters_an_obstacle_or_leaves_the_arena() -> None:
         search._maps = maps
         i = trial % b.n_uavs
         search.start(i)
-        ref = pipe.tasks[i].ref
-        assert ref is not None and pipe.tasks[i].phase in ("search", "sweep")
-        pts, _, _ = ref.sample(np.linspace(0.0, ref.duration, 400))
-        assert world.inside_bounds(pts).all()
-        assert (world.distance(pts) > radius).all()
+        _assert_leg_clear(pipe.tasks[i], world, radius)
 
 
 def test_auto_strategy_follows_the_briefing() -> None:
@@ -205,10 +201,15 @@ def test_no_moving_target_leg_enters_an_obstacle_or_leaves_the_arena() -> None:
         cloud.pos = np.clip(pick + rng.normal(0.0, 1.5, (len(cloud.w), 2)), lo, hi)
         cloud.vel = rng.normal(0.0, 1.0, (len(cloud.w), 2))
         search.start(i)
-        ref = pipe.tasks[i].ref
-        assert ref is not None and pipe.tasks[i].phase in ("search", "sweep")
-        pts, _, _ = ref.sample(np.linspace(0.0, ref.duration, 400))
-        assert world.inside_bounds(pts).all()
-        assert (world.distance(pts) > radius).all()
+        _assert_leg_clear(pipe.tasks[i], world, radius)
         flown += search.heading_legs[i] is not None
     assert flown >= 4  # the legs on the particles in motion, not the sweep, were checked
+
+
+def _assert_leg_clear(task, world, radius: float) -> None:
+    """The task's search reference stays inside the arena and clear of every obstacle."""
+    ref = task.ref
+    assert ref is not None and task.phase in ("search", "sweep")
+    pts, _, _ = ref.sample(np.linspace(0.0, ref.duration, 400))
+    assert world.inside_bounds(pts).all()
+    assert (world.distance(pts) > radius).all()

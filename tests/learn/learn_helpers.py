@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
 
 import torch
@@ -77,3 +78,35 @@ def two_target_tiny(folder: Path) -> Path:
     path = Path(folder) / "tiny2.yaml"
     path.write_text(yaml.safe_dump(data))
     return path
+
+
+def assert_flag_game_solved(agent: Callable) -> None:
+    """Every agent answers right in at least 95 % of the flag game's teams of each size
+    (2-4; the optimum is 1, a constant answer scores about 0.6), acting greedily on the
+    values ``agent(obs, last_action)`` returns (its first output: (B, N, A))."""
+    from toolkit.learn.toy import FlagGameBatch
+
+    env = FlagGameBatch(512)
+    obs, _, present = env.reset(seed=10**6)
+    with torch.no_grad():
+        q = agent(torch.from_numpy(obs), torch.full((512, 4), -1))[0]
+    right = (q.argmax(-1).numpy() == env.answer()) | ~present
+    for size in (2, 3, 4):
+        team = env._size == size
+        assert team.sum() > 50
+        assert right[team].all(axis=1).mean() >= 0.95, size
+
+
+def logged_run(run: Path, scenario: Path, logger: str) -> dict[str, list[tuple[int, float]]]:
+    """Train 4 tiny episodes into ``run`` with ``logger`` and return every scalar its
+    curve.csv and eval.csv hold, by tag (``curve/COL``, ``eval/COL``)."""
+    from toolkit.learn.run import start_training
+    from toolkit.learn.train import CURVE_CSV, EVAL_CSV
+
+    start_training("vdn", run, scenario=scenario, episodes=4, seed=0, progress=False,
+                   overrides=(*TINY_OPTIONS, "eval_every=2", f"logger={logger}"))
+    expected = {**logged_scalars(run / CURVE_CSV, "curve"),
+                **logged_scalars(run / EVAL_CSV, "eval")}
+    assert any(t.startswith("eval/") for t in expected)
+    assert {"curve/team_return", "curve/epsilon", "curve/loss"} <= set(expected)
+    return expected

@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import torch
+from learn_helpers import assert_flag_game_solved
 
 from toolkit.learn.config import ENTITY_NETWORKS, LearnerConfig
 from toolkit.learn.entity_network import POOLS, EntityAgentNetwork
@@ -85,15 +86,7 @@ def test_vdn_with_entity_sets_answers_for_every_team_size(tmp_path, network) -> 
     )
     trainer = Trainer(cfg, FlagGameBatch(64), tmp_path, seed=0)
     trainer.run(episodes=64 * 25, progress=False)
-    env = FlagGameBatch(512)
-    obs, _, present = env.reset(seed=10**6)
-    with torch.no_grad():
-        q, _ = trainer.learner.agent(torch.from_numpy(obs), torch.full((512, 4), -1))
-    right = (q.argmax(-1).numpy() == env.answer()) | ~present
-    for size in (2, 3, 4):
-        team = env._size == size
-        assert team.sum() > 50
-        assert right[team].all(axis=1).mean() >= 0.95, size  # optimum 1, constant ~0.6
+    assert_flag_game_solved(trainer.learner.agent)
 
 
 def test_a_flat_observation_or_an_odd_width_is_one_located_line() -> None:

@@ -6,12 +6,12 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
-from learn_helpers import TINY_OPTIONS, logged_scalars
+from learn_helpers import TINY_OPTIONS, logged_run, logged_scalars
 
 from toolkit.errors import ConfigError
 from toolkit.learn.loggers import open_sink
 from toolkit.learn.run import resume_training, start_training
-from toolkit.learn.train import CURVE_CSV, EVAL_CSV
+from toolkit.learn.train import CURVE_CSV
 
 event_accumulator = pytest.importorskip(
     "tensorboard.backend.event_processing.event_accumulator")
@@ -35,12 +35,7 @@ def _assert_same(got, expected) -> None:
 
 def test_tensorboard_holds_every_logged_scalar(tmp_path, tiny_scenario):
     run = tmp_path / "run"
-    start_training("vdn", run, scenario=tiny_scenario, episodes=4, seed=0, progress=False,
-                   overrides=(*TINY_OPTIONS, "eval_every=2", "logger=tensorboard"))
-    expected = {**logged_scalars(run / CURVE_CSV, "curve"),
-                **logged_scalars(run / EVAL_CSV, "eval")}
-    assert any(t.startswith("eval/") for t in expected)
-    assert {"curve/team_return", "curve/epsilon", "curve/loss"} <= set(expected)
+    expected = logged_run(run, tiny_scenario, "tensorboard")
     _assert_same(_events(run), expected)
 
 

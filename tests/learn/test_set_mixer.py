@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import torch
+from learn_helpers import assert_flag_game_solved
 
 from toolkit.errors import ConfigError
 from toolkit.learn.config import LearnerConfig
@@ -121,12 +122,4 @@ def test_qmix_with_the_set_mixer_answers_for_every_team_size(tmp_path) -> None:
     trainer = Trainer(cfg, FlagGameBatch(64), tmp_path, seed=0)
     assert isinstance(trainer.learner.core.mixer, SetQMixer)
     trainer.run(episodes=64 * 20, progress=False)
-    env = FlagGameBatch(512)
-    obs, _, present = env.reset(seed=10**6)
-    with torch.no_grad():
-        q, _ = trainer.learner.agent(torch.from_numpy(obs), torch.full((512, 4), -1))
-    right = (q.argmax(-1).numpy() == env.answer()) | ~present
-    for size in (2, 3, 4):
-        team = env._size == size
-        assert team.sum() > 50
-        assert right[team].all(axis=1).mean() >= 0.95, size  # optimum 1, constant ~0.6
+    assert_flag_game_solved(trainer.learner.agent)

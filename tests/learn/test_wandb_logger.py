@@ -8,11 +8,9 @@ import struct
 from pathlib import Path
 
 import pytest
-from learn_helpers import TINY_OPTIONS, logged_scalars
+from learn_helpers import logged_run
 
 from toolkit.learn.loggers import WANDB_STEP
-from toolkit.learn.run import start_training
-from toolkit.learn.train import CURVE_CSV, EVAL_CSV
 
 pytest.importorskip("wandb")
 from wandb.proto import wandb_internal_pb2  # noqa: E402
@@ -64,10 +62,5 @@ def test_an_offline_wandb_run_holds_every_logged_scalar(tmp_path, tiny_scenario,
         monkeypatch.setenv(name, str(tmp_path / "wandb-home"))
     monkeypatch.setenv("WANDB_SILENT", "true")
     run = tmp_path / "run"
-    start_training("vdn", run, scenario=tiny_scenario, episodes=4, seed=0, progress=False,
-                   overrides=(*TINY_OPTIONS, "eval_every=2", "logger=wandb"))
-    expected = {**logged_scalars(run / CURVE_CSV, "curve"),
-                **logged_scalars(run / EVAL_CSV, "eval")}
-    assert any(t.startswith("eval/") for t in expected)
-    assert {"curve/team_return", "curve/epsilon", "curve/loss"} <= set(expected)
+    expected = logged_run(run, tiny_scenario, "wandb")
     assert _history(run) == expected  # W&B keeps float64: the CSV's values exactly

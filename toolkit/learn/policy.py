@@ -63,6 +63,11 @@ def shape_difference(builder: object, spec: EnvSpec) -> str:
     return ": it fits a scenario with " + ", or with ".join(found)
 
 
+def _own_size(obs_dim: int, sets: tuple[tuple[str, int, int, int], ...]) -> int:
+    """How many of an entity observation's values are the UAV's own (not in any set)."""
+    return obs_dim - sum(rows * width for _, _, rows, width in sets)
+
+
 def _fitting_rows(spec: EnvSpec, briefing: Briefing) -> dict[str, int]:
     """The entity rows a count-free policy reads a scenario with: its trained rows, raised
     to the scenario's teammates and targets where those are more (obstacles are the nearest
@@ -126,8 +131,8 @@ class LearnedPolicy:
         rows = _fitting_rows(self.spec, briefing) if self.count_free else None
         builder = ObservationBuilder(briefing, task=task, entity_rows=rows)
         any_team = self.count_free and self._fit_network(builder)
-        if (builder.obs_dim != self.spec.obs_dim and not any_team) or (
-                briefing.n_uavs != self.spec.n_agents and not any_team):
+        if not any_team and (builder.obs_dim != self.spec.obs_dim
+                             or briefing.n_uavs != self.spec.n_agents):
             raise CheckpointError(
                 str(self.path), "spec",
                 f"trained for {self.spec.n_agents} UAVs with {self.spec.obs_dim} observation "
@@ -151,8 +156,8 @@ class LearnedPolicy:
         :func:`shape_difference`."""
         if not self.count_free:
             return shape_difference(builder, self.spec)
-        trained = self.spec.obs_dim - sum(r * w for _, _, r, w in self.spec.entities)
-        here = builder.obs_dim - sum(r * w for _, _, r, w in entity_sets(builder))
+        trained = _own_size(self.spec.obs_dim, self.spec.entities)
+        here = _own_size(builder.obs_dim, entity_sets(builder))
         beams = builder.n_beams + trained - here  # if the coverage window is the same
         if trained == here:
             return ""
@@ -169,8 +174,7 @@ class LearnedPolicy:
         trained = self.spec.entities
         if [(n, w) for n, _, _, w in sets] != [(n, w) for n, _, _, w in trained]:
             return False
-        own = builder.obs_dim - sum(r * w for _, _, r, w in sets)
-        if own != self.spec.obs_dim - sum(r * w for _, _, r, w in trained):
+        if _own_size(builder.obs_dim, sets) != _own_size(self.spec.obs_dim, trained):
             return False
         if sets != self._fitted_spec.entities:
             self._fitted_spec = dataclasses.replace(self.spec, obs_dim=builder.obs_dim,

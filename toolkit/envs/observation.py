@@ -56,7 +56,15 @@ import numpy as np
 from numba import njit
 
 from toolkit.envs.entities import ENTITY_PARTS, EntitySets
-from toolkit.envs.parts import OWN_PARTS, OWN_SIZE, TARGET_SIZE, TEAMMATE_SIZE, lay_out
+from toolkit.envs.parts import (  # noqa: F401 (OWN_SIZE: the sizes are exported from here too)
+    OWN_PARTS,
+    OWN_SIZE,
+    STATE_TARGET_SIZE,
+    STATE_UAV_SIZE,
+    TARGET_SIZE,
+    TEAMMATE_SIZE,
+    lay_out,
+)
 from toolkit.envs.reward import task_flags
 from toolkit.sim.world import World
 
@@ -266,11 +274,12 @@ class ObservationBuilder:
             ("ranges", self.n_beams), ("targets", TARGET_SIZE * M),
             ("coverage", self.window * self.window),
         ])
-        self.state_dim = N * (OWN_SIZE + 2) + M * 7 + 2
+        U, T = STATE_UAV_SIZE, STATE_TARGET_SIZE
+        self.state_dim = N * U + M * T + 2
         # index of each UAV's teammates, in index order: (N, N-1)
         self.state_layout: dict[str, slice] = {
-            "uavs": slice(0, N * (OWN_SIZE + 2)),
-            "targets": slice(N * (OWN_SIZE + 2), N * (OWN_SIZE + 2) + 7 * M),
+            "uavs": slice(0, N * U),
+            "targets": slice(N * U, N * U + T * M),
             "coverage_fraction": slice(self.state_dim - 2, self.state_dim - 1),
             "elapsed_fraction": slice(self.state_dim - 1, self.state_dim),
         }

@@ -19,6 +19,10 @@ TEAMMATE_SIZE = 7
 """Length of one teammate's part (relative position, relative velocity, alive)."""
 TARGET_SIZE = 4
 """Length of one target's part (vector to its report, detected flag)."""
+STATE_UAV_SIZE = OWN_SIZE + 2
+"""Length of one UAV's slot in the global state (own parts, alive flag, task flag)."""
+STATE_TARGET_SIZE = 7
+"""Length of one target's slot in the global state (true position, report, detected)."""
 
 
 def lay_out(sizes: Iterable[tuple[str, int]]) -> tuple[dict[str, slice], int]:

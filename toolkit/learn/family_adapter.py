@@ -17,6 +17,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from toolkit.envs.parts import STATE_TARGET_SIZE, STATE_UAV_SIZE
 from toolkit.errors import ConfigError
 from toolkit.families.draw import largest_team
 from toolkit.families.source import DrawSource
@@ -28,7 +29,6 @@ if TYPE_CHECKING:
     from toolkit.envs.vector import ReconVectorEnv
     from toolkit.scenario import Scenario
 
-UAV_STATE, TARGET_STATE = 14, 7
 
 
 class FamilyAdapter:
@@ -50,11 +50,11 @@ class FamilyAdapter:
         self.max_targets = env.max_targets
         self.spec = EnvSpec(
             n_agents=self.max_uavs, obs_dim=first.obs_dim,
-            state_dim=self.max_uavs * UAV_STATE + self.max_targets * TARGET_STATE + 2,
+            state_dim=self.max_uavs * STATE_UAV_SIZE + self.max_targets * STATE_TARGET_SIZE + 2,
             n_actions=first.n_actions, max_steps=first.max_steps,
             entities=entity_sets(first.builder),
-            state_sets=recon_state_sets(self.max_uavs, self.max_targets, UAV_STATE,
-                                        TARGET_STATE),
+            state_sets=recon_state_sets(self.max_uavs, self.max_targets, STATE_UAV_SIZE,
+                                        STATE_TARGET_SIZE),
             action_dim=first.n_actions if first.continuous else 0,
         )
         self.copies = [first] * self.num_envs
@@ -70,17 +70,13 @@ class FamilyAdapter:
              alive: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """One copy's observation, state and alive flags padded to the family's sizes."""
         n, m = env.n_agents, env.scenario.n_targets
-        if obs.shape[-1] != self.spec.obs_dim or env.max_steps != self.spec.max_steps:
-            raise ConfigError(self.source.family.source, "env",
-                              "every world of a family must share the observation length "
-                              "and timing.max_steps")
         p_obs = np.zeros((self.max_uavs, self.spec.obs_dim), np.float32)
         p_obs[:n] = obs[0]
         p_state = np.zeros(self.spec.state_dim, np.float32)
-        p_state[:n * UAV_STATE] = state[0, :n * UAV_STATE]
-        t0 = self.max_uavs * UAV_STATE
-        targets = state[0, n * UAV_STATE:n * UAV_STATE + m * TARGET_STATE]
-        p_state[t0:t0 + m * TARGET_STATE] = targets
+        p_state[:n * STATE_UAV_SIZE] = state[0, :n * STATE_UAV_SIZE]
+        t0 = self.max_uavs * STATE_UAV_SIZE
+        targets = state[0, n * STATE_UAV_SIZE:n * STATE_UAV_SIZE + m * STATE_TARGET_SIZE]
+        p_state[t0:t0 + m * STATE_TARGET_SIZE] = targets
         p_state[-2:] = state[0, -2:]
         p_alive = np.zeros(self.max_uavs, bool)
         p_alive[:n] = alive[0]
@@ -89,6 +85,10 @@ class FamilyAdapter:
     def _start(self, b: int, seed: int) -> None:
         """Copy ``b`` takes the world at stream position ``seed`` and starts it with ``seed``."""
         env = self._build(self.source.scenario(int(seed)))
+        if env.obs_dim != self.spec.obs_dim or env.max_steps != self.spec.max_steps:
+            raise ConfigError(self.source.family.source, "env",
+                              "every world of a family must share the observation length "
+                              "and timing.max_steps")
         self.worlds[b] = int(seed)
         obs, state, info = env.reset(seed=int(seed))
         self.copies[b] = env

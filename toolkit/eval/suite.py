@@ -158,6 +158,11 @@ class MethodEntry(BaseModel):
         """The label written in the ``method`` column."""
         return self.label or self.name
 
+    def runs_on(self, scenario_path: str) -> bool:
+        """Whether the entry runs on the suite scenario at ``scenario_path`` (all, unless
+        its ``scenarios`` names some)."""
+        return self.scenarios is None or scenario_path in self.scenarios
+
     def spec(self, checkpoint: str | None = None) -> str:
         """The ``make_method`` spec string, with ``checkpoint`` overriding the stored one."""
         arg = checkpoint or self.checkpoint or self.arg
@@ -233,7 +238,7 @@ class Suite(BaseModel):
 
     def runs_on(self, method: MethodEntry, scenario_path: str) -> bool:
         """Whether ``method`` runs on the suite scenario at ``scenario_path``."""
-        return method.scenarios is None or scenario_path in method.scenarios
+        return method.runs_on(scenario_path)
 
     def single_train_seeds(self) -> dict[str, int | None]:
         """Per label, the training seed of an entry trained as one run (``seed``), None for
@@ -333,7 +338,7 @@ def _with_train_family(method: MethodEntry, file: str, i: int, suite_dir: Path
                        ) -> MethodEntry:
     """The entry with its ``train.family`` resolved to the family file (checked: it loads,
     and has the train and validation splits training over a family needs)."""
-    from toolkit.families import SELECTION_SPLIT, TRAIN_SPLIT, load_family, resolve_family
+    from toolkit.families import load_family, missing_training_split, resolve_family
 
     assert method.train is not None and method.train.family is not None
     path = resolve_family(method.train.family, suite_dir)
@@ -341,10 +346,10 @@ def _with_train_family(method: MethodEntry, file: str, i: int, suite_dir: Path
         raise SuiteError(file, f"methods.{i}.train.family",
                          f"no family file or shipped family {method.train.family!r}")
     fam = load_family(path)
-    for split in (TRAIN_SPLIT, SELECTION_SPLIT):
-        if split not in fam.model.splits:
-            raise SuiteError(file, f"methods.{i}.train.family", f"family {fam.name!r} has "
-                             f"no {split!r} split, which training over a family needs")
+    split = missing_training_split(fam)
+    if split is not None:
+        raise SuiteError(file, f"methods.{i}.train.family", f"family {fam.name!r} has "
+                         f"no {split!r} split, which training over a family needs")
     train = method.train.model_copy(update={"family": relative_path(path)})
     return method.model_copy(update={"train": train})
 

@@ -274,7 +274,7 @@ def plan_training(
             continue
         for entry in job.entries:
             for path in job.served_paths:
-                if suite.runs_on(entry, path):
+                if entry.runs_on(path):
                     specs[(entry.column, path, job.train_seed)] = entry.spec(
                         str(ckpt.resolve()))
         if say:
@@ -292,7 +292,7 @@ def record_trained(
     keys = []
     for entry in job.entries:
         for path in job.served_paths:
-            if job.serves and entry.scenarios is not None and path not in entry.scenarios:
+            if not entry.runs_on(path):
                 continue
             key = (entry.column, path, job.train_seed)
             specs[key] = entry.spec(str(ckpt.resolve()))

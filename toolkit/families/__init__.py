@@ -26,7 +26,12 @@ from toolkit.families.loading import (
 )
 from toolkit.families.model import PARAMETERS, Family
 from toolkit.families.reachability import Reach, reach
-from toolkit.families.source import SELECTION_SPLIT, TRAIN_SPLIT, DrawSource
+from toolkit.families.source import (
+    SELECTION_SPLIT,
+    TRAIN_SPLIT,
+    DrawSource,
+    missing_training_split,
+)
 
 __all__ = [
     "FAMILY_DIR",
@@ -46,6 +51,7 @@ __all__ = [
     "family_from_dict",
     "is_family_file",
     "load_family",
+    "missing_training_split",
     "reach",
     "resolve_family",
 ]

@@ -18,11 +18,18 @@ from toolkit.families.draw import Draw, draw
 from toolkit.families.loading import LoadedFamily
 from toolkit.scenario import Scenario
 
-__all__ = ["SELECTION_SPLIT", "TRAIN_SPLIT", "DrawSource"]
+__all__ = ["SELECTION_SPLIT", "TRAIN_SPLIT", "DrawSource", "missing_training_split"]
 
 #: The split a learner trained over a family trains on, and the one its model selection
 #: evaluates on (never ``test``).
 TRAIN_SPLIT, SELECTION_SPLIT = "train", "validation"
+
+
+def missing_training_split(family: LoadedFamily) -> str | None:
+    """The split training over ``family`` needs and the family lacks (train, then
+    validation), or None."""
+    return next((s for s in (TRAIN_SPLIT, SELECTION_SPLIT)
+                 if s not in family.model.splits), None)
 
 
 @dataclass(frozen=True)

@@ -45,16 +45,21 @@ RECON_KINDS = ("recon", "family")
 def family_env_info(family: str | Path) -> dict[str, Any]:
     """The ``env`` section of config.json for training over a family (a file or a shipped
     name): its file and SHA-256, the split trained on and the one selection evaluates on."""
-    from toolkit.families import SELECTION_SPLIT, TRAIN_SPLIT, load_family, resolve_family
+    from toolkit.families import (
+        SELECTION_SPLIT,
+        TRAIN_SPLIT,
+        load_family,
+        missing_training_split,
+        resolve_family,
+    )
 
     path = resolve_family(family)
     if path is None:
         raise ConfigError(str(family), "--family", "no such family file or shipped family")
-    loaded = load_family(path)
-    for split in (TRAIN_SPLIT, SELECTION_SPLIT):
-        if split not in loaded.model.splits:
-            raise ConfigError(str(path), "splits", f"training over a family needs a {split!r} "
-                              f"split (model selection evaluates on {SELECTION_SPLIT!r})")
+    split = missing_training_split(load_family(path))
+    if split is not None:
+        raise ConfigError(str(path), "splits", f"training over a family needs a {split!r} "
+                          f"split (model selection evaluates on {SELECTION_SPLIT!r})")
     return {"kind": "family", "family": str(path), "family_sha256": file_sha256(path),
             "split": TRAIN_SPLIT, "selection_split": SELECTION_SPLIT}
 

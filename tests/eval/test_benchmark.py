@@ -89,6 +89,60 @@ def test_resume_refuses_another_suite(tmp_path):
         run_benchmark(_suite(3), tmp_path, workers=1, fn=fake_episode, resume=True)
 
 
+def _grown(methods: list, scenarios: list[str] | None = None):
+    data = {"name": "t", "scenarios": scenarios or [str(PAPER)], "methods": methods,
+            "seeds": 2, "keep_logs": 0}
+    return suite_from_dict(data, "t.yaml")
+
+
+def test_resume_runs_only_what_a_grown_suite_adds(tmp_path):
+    run_benchmark(_grown(["sweep"]), tmp_path, workers=1, fn=fake_episode)
+    before = read_results(tmp_path / "results.csv")
+    heard = []
+    grown = _grown(["sweep", {"name": "sweep", "label": "sweep2"}],
+                   [str(PAPER), str(PAPER.parent / "tiny.yaml")])
+    run = run_benchmark(grown, tmp_path, workers=1, fn=fake_episode, resume=True,
+                        say=heard.append)
+    # the two old episodes kept as they were; the new method on both scenarios, the old
+    # method on the new scenario
+    assert run.skipped == 2 and run.ran == 6
+    rows = read_results(tmp_path / "results.csv")
+    old = {row_key(r): r for r in before}
+    _same([r for r in rows if row_key(r) in old], before)
+    assert {r["method"] for r in rows} == {"sweep", "sweep2"}
+    assert any("method sweep2" in note and "tiny" in note for note in heard)
+    import yaml
+    resolved = yaml.safe_load((tmp_path / "suite.resolved.yaml").read_text())
+    assert [m.get("label", m["name"]) for m in resolved["methods"]] == ["sweep", "sweep2"]
+
+
+def test_resume_refuses_a_suite_that_drops_or_changes_what_ran(tmp_path):
+    run_benchmark(_grown(["sweep", {"name": "sweep", "label": "sweep2"}]), tmp_path,
+                  workers=1, fn=fake_episode)
+    with pytest.raises(ConfigError, match="method 'sweep2' was run there"):
+        run_benchmark(_grown(["sweep"]), tmp_path, workers=1, fn=fake_episode, resume=True)
+    with pytest.raises(ConfigError, match="method 'sweep2' is not the entry run there"):
+        run_benchmark(_grown(["sweep", {"name": "classical", "label": "sweep2"}]), tmp_path,
+                      workers=1, fn=fake_episode, resume=True)
+    with pytest.raises(ConfigError, match="seeds differs"):
+        run_benchmark(_suite(3), tmp_path, workers=1, fn=fake_episode, resume=True)
+    assert len(read_results(tmp_path / "results.csv")) == 4  # nothing written by refusals
+
+
+def test_resume_reads_an_older_resolved_suite_with_todays_defaults(tmp_path):
+    """A suite.resolved.yaml written before ``families`` existed lacks the key: that is
+    no difference."""
+    import yaml
+    run_benchmark(_grown(["sweep"]), tmp_path, workers=1, fn=fake_episode)
+    resolved = tmp_path / "suite.resolved.yaml"
+    data = yaml.safe_load(resolved.read_text())
+    data.pop("families", None)
+    resolved.write_text(yaml.safe_dump(data))
+    again = run_benchmark(_grown(["sweep"]), tmp_path, workers=1, fn=fake_episode,
+                          resume=True)
+    assert again.ran == 0 and again.skipped == 2
+
+
 def test_bad_runner_options(tmp_path):
     with pytest.raises(ConfigError, match="backend"):
         run_benchmark(_suite(1), tmp_path / "a", backend="slurm", fn=fake_episode)

@@ -46,7 +46,7 @@ from toolkit.eval.results import (
     with_train_seed,
     write_sorted,
 )
-from toolkit.eval.suite import Suite
+from toolkit.eval.suite import Suite, resume_problem, suite_growth
 from toolkit.eval.timing import RunClock
 from toolkit.eval.training import (
     SpecKey,
@@ -155,11 +155,13 @@ def suite_inputs(suite: Suite) -> dict[str, str]:
 
 
 def prepare_out_dir(out_dir: Path, suite: Suite, resume: bool,
-                    allow_changed: bool = False, family: FamilyDraws | None = None
-                    ) -> list[dict[str, str]]:
+                    allow_changed: bool = False, family: FamilyDraws | None = None,
+                    say: Callable[[str], None] | None = None) -> list[dict[str, str]]:
     """Create ``out_dir``; refuse a non-empty one unless resuming the same suite from the
     same inputs (:mod:`toolkit.input_digests`; ``allow_changed`` accepts changed ones and
-    returns them). The draws of ``family`` are written there before the inputs are read."""
+    returns them). A suite grown by methods or scenarios resumes too
+    (:func:`~toolkit.eval.suite.resume_problem`; ``say`` hears what it adds). The draws
+    of ``family`` are written there before the inputs are read."""
     columns = RESULT_COLUMNS + (family.columns if family is not None else ())
     resolved = out_dir / "suite.resolved.yaml"
     if out_dir.exists() and visible_entries(out_dir):
@@ -169,10 +171,15 @@ def prepare_out_dir(out_dir: Path, suite: Suite, resume: bool,
             )
         if resolved.is_file():
             before = yaml.safe_load(resolved.read_text())
-            if before != suite.to_dict():
+            problem = resume_problem(before, suite)
+            if problem is not None:
                 raise ConfigError(
-                    str(out_dir), "--resume", "the suite differs from the one run there"
+                    str(out_dir), "--resume", f"the suite differs from the one run there: "
+                    f"{problem}"
                 )
+            grown = suite_growth(before, suite)
+            if grown and say:
+                say("the suite grew since this folder's run began: " + ", ".join(grown))
         # a file from before train_seed gains the column; rows of another version are
         # refused before this run writes anything there
         upgrade_header(out_dir / "results.csv", suite.single_train_seeds())
@@ -260,7 +267,7 @@ def run_benchmark(
         check_methods(given)
     names = scenario_names(suite, family.names)  # a broken file stops here, before the folder
     with folder_lock(out, "--out"):
-        changes = prepare_out_dir(out, whole, resume, allow_changed, family)
+        changes = prepare_out_dir(out, whole, resume, allow_changed, family, say)
         if changes and say:
             say("inputs changed since this folder's run began: "
                 + ", ".join(c["what"] for c in changes) + " (--allow-changed)")

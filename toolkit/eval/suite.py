@@ -255,6 +255,45 @@ class Suite(BaseModel):
         return self.model_dump(mode="json", exclude_none=True)
 
 
+def resume_problem(before: Any, now: Suite) -> str | None:
+    """Why a folder whose run began with the suite ``before`` (the mapping in its
+    ``suite.resolved.yaml``) cannot go on with ``now``; None when it can. It can when ``now``
+    is the same suite, or the same suite grown by method entries or scenarios: every entry
+    run there is kept unchanged, so its rows stay valid and only the new work runs.
+    ``before`` is read with this version's defaults, so a field added since (an empty
+    ``families``) is no difference."""
+    try:
+        old = Suite.model_validate(before)
+    except ValidationError as exc:
+        err = exc.errors()[0]
+        return (f"its suite.resolved.yaml is not a suite this version reads "
+                f"({_field_of(err)}: {err['msg']})")
+    old_dict, new_dict = old.to_dict(), now.to_dict()
+    for key in sorted((set(old_dict) | set(new_dict)) - {"methods", "scenarios"}):
+        if old_dict.get(key) != new_dict.get(key):
+            return f"{key} differs (run there: {old_dict.get(key)!r}, now: {new_dict.get(key)!r})"
+    new_methods = {m.column: m for m in now.methods}
+    for method in old.methods:
+        entry = new_methods.get(method.column)
+        if entry is None:
+            return (f"method {method.column!r} was run there and is not in the suite now "
+                    f"(its rows are in results.csv); --only runs part of a suite")
+        if entry != method:
+            return f"method {method.column!r} is not the entry run there"
+    for scenario in old.scenarios:
+        if scenario not in now.scenarios:
+            return f"scenario {scenario!r} was run there and is not in the suite now"
+    return None
+
+
+def suite_growth(before: Any, now: Suite) -> list[str]:
+    """The method labels and scenarios ``now`` adds to the suite ``before`` (a resumable
+    pair, :func:`resume_problem`), for the note a resumed run prints."""
+    old = Suite.model_validate(before)
+    return ([f"method {m.column}" for m in now.methods if m.column not in old.labels()]
+            + [f"scenario {s}" for s in now.scenarios if s not in old.scenarios])
+
+
 def _method_item(value: Any) -> Any:
     """Turn a ``name`` or ``name=ARG`` string into a mapping; pass mappings through."""
     if isinstance(value, str):

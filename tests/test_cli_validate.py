@@ -50,3 +50,22 @@ def test_no_file_is_a_usage_error() -> None:
     assert result.returncode == 2
     assert "Traceback" not in result.stderr
     assert "Missing argument" in result.stderr
+
+
+def test_suite_files_are_checked_with_their_scenarios_and_methods(tmp_path: Path) -> None:
+    (tmp_path / "missing_scenario.yaml").write_text(
+        "name: s\nscenarios: [no_such_world]\nmethods: [sweep]\nseeds: 1\n")
+    (tmp_path / "bad_method.yaml").write_text(
+        f"name: s\nscenarios: [{ROOT / 'scenarios' / 'tiny.yaml'}]\n"
+        "methods: [sweep, no_such_method]\nseeds: 2\n")
+    result = _recon("validate", "scenarios/suites/quick.yaml",
+                    str(tmp_path / "missing_scenario.yaml"), str(tmp_path / "bad_method.yaml"))
+    assert result.returncode == 2
+    assert "Traceback" not in result.stderr
+    assert result.stdout.splitlines() == [
+        "ok  scenarios/suites/quick.yaml  (suite quick, 3 scenarios, 5 methods (2 trained), "
+        "5 seeds)"]
+    errors = result.stderr.splitlines()
+    assert errors[0] == (f"error: {tmp_path / 'missing_scenario.yaml'}: scenarios.0: no "
+                         "scenario file found for 'no_such_world'")
+    assert len(errors) == 2 and "no_such_method" in errors[1]

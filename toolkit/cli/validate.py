@@ -1,7 +1,11 @@
-"""``recon validate FILE...``: check scenario and family files and say what each one holds.
+"""``recon validate FILE...``: check scenario, family and suite files and say what each
+one holds.
 
 A family file (one with a top-level ``base``) is checked as a family, and its first draw is
-made, so that a family no draw can satisfy fails here too."""
+made, so that a family no draw can satisfy fails here too. A suite file (one with a
+top-level ``methods``) is checked as ``recon bench`` checks it before it writes anything:
+the file, every scenario it lists, and every method entry that needs no training built
+once (names, arguments, checkpoints)."""
 
 from __future__ import annotations
 
@@ -43,14 +47,49 @@ def _family_line(path: Path) -> str:
     return ", ".join(parts) + f"; first draw: {_counts(first.scenario)}"
 
 
+def is_suite_file(path: Path) -> bool:
+    """Whether ``path`` reads as a mapping with a top-level ``methods`` (a suite file)."""
+    import yaml
+
+    try:
+        data = yaml.safe_load(Path(path).read_text())
+    except (OSError, UnicodeDecodeError, yaml.YAMLError):
+        return False
+    return isinstance(data, dict) and "methods" in data
+
+
+def _suite_line(path: Path) -> str:
+    """What a suite file holds, after checking it, its scenarios and its given methods."""
+    from toolkit.eval.benchmark import check_methods
+    from toolkit.eval.suite import load_suite
+    from toolkit.eval.training import given_specs
+    from toolkit.scenario import load_scenario
+
+    suite = load_suite(path)
+    for scenario in suite.scenarios:
+        load_scenario(scenario)
+    check_methods(given_specs(suite))
+    trained = sum(m.train is not None for m in suite.methods)
+    parts = [f"suite {suite.name}", count_of(len(suite.scenarios), "scenario")]
+    if suite.families:
+        n = len(suite.families)
+        parts.append(f"{n} family entr{'y' if n == 1 else 'ies'}")
+    parts += [count_of(len(suite.methods), "method") + (f" ({trained} trained)" if trained
+                                                         else ""),
+              count_of(len(suite.seeds), "seed")]
+    return ", ".join(parts)
+
+
 def validate(
     files: list[Path] = typer.Argument(
         ..., metavar="FILE",
-        help="Scenario or family YAML files, or shipped scenario names (recon scenarios).",
+        help="Scenario, family or suite YAML files, or shipped scenario names "
+             "(recon scenarios).",
     ),
 ) -> None:
-    """Check scenario and family files; print one line per file, exit 2 if any is invalid."""
-    from toolkit.errors import ScenarioError
+    """Check scenario, family and suite files; print one line per file, exit 2 if any is
+    invalid."""
+    from toolkit.errors import LocatedError
     from toolkit.families import is_family_file
     from toolkit.scenario import load_scenario
     from toolkit.scenario.loading import resolve_scenario_file
@@ -61,8 +100,11 @@ def validate(
             if Path(path).is_file() and is_family_file(path):
                 typer.echo(f"ok  {path}  ({_family_line(path)})")
                 continue
+            if Path(path).is_file() and is_suite_file(path):
+                typer.echo(f"ok  {path}  ({_suite_line(path)})")
+                continue
             scenario = load_scenario(path)
-        except ScenarioError as exc:
+        except LocatedError as exc:
             typer.echo(f"error: {exc}", err=True)
             failed += 1
             continue

@@ -246,3 +246,32 @@ def test_batches_give_each_cpu_several_tasks():
     assert batch_size(12, 2) == 2  # 6 tasks: 3 per CPU
     assert batch_size(5, 2) == 1
     assert batch_size(10_000, 2) == 8  # capped: a long task only spoils the balance
+
+
+def test_a_family_suite_draws_and_runs_the_same_worlds_on_both_backends(cluster, tmp_path):
+    """The draws of a family entry are made by the driver and shipped as data: the Ray
+    backend's workers fly the same worlds, row for row, as the local backend's."""
+    c, _ = cluster
+    family = tmp_path / "breeze.yaml"
+    family.write_text(yaml.safe_dump({
+        "name": "breeze", "base": str(TINY),
+        "splits": {"train": [0, 10], "test": [10, 20]},
+        "parameters": {"wind_speed": {"uniform": [0.0, 3.0]},
+                       "wind_direction_deg": {"uniform": [0.0, 360.0]}}}))
+    suite_file = tmp_path / "suite.yaml"
+    suite_file.write_text(yaml.safe_dump({
+        "name": "f", "families": [{"family": str(family), "draws": 3, "split": "test"}],
+        "methods": ["sweep"], "seeds": 2, "keep_logs": 0}))
+    suite = load_suite(suite_file)
+    local = run_benchmark(suite, tmp_path / "local", workers=1)
+    remote = run_benchmark(suite, tmp_path / "ray", backend="ray", address=c.address)
+    assert local.ran == remote.ran == 6
+    _assert_same(read_results(tmp_path / "ray" / "results.csv"),
+                 _scored(read_results(tmp_path / "local" / "results.csv")))
+    drawn = sorted((tmp_path / "local" / "draws").rglob("*.yaml"))
+    assert len(drawn) == 3
+    for path in drawn:
+        twin = tmp_path / "ray" / path.relative_to(tmp_path / "local")
+        assert twin.read_bytes() == path.read_bytes()
+    winds = {r["p_wind_speed"] for r in read_results(tmp_path / "local" / "results.csv")}
+    assert len(winds) == 3  # three different worlds, not one world three times

@@ -49,9 +49,35 @@ def test_each_reset_takes_the_train_world_of_its_seed_padded_to_the_family(famil
     assert step.obs.shape == obs.shape
 
 
-def test_a_family_without_the_entity_observation_is_refused() -> None:
-    with pytest.raises(ConfigError, match="env.observation"):
+def test_a_family_whose_team_varies_needs_the_entity_observation() -> None:
+    with pytest.raises(ConfigError, match="env.observation: .*team_size varies"):
         FamilyAdapter(DrawSource(_family("eq22"), "train"), 2)
+
+
+def test_a_fixed_count_family_trains_on_eq22_with_a_specialists_shapes() -> None:
+    """clutter's worlds all hold 3 UAVs and 2 targets (trees and reports vary): its Eq. 22
+    copies have the paper scenario's shapes, unpadded, and each copy's observation is the
+    one its own world's recon_v0 gives."""
+    from toolkit.envs.vector import ReconVectorEnv
+    from toolkit.families import load_family
+    from toolkit.families.draw import varied_count
+    from toolkit.scenario import load_scenario
+
+    fam = load_family("clutter")
+    assert varied_count(fam) is None and varied_count(_family()) == "team_size"
+    source = DrawSource(fam, "train", seed=1)
+    adapter = FamilyAdapter(source, 2)
+    paper = ReconVectorEnv(load_scenario(SCENARIO_DIR / "paper.yaml"), 1)
+    assert (adapter.spec.n_agents, adapter.spec.obs_dim, adapter.spec.state_dim) == (
+        paper.n_agents, paper.obs_dim, paper.state_dim)
+    obs, state, alive = adapter.reset(seed=0)
+    assert alive.all()
+    for b in range(2):
+        own = ReconVectorEnv(source.scenario(b), 1, seed=0, reset_mode="auto")
+        o, s, _ = own.reset(seed=b)
+        np.testing.assert_array_equal(obs[b], o[0])
+        np.testing.assert_array_equal(state[b], s[0])
+    assert not np.array_equal(obs[0], obs[1])  # two different worlds
 
 
 def test_the_set_mixer_reads_a_padded_state_as_the_worlds_own(family) -> None:

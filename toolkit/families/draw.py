@@ -220,6 +220,25 @@ def largest_team(family: LoadedFamily) -> int:
     return int(max(sizes))
 
 
+#: Parameters that change how many UAVs or targets a draw has.
+COUNT_PARAMETERS = ("team_size", "target_count", "targets_per_uav")
+
+
+def varied_count(family: LoadedFamily) -> str | None:
+    """The first parameter of :data:`COUNT_PARAMETERS` that can differ between draws of
+    ``family`` (drawn from a range or a choice, or swept), None when every draw has the
+    same team and the same number of targets."""
+    model = family.model
+    given = model.parameters.given()
+    for name in COUNT_PARAMETERS:
+        values = {float(v) for v in model.sweep.get(name, [])}
+        if name in given:
+            values |= {float(v) for v in given[name].values}
+        if len(values) > 1:
+            return name
+    return None
+
+
 def draw(family: LoadedFamily, index: int, cell: int | None = None) -> Draw:
     """The valid draw ``index`` of ``family`` (in sweep ``cell`` when given); raises a
     ScenarioError naming the constraint when ``validity.max_tries`` tries all fail."""

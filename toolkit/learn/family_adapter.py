@@ -3,10 +3,12 @@
 :class:`FamilyAdapter` is a :class:`toolkit.learn.adapters.BatchEnv` of ``num_envs``
 copies. Each reset of a copy takes the next world of a
 :class:`~toolkit.families.source.DrawSource` (so the worlds depend on the source's seed and
-the order of resets alone, never on ``test``) and builds a one-copy recon_v0 for it. The
-worlds must use ``env.observation: entities`` so that every observation has one length;
-agents are padded to the family's largest team (at most ``env.max_teammates + 1``): a padded
-agent is never alive and sees zeros.
+the order of resets alone, never on ``test``) and builds a one-copy recon_v0 for it. Every
+observation must have one length: a family whose team or target count varies needs
+``env.observation: entities``, with agents padded to the family's largest team (at most
+``env.max_teammates + 1``; a padded agent is never alive and sees zeros). A family whose
+counts are fixed (its worlds differ in layout, reports, motion or weather) may keep Eq. 22's
+observation; its policy then has a specialist's shapes and flies any of its draws.
 The global state is padded the same way (UAV slot i = UAV i, target slot j = target j,
 zeros past the world's counts), so its length is the family's too.
 """
@@ -19,7 +21,7 @@ import numpy as np
 
 from toolkit.envs.parts import STATE_TARGET_SIZE, STATE_UAV_SIZE
 from toolkit.errors import ConfigError
-from toolkit.families.draw import largest_team
+from toolkit.families.draw import largest_team, varied_count
 from toolkit.families.source import DrawSource
 from toolkit.learn.adapters import StepResult
 from toolkit.learn.recon_adapter import entity_sets, recon_state_sets
@@ -42,12 +44,16 @@ class FamilyAdapter:
         self.num_envs = int(num_envs)
         first = self._build(source.scenario(0))
         env = first.scenario.env
-        if env.observation != "entities":
+        varied = varied_count(source.family)
+        if env.observation != "entities" and varied is not None:
             raise ConfigError(source.family.source, "env.observation",
-                              "training over a family needs 'entities' (one observation "
-                              "length for every world)")
-        self.max_uavs = min(env.max_teammates + 1, largest_team(source.family))
-        self.max_targets = env.max_targets
+                              f"training over a family whose {varied} varies needs "
+                              "'entities' (one observation length for every world)")
+        if env.observation == "entities":
+            self.max_uavs = min(env.max_teammates + 1, largest_team(source.family))
+            self.max_targets = env.max_targets
+        else:  # Eq. 22 of a family with fixed counts: the shapes of any one of its worlds
+            self.max_uavs, self.max_targets = first.n_agents, first.scenario.n_targets
         self.spec = EnvSpec(
             n_agents=self.max_uavs, obs_dim=first.obs_dim,
             state_dim=self.max_uavs * STATE_UAV_SIZE + self.max_targets * STATE_TARGET_SIZE + 2,

@@ -6,7 +6,7 @@
 # every clutter cell, the team-size-3 row), and the same filter flying the generalist (one
 # VDN policy trained over the mixed family, zero-shot here on every cell). The report's regime-map sections hold, per
 # method, success with 95 % intervals in every cell and the winner map.
-# Committed output (with fewer draws per cell): reports/regimes/.
+# Committed output: reports/regimes/.
 name: regimes
 description: >-
   Clutter × report error and team size × target speed, 10 test draws per cell, for the

@@ -166,6 +166,20 @@ def _winner(rows: pd.DataFrame, cell: int, stats: dict[tuple[int, str], Cell],
     return best, bool(lo > 0 or hi < 0)
 
 
+def _cell_label(label: str, width: int = 10) -> str:
+    """A method label broken after ``-`` into lines of about ``width`` characters, so that
+    a long label stays inside its cell of the winner map."""
+    lines, line = [], ""
+    for part in label.split("-"):
+        piece = part if not line else "-" + part
+        if line and len(line) + len(piece) > width:
+            lines.append(line + "-")
+            line = part
+        else:
+            line += piece
+    return "\n".join([*lines, line])
+
+
 def _fmt(v: float) -> str:
     """A parameter value for an axis label."""
     return f"{v:g}"
@@ -217,8 +231,8 @@ def _figure(run: Path, family: str, axes: list[str], grid: tuple, methods: list[
             continue
         best, sig = winners[cell]
         win[y, x] = methods.index(best) if best in methods else np.nan
-        ax.text(x, y, best + (" *" if sig else ""), ha="center", va="center", fontsize=7,
-                fontweight="bold" if sig else "normal")
+        ax.text(x, y, _cell_label(best) + (" *" if sig else ""), ha="center", va="center",
+                fontsize=7, fontweight="bold" if sig else "normal")
     ax.imshow(win, origin="lower", cmap=colours, vmin=0, vmax=9, aspect="auto", alpha=0.5)
     ax.set_title("winner (* significant)", fontsize=9)
     for ax in panels[0]:

@@ -131,12 +131,13 @@ def test_resume_refuses_a_suite_that_drops_or_changes_what_ran(tmp_path):
 
 def test_resume_reads_an_older_resolved_suite_with_todays_defaults(tmp_path):
     """A suite.resolved.yaml written before ``families`` existed lacks the key: that is
-    no difference."""
+    no difference, and neither is the free-text description."""
     import yaml
     run_benchmark(_grown(["sweep"]), tmp_path, workers=1, fn=fake_episode)
     resolved = tmp_path / "suite.resolved.yaml"
     data = yaml.safe_load(resolved.read_text())
     data.pop("families", None)
+    data["description"] = "said otherwise when it ran"
     resolved.write_text(yaml.safe_dump(data))
     again = run_benchmark(_grown(["sweep"]), tmp_path, workers=1, fn=fake_episode,
                           resume=True)

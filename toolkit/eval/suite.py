@@ -259,7 +259,8 @@ def resume_problem(before: Any, now: Suite) -> str | None:
     """Why a folder whose run began with the suite ``before`` (the mapping in its
     ``suite.resolved.yaml``) cannot go on with ``now``; None when it can. It can when ``now``
     is the same suite, or the same suite grown by method entries or scenarios: every entry
-    run there is kept unchanged, so its rows stay valid and only the new work runs.
+    run there is kept unchanged, so its rows stay valid and only the new work runs (the
+    free-text ``description`` may change too).
     ``before`` is read with this version's defaults, so a field added since (an empty
     ``families``) is no difference."""
     try:
@@ -269,7 +270,7 @@ def resume_problem(before: Any, now: Suite) -> str | None:
         return (f"its suite.resolved.yaml is not a suite this version reads "
                 f"({_field_of(err)}: {err['msg']})")
     old_dict, new_dict = old.to_dict(), now.to_dict()
-    for key in sorted((set(old_dict) | set(new_dict)) - {"methods", "scenarios"}):
+    for key in sorted((set(old_dict) | set(new_dict)) - {"methods", "scenarios", "description"}):
         if old_dict.get(key) != new_dict.get(key):
             return f"{key} differs (run there: {old_dict.get(key)!r}, now: {new_dict.get(key)!r})"
     new_methods = {m.column: m for m in now.methods}

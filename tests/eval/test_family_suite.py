@@ -3,6 +3,7 @@ the regime map's winners, and checkpoints kept to the draws whose shapes they fi
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import numpy as np
@@ -120,6 +121,29 @@ def test_a_tie_is_no_significant_lead(tmp_path: Path) -> None:
     many = pd.DataFrame([{**r, "success": float(r["method"] == "a")} for r in rows])
     text = "\n".join(regime_maps(tmp_path, many, ["a", "b"], figures=False))
     assert text.count("**a** *") == 4
+
+
+def test_training_runs_pool_per_draw_and_draws_stay_the_unit(tmp_path: Path) -> None:
+    """A learner on 3 training seeds: its cell success is the mean over runs, and its rows
+    count once per draw in the interval and the pairing (not three times)."""
+    rows = []
+    for cell in range(4):
+        for draw in range(6):
+            plan = {"scenario": f"f-c{cell:02d}-{draw:05d}", "method": "plan", "seed": 0,
+                    "train_seed": None, "family": "f", "draw": draw, "cell": cell,
+                    "p_x": float(cell // 2), "p_y": float(cell % 2), "success": 0.0,
+                    "time_to_all_detected_s": math.nan}
+            rows.append(plan)
+            for run in range(3):
+                # run 0 succeeds on every draw, runs 1 and 2 on none: 1/3 per draw
+                rows.append({**plan, "method": "learn", "train_seed": run,
+                             "success": float(run == 0), "time_to_all_detected_s": 9.0})
+    df = pd.DataFrame(rows)
+    text = "\n".join(regime_maps(tmp_path, df, ["plan", "learn"], figures=False))
+    # every draw's pooled value is 1/3, so the interval is the point itself; n counts draws
+    assert text.count("0.33 [0.33, 0.33], 9.0 s (n=6, 3 training runs)") == 4
+    assert text.count("0.00 [0.00, 0.00] (n=6)") == 4
+    assert text.count("**learn** *") == 4  # six paired draws, each +1/3
 
 
 def test_a_checkpoint_flies_only_the_draws_it_fits(tmp_path: Path) -> None:

@@ -12,6 +12,12 @@ cell (ties go to the faster mean time to all detected; ``none`` where no method
 succeeded), marked ``*`` where its lead over the runner-up is significant: the 95 %
 bootstrap interval of the mean difference, paired by draw and seed over the episodes both
 flew, excludes zero; fewer than :data:`MIN_PAIRS` such episodes are never significant.
+
+A method trained on several seeds (rows with a ``train_seed``) counts each (draw, seed)
+episode once, as the mean over its training runs: a cell's success is then the mean over
+runs, its interval resamples draws (not training runs times draws, which would claim
+independent worlds that were flown several times), and the pairing with another method is
+by draw and seed as before.
 """
 
 from __future__ import annotations
@@ -112,6 +118,8 @@ class Cell:
     success_ci: tuple[float, float]
     time: float
     """Mean time to all detected over the episodes that detected all, s (NaN: none)."""
+    runs: int = 1
+    """Training runs pooled in the cell (1: an untrained method or one run)."""
 
 
 def _axes(rows: pd.DataFrame, sweep: list[str] | None = None) -> list[str]:
@@ -127,17 +135,24 @@ def _axes(rows: pd.DataFrame, sweep: list[str] | None = None) -> list[str]:
     return axes[:2]
 
 
+def _per_episode(part: pd.DataFrame) -> pd.Series:
+    """A method's success per (draw, seed) in one cell: the mean over its training runs
+    (one run: the episode's own success)."""
+    return part.groupby(["draw", "seed"])["success"].mean()
+
+
 def _cells(rows: pd.DataFrame, methods: list[str], family: str
            ) -> dict[tuple[int, str], Cell]:
     """Success and time per (cell, method)."""
     out = {}
     for (cell, method), part in rows.groupby(["cell", "method"]):
-        s = part["success"].to_numpy(dtype=float)
+        s = _per_episode(part).to_numpy(dtype=float)
         t = part["time_to_all_detected_s"].to_numpy(dtype=float)
         t = t[np.isfinite(t)]
+        runs = part["train_seed"].nunique() if "train_seed" in part else 0
         out[(int(cell), str(method))] = Cell(
             len(s), float(s.mean()), _boot(s, f"{family}|{cell}|{method}"),
-            float(t.mean()) if t.size else math.nan)
+            float(t.mean()) if t.size else math.nan, max(int(runs), 1))
     return {k: v for k, v in out.items() if k[1] in methods}
 
 
@@ -156,8 +171,8 @@ def _winner(rows: pd.DataFrame, cell: int, stats: dict[tuple[int, str], Cell],
         return best, False
     second = here[1][0]
     part = rows[rows["cell"] == cell]
-    a = part[part["method"] == best].set_index(["draw", "seed"])["success"]
-    b = part[part["method"] == second].set_index(["draw", "seed"])["success"]
+    a = _per_episode(part[part["method"] == best])
+    b = _per_episode(part[part["method"] == second])
     both = a.index.intersection(b.index)
     diff = (a.loc[both] - b.loc[both]).to_numpy(dtype=float)
     if diff.size < MIN_PAIRS:
@@ -287,7 +302,9 @@ def _tables(family: str, axes: list[str], grid: tuple, methods: list[str],
             if c is None:
                 return "–"
             t = f", {c.time:.1f} s" if math.isfinite(c.time) else ""
-            return f"{c.success:.2f} [{c.success_ci[0]:.2f}, {c.success_ci[1]:.2f}]{t} (n={c.n})"
+            runs = f", {c.runs} training runs" if c.runs > 1 else ""
+            return (f"{c.success:.2f} [{c.success_ci[0]:.2f}, {c.success_ci[1]:.2f}]{t} "
+                    f"(n={c.n}{runs})")
         out += [f"{method}: success [95 % interval], time to all detected, episodes:", "",
                 *table(cell_text)]
     return out

@@ -192,3 +192,30 @@ def test_learns_the_known_optimum_when_episodes_end_at_different_steps(tmp_path)
     assert row["eval_return"] == pytest.approx(1.0)
     # still exploring at the end (ε ≈ 0.34), yet nearly every episode is paid
     assert np.mean(result.returns[-200:]) >= 0.9
+
+
+def test_eval_csv_carries_the_env_steps_and_an_old_header_resumes_in_its_own_columns(
+        tmp_path, tiny_scenario) -> None:
+    """Each greedy evaluation row records the training env steps done (the axis of the
+    report's sample-efficiency curves), one more episode's worth at each; a run begun
+    before the column existed goes on writing its own header's columns."""
+    full, old = tmp_path / "full", tmp_path / "old"
+    start_training("vdn", full, scenario=tiny_scenario, episodes=8, overrides=TINY_OPTIONS,
+                   progress=False)
+    evals = pd.read_csv(full / EVAL_CSV)
+    assert list(evals["episode"]) == [2, 4, 6, 8]
+    assert (evals["env_steps"].diff().dropna() > 0).all() and evals["env_steps"].iloc[0] > 0
+    # the last evaluation came after the last episode: it saw every training step
+    done = json.loads((full / "throughput.json").read_text())["env_steps"]
+    assert evals["env_steps"].iloc[-1] == done
+    start_training("vdn", old, scenario=tiny_scenario, episodes=8, overrides=TINY_OPTIONS,
+                   progress=False, stop_after=4)
+    text = (old / EVAL_CSV).read_text().splitlines()
+    header = text[0].split(",")
+    cut = header.index("env_steps")
+    legacy = [",".join(c for i, c in enumerate(line.split(",")) if i != cut) for line in text]
+    (old / EVAL_CSV).write_text("\n".join(legacy) + "\n")
+    resume_training(old, progress=False)
+    resumed = pd.read_csv(old / EVAL_CSV)
+    assert "env_steps" not in resumed.columns
+    pd.testing.assert_frame_equal(resumed, evals.drop(columns="env_steps"))

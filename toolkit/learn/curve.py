@@ -35,7 +35,9 @@ class CurveWriter:
                  sink: ScalarSink | None = None, group: str = "curve") -> None:
         """Open ``path``; ``keep_rows`` (resume) keeps that many data rows and drops the rest.
 
-        Rows also go to ``sink`` (a dashboard, :mod:`toolkit.learn.loggers`) under ``group``.
+        A resumed file keeps its own header, so a run begun by a version that wrote other
+        columns goes on in its own columns. Rows also go to ``sink`` (a dashboard,
+        :mod:`toolkit.learn.loggers`) under ``group``.
         """
         self.path = Path(path)
         self.columns = list(columns)
@@ -46,6 +48,8 @@ class CurveWriter:
         else:
             with open(self.path, newline="") as fh:
                 lines = fh.read().splitlines()
+            if lines:
+                self.columns = next(csv.reader(lines[:1]))
             with open(self.path, "w", newline="") as fh:
                 fh.write("\n".join(lines[: 1 + keep_rows]) + "\n")
 

@@ -64,7 +64,9 @@ POLICY_FILE = "policy.pt"
 BEST_POLICY_FILE = "policy_best.pt"
 EVAL_CSV = "eval.csv"
 THROUGHPUT_FILE = "throughput.json"
-EVAL_COLUMNS = ("episode", "eval_return", "eval_success", "eval_agents_lost",
+#: eval.csv of recon_v0: the env steps trained so far (the sample-efficiency curves' axis)
+#: and recon's metrics. A run from before ``env_steps`` keeps its header when resumed.
+EVAL_COLUMNS = ("episode", "env_steps", "eval_return", "eval_success", "eval_agents_lost",
                 "eval_targets_detected", "eval_coverage", "best")
 #: eval.csv of an env without recon's metrics: the env steps trained so far, the return
 #: also as EPyMARL counts it (without each episode's last step) and the mean length.

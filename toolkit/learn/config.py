@@ -29,6 +29,9 @@ SELECT_ON = ("success", "return")
 OPTIMIZERS = ("adam", "rmsprop")
 VECTOR_RESETS = ("auto", "lockstep")
 CRITICS = ("auto", "state", "state_obs", "obs")
+CRITIC_NETWORKS = ("actor", "mlp", "gru")
+ADVANTAGES = ("gae", "nstep")
+GRAD_CLIP_SCOPES = ("joint", "per_network")
 TIME_LIMITS = ("bootstrap", "terminal", "terminal_zero")
 MIXER_STATES = ("flat", "sets")
 
@@ -112,7 +115,8 @@ class LearnerConfig(Settings):
     (``false``), which over-estimates with a noisy 200-scale reward."""
 
     tau: Unit = 0.01
-    """Soft target update θ' ← τθ + (1−τ)θ' after every gradient step (Table 1)."""
+    """Soft target update θ' ← τθ + (1−τ)θ' after every gradient step (Table 1); for the
+    on-policy learners' target critic (``advantage: nstep``), after every update."""
 
     epsilon_max: Unit = 1.0
     """Initial exploration rate ε (Table 1)."""
@@ -210,12 +214,14 @@ class LearnerConfig(Settings):
     held as ceil(replay_size / max_steps) episodes."""
 
     standardise_rewards: bool = False
-    """Standardise the team reward of each minibatch by a running mean and variance of every
-    reward sampled so far (EPyMARL's ``standardise_rewards``)."""
+    """Standardise the team reward of each minibatch (on-policy: of each update's batch) by
+    a running mean and variance of every reward sampled so far (EPyMARL's
+    ``standardise_rewards``)."""
 
     target_update_every: NonNegativeInt = 0
-    """Hard target update (θ' ← θ) every K gradient steps (EPyMARL's
-    ``target_update_interval_or_tau`` > 1); 0: the soft update with ``tau``."""
+    """Hard target update (θ' ← θ) every K gradient steps (on-policy, ``advantage: nstep``:
+    every K updates) (EPyMARL's ``target_update_interval_or_tau`` > 1); 0: the soft update
+    with ``tau``."""
 
     epsilon_anneal_steps: NonNegativeInt = 0
     """Anneal ε linearly from ``epsilon_max`` to ``epsilon_min`` over this many environment
@@ -281,6 +287,28 @@ class LearnerConfig(Settings):
     MAPPO paper's agent-specific variant), ``obs`` (the agent's observation alone, IPPO);
     ``auto``: ``state`` for ``mappo``, ``obs`` for ``ippo``. An agent id one-hot is always
     appended."""
+
+    critic_network: Literal[CRITIC_NETWORKS] = "actor"
+    """On-policy critic network: ``actor`` (the actor's ``network``), ``mlp`` (two hidden
+    ReLU layers of ``hidden`` units on the step's input alone: EPyMARL's critics, which are
+    feed-forward whatever ``use_rnn`` says) or ``gru``."""
+
+    advantage: Literal[ADVANTAGES] = "gae"
+    """On-policy advantage estimator: ``gae`` (GAE(``gae_lambda``) on the values of the
+    rollout, computed once per update) or ``nstep`` (EPyMARL's ``ppo_learner``: the
+    ``q_nstep``-step return, bootstrapped from the target critic (``tau`` /
+    ``target_update_every``), minus the current critic's value, recomputed at every
+    gradient step; the critic regresses on the same n-step returns)."""
+
+    q_nstep: PositiveInt = 5
+    """On-policy, ``advantage: nstep``: rewards summed before the bootstrap (EPyMARL's
+    ``q_nstep``)."""
+
+    grad_clip_scope: Literal[GRAD_CLIP_SCOPES] = "joint"
+    """On-policy: clip the gradient norm at ``grad_clip`` over actor and critic together
+    (``joint``) or over each network alone (``per_network``: EPyMARL's separate actor and
+    critic optimisers, which with Adam's per-weight steps and disjoint weights is the same
+    update)."""
 
     time_limit: Literal[TIME_LIMITS] = "bootstrap"
     """What the learner is told about an episode cut by its step limit (the env's
@@ -378,22 +406,30 @@ PRESETS: dict[str, dict[str, Any]] = {
 #: rounding, computed faster).
 NOT_FROM_EPYMARL = frozenset({"numpy_acting"})
 
+#: EPyMARL's mappo.yaml and ippo.yaml at cbc38c0 with its ppo_learner.py (they differ only in
+#: the critic's input; docs/learning.md maps each name): a recurrent actor (GRU 128) and a
+#: feed-forward critic, 10 parallel episodes per update (started together, as its parallel
+#: runner does), 4 epochs on the whole batch,
+#: ε_clip 0.2, entropy 0.001, rewards standardised, 5-step advantages on a soft-updated
+#: (τ 0.01) target critic, separate actor and critic optimisers, no advantage or value
+#: normalisation, no value clipping.
+_EPYMARL_PPO: dict[str, Any] = {
+    "network": "gru", "hidden": 128, "critic_network": "mlp", "lr": 0.0003,
+    "lr_min": 0.0003, "lr_decay": 1.0, "num_envs": 10, "rollout_episodes": 10,
+    "vector_reset": "lockstep", "ppo_epochs": 4, "ppo_minibatches": 1, "ppo_clip": 0.2,
+    "entropy_coef": 0.001,
+    "value_coef": 1.0, "value_norm": False, "advantage_norm": False, "value_clip": 0.0,
+    "standardise_rewards": True, "advantage": "nstep", "q_nstep": 5, "tau": 0.01,
+    "target_update_every": 0, "grad_clip_scope": "per_network",
+}
+
 #: Per-method changes on top of a preset (EPyMARL's iql.yaml differs from vdn/qmix).
 METHOD_PRESETS: dict[str, dict[str, dict[str, Any]]] = {
     "epymarl": {
         "idqn": {"network": "gru", "hidden": 128, "lr": 0.0003, "lr_min": 0.0003,
                  "epsilon_anneal_steps": 200_000},
-        # EPyMARL's mappo.yaml / ippo.yaml (docs/learning.md maps each name): a recurrent
-        # actor and critic, 10 episodes per update, 4 epochs on the whole batch, ε_clip 0.2,
-        # entropy 0.01, no advantage or value normalisation, no value clipping.
-        "mappo": {"network": "gru", "hidden": 64, "lr": 0.0005, "lr_min": 0.0005,
-                  "rollout_episodes": 10, "ppo_epochs": 4, "ppo_minibatches": 1,
-                  "ppo_clip": 0.2, "entropy_coef": 0.01, "value_norm": False,
-                  "advantage_norm": False, "value_clip": 0.0, "critic": "state"},
-        "ippo": {"network": "gru", "hidden": 64, "lr": 0.0003, "lr_min": 0.0003,
-                 "rollout_episodes": 10, "ppo_epochs": 4, "ppo_minibatches": 1,
-                 "ppo_clip": 0.2, "entropy_coef": 0.01, "value_norm": False,
-                 "advantage_norm": False, "value_clip": 0.0, "critic": "obs"},
+        "mappo": {**_EPYMARL_PPO, "critic": "state"},
+        "ippo": {**_EPYMARL_PPO, "critic": "obs"},
     },
 }
 
@@ -402,15 +438,14 @@ METHOD_PRESETS: dict[str, dict[str, dict[str, Any]]] = {
 ON_POLICY_OPTIONS = frozenset({
     "rollout_episodes", "ppo_epochs", "ppo_minibatches", "ppo_clip", "gae_lambda",
     "entropy_coef", "value_coef", "value_clip", "value_norm", "advantage_norm", "critic",
-    "death_mask",
+    "death_mask", "critic_network", "advantage", "q_nstep", "grad_clip_scope",
 })
 #: Options only the value learners (VDN, QMIX, IDQN) read.
 VALUE_OPTIONS = frozenset({
-    "mixer_embed", "hypernet_hidden", "mixer_state", "optimizer", "loss", "double_q", "tau",
+    "mixer_embed", "hypernet_hidden", "mixer_state", "optimizer", "loss", "double_q",
     "epsilon_max", "epsilon_min", "epsilon_decay", "epsilon_anneal_steps", "replay_size",
     "batch_size", "learning_starts", "train_every", "updates_per_train", "episode_batch",
-    "replay_episodes", "standardise_rewards", "target_update_every", "learn_after_store",
-    "numpy_acting",
+    "replay_episodes", "learn_after_store", "numpy_acting",
 })
 
 #: Per-learner options under every preset (the Table 1 learning rate suits the value

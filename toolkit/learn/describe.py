@@ -59,6 +59,9 @@ def unused_options(cfg: LearnerConfig) -> set[str]:
         out.add("select_on")
     if cfg.num_envs == 1:
         out.add("vector_reset")  # one copy never waits for another
+    if "advantage" not in out:  # an on-policy learner: its estimator's own options
+        out.update({"q_nstep", "tau", "target_update_every"} if cfg.advantage == "gae"
+                   else {"gae_lambda"})
     return out
 
 

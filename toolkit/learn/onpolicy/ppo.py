@@ -14,10 +14,16 @@ actions, their log-probabilities kept by the collector), then runs ``ppo_epochs`
 ``ppo_minibatches`` minibatches of whole episodes: the clipped surrogate, the clipped value
 loss on GAE(λ) targets (standardised by running moments with ``value_norm``), minus an
 entropy bonus, one Adam step per minibatch with gradient-norm clipping
-(:mod:`toolkit.learn.onpolicy.ppo_math`). The team reward is every agent's reward; a lost
-agent's steps count in no loss, and with ``death_mask`` its critic input is zeros but its id.
-Sampling draws from the trainer's one Generator, so a run is a pure function of its seed
-and a resumed run repeats the uninterrupted one.
+(:mod:`toolkit.learn.onpolicy.ppo_math`). ``advantage: nstep`` is EPyMARL's estimator
+instead: the critic regresses on ``q_nstep``-step returns bootstrapped from a target critic
+(soft-updated by ``tau`` after every update, or copied every ``target_update_every``
+updates), and the advantage is that return minus the current critic's value at every
+gradient step. ``standardise_rewards`` standardises the team reward by the running moments
+of every reward of the updates so far; ``critic_network`` gives the critic another network
+kind than the actor's (EPyMARL's critics are feed-forward). The team reward is every
+agent's reward; a lost agent's steps count in no loss, and with ``death_mask`` its critic
+input is zeros but its id. Sampling draws from the trainer's one Generator, so a run is a
+pure function of its seed and a resumed run repeats the uninterrupted one.
 
 Continuous actions (an env whose spec has ``action_dim`` K > 0): the actor gives the mean of
 a diagonal Gaussian over the K values, with a learned state-independent log standard
@@ -28,6 +34,7 @@ deterministic policy is the clipped mean. The previous action is then no actor i
 
 from __future__ import annotations
 
+import copy
 import math
 from typing import Any
 
@@ -39,12 +46,14 @@ from toolkit.errors import ConfigError
 from toolkit.learn.config import ENTITY_NETWORKS, VALUE_OPTIONS, LearnerConfig
 from toolkit.learn.entity_network import EntityAgentNetwork
 from toolkit.learn.networks import AgentNetwork, with_weights
+from toolkit.learn.normalise import RunningMeanStd
 from toolkit.learn.onpolicy.ppo_math import (
     ValueNormaliser,
     clipped_surrogate,
     clipped_value_loss,
     gae,
     masked_mean,
+    nstep_returns,
 )
 from toolkit.learn.protocol import Acted, Episodes
 from toolkit.learn.schedule import lr_at
@@ -114,9 +123,14 @@ def build_critic(cfg: LearnerConfig, spec: EnvSpec, view: str
                  ) -> AgentNetwork | EntityAgentNetwork | SetStateCritic:
     """The shared critic for the input ``view``. With an entity network it reads the
     observation's sets (``obs``) or the state's (``state``, where the env names its state
-    layout; else an MLP on the flat state), so that no weight depends on the team size."""
+    layout; else an MLP on the flat state), so that no weight depends on the team size.
+    ``critic_network`` other than ``actor``: that kind of :class:`AgentNetwork` on the flat
+    input, whatever the actor is."""
     width = {"state": spec.state_dim, "state_obs": spec.state_dim + spec.obs_dim,
              "obs": spec.obs_dim}[view]
+    if cfg.critic_network != "actor":
+        return AgentNetwork(width, spec.n_agents, 1, cfg.hidden, cfg.critic_network,
+                            agent_id_input=True, last_action_input=False)
     if cfg.network not in ENTITY_NETWORKS:
         return AgentNetwork(width, spec.n_agents, 1, cfg.hidden, cfg.network,
                             agent_id_input=True, last_action_input=False)
@@ -173,6 +187,13 @@ class ActorPolicy:
         return self.actor.state_dict()
 
 
+def _standardised(adv: torch.Tensor, weight: torch.Tensor) -> torch.Tensor:
+    """Advantages standardised over the weighted (real, alive) steps."""
+    mean = masked_mean(adv, weight)
+    std = masked_mean((adv - mean).pow(2), weight).sqrt()
+    return (adv - mean) / (std + 1e-8)
+
+
 def sample(logp: torch.Tensor, rng: np.random.Generator) -> np.ndarray:
     """One action per (copy, agent) drawn from ``exp(logp)`` by inverting the CDF with one
     uniform draw each; an action of probability 0 is never drawn."""
@@ -204,11 +225,18 @@ class PPOLearner:
             self.critic = build_critic(cfg, spec, self.view)
         self.log_std = nn.Parameter(torch.zeros(max(spec.action_dim, 1)))
         """Log standard deviation of the continuous actions (unused when discrete)."""
-        self.params = list(self.actor.parameters()) + list(self.critic.parameters())
+        self.actor_params = list(self.actor.parameters())
         if spec.continuous:
-            self.params.append(self.log_std)
+            self.actor_params.append(self.log_std)
+        self.critic_params = list(self.critic.parameters())
+        self.params = self.actor_params + self.critic_params
         self.optimizer = torch.optim.Adam(self.params, lr=cfg.lr)
         self.value_norm = ValueNormaliser() if cfg.value_norm else None
+        self.reward_stats = RunningMeanStd() if cfg.standardise_rewards else None
+        self.target_critic = None
+        """The n-step returns' bootstrap network (``advantage: nstep``)."""
+        if cfg.advantage == "nstep":
+            self.target_critic = copy.deepcopy(self.critic).requires_grad_(False)
         self.pending: list[dict[str, np.ndarray]] = []
         """Finished episodes waiting for the next update."""
         self.updates = 0
@@ -301,35 +329,53 @@ class PPOLearner:
             x = x * b["alive"].unsqueeze(-1).to(x.dtype)
         return x
 
-    def _values(self, b: dict[str, torch.Tensor]) -> torch.Tensor:
-        """The critic's (normalised) values (K, T + 1, N)."""
-        if isinstance(self.critic, SetStateCritic):
-            v = self.critic(b["state"])
+    def _values(self, b: dict[str, torch.Tensor], critic: nn.Module | None = None
+                ) -> torch.Tensor:
+        """The (normalised) values (K, T + 1, N) of ``critic`` (default: the critic)."""
+        critic = self.critic if critic is None else critic
+        if isinstance(critic, SetStateCritic):
+            v = critic(b["state"])
             if self.cfg.death_mask:  # a lost agent's value is that of an all-zero state
-                gone = self.critic(torch.zeros_like(b["state"][:1, :1]))
+                gone = critic(torch.zeros_like(b["state"][:1, :1]))
                 v = torch.where(b["alive"], v, gone)
             return v
         x = self._critic_inputs(b)
         no_action = torch.full(x.shape[:-1], -1, dtype=torch.int64)
-        return self.critic.sequence(x, no_action).squeeze(-1)
+        return critic.sequence(x, no_action).squeeze(-1)
+
+    def _raw(self, v: torch.Tensor) -> torch.Tensor:
+        """Values in return units (undoing ``value_norm``)."""
+        return self.value_norm.denormalise(v) if self.value_norm is not None else v
+
+    def _rewards(self, b: dict[str, torch.Tensor]) -> torch.Tensor:
+        """The batch's team rewards, standardised by the running moments of every real
+        step's reward so far, this batch's included, with ``standardise_rewards``."""
+        if self.reward_stats is None:
+            return b["reward"]
+        self.reward_stats.update(b["reward"][b["mask"]])
+        return self.reward_stats.standardise(b["reward"]) * b["mask"].to(b["reward"].dtype)
 
     def _train(self, b: dict[str, torch.Tensor]) -> list[float]:
         """Epochs × minibatches of PPO steps on one batch of episodes."""
         cfg = self.cfg
         t_len = b["actions"].shape[1]
+        reward = self._rewards(b)
         with torch.no_grad():
             v_old = self._values(b)
-            v_raw = self.value_norm.denormalise(v_old) if self.value_norm else v_old
-            adv, target = gae(b["reward"], v_raw, b["terminated"], b["mask"], cfg.gamma,
-                              cfg.gae_lambda)
-            weight = b["mask"].unsqueeze(-1).to(adv.dtype) * b["alive"][:, :t_len].to(adv.dtype)
+            weight = b["mask"].unsqueeze(-1).to(v_old.dtype) * b["alive"][:, :t_len].to(v_old.dtype)
+            if self.target_critic is not None:
+                adv = None  # n-step: the current critic's value at every gradient step
+                target_raw = nstep_returns(reward, self._raw(self._values(b, self.target_critic)),
+                                           b["terminated"], b["mask"], cfg.gamma, cfg.q_nstep)
+            else:
+                adv, target_raw = gae(reward, self._raw(v_old), b["terminated"], b["mask"],
+                                      cfg.gamma, cfg.gae_lambda)
+                if cfg.advantage_norm:
+                    adv = _standardised(adv, weight)
+            target = target_raw
             if self.value_norm is not None:
-                self.value_norm.update(target[weight > 0])
-                target = self.value_norm.normalise(target)
-            if cfg.advantage_norm:
-                mean = masked_mean(adv, weight)
-                std = masked_mean((adv - mean).pow(2), weight).sqrt()
-                adv = (adv - mean) / (std + 1e-8)
+                self.value_norm.update(target_raw[weight > 0])
+                target = self.value_norm.normalise(target_raw)
         count = len(b["length"])
         size = max(1, math.ceil(count / cfg.ppo_minibatches))
         losses = []
@@ -338,13 +384,32 @@ class PPOLearner:
             for start in range(0, count, size):
                 idx = torch.from_numpy(order[start: start + size])
                 mb = {k: v[idx] for k, v in b.items()}
-                losses.append(self._step(mb, adv[idx], target[idx], v_old[idx], weight[idx]))
+                losses.append(self._step(mb, None if adv is None else adv[idx], target[idx],
+                                         target_raw[idx], v_old[idx], weight[idx]))
         self.updates += 1
+        self._update_target()
         return losses
 
-    def _step(self, mb: dict[str, torch.Tensor], adv: torch.Tensor, target: torch.Tensor,
-              v_old: torch.Tensor, weight: torch.Tensor) -> float:
-        """One gradient step on a minibatch of episodes; the joint loss."""
+    def _update_target(self) -> None:
+        """After an update: the target critic moves τ towards the critic, or becomes it
+        every ``target_update_every`` updates."""
+        if self.target_critic is None:
+            return
+        with torch.no_grad():
+            if self.cfg.target_update_every > 0:
+                if self.updates % self.cfg.target_update_every == 0:
+                    self.target_critic.load_state_dict(self.critic.state_dict())
+                return
+            tau = self.cfg.tau
+            for target, param in zip(self.target_critic.parameters(),
+                                     self.critic.parameters(), strict=True):
+                target.mul_(1.0 - tau).add_(param, alpha=tau)
+
+    def _step(self, mb: dict[str, torch.Tensor], adv: torch.Tensor | None,
+              target: torch.Tensor, target_raw: torch.Tensor, v_old: torch.Tensor,
+              weight: torch.Tensor) -> float:
+        """One gradient step on a minibatch of episodes; the joint loss. ``adv`` None: the
+        n-step advantage, ``target_raw`` minus the current value."""
         cfg = self.cfg
         t_len = mb["actions"].shape[1]
         logits = self.actor.sequence(mb["obs"][:, :t_len], mb["last_action"][:, :t_len])
@@ -358,16 +423,29 @@ class PPOLearner:
             logp = logp_all.gather(-1, mb["actions"].unsqueeze(-1)).squeeze(-1)
             probs = logp_all.exp()
             entropy = -(probs * logp_all.masked_fill(probs == 0, 0.0)).sum(-1)
-        policy_loss = clipped_surrogate(logp, mb["logp"], adv, cfg.ppo_clip, weight)
         v = self._values(mb)[:, :t_len]
+        if adv is None:
+            adv = (target_raw - self._raw(v.detach())) * weight
+            if cfg.advantage_norm:
+                adv = _standardised(adv, weight)
+        policy_loss = clipped_surrogate(logp, mb["logp"], adv, cfg.ppo_clip, weight)
         value_loss = clipped_value_loss(v, v_old[:, :t_len], target, cfg.value_clip, weight)
         loss = policy_loss + cfg.value_coef * value_loss - cfg.entropy_coef * masked_mean(
             entropy, weight)
         self.optimizer.zero_grad(set_to_none=True)
         loss.backward()
-        nn.utils.clip_grad_norm_(self.params, cfg.grad_clip)
+        self.clip_gradients()
         self.optimizer.step()
         return float(loss.detach())
+
+    def clip_gradients(self) -> None:
+        """Clip the gradient norm at ``grad_clip``: over every weight (``joint``), or over
+        the actor's and the critic's apart (``per_network``)."""
+        if self.cfg.grad_clip_scope == "per_network":
+            nn.utils.clip_grad_norm_(self.actor_params, self.cfg.grad_clip)
+            nn.utils.clip_grad_norm_(self.critic_params, self.cfg.grad_clip)
+        else:
+            nn.utils.clip_grad_norm_(self.params, self.cfg.grad_clip)
 
     def curve_values(self, env_steps: int, episodes: int) -> dict[str, float]:
         """No ε; the learning rate in force."""
@@ -375,7 +453,8 @@ class PPOLearner:
 
     # ----------------------------------------------------------------- persistence
     def state_dict(self) -> dict[str, Any]:
-        """Networks, optimiser, value moments, counters and the waiting episodes."""
+        """Networks (the target critic too), optimiser, value and reward moments,
+        counters and the waiting episodes."""
         out: dict[str, Any] = {
             "actor": self.actor.state_dict(), "critic": self.critic.state_dict(),
             "log_std": self.log_std.detach().clone(),
@@ -385,6 +464,10 @@ class PPOLearner:
         }
         if self.value_norm is not None:
             out["value_norm"] = self.value_norm.state_dict()
+        if self.reward_stats is not None:
+            out["reward_stats"] = self.reward_stats.state_dict()
+        if self.target_critic is not None:
+            out["target_critic"] = self.target_critic.state_dict()
         return out
 
     def load_state_dict(self, data: dict[str, Any]) -> None:
@@ -399,3 +482,7 @@ class PPOLearner:
                         for item in data["pending"]]
         if self.value_norm is not None:
             self.value_norm.load_state_dict(data["value_norm"])
+        if self.reward_stats is not None:
+            self.reward_stats.load_state_dict(data["reward_stats"])
+        if self.target_critic is not None:
+            self.target_critic.load_state_dict(data["target_critic"])

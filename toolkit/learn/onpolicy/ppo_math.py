@@ -37,6 +37,38 @@ def gae(reward: torch.Tensor, value: torch.Tensor, terminated: torch.Tensor,
     return adv, (adv + value[:, :t_len]) * live
 
 
+def nstep_returns(reward: torch.Tensor, value: torch.Tensor, terminated: torch.Tensor,
+                  mask: torch.Tensor, gamma: float, n: int) -> torch.Tensor:
+    """n-step returns (K, T, N), EPyMARL's ``ppo_learner`` critic targets.
+
+    G_t = Σ_{j<m} γ^j r_{t+j} + γ^m·(1 − d_{t+m−1})·V(s_{t+m}), m = min(n, L − t) for an
+    episode of L real steps: the n-step return bootstrapped from the value n steps on, or,
+    nearer the end than n steps, the rewards to the end and the value of the observation
+    after the last step unless that step terminated. Padded steps get 0.
+    """
+    k, t_len = reward.shape
+    dtype = value.dtype
+    live = mask.to(dtype)
+    cont = 1.0 - terminated.to(dtype)
+    # n steps of zero padding: a shift past the end reads a non-real step
+    pad = (0, n)
+    r = torch.nn.functional.pad(reward.to(dtype) * live, pad)
+    real = torch.nn.functional.pad(live, pad)
+    go = torch.nn.functional.pad(cont, pad)
+    v = torch.cat([value, value.new_zeros(k, n, value.shape[2])], dim=1)
+    out = torch.zeros_like(value[:, :t_len])
+    reach = live.clone()  # step t + j is real and no step before it (from t) terminated
+    for j in range(n):
+        at = slice(j, j + t_len)
+        out += (gamma ** j) * (reach * r[:, at]).unsqueeze(-1)
+        ends = torch.ones_like(reach) if j == n - 1 else 1.0 - real[:, j + 1: j + 1 + t_len]
+        boot = reach * go[:, at] * ends
+        out += (gamma ** (j + 1)) * boot.unsqueeze(-1) * v[:, j + 1: j + 1 + t_len]
+        if j < n - 1:
+            reach = reach * go[:, at] * real[:, j + 1: j + 1 + t_len]
+    return out * live.unsqueeze(-1)
+
+
 def masked_mean(x: torch.Tensor, weight: torch.Tensor) -> torch.Tensor:
     """Σ w·x / Σ w (0 when every weight is 0)."""
     return (x * weight).sum() / weight.sum().clamp(min=1e-12)

@@ -6,6 +6,11 @@ and must have the shapes the policy was trained on. Episodes are played by the t
 runs' own evaluator (:func:`toolkit.learn.collector.evaluate`) on the evaluation seeds of
 ``seed``, so a seed fixes the result. Each episode's return is counted two ways: over all
 its steps (recon's curves and eval.csv), and without its last step (EPyMARL's figures).
+
+``sampled``: an on-policy policy (MAPPO, IPPO, discrete actions) draws its actions from the
+actor's distribution instead of taking the most probable one, as EPyMARL's ``soft_policies``
+selector tests; the draws come from a Generator of ``seed`` alone, so a seed still fixes
+the result.
 """
 
 from __future__ import annotations
@@ -69,10 +74,27 @@ def _same_shapes(trained: EnvSpec, env: EnvSpec, checkpoint: Path, factory: str)
                                   f"{factory} has {got}")
 
 
+#: Salt of the sampling Generator's seed (apart from every training and evaluation seed).
+SAMPLING_SALT = 0x5A3D
+
+
+def sampling_policy(policy: Any, checkpoint: Path, seed: int) -> Any:
+    """``policy`` (a loaded checkpoint's) drawing its actions with a Generator of ``seed``;
+    CheckpointError where it has no distribution to draw from."""
+    from toolkit.learn.onpolicy.ppo import ActorPolicy
+
+    if not isinstance(policy, ActorPolicy) or policy.continuous:
+        raise CheckpointError(str(checkpoint), "agent", "--sampled needs an on-policy "
+                              "learner's discrete actor (mappo, ippo); this policy takes "
+                              "the best action only")
+    return ActorPolicy(policy.actor, rng=np.random.default_rng([SAMPLING_SALT, int(seed)]))
+
+
 def evaluate_checkpoint(checkpoint: str | Path, factory: str,
                         env_args: Mapping[str, Any] | None = None, episodes: int = 100,
-                        seed: int = 0) -> Evaluation:
-    """Play ``episodes`` greedy episodes of the checkpoint's policy on ``factory``'s env."""
+                        seed: int = 0, sampled: bool = False) -> Evaluation:
+    """Play ``episodes`` episodes of the checkpoint's policy on ``factory``'s env: greedy,
+    or with ``sampled`` actions drawn from an on-policy actor's distribution."""
     from toolkit.learn.policy import LearnedPolicy
     from toolkit.learn.run import make_env
 
@@ -80,13 +102,14 @@ def evaluate_checkpoint(checkpoint: str | Path, factory: str,
         raise ConfigError("--episodes", "episodes", "must be >= 1")
     checkpoint = Path(checkpoint)
     policy = LearnedPolicy(checkpoint)
+    acting = sampling_policy(policy.policy, checkpoint, seed) if sampled else policy.policy
     cfg = policy.cfg.replace(num_envs=1, allocator=None)
     info = {"kind": "pettingzoo", "factory": factory, "args": dict(env_args or {})}
     env = make_env(info, cfg, explicit_max_steps=True, source=factory)
     _same_shapes(policy.spec, env.spec, checkpoint, factory)
     run = _EvaluationRun(env=env, spec=env.spec, seed=int(seed), restart=cfg.vector_reset,
                          team=cfg.team_reward)
-    per = evaluate(run, episodes, policy=policy.policy)
+    per = evaluate(run, episodes, policy=acting)
     rows = [{"episode": float(e), "return": per["return"][e],
              "return_without_last_step": per["return_but_last"][e],
              "steps": per["steps"][e], "success": per["success"][e]}

@@ -1,16 +1,27 @@
-"""EPyMARL beside recon on MPE2 ``simple_spread_v3``: VDN, the same env steps, interleaved.
+"""EPyMARL beside recon on MPE2 ``simple_spread_v3``: one learner, the same env steps, interleaved.
 
 An EPyMARL checkout (``RECON_EPYMARL=DIR``, with its own interpreter in
 ``RECON_EPYMARL_PYTHON``, default ``DIR/.venv/bin/python``, that has torch, sacred,
-gymnasium, pettingzoo and mpe2) trains its ``vdn.yaml`` with ``gymma.yaml`` on the task;
-recon trains the documented user command (``recon train --preset epymarl --set
-t_max=N``). Both run whole episodes until ``t_env > t_max`` and test 100 greedy episodes
-after the first episode and every 50,000 steps, so they play the same training and test
-steps. Each run is a child process; its CPU seconds (user + system, every thread) come from
-the kernel's accounting of children, startup and test episodes included, and its training
-env steps are ``(t_max // 25 + 1) · 25``. Runs alternate (EPyMARL then recon, seed by
-seed), so a change of load hits both sides alike; pin the whole command to one core
-(``taskset -c 1 nice -n 15 recon perf --only mpe``) to compare like with like.
+gymnasium, pettingzoo and mpe2) trains its ``ALG.yaml`` with ``gymma.yaml`` on the task;
+recon trains the documented user command (``recon train --method ALG --preset epymarl --set
+t_max=N``), for ``ALG`` one of :data:`METHODS` (``vdn``, ``mappo``, ``ippo``). Both run
+whole episodes until ``t_env > t_max`` and test 100 episodes after the first episode and
+every 50,000 steps, so they play the same training and test steps. Each run is a child
+process; its CPU seconds (user + system, every thread) come from the kernel's accounting of
+children, startup and test episodes included; its training env steps are EPyMARL's
+``(t_max // 25B + 1) · 25B`` for B episodes at a time (1 for VDN, 10 for MAPPO and IPPO),
+and recon's as its ``throughput.json`` counts them (``t_max // 25 + 1`` episodes). Runs
+alternate (EPyMARL then recon, seed by seed), so a change of load hits both sides alike;
+pin the whole command to one core (``taskset -c 1 nice -n 15 recon perf --only mpe``) to
+compare like with like.
+
+EPyMARL's tests of ``mappo`` and ``ippo`` sample their actions (its ``soft_policies``
+selector ignores ``test_greedy``) and recon's tests take the most probable one; so after an
+on-policy recon run, its final ``policy.pt`` also plays the 100 test episodes with sampled
+actions (``recon evaluate --sampled``, a separate process outside the timing), and both of
+recon's final test returns are kept. EPyMARL's returns count 24 of the 25 steps (its
+PettingZoo wrapper drops the reward of the step on which the agents leave); recon's come
+both ways.
 
 EPyMARL looks for PettingZoo's MPE in ``pettingzoo.mpe``, which moved to the ``mpe2``
 package; a two-line module in a temporary folder makes its own wrapper
@@ -27,10 +38,20 @@ import resource
 import subprocess
 import sys
 import tempfile
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
 TIME_LIMIT = 25
+#: The learners run on both sides (recon's name and EPyMARL's config are the same).
+METHODS = ("vdn", "mappo", "ippo")
+#: Learners whose EPyMARL tests sample their actions.
+SAMPLED_TESTS = frozenset({"mappo", "ippo"})
+#: Episodes EPyMARL plays at once (its config's runner: parallel, batch_size_run 10, for
+#: the on-policy learners; the episode runner for VDN).
+EPYMARL_BATCH = {"vdn": 1, "mappo": 10, "ippo": 10}
+#: Test episodes of each evaluation (gymma.yaml's test_nepisode, recon's preset).
+TEST_EPISODES = 100
 ENV_KEY = "recon_mpe2_alias:pz-mpe-simple-spread-v3"
 _ALIAS = '''"""MPE2 under the name EPyMARL's PettingZoo wrapper imports."""
 import sys
@@ -47,7 +68,9 @@ _SMACLITE = '"""Not needed for MPE."""\n'
 
 @dataclass(frozen=True)
 class SideRun:
-    """One child run: its side, seed, training env steps and CPU and wall seconds."""
+    """One child run: its side, seed, training env steps and CPU and wall seconds, and
+    its final test returns (EPyMARL's own count, without each episode's last step; recon's
+    also over every step, and sampled as well as deterministic for an on-policy learner)."""
 
     side: str
     seed: int
@@ -55,6 +78,10 @@ class SideRun:
     cpu_s: float
     wall_s: float
     test_return_but_last: float | None = None
+    test_return: float | None = None
+    sampled_return_but_last: float | None = None
+    sampled_return: float | None = None
+    method: str = "vdn"
 
     @property
     def steps_per_cpu_s(self) -> float:
@@ -62,10 +89,11 @@ class SideRun:
         return self.env_steps / self.cpu_s
 
 
-def training_steps(t_max: int) -> int:
-    """Env steps of a run to ``t_max`` in 25-step episodes (whole episodes until
-    ``t_env > t_max``, as both loops count)."""
-    return (t_max // TIME_LIMIT + 1) * TIME_LIMIT
+def training_steps(t_max: int, batch: int = 1) -> int:
+    """Env steps of a run to ``t_max`` in 25-step episodes played ``batch`` at a time
+    (whole batches until ``t_env > t_max``, as EPyMARL's loop counts)."""
+    per = TIME_LIMIT * batch
+    return (t_max // per + 1) * per
 
 
 def _timed(cmd: list[str], cwd: Path, env: dict[str, str], log: Path) -> tuple[float, float]:
@@ -85,26 +113,36 @@ def _timed(cmd: list[str], cwd: Path, env: dict[str, str], log: Path) -> tuple[f
     return cpu, wall
 
 
-def run_epymarl(root: Path, python: str, t_max: int, seed: int, work: Path) -> SideRun:
-    """EPyMARL's VDN on simple_spread for ``t_max`` env steps, seed ``seed``."""
+def _method(method: str) -> str:
+    """``method`` if both sides run it, else ValueError naming the known ones."""
+    if method not in METHODS:
+        raise ValueError(f"method {method!r}: the side-by-side runs {', '.join(METHODS)}")
+    return method
+
+
+def run_epymarl(root: Path, python: str, t_max: int, seed: int, work: Path,
+                method: str = "vdn") -> SideRun:
+    """EPyMARL's ``method`` (its ``algs/METHOD.yaml``) on simple_spread for ``t_max`` env
+    steps, seed ``seed``."""
+    method = _method(method)
     shim = work / "shim"
     shim.mkdir(parents=True, exist_ok=True)
     (shim / "recon_mpe2_alias.py").write_text(_ALIAS)
     (shim / "smaclite.py").write_text(_SMACLITE)
     env = {**os.environ, "PYTHONPATH": str(shim)}
-    cmd = [python, "src/main.py", "--config=vdn", "--env-config=gymma", "with",
+    cmd = [python, "src/main.py", f"--config={method}", "--env-config=gymma", "with",
            f"env_args.time_limit={TIME_LIMIT}", f"env_args.key={ENV_KEY}", f"t_max={t_max}",
            f"seed={seed}", "use_cuda=False", "save_model=False",
            f"local_results_path={work / 'epymarl_results'}"]
-    log = work / f"epymarl_s{seed}.log"
+    log = work / f"epymarl_{method}_s{seed}.log"
     cpu, wall = _timed(cmd, root, env, log)
-    return SideRun("epymarl", seed, training_steps(t_max), cpu, wall,
-                   last_test_return(root, log.read_text()))
+    return SideRun("epymarl", seed, training_steps(t_max, EPYMARL_BATCH[method]), cpu, wall,
+                   last_test_return(root, log.read_text(), method), method=method)
 
 
-def last_test_return(root: Path, log_text: str) -> float | None:
+def last_test_return(root: Path, log_text: str, method: str = "vdn") -> float | None:
     """The mean return of the run's last test, from the ``info.json`` that sacred writes
-    under ``DIR/results/sacred/vdn/KEY/ID`` (the ID from the log's "Started run with ID"
+    under ``DIR/results/sacred/METHOD/KEY/ID`` (the ID from the log's "Started run with ID"
     line; None when either is missing). EPyMARL's console print averages the last five
     tests instead."""
     run_id = None
@@ -113,7 +151,7 @@ def last_test_return(root: Path, log_text: str) -> float | None:
             run_id = line.rsplit("ID", 1)[1].strip().strip('"')
     if run_id is None:
         return None
-    info = root / "results" / "sacred" / "vdn" / ENV_KEY / run_id / "info.json"
+    info = root / "results" / "sacred" / method / ENV_KEY / run_id / "info.json"
     try:
         tests = json.loads(info.read_text())["test_return_mean"]
     except (OSError, KeyError, ValueError):
@@ -122,33 +160,80 @@ def last_test_return(root: Path, log_text: str) -> float | None:
     return float(last["value"] if isinstance(last, dict) else last) if last is not None else None
 
 
-def run_recon(t_max: int, seed: int, work: Path) -> SideRun:
-    """recon's documented command for the same budget (VDN, ``--preset epymarl``)."""
-    out = work / f"recon_s{seed}"
-    cmd = [sys.executable, "-m", "toolkit.cli.app", "train", "--method", "vdn",
-           "--env", "mpe2.simple_spread_v3:parallel_env", "--env-arg", "N=3",
-           "--env-arg", f"max_cycles={TIME_LIMIT}", "--env-arg", "continuous_actions=false",
-           "--preset", "epymarl", "--set", f"t_max={t_max}", "--seed", str(seed),
-           "--out", str(out), "--no-progress"]
-    cpu, wall = _timed(cmd, Path.cwd(), dict(os.environ), work / f"recon_s{seed}.log")
-    last = None
-    evals = (out / "eval.csv").read_text().splitlines()
-    if len(evals) > 1:
-        header = evals[0].split(",")
-        last = float(evals[-1].split(",")[header.index("eval_return_but_last")])
-    return SideRun("recon", seed, training_steps(t_max), cpu, wall, last)
+ENV_FACTORY = "mpe2.simple_spread_v3:parallel_env"
+ENV_ARGS = ("N=3", f"max_cycles={TIME_LIMIT}", "continuous_actions=false")
+
+
+def _env_flags() -> list[str]:
+    """recon's ``--env`` and ``--env-arg`` flags for the task."""
+    flags = ["--env", ENV_FACTORY]
+    for arg in ENV_ARGS:
+        flags += ["--env-arg", arg]
+    return flags
+
+
+def final_test(eval_csv: Path) -> tuple[float | None, float | None]:
+    """The last row of a run's ``eval.csv``: its mean test return without each episode's
+    last step and over every step (None, None when no evaluation ran)."""
+    rows = eval_csv.read_text().splitlines()
+    if len(rows) < 2:
+        return None, None
+    header, last = rows[0].split(","), rows[-1].split(",")
+    return (float(last[header.index("eval_return_but_last")]),
+            float(last[header.index("eval_return")]))
+
+
+def run_recon(t_max: int, seed: int, work: Path, method: str = "vdn") -> SideRun:
+    """recon's documented command for the same budget (``method``, ``--preset epymarl``);
+    for an on-policy learner, then the sampled test of its final policy (untimed)."""
+    method = _method(method)
+    out = work / f"recon_{method}_s{seed}"
+    cmd = [sys.executable, "-m", "toolkit.cli.app", "train", "--method", method,
+           *_env_flags(), "--preset", "epymarl", "--set", f"t_max={t_max}",
+           "--seed", str(seed), "--out", str(out), "--no-progress"]
+    cpu, wall = _timed(cmd, Path.cwd(), dict(os.environ), work / f"recon_{method}_s{seed}.log")
+    but_last, every = final_test(out / "eval.csv")
+    steps = json.loads((out / "throughput.json").read_text())["env_steps"]
+    run = SideRun("recon", seed, int(steps), cpu, wall, but_last, every, method=method)
+    if method in SAMPLED_TESTS:
+        sampled = out / "sampled_test.csv"
+        cmd = [sys.executable, "-m", "toolkit.cli.app", "evaluate", *_env_flags(),
+               "--checkpoint", str(out / "policy.pt"), "--episodes", str(TEST_EPISODES),
+               "--seed", str(seed), "--sampled", "--out", str(sampled)]
+        _timed(cmd, Path.cwd(), dict(os.environ), work / f"recon_{method}_s{seed}_sampled.log")
+        every_s, but_last_s = sampled_means(sampled)
+        run = SideRun(**{**run.__dict__, "sampled_return": every_s,
+                         "sampled_return_but_last": but_last_s})
+    return run
+
+
+def sampled_means(csv_path: Path) -> tuple[float, float]:
+    """Mean return over every step and without the last step of ``recon evaluate``'s CSV."""
+    rows = csv_path.read_text().splitlines()
+    header = rows[0].split(",")
+    cells = [row.split(",") for row in rows[1:]]
+    every = [float(c[header.index("return")]) for c in cells]
+    but_last = [float(c[header.index("return_without_last_step")]) for c in cells]
+    return sum(every) / len(every), sum(but_last) / len(but_last)
 
 
 def side_by_side(root: Path, python: str, t_max: int, seeds: list[int],
-                 work: Path | None = None) -> list[SideRun]:
-    """EPyMARL then recon for every seed in turn."""
+                 work: Path | None = None, method: str = "vdn",
+                 sides: tuple[str, ...] = ("epymarl", "recon"),
+                 on_run: Callable[[SideRun], None] | None = None) -> list[SideRun]:
+    """EPyMARL then recon (those of ``sides``) for every seed in turn, learner ``method``;
+    ``on_run`` is handed each run as it ends."""
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(work) if work is not None else Path(tmp)
         folder.mkdir(parents=True, exist_ok=True)
         runs: list[SideRun] = []
         for seed in seeds:
-            runs.append(run_epymarl(root, python, t_max, seed, folder))
-            runs.append(run_recon(t_max, seed, folder))
+            for side in sides:
+                run = (run_epymarl(root, python, t_max, seed, folder, method)
+                       if side == "epymarl" else run_recon(t_max, seed, folder, method))
+                runs.append(run)
+                if on_run is not None:
+                    on_run(run)
         return runs
 
 
@@ -171,12 +256,19 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--t-max", type=int, default=20_000)
     parser.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2])
     parser.add_argument("--work", type=Path, default=None, help="keep the runs' files here")
+    parser.add_argument("--method", choices=METHODS, default="vdn")
+    parser.add_argument("--side", choices=("both", "epymarl", "recon"), default="both",
+                        help="run one side only (its figures are then printed alone)")
     args = parser.parse_args(argv)
     python = args.python or epymarl_python(args.epymarl)
-    runs = side_by_side(args.epymarl, python, args.t_max, args.seeds, args.work)
-    for run in runs:
+    sides = ("epymarl", "recon") if args.side == "both" else (args.side,)
+    def show(run: SideRun) -> None:
         print(json.dumps({**run.__dict__, "steps_per_cpu_s": run.steps_per_cpu_s}), flush=True)
-    print(json.dumps(summary(runs)))
+
+    runs = side_by_side(args.epymarl, python, args.t_max, args.seeds, args.work, args.method,
+                        sides, on_run=show)
+    if len(sides) == 2:
+        print(json.dumps(summary(runs)))
 
 
 def summary(runs: list[SideRun]) -> dict[str, float]:

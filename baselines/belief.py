@@ -59,6 +59,10 @@ class BeliefConfig(Settings):
     confirm_probability: Annotated[float, Field(gt=0.0, le=1.0)] = 0.9
     """Where false detections are declared: posterior probability of a sighting from which
     its target counts as found (below it, the search goes on)."""
+    stream: Annotated[int, Field(ge=0)] = 26
+    """Index of the belief's random stream (drawn from ``[episode seed, stream]``): the
+    particles' draws, turns and resampling. Changing it changes nothing but those draws, so
+    it measures how much a result owes to them."""
     subdivision: Annotated[int, Field(ge=1, le=8)] = 2
     """Belief cells per coverage-grid cell edge: a look marks the belief cells whose centre
     the camera sees, so a cell much larger than a footprint's edge error would count ground
@@ -250,7 +254,7 @@ class TeamBelief:
         self.spec = belief_grid(briefing.grid, self.cfg.subdivision)
         """The belief's grid: the coverage grid, subdivided (``subdivision``)."""
         self.free = obstacle_free_cells(briefing, self.spec)
-        self.rng = np.random.default_rng([int(seed), 26])
+        self.rng = np.random.default_rng([int(seed), self.cfg.stream])
         self.g = float(briefing.detection_probability) * self.cfg.footprint_confidence
         self.targets: list[GridBelief | ParticleBelief] = []
         for t in briefing.targets:

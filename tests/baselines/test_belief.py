@@ -169,3 +169,26 @@ def test_a_look_marks_exactly_the_belief_cells_inside_the_footprint() -> None:
     # the footprint's 1.58 m² to within a cell along its rim
     assert int(inside.sum()) == 121
     assert abs(inside.sum() * 0.125**2 - (2 * half) ** 2) < 4 * 2 * half * 0.125
+
+
+def test_the_belief_stream_changes_the_particles_draws_and_nothing_else() -> None:
+    from toolkit.inform import make_briefing
+    from toolkit.scenario import load_scenario
+    from toolkit.sim.simulation import Simulation
+
+    bounded = Path(__file__).resolve().parents[2] / "scenarios" / "moving_targets_bounded.yaml"
+    brief = make_briefing(Simulation(load_scenario(bounded), seed=3, log=False))
+    default = TeamBelief(brief, seed=3)
+    same = TeamBelief(brief, BeliefConfig(stream=26), seed=3)
+    other = TeamBelief(brief, BeliefConfig(stream=27), seed=3)
+    assert all(isinstance(b, ParticleBelief) for b in default.targets)
+    for a, b, c in zip(default.targets, same.targets, other.targets, strict=True):
+        assert isinstance(a, ParticleBelief) and isinstance(b, ParticleBelief)
+        assert isinstance(c, ParticleBelief)
+        np.testing.assert_array_equal(a.pos, b.pos)  # the default is stream 26
+        np.testing.assert_array_equal(a.vel, b.vel)
+        assert not np.array_equal(a.pos, c.pos)  # another stream: other draws ...
+    # ... of the same prior: the clouds' means agree to their sampling error (sigma 1 m)
+    for a, c in zip(default.targets, other.targets, strict=True):
+        assert isinstance(a, ParticleBelief) and isinstance(c, ParticleBelief)
+        assert np.linalg.norm(a.pos.mean(axis=0) - c.pos.mean(axis=0)) < 0.15

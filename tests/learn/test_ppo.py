@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 import torch
 
-from toolkit.learn.config import LearnerConfig
+from toolkit.learn.config import LearnerConfig, preset
 from toolkit.learn.onpolicy.ppo import PPOLearner, sample
 from toolkit.learn.onpolicy.ppo_math import (
     ValueNormaliser,
@@ -112,6 +112,26 @@ def test_ppo_finds_the_optimum_of_a_cooperative_matrix_game(tmp_path, method) ->
     assert tuple(actions[0]) == (0, 0)
     # sampled actions: above the 2 of the next-best equilibrium (uniform play earns 8 / 9)
     assert np.mean(result.returns[-80:]) > 3.0
+
+
+@pytest.mark.parametrize("method", ["mappo", "ippo"])
+def test_the_paper_preset_takes_forty_adam_steps_per_update(tmp_path, method) -> None:
+    """Preset ``paper``: 10 epochs × 4 minibatches of the 16 waiting episodes (4 each),
+    every episode in one minibatch per epoch; EPyMARL's preset keeps its 4 × 1."""
+    cfg = preset("paper", method).replace("test", rollout_episodes=16, eval_every=0,
+                                           checkpoint_every=10**6, hidden=16)
+    trainer = Trainer(cfg, MatrixGameBatch(PAYOFF, 8), tmp_path, seed=0)
+    sizes: list[int] = []
+    step = trainer.learner._step
+
+    def counted(mb, *args):
+        sizes.append(len(mb["length"]))
+        return step(mb, *args)
+
+    trainer.learner._step = counted
+    trainer.run(episodes=16, progress=False)
+    assert trainer.learner.updates == 1 and sizes == [4] * 40
+    assert preset("epymarl", method).ppo_epochs * preset("epymarl", method).ppo_minibatches == 4
 
 
 def test_mappo_values_read_the_state_and_ippo_values_the_observation() -> None:

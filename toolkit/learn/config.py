@@ -425,6 +425,15 @@ _EPYMARL_PPO: dict[str, Any] = {
 
 #: Per-method changes on top of a preset (EPyMARL's iql.yaml differs from vdn/qmix).
 METHOD_PRESETS: dict[str, dict[str, dict[str, Any]]] = {
+    # MAPPO and IPPO on recon_v0 (docs/learning.md, "MAPPO on the paper scenario"): 10
+    # epochs of 4 minibatches, 40 Adam steps per update instead of 4 (the MAPPO paper's
+    # ranges: 5-15 epochs, 1-4 minibatches). With 4 steps per 16 episodes the policy stayed
+    # near uniform (entropy 1.97 of ln 9 = 2.20 after 320 episodes) and its greedy policy
+    # lost all 3 UAVs; chosen on short training runs' greedy evaluations (eval.csv).
+    "paper": {
+        "mappo": {"ppo_epochs": 10, "ppo_minibatches": 4},
+        "ippo": {"ppo_epochs": 10, "ppo_minibatches": 4},
+    },
     "epymarl": {
         "idqn": {"network": "gru", "hidden": 128, "lr": 0.0003, "lr_min": 0.0003,
                  "epsilon_anneal_steps": 200_000},

@@ -17,6 +17,7 @@ from toolkit.learn.onpolicy.ppo_math import (
     clipped_value_loss,
     gae,
 )
+from toolkit.learn.protocol import Episodes
 from toolkit.learn.spec import EnvSpec
 from toolkit.learn.toy import CueGameBatch, MatrixGameBatch
 from toolkit.learn.train import CURVE_CSV, Trainer
@@ -192,6 +193,41 @@ def test_a_killed_mappo_run_resumes_bit_for_bit(tmp_path, restart) -> None:
     again.load_checkpoint(full / "checkpoint.pt")
     for key, value in again.learner.actor.state_dict().items():
         assert torch.equal(value, resumed.learner.actor.state_dict()[key])
+
+
+def _episodes(k: int, t: int, seed: int) -> Episodes:
+    """K finished episodes of T steps of a 2-agent, 3-action env, with log-probabilities."""
+    g = np.random.default_rng(seed)
+    return Episodes(
+        obs=g.random((k, t + 1, 2, 3), np.float32), state=g.random((k, t + 1, 5), np.float32),
+        alive=np.ones((k, t + 1, 2), bool), actions=g.integers(0, 3, (k, t, 2)),
+        reward=g.random((k, t), np.float32), terminated=np.eye(1, t, t - 1, bool).repeat(k, 0),
+        length=np.full(k, t), extras={"logp": np.full((k, t, 2), np.log(1 / 3), np.float32)})
+
+
+@pytest.mark.parametrize("old_format", [False, True])
+def test_episodes_waiting_in_a_checkpoint_train_after_it_is_loaded(tmp_path, old_format) -> None:
+    """A checkpoint taken with 3 episodes waiting (rollout 4) and loaded by a new learner:
+    each waiting episode's length is one number again, and the update the 4th episode
+    triggers gives the same losses as the learner that never stopped. ``old_format``: the
+    lengths saved with shape (1,), as checkpoints written before the fix hold them."""
+    spec = EnvSpec(n_agents=2, obs_dim=3, state_dim=5, n_actions=3, max_steps=4)
+    cfg = _cfg("mappo", rollout_episodes=4)
+    first = PPOLearner(cfg, spec, np.random.default_rng(1), 0)
+    first.observe(_episodes(3, 4, seed=2))
+    data = first.state_dict()
+    if old_format:
+        for item in data["pending"]:
+            item["length"] = item["length"].reshape(1)
+    torch.save(data, tmp_path / "learner.pt")
+    second = PPOLearner(cfg, spec, np.random.default_rng(1), 0)
+    second.load_state_dict(torch.load(tmp_path / "learner.pt", weights_only=False))
+    assert [item["length"].shape for item in second.pending] == [()] * 3
+    last = _episodes(1, 4, seed=3)
+    first.observe(last)
+    second.observe(last)
+    expected = first.update(0, stored=True)
+    assert len(expected) == cfg.ppo_epochs and second.update(0, stored=True) == expected
 
 
 class ReachGame:

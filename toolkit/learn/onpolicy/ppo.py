@@ -206,6 +206,13 @@ def sample(logp: torch.Tensor, rng: np.random.Generator) -> np.ndarray:
     return np.minimum(pick, last).astype(np.int64)
 
 
+def _pending_field(name: str, value: np.ndarray) -> np.ndarray:
+    """A waiting episode's field as saved; ``length`` is one number (checkpoints written
+    before it was saved 0-d hold it with shape (1,))."""
+    arr = np.asarray(value)
+    return arr.reshape(()) if name == "length" else arr
+
+
 class PPOLearner:
     """MAPPO (``method: mappo``) and IPPO (``method: ippo``): the module doc."""
 
@@ -459,7 +466,9 @@ class PPOLearner:
             "actor": self.actor.state_dict(), "critic": self.critic.state_dict(),
             "log_std": self.log_std.detach().clone(),
             "optimizer": self.optimizer.state_dict(), "updates": self.updates,
-            "pending": [{k: torch.from_numpy(np.ascontiguousarray(v)) for k, v in item.items()}
+            # np.array, not np.ascontiguousarray: that turns an episode's 0-d length into
+            # shape (1,), which no longer converts to an int when the update reads it
+            "pending": [{k: torch.from_numpy(np.array(v)) for k, v in item.items()}
                         for item in self.pending],
         }
         if self.value_norm is not None:
@@ -478,7 +487,7 @@ class PPOLearner:
             self.log_std.copy_(data["log_std"])
         self.optimizer.load_state_dict(data["optimizer"])
         self.updates = int(data["updates"])
-        self.pending = [{k: np.asarray(v.numpy()) for k, v in item.items()}
+        self.pending = [{k: _pending_field(k, v.numpy()) for k, v in item.items()}
                         for item in data["pending"]]
         if self.value_norm is not None:
             self.value_norm.load_state_dict(data["value_norm"])

@@ -75,7 +75,8 @@ def workdir(base_venv: Path, tmp_path_factory: pytest.TempPathFactory) -> Path:
     for suite in (work / "scenarios" / "suites").glob("*.yaml"):
         data = yaml.safe_load(suite.read_text())
         data["seeds"] = 1
-        data["scenarios"] = data["scenarios"][:2]
+        if "scenarios" in data:  # a suite over families alone has none
+            data["scenarios"] = data["scenarios"][:2]
         for method in data["methods"]:
             if isinstance(method, dict) and "train" in method:
                 method["train"]["episodes"] = int(SMALL_EPISODES)

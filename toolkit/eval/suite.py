@@ -255,33 +255,37 @@ class Suite(BaseModel):
         return self.model_dump(mode="json", exclude_none=True)
 
 
+def _entry_label(entry: Any) -> str:
+    """The label of a method entry as ``suite.resolved.yaml`` holds it."""
+    return str(entry.get("label") or entry.get("name")) if isinstance(entry, dict) else str(
+        entry)
+
+
 def resume_problem(before: Any, now: Suite) -> str | None:
     """Why a folder whose run began with the suite ``before`` (the mapping in its
     ``suite.resolved.yaml``) cannot go on with ``now``; None when it can. It can when ``now``
     is the same suite, or the same suite grown by method entries or scenarios: every entry
     run there is kept unchanged, so its rows stay valid and only the new work runs (the
-    free-text ``description`` may change too).
-    ``before`` is read with this version's defaults, so a field added since (an empty
-    ``families``) is no difference."""
-    try:
-        old = Suite.model_validate(before)
-    except ValidationError as exc:
-        err = exc.errors()[0]
-        return (f"its suite.resolved.yaml is not a suite this version reads "
-                f"({_field_of(err)}: {err['msg']})")
-    old_dict, new_dict = old.to_dict(), now.to_dict()
-    for key in sorted((set(old_dict) | set(new_dict)) - {"methods", "scenarios", "description"}):
-        if old_dict.get(key) != new_dict.get(key):
-            return f"{key} differs (run there: {old_dict.get(key)!r}, now: {new_dict.get(key)!r})"
-    new_methods = {m.column: m for m in now.methods}
-    for method in old.methods:
-        entry = new_methods.get(method.column)
-        if entry is None:
-            return (f"method {method.column!r} was run there and is not in the suite now "
+    free-text ``description`` may change too). A field that ``before`` lacks (one added to
+    the format since, such as ``families``) counts as its default."""
+    if not isinstance(before, dict):
+        return "its suite.resolved.yaml is not a mapping"
+    new_dict = now.to_dict()
+    defaults = Suite(name="-", scenarios=("-",), methods=(MethodEntry(name="-"),),
+                     seeds=(0,)).to_dict()
+    for key in sorted((set(before) | set(new_dict)) - {"methods", "scenarios", "description"}):
+        old_value = before.get(key, defaults.get(key))
+        if old_value != new_dict.get(key, defaults.get(key)):
+            return f"{key} differs (run there: {old_value!r}, now: {new_dict.get(key)!r})"
+    new_methods = {_entry_label(m): m for m in new_dict["methods"]}
+    for entry in before.get("methods", []):
+        label = _entry_label(entry)
+        if label not in new_methods:
+            return (f"method {label!r} was run there and is not in the suite now "
                     f"(its rows are in results.csv); --only runs part of a suite")
-        if entry != method:
-            return f"method {method.column!r} is not the entry run there"
-    for scenario in old.scenarios:
+        if new_methods[label] != entry:
+            return f"method {label!r} is not the entry run there"
+    for scenario in before.get("scenarios", []):
         if scenario not in now.scenarios:
             return f"scenario {scenario!r} was run there and is not in the suite now"
     return None
@@ -290,9 +294,10 @@ def resume_problem(before: Any, now: Suite) -> str | None:
 def suite_growth(before: Any, now: Suite) -> list[str]:
     """The method labels and scenarios ``now`` adds to the suite ``before`` (a resumable
     pair, :func:`resume_problem`), for the note a resumed run prints."""
-    old = Suite.model_validate(before)
-    return ([f"method {m.column}" for m in now.methods if m.column not in old.labels()]
-            + [f"scenario {s}" for s in now.scenarios if s not in old.scenarios])
+    old_labels = {_entry_label(m) for m in before.get("methods", [])}
+    old_scenarios = set(before.get("scenarios", []))
+    return ([f"method {m.column}" for m in now.methods if m.column not in old_labels]
+            + [f"scenario {s}" for s in now.scenarios if s not in old_scenarios])
 
 
 def _method_item(value: Any) -> Any:

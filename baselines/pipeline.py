@@ -41,9 +41,11 @@ route's goal, the route is planned again; when a UAV is lost, the assignment is 
 again for the UAVs not yet sweeping (if the high-value quora cannot be met any more, they
 become soft: the most value is covered). One decision's task updates spend at most
 `PipelineConfig.decision_checks` validity checks of planning (the UAV that crosses the
-budget finishes; the others wait a decision). `ClassicalPipeline.stats` reports the
-counters (MPC solves, rescues, braking fallbacks, re-plans, deferred updates, widened
-searches, unreachable targets, real-time clock stops).
+budget finishes; the others wait a decision); one that spent more than
+`PipelineConfig.rescue_checks` runs no MPC rescue (a UAV that needs one brakes for a
+decision). `ClassicalPipeline.stats` reports the counters (MPC solves, rescues, braking
+fallbacks, re-plans, deferred updates, widened searches, unreachable targets, real-time
+clock stops).
 """
 
 from __future__ import annotations
@@ -143,6 +145,12 @@ class PipelineConfig(Settings):
     decision have spent it, the remaining UAVs' updates (new routes, searches, sweeps) wait
     for the next decision, so that no decision plans for every UAV at once. Counted in
     work, so a seed still fixes the episode; the UAV that crosses it finishes its update."""
+    rescue_checks: Annotated[int, Field(ge=0)] = 1000
+    """A decision whose task updates spent more than this many validity checks runs no MPC
+    rescue solve (`MPCConfig.rescues_per_decision`): a UAV that needs one brakes for that
+    decision and is rescued at the next. Planning and a rescue each cost up to about 100 ms
+    of CPU (1000 checks; 10 SQP iterations with their QPs at the cap), so the two do not
+    fall in one decision."""
 
 
 @dataclass
@@ -567,8 +575,10 @@ class ClassicalPipeline:
     def act(self, percept: Percept) -> Commands:
         """One ATTITUDE command (roll, pitch, yaw, thrust) per UAV from the MPC."""
         self.percept = percept
-        self.tracker.begin_decision()
+        checks = self.planning.checks
         self._update_tasks()
+        heavy = self.planning.checks - checks > self.cfg.rescue_checks
+        self.tracker.begin_decision(0 if heavy else None)
         self._keep_snapshot()
         n = self._b.n_uavs
         values = np.zeros((n, 4))

@@ -31,12 +31,13 @@ teammates (their previous solutions, shifted one step), ``n_k`` the unit vector 
 Solver: CasADi ``sqpmethod`` with the ``qrqp`` active-set QP solver, a fixed small number of
 SQP iterations (a real-time-iteration flavour), warm-started from the previous solution
 shifted by one step. When that solve fails (the iterate leaves the bounds or is not finite), a
-second solve with more iterations starts from the reference (counted in
-`MPCTracker.rescues`; at most `MPCConfig.rescues_per_decision` in one decision); when that
-fails too, or no rescue is left in the decision, the command falls back to braking (tilt
-against the velocity by a damping law, thrust holding altitude), counted in
-`MPCTracker.failures`. Every QP stops after `MPCConfig.qp_iterations` active-set
-iterations, so one decision's work is bounded by iteration counts, never by a clock.
+second solve with more iterations (`MPCConfig.rescue_iterations`) starts from the reference;
+so does the next solve of a UAV whose last one fell back. Both are rescues, counted in
+`MPCTracker.rescues`, at most `MPCConfig.rescues_per_decision` in one decision; when a rescue
+fails too, or none is left in the decision, the command falls back to braking (tilt against
+the velocity by a damping law, thrust holding altitude), counted in `MPCTracker.failures`.
+Every QP stops after `MPCConfig.qp_iterations` active-set iterations, so one decision's
+work is bounded by iteration counts, never by a clock.
 """
 
 from __future__ import annotations
@@ -89,18 +90,26 @@ class MPCConfig(Settings):
     """Weight of the squared separation shortfall (1/m²)."""
     right_hand_bias: float = 0.3
     """Sideways share added to each separating normal (right-hand rule against deadlock)."""
-    rescue_iterations: Annotated[int, Field(ge=0)] = 20
-    """SQP iterations of the second, cold-started solve when the warm-started one fails."""
+    rescue_iterations: Annotated[int, Field(ge=0)] = 10
+    """SQP iterations of a cold-started solve (from the reference): the rescue when the
+    warm-started solve fails, the first solve after a fallback, and the first solve of an
+    episode. On ``tests/data/slow_swarm.yaml`` (seed 0) every cold solve that succeeded
+    took at most 10 but one (17); those that ran on to 12-20 iterations, their QPs at the
+    cap, failed all the same, after 120-210 ms of CPU each. It was 20 before."""
     qp_iterations: Annotated[int, Field(ge=1)] = 50
     """Most active-set iterations of one QP (qrqp) inside an SQP iteration, which bounds a
     solve's work. The QPs that converge on the shipped scenarios take at most 25; a
     degenerate one cycles between two active sets (one rate bound enforced, dropped,
     enforced …) with an unchanged iterate until the cap, which was qrqp's default 1000
     (about 100 ms per QP) before."""
-    rescues_per_decision: Annotated[int, Field(ge=0)] = 2
-    """Most rescue solves in one decision (`MPCTracker.begin_decision`); a further UAV whose
-    warm-started solve fails brakes (the fallback) instead, so that a decision's work stays
-    bounded when many solves fail together."""
+    rescues_per_decision: Annotated[int, Field(ge=1)] = 2
+    """Most rescue solves in one decision (`MPCTracker.begin_decision`): cold-started solves
+    of a UAV whose warm-started solve failed in this decision, or whose last solve fell
+    back to braking. A further such UAV brakes (the fallback) instead, so that a decision's
+    work stays bounded when many solves fail together (one rescue costs up to
+    ``rescue_iterations`` SQP iterations, about 100 ms of CPU when its QPs reach their cap).
+    A UAV's first solve of an episode (or after `MPCTracker.reset`) is cold too, and not
+    counted; the first solve after a fallback was not counted before either."""
     brake_gain: float = 1.0
     """Velocity damping of the fallback command, 1/s."""
 
@@ -134,6 +143,7 @@ class MPCTracker:
         self.failures = np.zeros(n_uavs, dtype=np.int64)
         self.solves = np.zeros(n_uavs, dtype=np.int64)
         self.rescues = np.zeros(n_uavs, dtype=np.int64)
+        self._fell_back = np.zeros(n_uavs, dtype=bool)
         self._rescues_left = cfg.rescues_per_decision
         self._warm: list[np.ndarray | None] = [None] * n_uavs
         self._last_u: list[np.ndarray] = [self.hover_input() for _ in range(n_uavs)]
@@ -250,9 +260,10 @@ class MPCTracker:
         out[:, 2] = np.clip(out[:, 2], self.t_min, self.t_max)
         return out
 
-    def begin_decision(self) -> None:
-        """Start a decision: its rescue solves are counted anew (``rescues_per_decision``)."""
-        self._rescues_left = self.cfg.rescues_per_decision
+    def begin_decision(self, rescues: int | None = None) -> None:
+        """Start a decision: its rescue solves are counted anew, at most ``rescues`` of them
+        (default ``rescues_per_decision``; 0: a UAV that needs a rescue brakes instead)."""
+        self._rescues_left = self.cfg.rescues_per_decision if rescues is None else int(rescues)
 
     def reset(self, uav: int | None = None) -> None:
         """Forget warm starts (one UAV or all)."""
@@ -260,6 +271,7 @@ class MPCTracker:
         for i in idx:
             self._warm[i] = None
             self._last_u[i] = self.hover_input()
+            self._fell_back[i] = False
 
     def brake(self, vel: np.ndarray, z: float, z_ref: float, yaw: float) -> np.ndarray:
         """Fallback command: tilt against the velocity, thrust towards altitude ``z_ref``."""
@@ -310,17 +322,20 @@ class MPCTracker:
         if pos[2] < self.cfg.min_altitude + 0.05:  # taking off: the floor starts below the UAV
             lbx = lbx.copy()
             lbx[NX + 2 : self._nx : NX] = min(self.cfg.min_altitude, float(pos[2]) - 0.05)
-        # warm-started fast solve first; if it fails, a longer solve from the reference
+        # warm-started fast solve first; if it fails, a longer solve from the reference. A
+        # cold solve that follows a failure (the warm solve's now, or the last solve's
+        # fallback) is a rescue, drawn from the decision's budget.
         attempts = [(self.solver, self._warm[uav])] if self._warm[uav] is not None else []
-        if not attempts or self._rescues_left > 0:
+        rescue = bool(attempts) or bool(self._fell_back[uav])
+        if not rescue or self._rescues_left > 0:
             attempts.append((self.rescue, cold))
         w = None
-        for k, (solver, guess) in enumerate(attempts):
-            if k > 0:
+        for solver, guess in attempts:
+            if solver is self.rescue and rescue:
                 self._rescues_left -= 1
             w = self._attempt(solver, guess, p, lbx)
             if w is not None:
-                self.rescues[uav] += int(solver is self.rescue and k > 0)
+                self.rescues[uav] += int(solver is self.rescue and rescue)
                 break
         if w is None:
             return self._fallback(uav, pos, vel, ref_pos, yaw)
@@ -329,6 +344,7 @@ class MPCTracker:
         self._warm[uav] = np.r_[
             np.vstack([xs[1:], xs[-1:]]).ravel(), np.vstack([us[1:], us[-1:]]).ravel()
         ]
+        self._fell_back[uav] = False
         u = np.clip(us[0], [-self.tilt, -self.tilt, self.t_min], [self.tilt, self.tilt, self.t_max])
         self._last_u[uav] = u
         return u, True
@@ -384,6 +400,7 @@ class MPCTracker:
         """Count a failure and return the braking command (altitude: reference or current)."""
         self.failures[uav] += 1
         self._warm[uav] = None
+        self._fell_back[uav] = True
         z_ref = float(ref_pos[0, 2]) if np.isfinite(ref_pos[0, 2]) else float(pos[2])
         u = self.brake(vel, float(pos[2]), z_ref, yaw)
         self._last_u[uav] = u

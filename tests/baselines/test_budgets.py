@@ -151,3 +151,43 @@ def test_a_decision_plans_within_its_check_budget_and_defers_the_rest(
     assert tight.deferred == 1
     tight.act(make_percept(sim))
     assert searching(tight) == 3 and tight.deferred == 1
+
+
+def _failing_warm_start(pipe: ClassicalPipeline) -> None:
+    """Give UAV 0 a warm start hovering at its position with inputs far out of bounds: two
+    SQP iterations do not bring them back, so its warm-started solve fails and it needs a
+    rescue."""
+    tracker = pipe.tracker
+    n = tracker.cfg.horizon
+    here = np.asarray(pipe.percept.pos[0], dtype=float)
+    tracker._warm[0] = np.r_[np.tile(np.r_[here, np.zeros(5)], n + 1), np.full(3 * n, 100.0)]
+
+
+@pytest.mark.parametrize("cost", [0, 400])
+def test_a_decision_that_planned_heavily_runs_no_rescue(
+        monkeypatch: pytest.MonkeyPatch, cost: int) -> None:
+    import baselines.pipeline as pipeline
+
+    def costly(*args: object, **kw: object) -> np.ndarray:
+        """Connect a search pattern as the pipeline does, and say it cost ``cost`` checks."""
+        points = connect(*args, **kw)
+        args[-1].checks += cost  # type: ignore[attr-defined]
+        return points
+
+    connect = pipeline.connect_waypoints
+    monkeypatch.setattr(pipeline, "connect_waypoints", costly)
+    pipe, sim = _all_transits_due(10**9)
+    assert 3 * cost > pipe.cfg.rescue_checks or cost == 0
+    pipe.percept = make_percept(sim)
+    _failing_warm_start(pipe)
+    before = pipe.planning.checks
+    pipe.act(pipe.percept)
+    tracker = pipe.tracker
+    assert pipe.planning.checks - before >= 3 * cost
+    if cost:  # three searches planned at 400 checks each: UAV 0 brakes for this decision
+        assert (tracker.rescues[0], tracker.failures[0]) == (0, 1)
+        # the next decision (no planning) rescues it: its last solve fell back
+        pipe.act(make_percept(sim))
+        assert (tracker.rescues[0], tracker.failures[0]) == (1, 1)
+    else:
+        assert (tracker.rescues[0], tracker.failures[0]) == (1, 0)

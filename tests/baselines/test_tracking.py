@@ -170,3 +170,72 @@ def test_rescues_per_decision_bound_the_rescue_solves() -> None:
     assert not solve(1) and tracker.failures.tolist() == [0, 1]  # no rescue left: it brakes
     tracker.begin_decision()
     assert solve(1) and tracker.rescues.tolist() == [1, 1]
+
+
+def _replay(tracker: MPCTracker, case: np.lib.npyio.NpzFile,
+            rescues: int | None = None) -> tuple[np.ndarray, bool]:
+    """Solve a recorded MPC case as UAV 0 of ``tracker``: its warm start (none when empty),
+    last input and whether its last solve fell back, then the solve's own arguments."""
+    tracker._warm[0] = case["warm"].copy() if case["warm"].size else None
+    tracker._last_u[0] = case["last_u"].copy()
+    tracker._fell_back[0] = bool(case["fell_back"])
+    tracker.begin_decision(rescues)
+    return tracker.solve(0, case["pos"], case["vel"], case["roll_pitch"], float(case["yaw"]),
+                         case["ref_pos"], case["ref_vel"], case["ref_acc"], case["others"])
+
+
+def test_a_failing_rescue_stops_at_its_iteration_cap_and_the_uav_brakes() -> None:
+    # tests/data/slow_swarm.yaml, seed 0: the first solve of a UAV after a fallback, cold
+    # started; with 20 SQP iterations it failed after running all 20 (about 200 ms of CPU)
+    case = np.load(DATA / "mpc_failing_rescue.npz")
+    assert not case["warm"].size and bool(case["fell_back"])
+    former = _slow_tracker(rescue_iterations=20)
+    u_former, ok_former = _replay(former, case)
+    assert not ok_former and former.rescue.stats()["iter_count"] == 20
+    tracker = _slow_tracker()
+    u, ok = _replay(tracker, case)
+    cap = tracker.cfg.rescue_iterations
+    assert cap == 10 and tracker.rescue.stats()["iter_count"] == cap
+    # it fails all the same, so the UAV brakes: a finite command within the tilt and thrust
+    # limits, the braking law's, the same as before
+    assert not ok and tracker.failures[0] == 1 and tracker.rescues[0] == 0
+    assert np.all(np.isfinite(u))
+    assert np.all(np.abs(u[:2]) <= tracker.tilt) and tracker.t_min <= u[2] <= tracker.t_max
+    z_ref = float(case["ref_pos"][0, 2])
+    brake = tracker.brake(case["vel"], float(case["pos"][2]), z_ref, float(case["yaw"]))
+    np.testing.assert_array_equal(u, brake)
+    np.testing.assert_array_equal(u, u_former)
+
+
+def test_a_rescue_is_drawn_from_the_decision_budget_after_a_fallback() -> None:
+    case = np.load(DATA / "mpc_failing_rescue.npz")
+    tracker = _slow_tracker()
+    calls = []
+    attempt = tracker._attempt
+
+    def counted(*args: object) -> np.ndarray | None:
+        calls.append(args[0])
+        return attempt(*args)  # type: ignore[arg-type]
+
+    tracker._attempt = counted  # type: ignore[method-assign]
+    # no rescue left in the decision: the UAV that fell back brakes again without a solve
+    _, ok = _replay(tracker, case, rescues=0)
+    assert not ok and calls == [] and tracker.failures[0] == 1
+    # with the decision's budget, it is rescued (cold, from the reference) and pays for it
+    _replay(tracker, case)
+    left = tracker.cfg.rescues_per_decision - 1
+    assert calls == [tracker.rescue] and tracker._rescues_left == left
+
+
+def test_a_cold_solve_within_the_caps_is_unchanged_bit_for_bit() -> None:
+    # slow_swarm, seed 0: a UAV's first solve, cold started, that converged in 7 SQP
+    # iterations: the rescue iteration cap (20 before, 10 now) does not reach it
+    case = np.load(DATA / "mpc_cold_solve.npz")
+    results = {}
+    for cap in (10, 20):
+        tracker = _slow_tracker(rescue_iterations=cap)
+        results[cap] = _replay(tracker, case)
+        assert results[cap][1] and tracker.rescue.stats()["iter_count"] == 7
+        assert tracker.rescues[0] == 0  # a first solve is no rescue
+    np.testing.assert_array_equal(results[10][0], results[20][0])
+    np.testing.assert_array_equal(results[10][0], case["u"])

@@ -40,7 +40,8 @@ Definitions (one row of ``results.csv`` per episode):
 - ``brakes``: UAV-decisions on which the safety filter found no safe command (its QP was
   infeasible) and braked, from ``stats()["brakes"]``; 0 for methods without one.
 - ``rescues``: solves of the classical pipeline's MPC that needed its longer, cold-started
-  rescue solve (``stats()["rescues"]``); 0 for methods without one.
+  rescue solve, because the warm-started one failed or the UAV's last solve fell back to
+  braking (``stats()["rescues"]``); 0 for methods without one.
 - ``clock_stops``: planner attempts a wall-clock cap ended before their work budget
   (``stats()["clock_stops"]``): always 0 unless a real-time mode is switched on; above 0 the
   episode depends on the machine's load and the report warns.

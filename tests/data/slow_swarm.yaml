@@ -1,6 +1,6 @@
 # The slow case of the classical pipeline's decisions: 10 UAVs over a 100 m × 100 m arena with
 # 8 obstacles, 8 targets whose reports are 4-9 m off with a 6 m sigma (so searches are wide and
-# widened again and again), and a 150 s episode. `recon perf --only pipeline_decisions`
+# widened again and again), and a 150 s episode. `recon perf --only decisions`
 # profiles it; decision CPU times of the MPC's rescue solves grew with exactly this mix.
 name: slow_swarm
 description: 10 UAVs, 8 poorly reported targets, a 100 m × 100 m arena with 8 obstacles, 150 s.

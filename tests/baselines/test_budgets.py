@@ -166,16 +166,16 @@ def _failing_warm_start(pipe: ClassicalPipeline) -> None:
 @pytest.mark.parametrize("cost", [0, 400])
 def test_a_decision_that_planned_heavily_runs_no_rescue(
         monkeypatch: pytest.MonkeyPatch, cost: int) -> None:
-    import baselines.pipeline as pipeline
+    import baselines.search as search
 
     def costly(*args: object, **kw: object) -> np.ndarray:
-        """Connect a search pattern as the pipeline does, and say it cost ``cost`` checks."""
+        """Connect a search pattern as the search does, and say it cost ``cost`` checks."""
         points = connect(*args, **kw)
         args[-1].checks += cost  # type: ignore[attr-defined]
         return points
 
-    connect = pipeline.connect_waypoints
-    monkeypatch.setattr(pipeline, "connect_waypoints", costly)
+    connect = search.connect_waypoints
+    monkeypatch.setattr(search, "connect_waypoints", costly)
     pipe, sim = _all_transits_due(10**9)
     assert 3 * cost > pipe.cfg.rescue_checks or cost == 0
     pipe.percept = make_percept(sim)

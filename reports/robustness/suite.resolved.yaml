@@ -9,6 +9,7 @@ scenarios:
 - scenarios/robustness/paper_wind6.yaml
 - scenarios/robustness/paper_failure.yaml
 - scenarios/robustness/paper_noisy.yaml
+families: []
 methods:
 - name: sweep
 - name: classical

@@ -1,0 +1,114 @@
+# Draw 110008 of family clutter (scenarios/families/clutter.yaml), sweep cell 6.
+# Drawn parameters: target_count = 2, high_share = 0.5, report_sigma = 5, obstacle_count = 10, n_uavs = 3, n_targets = 2, n_obstacles = 10.
+# The same draw on every machine: recon generate FAMILY --draws N.
+name: clutter-c06-110008
+description: Draw 110008 of family clutter.
+arena:
+  x: [0.0, 40.0]
+  y: [0.0, 40.0]
+  z: [0.0, 10.0]
+  cell_size: 0.5
+timing: {physics_dt: 0.005, sensor_dt: 0.05, decision_dt: 0.1, log_dt: 0.05, max_steps: 400}
+uavs:
+  airframe: airsim_generic
+  starts:
+  - position: [3.0, 3.0, 0.0]
+    yaw_deg: 45.0
+  - position: [5.0, 3.0, 0.0]
+    yaw_deg: 48.6
+  - position: [3.0, 5.0, 0.0]
+    yaw_deg: 41.4
+  start_jitter: 0.3
+  cruise_altitude: 5.0
+  cruise_speed: 5.0
+  safety_distance: 1.0
+  camera: {view_angle_deg: 8.0, mount: body}
+  range_sensors: {count: 8, max_range: 10.0, sees_uavs: true, noise_std: 0.0}
+reward:
+  weights: {safe: 1.0, priority: 1.0, speed: 0.1, guide: 0.02, finish: 1.0}
+  collision_penalty: -5.0
+  out_of_bounds_penalty: -10.0
+  target_proximity_penalty: -1.0
+  obstacle_distance: 1.0
+  teammate_distance_factor: 1.0
+  target_distance: 1.0
+  speed_gain: 0.03
+  backward_penalty: -0.1
+  guide_distance_scale: 10.0
+  finish_reward: 200.0
+  finish_split: flat
+  priority_gain: 5.0
+  priority_split: flat
+  priority_distance: geodesic
+  priority_clearance: 2.0
+  separation_gain: 20.0
+  separation_distance: 3.0
+  priority_when_done: others
+env: {coverage_window: 9, lose_on_collision: true, end_on_loss: false, task_allocation: nearest}
+assignment: {cost: length, objective: weighted, cost_weight: 0.01}
+targets:
+- id: high00
+  value_class: high
+  value: 10.0
+  required_uavs: 2
+  position: [35.953, 17.943, 0.0]
+  threat_radius: 1.5
+  report: {position: null, sigma: 5.0}
+- id: low01
+  value_class: low
+  value: 1.0
+  required_uavs: 1
+  position: [25.723, 5.938, 0.0]
+  threat_radius: 1.0
+  report: {position: null, sigma: 5.0}
+obstacles:
+- id: o001
+  type: cylinder
+  center: [17.389, 34.3]
+  radius: 0.929
+  height: 7.156
+- id: o002
+  type: cylinder
+  center: [32.439, 33.241]
+  radius: 0.469
+  height: 7.492
+- id: o003
+  type: cylinder
+  center: [20.913, 3.4]
+  radius: 0.84
+  height: 7.748
+- id: o004
+  type: cylinder
+  center: [1.037, 39.205]
+  radius: 0.734
+  height: 7.098
+- id: o005
+  type: cylinder
+  center: [8.2, 37.399]
+  radius: 0.447
+  height: 8.14
+- id: o006
+  type: cylinder
+  center: [4.329, 18.753]
+  radius: 0.589
+  height: 8.854
+- id: o007
+  type: cylinder
+  center: [1.148, 24.699]
+  radius: 0.942
+  height: 7.036
+- id: o008
+  type: cylinder
+  center: [6.726, 33.919]
+  radius: 0.808
+  height: 8.758
+- id: o009
+  type: cylinder
+  center: [36.5, 5.606]
+  radius: 0.513
+  height: 8.584
+- id: o010
+  type: cylinder
+  center: [15.198, 5.2]
+  radius: 0.738
+  height: 8.116

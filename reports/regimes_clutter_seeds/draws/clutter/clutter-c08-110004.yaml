@@ -1,0 +1,164 @@
+# Draw 110004 of family clutter (scenarios/families/clutter.yaml), sweep cell 8.
+# Drawn parameters: target_count = 2, high_share = 0.5, report_sigma = 0.5, obstacle_count = 20, n_uavs = 3, n_targets = 2, n_obstacles = 20.
+# The same draw on every machine: recon generate FAMILY --draws N.
+name: clutter-c08-110004
+description: Draw 110004 of family clutter.
+arena:
+  x: [0.0, 40.0]
+  y: [0.0, 40.0]
+  z: [0.0, 10.0]
+  cell_size: 0.5
+timing: {physics_dt: 0.005, sensor_dt: 0.05, decision_dt: 0.1, log_dt: 0.05, max_steps: 400}
+uavs:
+  airframe: airsim_generic
+  starts:
+  - position: [3.0, 3.0, 0.0]
+    yaw_deg: 45.0
+  - position: [5.0, 3.0, 0.0]
+    yaw_deg: 48.6
+  - position: [3.0, 5.0, 0.0]
+    yaw_deg: 41.4
+  start_jitter: 0.3
+  cruise_altitude: 5.0
+  cruise_speed: 5.0
+  safety_distance: 1.0
+  camera: {view_angle_deg: 8.0, mount: body}
+  range_sensors: {count: 8, max_range: 10.0, sees_uavs: true, noise_std: 0.0}
+reward:
+  weights: {safe: 1.0, priority: 1.0, speed: 0.1, guide: 0.02, finish: 1.0}
+  collision_penalty: -5.0
+  out_of_bounds_penalty: -10.0
+  target_proximity_penalty: -1.0
+  obstacle_distance: 1.0
+  teammate_distance_factor: 1.0
+  target_distance: 1.0
+  speed_gain: 0.03
+  backward_penalty: -0.1
+  guide_distance_scale: 10.0
+  finish_reward: 200.0
+  finish_split: flat
+  priority_gain: 5.0
+  priority_split: flat
+  priority_distance: geodesic
+  priority_clearance: 2.0
+  separation_gain: 20.0
+  separation_distance: 3.0
+  priority_when_done: others
+env: {coverage_window: 9, lose_on_collision: true, end_on_loss: false, task_allocation: nearest}
+assignment: {cost: length, objective: weighted, cost_weight: 0.01}
+targets:
+- id: high00
+  value_class: high
+  value: 10.0
+  required_uavs: 2
+  position: [32.366, 4.4, 0.0]
+  threat_radius: 1.5
+  report: {position: null, sigma: 0.5}
+- id: low01
+  value_class: low
+  value: 1.0
+  required_uavs: 1
+  position: [37.379, 13.788, 0.0]
+  threat_radius: 1.0
+  report: {position: null, sigma: 0.5}
+obstacles:
+- id: o001
+  type: cylinder
+  center: [24.974, 34.134]
+  radius: 0.57
+  height: 7.376
+- id: o002
+  type: cylinder
+  center: [2.14, 21.304]
+  radius: 0.518
+  height: 7.264
+- id: o003
+  type: cylinder
+  center: [24.685, 30.113]
+  radius: 0.57
+  height: 8.964
+- id: o004
+  type: cylinder
+  center: [21.142, 25.981]
+  radius: 0.968
+  height: 7.682
+- id: o005
+  type: cylinder
+  center: [21.67, 12.869]
+  radius: 0.644
+  height: 8.794
+- id: o006
+  type: cylinder
+  center: [34.894, 18.112]
+  radius: 0.79
+  height: 7.02
+- id: o007
+  type: cylinder
+  center: [4.956, 29.319]
+  radius: 0.787
+  height: 8.808
+- id: o008
+  type: cylinder
+  center: [17.65, 17.8]
+  radius: 0.618
+  height: 7.31
+- id: o009
+  type: cylinder
+  center: [22.57, 21.339]
+  radius: 0.414
+  height: 8.02
+- id: o010
+  type: cylinder
+  center: [34.735, 28.669]
+  radius: 0.944
+  height: 8.834
+- id: o011
+  type: cylinder
+  center: [15.107, 26.19]
+  radius: 0.886
+  height: 8.474
+- id: o012
+  type: cylinder
+  center: [35.02, 8.597]
+  radius: 0.61
+  height: 7.75
+- id: o013
+  type: cylinder
+  center: [37.505, 37.546]
+  radius: 0.964
+  height: 8.256
+- id: o014
+  type: cylinder
+  center: [18.356, 28.931]
+  radius: 0.574
+  height: 8.15
+- id: o015
+  type: cylinder
+  center: [19.372, 7.451]
+  radius: 0.748
+  height: 8.018
+- id: o016
+  type: cylinder
+  center: [28.529, 1.432]
+  radius: 0.651
+  height: 7.148
+- id: o017
+  type: cylinder
+  center: [28.722, 37.826]
+  radius: 0.979
+  height: 7.47
+- id: o018
+  type: cylinder
+  center: [21.681, 18.174]
+  radius: 0.634
+  height: 8.224
+- id: o019
+  type: cylinder
+  center: [31.033, 32.374]
+  radius: 0.961
+  height: 8.638
+- id: o020
+  type: cylinder
+  center: [2.84, 15.659]
+  radius: 0.911
+  height: 7.2

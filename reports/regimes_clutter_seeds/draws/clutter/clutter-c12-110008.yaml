@@ -1,0 +1,214 @@
+# Draw 110008 of family clutter (scenarios/families/clutter.yaml), sweep cell 12.
+# Drawn parameters: target_count = 2, high_share = 0.5, report_sigma = 0.5, obstacle_count = 30, n_uavs = 3, n_targets = 2, n_obstacles = 30.
+# The same draw on every machine: recon generate FAMILY --draws N.
+name: clutter-c12-110008
+description: Draw 110008 of family clutter.
+arena:
+  x: [0.0, 40.0]
+  y: [0.0, 40.0]
+  z: [0.0, 10.0]
+  cell_size: 0.5
+timing: {physics_dt: 0.005, sensor_dt: 0.05, decision_dt: 0.1, log_dt: 0.05, max_steps: 400}
+uavs:
+  airframe: airsim_generic
+  starts:
+  - position: [3.0, 3.0, 0.0]
+    yaw_deg: 45.0
+  - position: [5.0, 3.0, 0.0]
+    yaw_deg: 48.6
+  - position: [3.0, 5.0, 0.0]
+    yaw_deg: 41.4
+  start_jitter: 0.3
+  cruise_altitude: 5.0
+  cruise_speed: 5.0
+  safety_distance: 1.0
+  camera: {view_angle_deg: 8.0, mount: body}
+  range_sensors: {count: 8, max_range: 10.0, sees_uavs: true, noise_std: 0.0}
+reward:
+  weights: {safe: 1.0, priority: 1.0, speed: 0.1, guide: 0.02, finish: 1.0}
+  collision_penalty: -5.0
+  out_of_bounds_penalty: -10.0
+  target_proximity_penalty: -1.0
+  obstacle_distance: 1.0
+  teammate_distance_factor: 1.0
+  target_distance: 1.0
+  speed_gain: 0.03
+  backward_penalty: -0.1
+  guide_distance_scale: 10.0
+  finish_reward: 200.0
+  finish_split: flat
+  priority_gain: 5.0
+  priority_split: flat
+  priority_distance: geodesic
+  priority_clearance: 2.0
+  separation_gain: 20.0
+  separation_distance: 3.0
+  priority_when_done: others
+env: {coverage_window: 9, lose_on_collision: true, end_on_loss: false, task_allocation: nearest}
+assignment: {cost: length, objective: weighted, cost_weight: 0.01}
+targets:
+- id: high00
+  value_class: high
+  value: 10.0
+  required_uavs: 2
+  position: [35.953, 17.943, 0.0]
+  threat_radius: 1.5
+  report: {position: null, sigma: 0.5}
+- id: low01
+  value_class: low
+  value: 1.0
+  required_uavs: 1
+  position: [25.723, 5.938, 0.0]
+  threat_radius: 1.0
+  report: {position: null, sigma: 0.5}
+obstacles:
+- id: o001
+  type: cylinder
+  center: [17.389, 34.3]
+  radius: 0.929
+  height: 7.156
+- id: o002
+  type: cylinder
+  center: [32.439, 33.241]
+  radius: 0.469
+  height: 7.492
+- id: o003
+  type: cylinder
+  center: [20.913, 3.4]
+  radius: 0.84
+  height: 7.748
+- id: o004
+  type: cylinder
+  center: [1.037, 39.205]
+  radius: 0.734
+  height: 7.098
+- id: o005
+  type: cylinder
+  center: [8.2, 37.399]
+  radius: 0.447
+  height: 8.14
+- id: o006
+  type: cylinder
+  center: [4.329, 18.753]
+  radius: 0.589
+  height: 8.854
+- id: o007
+  type: cylinder
+  center: [1.148, 24.699]
+  radius: 0.942
+  height: 7.036
+- id: o008
+  type: cylinder
+  center: [6.726, 33.919]
+  radius: 0.808
+  height: 8.758
+- id: o009
+  type: cylinder
+  center: [36.5, 5.606]
+  radius: 0.513
+  height: 8.584
+- id: o010
+  type: cylinder
+  center: [15.198, 5.2]
+  radius: 0.738
+  height: 8.116
+- id: o011
+  type: cylinder
+  center: [19.422, 22.851]
+  radius: 0.616
+  height: 7.016
+- id: o012
+  type: cylinder
+  center: [29.258, 1.322]
+  radius: 0.581
+  height: 8.642
+- id: o013
+  type: cylinder
+  center: [19.658, 8.086]
+  radius: 0.831
+  height: 8.42
+- id: o014
+  type: cylinder
+  center: [38.67, 16.058]
+  radius: 0.404
+  height: 8.194
+- id: o015
+  type: cylinder
+  center: [21.516, 34.921]
+  radius: 0.649
+  height: 7.606
+- id: o016
+  type: cylinder
+  center: [24.356, 30.895]
+  radius: 0.441
+  height: 8.47
+- id: o017
+  type: cylinder
+  center: [24.836, 21.746]
+  radius: 0.881
+  height: 7.486
+- id: o018
+  type: cylinder
+  center: [12.44, 30.611]
+  radius: 0.637
+  height: 8.096
+- id: o019
+  type: cylinder
+  center: [28.684, 24.734]
+  radius: 0.824
+  height: 7.348
+- id: o020
+  type: cylinder
+  center: [31.092, 36.74]
+  radius: 0.423
+  height: 8.74
+- id: o021
+  type: cylinder
+  center: [32.525, 17.05]
+  radius: 0.702
+  height: 7.126
+- id: o022
+  type: cylinder
+  center: [14.364, 0.968]
+  radius: 0.715
+  height: 8.886
+- id: o023
+  type: cylinder
+  center: [1.324, 34.368]
+  radius: 0.501
+  height: 7.818
+- id: o024
+  type: cylinder
+  center: [11.679, 25.073]
+  radius: 0.709
+  height: 7.026
+- id: o025
+  type: cylinder
+  center: [20.715, 30.408]
+  radius: 0.448
+  height: 7.714
+- id: o026
+  type: cylinder
+  center: [38.042, 21.274]
+  radius: 0.552
+  height: 8.858
+- id: o027
+  type: cylinder
+  center: [38.48, 9.915]
+  radius: 0.912
+  height: 8.48
+- id: o028
+  type: cylinder
+  center: [33.063, 22.0]
+  radius: 0.688
+  height: 7.59
+- id: o029
+  type: cylinder
+  center: [34.831, 35.89]
+  radius: 0.953
+  height: 7.99
+- id: o030
+  type: cylinder
+  center: [27.249, 33.203]
+  radius: 0.514
+  height: 7.524

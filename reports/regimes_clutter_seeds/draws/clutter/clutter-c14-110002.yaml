@@ -1,0 +1,214 @@
+# Draw 110002 of family clutter (scenarios/families/clutter.yaml), sweep cell 14.
+# Drawn parameters: target_count = 2, high_share = 0.5, report_sigma = 5, obstacle_count = 30, n_uavs = 3, n_targets = 2, n_obstacles = 30.
+# The same draw on every machine: recon generate FAMILY --draws N.
+name: clutter-c14-110002
+description: Draw 110002 of family clutter.
+arena:
+  x: [0.0, 40.0]
+  y: [0.0, 40.0]
+  z: [0.0, 10.0]
+  cell_size: 0.5
+timing: {physics_dt: 0.005, sensor_dt: 0.05, decision_dt: 0.1, log_dt: 0.05, max_steps: 400}
+uavs:
+  airframe: airsim_generic
+  starts:
+  - position: [3.0, 3.0, 0.0]
+    yaw_deg: 45.0
+  - position: [5.0, 3.0, 0.0]
+    yaw_deg: 48.6
+  - position: [3.0, 5.0, 0.0]
+    yaw_deg: 41.4
+  start_jitter: 0.3
+  cruise_altitude: 5.0
+  cruise_speed: 5.0
+  safety_distance: 1.0
+  camera: {view_angle_deg: 8.0, mount: body}
+  range_sensors: {count: 8, max_range: 10.0, sees_uavs: true, noise_std: 0.0}
+reward:
+  weights: {safe: 1.0, priority: 1.0, speed: 0.1, guide: 0.02, finish: 1.0}
+  collision_penalty: -5.0
+  out_of_bounds_penalty: -10.0
+  target_proximity_penalty: -1.0
+  obstacle_distance: 1.0
+  teammate_distance_factor: 1.0
+  target_distance: 1.0
+  speed_gain: 0.03
+  backward_penalty: -0.1
+  guide_distance_scale: 10.0
+  finish_reward: 200.0
+  finish_split: flat
+  priority_gain: 5.0
+  priority_split: flat
+  priority_distance: geodesic
+  priority_clearance: 2.0
+  separation_gain: 20.0
+  separation_distance: 3.0
+  priority_when_done: others
+env: {coverage_window: 9, lose_on_collision: true, end_on_loss: false, task_allocation: nearest}
+assignment: {cost: length, objective: weighted, cost_weight: 0.01}
+targets:
+- id: high00
+  value_class: high
+  value: 10.0
+  required_uavs: 2
+  position: [26.445, 23.347, 0.0]
+  threat_radius: 1.5
+  report: {position: null, sigma: 5.0}
+- id: low01
+  value_class: low
+  value: 1.0
+  required_uavs: 1
+  position: [21.658, 18.745, 0.0]
+  threat_radius: 1.0
+  report: {position: null, sigma: 5.0}
+obstacles:
+- id: o001
+  type: cylinder
+  center: [16.788, 10.618]
+  radius: 0.901
+  height: 7.53
+- id: o002
+  type: cylinder
+  center: [38.948, 5.33]
+  radius: 0.719
+  height: 7.99
+- id: o003
+  type: cylinder
+  center: [26.716, 0.457]
+  radius: 0.456
+  height: 8.142
+- id: o004
+  type: cylinder
+  center: [18.607, 23.674]
+  radius: 0.936
+  height: 8.212
+- id: o005
+  type: cylinder
+  center: [16.95, 32.401]
+  radius: 0.758
+  height: 8.252
+- id: o006
+  type: cylinder
+  center: [34.052, 31.341]
+  radius: 0.446
+  height: 8.054
+- id: o007
+  type: cylinder
+  center: [37.718, 1.899]
+  radius: 0.457
+  height: 7.822
+- id: o008
+  type: cylinder
+  center: [12.076, 30.403]
+  radius: 0.772
+  height: 8.268
+- id: o009
+  type: cylinder
+  center: [7.384, 11.575]
+  radius: 0.644
+  height: 8.728
+- id: o010
+  type: cylinder
+  center: [26.982, 4.724]
+  radius: 0.964
+  height: 7.874
+- id: o011
+  type: cylinder
+  center: [37.761, 29.121]
+  radius: 0.914
+  height: 8.862
+- id: o012
+  type: cylinder
+  center: [30.169, 11.844]
+  radius: 0.779
+  height: 8.65
+- id: o013
+  type: cylinder
+  center: [11.013, 12.611]
+  radius: 0.722
+  height: 8.4
+- id: o014
+  type: cylinder
+  center: [7.847, 32.225]
+  radius: 0.955
+  height: 8.618
+- id: o015
+  type: cylinder
+  center: [26.438, 37.162]
+  radius: 0.539
+  height: 7.684
+- id: o016
+  type: cylinder
+  center: [9.72, 17.18]
+  radius: 0.928
+  height: 8.378
+- id: o017
+  type: cylinder
+  center: [7.601, 27.939]
+  radius: 0.82
+  height: 7.044
+- id: o018
+  type: cylinder
+  center: [23.99, 9.535]
+  radius: 0.943
+  height: 7.812
+- id: o019
+  type: cylinder
+  center: [30.22, 17.864]
+  radius: 0.603
+  height: 8.362
+- id: o020
+  type: cylinder
+  center: [15.219, 3.344]
+  radius: 0.933
+  height: 8.382
+- id: o021
+  type: cylinder
+  center: [22.654, 22.059]
+  radius: 0.944
+  height: 7.076
+- id: o022
+  type: cylinder
+  center: [24.57, 25.653]
+  radius: 0.906
+  height: 8.92
+- id: o023
+  type: cylinder
+  center: [4.188, 29.86]
+  radius: 0.889
+  height: 7.818
+- id: o024
+  type: cylinder
+  center: [36.76, 34.326]
+  radius: 0.86
+  height: 8.848
+- id: o025
+  type: cylinder
+  center: [1.752, 22.075]
+  radius: 0.589
+  height: 7.532
+- id: o026
+  type: cylinder
+  center: [17.799, 14.896]
+  radius: 0.517
+  height: 7.586
+- id: o027
+  type: cylinder
+  center: [3.812, 18.379]
+  radius: 0.646
+  height: 7.938
+- id: o028
+  type: cylinder
+  center: [33.403, 15.843]
+  radius: 0.857
+  height: 8.318
+- id: o029
+  type: cylinder
+  center: [26.915, 12.202]
+  radius: 0.419
+  height: 8.258
+- id: o030
+  type: cylinder
+  center: [29.5, 28.35]
+  radius: 0.555
+  height: 8.712

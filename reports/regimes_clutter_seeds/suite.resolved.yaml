@@ -1,0 +1,189 @@
+name: regimes_clutter_seeds
+description: "Clutter \xD7 report error, 10 test draws per cell, for the classical\
+  \ pipeline and VDN trained over the clutter family on five seeds, shielded."
+scenarios:
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c00-110000.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c01-110000.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c02-110000.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c03-110000.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c04-110000.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c05-110000.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c06-110000.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c07-110000.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c08-110000.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c09-110000.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c10-110000.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c11-110000.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c12-110000.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c13-110000.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c14-110000.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c15-110000.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c00-110001.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c01-110001.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c02-110001.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c03-110001.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c04-110001.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c05-110001.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c06-110001.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c07-110001.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c08-110001.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c09-110001.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c10-110001.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c11-110001.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c12-110001.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c13-110001.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c14-110001.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c15-110001.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c00-110002.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c01-110002.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c02-110002.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c03-110002.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c04-110002.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c05-110002.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c06-110002.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c07-110002.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c08-110002.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c09-110002.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c10-110002.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c11-110002.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c12-110002.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c13-110002.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c14-110002.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c15-110002.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c00-110003.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c01-110003.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c02-110003.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c03-110003.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c04-110003.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c05-110003.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c06-110003.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c07-110003.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c08-110003.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c09-110003.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c10-110003.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c11-110003.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c12-110003.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c13-110003.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c14-110003.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c15-110003.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c00-110004.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c01-110004.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c02-110004.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c03-110004.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c04-110004.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c05-110004.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c06-110004.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c07-110004.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c08-110004.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c09-110004.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c10-110004.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c11-110004.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c12-110004.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c13-110004.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c14-110004.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c15-110004.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c00-110005.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c01-110005.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c02-110005.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c03-110005.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c04-110005.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c05-110005.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c06-110005.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c07-110005.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c08-110005.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c09-110005.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c10-110005.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c11-110005.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c12-110005.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c13-110005.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c14-110005.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c15-110005.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c00-110006.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c01-110006.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c02-110006.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c03-110006.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c04-110006.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c05-110006.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c06-110006.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c07-110006.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c08-110006.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c09-110006.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c10-110006.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c11-110006.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c12-110006.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c13-110006.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c14-110006.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c15-110006.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c00-110007.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c01-110007.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c02-110007.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c03-110007.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c04-110007.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c05-110007.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c06-110007.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c07-110007.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c08-110007.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c09-110007.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c10-110007.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c11-110007.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c12-110007.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c13-110007.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c14-110007.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c15-110007.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c00-110008.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c01-110008.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c02-110008.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c03-110008.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c04-110008.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c05-110008.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c06-110008.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c07-110008.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c08-110008.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c09-110008.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c10-110008.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c11-110008.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c12-110008.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c13-110008.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c14-110008.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c15-110008.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c00-110009.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c01-110009.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c02-110009.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c03-110009.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c04-110009.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c05-110009.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c06-110009.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c07-110009.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c08-110009.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c09-110009.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c10-110009.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c11-110009.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c12-110009.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c13-110009.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c14-110009.yaml
+- reports/regimes_clutter_seeds/draws/clutter/clutter-c15-110009.yaml
+families:
+- family: scenarios/families/clutter.yaml
+  draws: 10
+  split: test
+  start: 0
+  sweep: true
+methods:
+- name: classical
+- name: vdn-shield
+  label: vdn-shield-clutter
+  train:
+    episodes: 1500
+    seed: 0
+    seeds:
+    - 0
+    - 1
+    - 2
+    - 3
+    - 4
+    options:
+      preset: paper
+    family: scenarios/families/clutter.yaml
+seeds:
+- 0
+keep_logs: 0

@@ -110,3 +110,22 @@ def logged_run(run: Path, scenario: Path, logger: str) -> dict[str, list[tuple[i
     assert any(t.startswith("eval/") for t in expected)
     assert {"curve/team_return", "curve/epsilon", "curve/loss"} <= set(expected)
     return expected
+
+
+def killed_and_resumed(cfg: object, folder: Path) -> tuple[object, object]:
+    """A cue-game run of ``cfg`` (seed 3, 40 episodes) played whole in ``folder/full`` and,
+    in ``folder/cut``, killed after 28 episodes and resumed; asserts the two curves are the
+    same and returns (the whole run's trainer loaded from its checkpoint, the resumed
+    trainer) for the caller to compare their learners."""
+    from toolkit.learn.toy import CueGameBatch
+    from toolkit.learn.train import CURVE_CSV, Trainer
+
+    full, cut = folder / "full", folder / "cut"
+    Trainer(cfg, CueGameBatch(4), full, seed=3).run(episodes=40, progress=False)
+    Trainer(cfg, CueGameBatch(4), cut, seed=3).run(episodes=40, progress=False, stop_after=28)
+    resumed = Trainer(cfg, CueGameBatch(4), cut, seed=3)
+    resumed.run(episodes=40, resume=True, progress=False)
+    assert (full / CURVE_CSV).read_text() == (cut / CURVE_CSV).read_text()
+    again = Trainer(cfg, CueGameBatch(4), full, seed=3)
+    again.load_checkpoint(full / "checkpoint.pt")
+    return again, resumed

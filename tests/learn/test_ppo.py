@@ -8,6 +8,7 @@ import math
 import numpy as np
 import pytest
 import torch
+from learn_helpers import killed_and_resumed
 
 from toolkit.learn.config import LearnerConfig, preset
 from toolkit.learn.onpolicy.ppo import PPOLearner, sample
@@ -19,8 +20,8 @@ from toolkit.learn.onpolicy.ppo_math import (
 )
 from toolkit.learn.protocol import Episodes
 from toolkit.learn.spec import EnvSpec
-from toolkit.learn.toy import CueGameBatch, MatrixGameBatch
-from toolkit.learn.train import CURVE_CSV, Trainer
+from toolkit.learn.toy import MatrixGameBatch
+from toolkit.learn.train import Trainer
 
 F64 = torch.float64
 
@@ -182,15 +183,8 @@ def test_a_policy_rebuilt_from_saved_actor_weights_acts_as_the_learner_does(acti
 def test_a_killed_mappo_run_resumes_bit_for_bit(tmp_path, restart) -> None:
     cfg = _cfg("mappo", network="gru", rollout_episodes=5, checkpoint_every=8,
                vector_reset=restart)
-    full, cut = tmp_path / "full", tmp_path / "cut"
-    Trainer(cfg, CueGameBatch(4), full, seed=3).run(episodes=40, progress=False)
-    # killed after 32 episodes: the checkpoint at 24 holds 4 episodes waiting for an update
-    Trainer(cfg, CueGameBatch(4), cut, seed=3).run(episodes=40, progress=False, stop_after=28)
-    resumed = Trainer(cfg, CueGameBatch(4), cut, seed=3)
-    resumed.run(episodes=40, resume=True, progress=False)
-    assert (full / CURVE_CSV).read_text() == (cut / CURVE_CSV).read_text()
-    again = Trainer(cfg, CueGameBatch(4), full, seed=3)
-    again.load_checkpoint(full / "checkpoint.pt")
+    # killed after 28 episodes: the checkpoint at 24 holds 4 episodes waiting for an update
+    again, resumed = killed_and_resumed(cfg, tmp_path)
     for key, value in again.learner.actor.state_dict().items():
         assert torch.equal(value, resumed.learner.actor.state_dict()[key])
 

@@ -9,13 +9,14 @@ import pandas as pd
 import pytest
 import torch
 from cli_driver import run_recon as _recon
+from learn_helpers import killed_and_resumed
 
 from toolkit.learn.config import LearnerConfig, preset
 from toolkit.learn.onpolicy.ppo import PPOLearner
 from toolkit.learn.onpolicy.ppo_math import nstep_returns
 from toolkit.learn.spec import EnvSpec
-from toolkit.learn.toy import ADDITIVE, CueGameBatch, MatrixGameBatch
-from toolkit.learn.train import CURVE_CSV, Trainer
+from toolkit.learn.toy import ADDITIVE, MatrixGameBatch
+from toolkit.learn.train import Trainer
 
 #: The options of ``--preset epymarl`` for mappo that change the update (small networks).
 EPYMARL_UPDATE = dict(advantage="nstep", q_nstep=5, tau=0.01, target_update_every=0,
@@ -161,14 +162,7 @@ def test_a_killed_run_with_the_epymarl_update_resumes_bit_for_bit(tmp_path) -> N
     """The target critic and the reward moments are in the checkpoint."""
     cfg = _cfg("mappo", network="gru", rollout_episodes=5, checkpoint_every=8,
                **EPYMARL_UPDATE)
-    full, cut = tmp_path / "full", tmp_path / "cut"
-    Trainer(cfg, CueGameBatch(4), full, seed=3).run(episodes=40, progress=False)
-    Trainer(cfg, CueGameBatch(4), cut, seed=3).run(episodes=40, progress=False, stop_after=28)
-    resumed = Trainer(cfg, CueGameBatch(4), cut, seed=3)
-    resumed.run(episodes=40, resume=True, progress=False)
-    assert (full / CURVE_CSV).read_text() == (cut / CURVE_CSV).read_text()
-    again = Trainer(cfg, CueGameBatch(4), full, seed=3)
-    again.load_checkpoint(full / "checkpoint.pt")
+    again, resumed = killed_and_resumed(cfg, tmp_path)
     for mine, theirs in ((again.learner.target_critic, resumed.learner.target_critic),
                          (again.learner.actor, resumed.learner.actor)):
         for key, value in mine.state_dict().items():

@@ -1,6 +1,7 @@
-# The regime maps of scenarios/suites/regimes.yaml with 2 draws per cell instead of 10: what
-# the committed reports/regimes/ ran in the time it had (the intervals are wide; the full
-# run is `recon bench --suite scenarios/suites/regimes.yaml --out DIR --workers 2`).
+# The regime maps of scenarios/suites/regimes.yaml with 2 draws per cell instead of 10 and
+# without the generalist and the clutter-trained policy: a quick look (the intervals are
+# wide). The committed reports/regimes/ is the 10-draw run (`recon bench --suite
+# scenarios/suites/regimes.yaml --out DIR --workers 2`).
 name: regimes_quick
 description: >-
   Clutter × report error and team size × target speed, 2 test draws per cell, for the

@@ -44,15 +44,15 @@ class FamilyAdapter:
         self.num_envs = int(num_envs)
         first = self._build(source.scenario(0))
         env = first.scenario.env
-        varied = varied_count(source.family)
-        if env.observation != "entities" and varied is not None:
-            raise ConfigError(source.family.source, "env.observation",
-                              f"training over a family whose {varied} varies needs "
-                              "'entities' (one observation length for every world)")
         if env.observation == "entities":
             self.max_uavs = min(env.max_teammates + 1, largest_team(source.family))
             self.max_targets = env.max_targets
         else:  # Eq. 22 of a family with fixed counts: the shapes of any one of its worlds
+            varied = varied_count(source.family)
+            if varied is not None:
+                raise ConfigError(source.family.source, "env.observation",
+                                  f"training over a family whose {varied} varies needs "
+                                  "'entities' (one observation length for every world)")
             self.max_uavs, self.max_targets = first.n_agents, first.scenario.n_targets
         self.spec = EnvSpec(
             n_agents=self.max_uavs, obs_dim=first.obs_dim,

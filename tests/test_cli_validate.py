@@ -69,3 +69,15 @@ def test_suite_files_are_checked_with_their_scenarios_and_methods(tmp_path: Path
     assert errors[0] == (f"error: {tmp_path / 'missing_scenario.yaml'}: scenarios.0: no "
                          "scenario file found for 'no_such_world'")
     assert len(errors) == 2 and "no_such_method" in errors[1]
+
+
+def test_a_family_suite_s_checkpoints_are_checked_too(tmp_path: Path) -> None:
+    suite = tmp_path / "family_suite.yaml"
+    suite.write_text("name: s\nfamilies: [{family: clutter, draws: 1, split: test}]\n"
+                     f"methods: [sweep, {{name: vdn, checkpoint: {tmp_path / 'none.pt'}}}]\n"
+                     "seeds: 1\n")
+    result = _recon("validate", str(suite))
+    assert result.returncode == 2
+    assert "Traceback" not in result.stderr
+    assert result.stderr.splitlines() == [f"error: {tmp_path / 'none.pt'}: file: no such "
+                                          "checkpoint file"]

@@ -62,13 +62,13 @@ def _suite_line(path: Path) -> str:
     """What a suite file holds, after checking it, its scenarios and its given methods."""
     from toolkit.eval.benchmark import check_methods
     from toolkit.eval.suite import load_suite
-    from toolkit.eval.training import given_specs
     from toolkit.scenario import load_scenario
 
     suite = load_suite(path)
     for scenario in suite.scenarios:
         load_scenario(scenario)
-    check_methods(given_specs(suite))
+    # every given entry, whatever it runs on: a suite over families alone lists no scenario
+    check_methods({(m.column, "", None): m.spec() for m in suite.methods if m.train is None})
     trained = sum(m.train is not None for m in suite.methods)
     parts = [f"suite {suite.name}", count_of(len(suite.scenarios), "scenario")]
     if suite.families:

@@ -89,6 +89,31 @@ def test_one_run_per_seed_in_its_own_folder_shared_by_the_shielded_entry_and_reu
     assert kept == [("sweep", None, 0), ("vdn", 0, 0), ("vdn-shield", 0, 0)]
 
 
+@pytest.mark.parametrize("written", [
+    {"episodes": 5, "options": {}, "seed": 0},  # before train.seeds and train.family existed
+    {"episodes": 5, "options": {}, "seed": 0, "seeds": None},  # seeds written as null
+    {"episodes": 5, "options": {}, "seed": 0, "seeds": None, "family": None},
+])
+def test_a_run_marked_by_an_earlier_version_is_reused(tmp_path, written):
+    suite = _suite({"episodes": 5, "seed": 0})
+    names = {p: Path(p).stem for p in suite.scenarios}
+    run = tmp_path / "train" / "vdn" / "tiny"
+    run.mkdir(parents=True)
+    (run / "policy_best.pt").write_text("old")
+    marker = {"method": "vdn", "train": written, "checkpoint": "policy_best.pt"}
+    (run / "trained.json").write_text(json.dumps(marker))
+    calls: list = []
+    specs = train_methods(suite, tmp_path, names, runner=fake_runner(calls))
+    assert calls == []
+    assert specs[("vdn", suite.scenarios[0], 0)] == f"vdn={(run / 'policy_best.pt').resolve()}"
+
+    # another budget in the marker is another run: trained again
+    marker["train"] = {**written, "episodes": 6}
+    (run / "trained.json").write_text(json.dumps(marker))
+    train_methods(suite, tmp_path, names, runner=fake_runner(calls))
+    assert [job.train_seed for job in calls] == [0]
+
+
 def _row(method: str, train_seed: int | None, seed: int) -> dict:
     row = {c: 0 for c in COLUMNS}
     row.update(scenario="tiny", method=method, seed=seed, energy_J=1.5)

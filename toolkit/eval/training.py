@@ -124,12 +124,20 @@ def run_train_job(job: TrainJob) -> tuple[str, str]:
     return job.run_dir, str(ckpt.resolve())
 
 
+#: Train-section keys that markers written before them lack; unset (None), they are left out.
+_LATER_KEYS = ("family", "seeds")
+
+
+def _without_unset(train: dict[str, Any]) -> dict[str, Any]:
+    """``train`` without the :data:`_LATER_KEYS` it leaves unset, so that a run marked before
+    a key existed (or with the key written as null) matches the same section today."""
+    return {k: v for k, v in train.items() if not (k in _LATER_KEYS and v is None)}
+
+
 def _train_section(entry: MethodEntry) -> dict[str, Any]:
     assert entry.train is not None
-    train = entry.train.model_dump(mode="json")
-    if train.get("family") is None:  # runs marked before train.family existed still match
-        train.pop("family", None)
-    return {"method": trained_name(entry.name), "train": train}
+    return {"method": trained_name(entry.name),
+            "train": _without_unset(entry.train.model_dump(mode="json"))}
 
 
 def trained_checkpoint(run_dir: Path, entry: MethodEntry) -> Path | None:
@@ -138,7 +146,8 @@ def trained_checkpoint(run_dir: Path, entry: MethodEntry) -> Path | None:
     marker = Path(run_dir) / TRAINED_FILE
     try:
         data = json.loads(marker.read_text())
-        same = {k: data[k] for k in ("method", "train")} == _train_section(entry)
+        same = {"method": data["method"], "train": _without_unset(dict(data["train"]))
+                } == _train_section(entry)
         ckpt = Path(run_dir) / str(data["checkpoint"])
     except (OSError, ValueError, KeyError, TypeError):
         return None

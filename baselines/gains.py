@@ -25,6 +25,14 @@ For UAV i and target j (the target's *reported* position, the only one a planner
   unexplored ground.
 
 Ê = E_S + E_U (Eq. 14) enters `baselines.assignment` weighted by the target values.
+
+**Budget.** With ``check_budget`` (a re-assignment during the episode: the pipeline's
+``PipelineConfig.reassign_checks``), once the routes planned so far have spent that many OMPL
+validity checks, every further pair whose straight segment is blocked is *estimated*: its
+length is the straight distance (a lower bound on any route), its gains those of the straight
+strip, and it has no route (``GainCost.estimated``); the pipeline plans the route of an
+estimated pair only if the allocation picks it. Counted in work, so a seed still fixes the
+episode; pairs with a free straight segment spend no checks and are never estimated.
 """
 
 from __future__ import annotations
@@ -36,7 +44,14 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from baselines.coverage import SearchConfig, detection_probability, lane_spacing, search_radius
-from baselines.paths import PlannedPath, PlannerConfig, PlanningSpace, PlanningTally, plan_path
+from baselines.paths import (
+    PlannedPath,
+    PlannerConfig,
+    PlanningSpace,
+    PlanningTally,
+    plan_path,
+    straight_path,
+)
 from toolkit.errors import PlanningError
 from toolkit.sim.quadrotor import QuadrotorParams, rotor_power
 from toolkit.sim.sensors import GridSpec
@@ -86,7 +101,10 @@ class GainCost:
     energy: np.ndarray
     """Out-and-back hover energy (N, M), J."""
     paths: dict[tuple[int, int], PlannedPath] = field(default_factory=dict)
-    """OMPL route (cruise-altitude part) of each feasible pair."""
+    """OMPL route (cruise-altitude part) of each feasible pair that was planned."""
+    estimated: np.ndarray | None = None
+    """(N, M) bool: pairs past the check budget, priced on the straight segment and without
+    a route in ``paths`` (None: no budget was given)."""
 
     def cost(self, kind: str) -> np.ndarray:
         """The cost matrix the scenario asks for: ``length`` or ``energy``."""
@@ -130,18 +148,23 @@ def compute_gains(
     search: SearchConfig,
     seed: int,
     tally: PlanningTally | None = None,
+    check_budget: int | None = None,
 ) -> GainCost:
     """Plan every UAV-target route and build Ê, E_U, E_S and the two cost matrices.
 
     ``space_for(i, j)`` is the planning space of UAV i flying to target j (at UAV i's
     altitude, with target j's own threat zone left out); what the planner spends is added
-    to ``tally``.
+    to ``tally``. With ``check_budget``, the pairs left once the planning has spent that
+    many validity checks are estimated on their straight segment (module docstring).
     """
     n, m = len(inputs.starts), len(inputs.reports)
     e_u = np.zeros((n, m))
     e_s = np.zeros((n, m))
     length = np.full((n, m), np.inf)
     paths: dict[tuple[int, int], PlannedPath] = {}
+    estimated = np.zeros((n, m), dtype=bool)
+    spent = tally if tally is not None else PlanningTally()
+    budget_end = None if check_budget is None else spent.checks + check_budget
     n_cells = inputs.grid.shape[0] * inputs.grid.shape[1]
     for i in range(n):
         alt = float(inputs.altitudes[i])
@@ -151,12 +174,21 @@ def compute_gains(
         for j in range(m):
             goal = np.array([*inputs.reports[j, :2], alt])
             try:
-                path = plan_path(space_for(i, j), start, goal, planner, seed + 97 * i + 13 * j,
-                                 tally)
+                if budget_end is not None and spent.checks >= budget_end:
+                    path = straight_path(space_for(i, j), start, goal)
+                    estimated[i, j] = path is None
+                else:
+                    path = plan_path(space_for(i, j), start, goal, planner,
+                                     seed + 97 * i + 13 * j, spent)
             except PlanningError:
                 continue
-            paths[(i, j)] = path
-            out = climb + path.length
+            if path is None:  # estimated: the straight segment, blocked, as a lower bound
+                points = np.array([start, goal])
+                out = climb + float(np.linalg.norm(goal - start))
+            else:
+                paths[(i, j)] = path
+                points = path.points
+                out = climb + path.length
             length[i, j] = 2.0 * out
             t_left = inputs.time_left - out / inputs.cruise_speed
             if t_left <= 0.0:
@@ -168,8 +200,9 @@ def compute_gains(
                 r_time = math.sqrt(swept / math.pi)
                 radius = min(search_radius(float(inputs.sigmas[j]), search), r_time)
                 e_u[i, j] = detection_probability(radius, float(inputs.sigmas[j]))
-            new = strip_cells(path.points, float(inputs.footprints[i]), inputs.grid)
+            new = strip_cells(points, float(inputs.footprints[i]), inputs.grid)
             new &= ~inputs.covered
             e_s[i, j] = float(new.sum()) / n_cells
     energy = hover_power(params) * length / inputs.cruise_speed
-    return GainCost(e_u + e_s, e_u, e_s, length, energy, paths)
+    return GainCost(e_u + e_s, e_u, e_s, length, energy, paths,
+                    None if check_budget is None else estimated)

@@ -424,15 +424,9 @@ def plan_path(
     start = np.asarray(start, dtype=float)
     goal = np.asarray(goal, dtype=float)
     local = space.without_discs_containing(start, goal)
-    for name, p in (("start", start), ("goal", goal)):
-        if not local.point_valid(p):
-            raise PlanningError(
-                f"path planning: {name} {np.round(p, 3).tolist()} is in collision or outside "
-                f"the planning bounds {np.round(local.bounds, 3).tolist()}"
-            )
-    if local.segment_valid(start, goal):
-        pts = np.array([start, goal])
-        return PlannedPath(pts, _polyline_length(pts), "straight", time.perf_counter() - t0)
+    straight = _straight(local, start, goal, t0)
+    if straight is not None:
+        return straight
     clock_stops = 0
     for attempt in range(1 + max(0, cfg.retries)):
         pts, checks, clocked = _solve_once(local, start, goal, cfg, seed + attempt)
@@ -449,6 +443,32 @@ def plan_path(
         f"{np.round(goal, 2).tolist()} in {1 + cfg.retries} attempts of {cfg.check_budget} "
         f"checks ({cfg.planner})"
     )
+
+
+def straight_path(space: PlanningSpace, start: np.ndarray, goal: np.ndarray
+                  ) -> PlannedPath | None:
+    """The straight segment from ``start`` to ``goal`` when it is free (as :func:`plan_path`
+    would return it), else None; no OMPL query, so no validity checks of the budget are
+    spent. Raises PlanningError when the start or goal is not valid."""
+    start = np.asarray(start, dtype=float)
+    goal = np.asarray(goal, dtype=float)
+    return _straight(space.without_discs_containing(start, goal), start, goal,
+                     time.perf_counter())
+
+
+def _straight(local: PlanningSpace, start: np.ndarray, goal: np.ndarray, t0: float
+              ) -> PlannedPath | None:
+    """:func:`straight_path` in the space with the discs around the ends already left out."""
+    for name, p in (("start", start), ("goal", goal)):
+        if not local.point_valid(p):
+            raise PlanningError(
+                f"path planning: {name} {np.round(p, 3).tolist()} is in collision or outside "
+                f"the planning bounds {np.round(local.bounds, 3).tolist()}"
+            )
+    if local.segment_valid(start, goal):
+        pts = np.array([start, goal])
+        return PlannedPath(pts, _polyline_length(pts), "straight", time.perf_counter() - t0)
+    return None
 
 
 def connect_waypoints(

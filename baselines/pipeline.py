@@ -145,6 +145,12 @@ class PipelineConfig(Settings):
     decision have spent it, the remaining UAVs' updates (new routes, searches, sweeps) wait
     for the next decision, so that no decision plans for every UAV at once. Counted in
     work, so a seed still fixes the episode; the UAV that crosses it finishes its update."""
+    reassign_checks: Annotated[int, Field(ge=0)] = 3000
+    """Planning budget of a re-assignment during the episode (after a UAV is lost), in OMPL
+    validity checks: the gain matrices' routes planned once it is spent are estimated on
+    their straight segments (`baselines.gains`, "Budget"), and only the routes the
+    allocation then picks are planned. The first assignment, before the episode, has none.
+    Counted in work, so a seed still fixes the episode; the route that crosses it finishes."""
     rescue_checks: Annotated[int, Field(ge=0)] = 1000
     """A decision whose task updates spent more than this many validity checks runs no MPC
     rescue solve (`MPCConfig.rescues_per_decision`): a UAV that needs one brakes for that
@@ -224,6 +230,7 @@ class ClassicalPipeline:
         self.planning = PlanningTally()
         self.deferred = 0
         self.assign_failures = 0
+        self.estimated_routes = 0
         self.widened = 0
         self._alive = np.array(briefing.initial.alive, dtype=bool)
         self._detected = np.zeros(m, dtype=bool)
@@ -282,8 +289,9 @@ class ClassicalPipeline:
         """Targets still to find: neither detected nor unreachable."""
         return np.flatnonzero(~self._detected & ~self.unreachable)
 
-    def _assign(self, uavs: np.ndarray) -> None:
-        """Solve the allocation for ``uavs`` over the open targets and start their tasks."""
+    def _assign(self, uavs: np.ndarray, check_budget: int | None = None) -> None:
+        """Solve the allocation for ``uavs`` over the open targets and start their tasks
+        (``check_budget``: the gain routes' planning budget, `compute_gains`)."""
         b = self._b
         pc = self.percept
         if len(uavs) == 0:
@@ -315,11 +323,14 @@ class ClassicalPipeline:
             self.cfg.search,
             self.seed,
             self.planning,
+            check_budget,
         )
+        if self.gains.estimated is not None:
+            self.estimated_routes += int(self.gains.estimated.sum())
         walled = ~np.isfinite(self.gains.length).any(axis=0)
         if walled.any():  # no UAV has a route: leave these targets out and assign again
             self.unreachable[open_targets[walled]] = True
-            self._assign(uavs)
+            self._assign(uavs, check_budget)
             return
         values = np.asarray(b.target_value, float)[open_targets]
         required = np.asarray(b.required_uavs)[open_targets]
@@ -344,12 +355,19 @@ class ClassicalPipeline:
             team = np.flatnonzero(result.target_of == j_local)
             rank = int(np.flatnonzero(team == k)[0])
             j = int(open_targets[j_local])
-            route = self.gains.paths[(k, j_local)].points
+            planned = self.gains.paths.get((k, j_local))
             goal = self._intercept(int(i), j)
-            if np.linalg.norm(goal[:2] - route[-1, :2]) > self.cfg.replan_distance:
-                route = self._route(int(i), j, goal)  # a moving target: meet it ahead
-                if route is None:
-                    route = self.gains.paths[(k, j_local)].points
+            if planned is None:  # an estimated pair: plan its route now
+                route = self._route(int(i), j, goal)
+                if route is None:  # none after all: the next target this UAV can reach
+                    self._next_target(int(i))
+                    continue
+            else:
+                route = planned.points
+                if np.linalg.norm(goal[:2] - route[-1, :2]) > self.cfg.replan_distance:
+                    route = self._route(int(i), j, goal)  # a moving target: meet it ahead
+                    if route is None:
+                        route = planned.points
             self._start_transit(int(i), j, route, rank, len(team))
 
     def _detection_probability(
@@ -464,7 +482,7 @@ class ClassicalPipeline:
         if lost.any():
             self.replans += 1
             redo = [i for i in np.flatnonzero(alive) if self.tasks[i].phase != "sweep"]
-            self._assign(np.array(redo, dtype=int))
+            self._assign(np.array(redo, dtype=int), self.cfg.reassign_checks)
         for i in np.flatnonzero(alive):
             if self.planning.checks >= budget_end:  # the rest wait for the next decision
                 self.deferred += 1
@@ -548,6 +566,7 @@ class ClassicalPipeline:
             "replans": float(self.replans),
             "planning_deferred": float(self.deferred),
             "assignment_relaxed": float(self.assign_failures),
+            "routes_estimated": float(self.estimated_routes),
             "searches_widened": float(self.widened),
             "unreachable": float(self.unreachable.sum()),
         }

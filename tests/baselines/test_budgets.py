@@ -191,3 +191,45 @@ def test_a_decision_that_planned_heavily_runs_no_rescue(
         assert (tracker.rescues[0], tracker.failures[0]) == (1, 1)
     else:
         assert (tracker.rescues[0], tracker.failures[0]) == (1, 0)
+
+
+@pytest.mark.parametrize("budget", [0, 10**9])
+def test_a_reassignment_after_a_loss_plans_within_its_check_budget(
+        monkeypatch: pytest.MonkeyPatch, budget: int) -> None:
+    import dataclasses
+
+    import baselines.pipeline as pipeline
+
+    calls: list[tuple[int | None, object]] = []
+
+    def recorded(*args: object, **kw: object) -> object:
+        gains = compute(*args, **kw)
+        calls.append((args[-1], gains))
+        return gains
+
+    compute = pipeline.compute_gains
+    monkeypatch.setattr(pipeline, "compute_gains", recorded)
+    scenario = short_threat_heavy()
+    sim = Simulation(scenario, seed=0, log=False)
+    pipe = ClassicalPipeline(reassign_checks=budget)
+    pipe.reset(make_briefing(sim), 0)
+    assert [c[0] for c in calls] == [None]  # the first assignment has no budget
+    percept = make_percept(sim)
+    alive = np.array(percept.alive, dtype=bool)
+    alive[0] = False  # UAV 0 is lost: the others are assigned again
+    before = pipe.planning.checks
+    pipe.act(dataclasses.replace(percept, alive=alive))
+    assert [c[0] for c in calls[1:]] == [budget] * (len(calls) - 1) and len(calls) > 1
+    estimated = sum(int(g.estimated.sum()) for _, g in calls[1:])
+    assert pipe.stats()["routes_estimated"] == estimated
+    if budget == 0:  # every blocked pair estimated: only the picked routes were planned
+        assert estimated > 0
+        assert pipe.planning.checks - before <= 2 * (1 + pipe.cfg.planner.retries) * (
+            pipe.cfg.planner.check_budget) + pipe.cfg.decision_checks
+    else:
+        assert estimated == 0
+    world = sim.world
+    for i in (1, 2):  # the survivors fly new references, clear of every obstacle
+        task = pipe.tasks[i]
+        assert task.phase in ("transit", "search", "sweep") and task.ref is not None
+        assert not world.path_collides(task.ref.pos, pipe.radius)

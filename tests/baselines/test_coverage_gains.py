@@ -148,3 +148,48 @@ def test_gain_and_cost_matrices() -> None:
     assert gc.e_s[0, 0] == pytest.approx(cells.sum() / cells.size)
     assert gc.e_s[0, 0] > 0.0
     np.testing.assert_allclose(gc.gain, gc.e_u + gc.e_s)
+
+
+def _budget_case() -> tuple[GainInputs, PlanningSpace, PlannerConfig]:
+    """Two UAVs west of a wall; reports east of it (a route must go round) and north of the
+    wall's end (a free straight segment from either start)."""
+    world = World.from_arrays(BOUNDS, np.array([[10.0, 8.0, 5.0, 0.5, 8.0, 5.0, 0.0, 0.0]]))
+    planner = PlannerConfig(check_budget=400, retries=0)
+    space = PlanningSpace.build(world, 0.3, 5.0, planner)
+    grid = GridSpec.from_bounds(BOUNDS, 0.5)
+    inputs = GainInputs(
+        starts=np.array([[2.0, 4.0, 0.0], [2.0, 6.0, 0.0]]),
+        reports=np.array([[18.0, 4.0, 0.0], [18.0, 6.0, 0.0], [4.0, 18.0, 0.0]]),
+        sigmas=np.array([1.0, 1.0, 1.0]), altitudes=np.array([5.0, 5.0]),
+        cruise_speed=5.0, search_speed=2.5, footprints=np.array([0.7, 0.7]),
+        time_left=40.0, grid=grid, covered=np.zeros(grid.shape, bool),
+    )
+    return inputs, space, planner
+
+
+@pytest.mark.parametrize("budget", [0, 1])
+def test_pairs_past_the_check_budget_are_priced_on_their_straight_segment(budget: int) -> None:
+    from baselines.paths import PlanningTally
+
+    inputs, space, planner = _budget_case()
+    params = airsim_generic()
+    full = compute_gains(inputs, lambda i, j: space, params, planner, SearchConfig(), seed=3)
+    assert full.estimated is None and len(full.paths) == 6
+    tally = PlanningTally()
+    cut = compute_gains(inputs, lambda i, j: space, params, planner, SearchConfig(), seed=3,
+                        tally=tally, check_budget=budget)
+    # budget 0: no OMPL query at all; budget 1: the first pair (0, 0) crosses it and finishes
+    planned = {(0, 0)} if budget else set()
+    assert (tally.checks > 0) == bool(budget)
+    blocked = {(i, j) for i in range(2) for j in range(2)}
+    assert {(i, j) for i, j in zip(*np.nonzero(cut.estimated), strict=True)} == blocked - planned
+    assert set(cut.paths) == planned | {(0, 2), (1, 2)}  # free straight segments: planned
+    for i, j in np.ndindex(2, 3):
+        if cut.estimated[i, j]:
+            straight = np.linalg.norm(inputs.reports[j, :2] - inputs.starts[i, :2])
+            assert cut.length[i, j] == pytest.approx(2 * (5.0 + straight))
+            assert cut.length[i, j] < full.length[i, j]  # a lower bound on the route
+        else:  # what was planned is what the unbudgeted call planned
+            assert cut.length[i, j] == full.length[i, j]
+            assert cut.gain[i, j] == full.gain[i, j]
+            np.testing.assert_array_equal(cut.paths[(i, j)].points, full.paths[(i, j)].points)

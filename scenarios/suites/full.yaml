@@ -5,9 +5,9 @@ name: full
 description: >-
   Full suite: the paper's scenario and nine others (open field, forest, urban, 10-UAV swarm,
   moving targets, heavy threats, uncertain reports, a narrow gap, the tiny world) × the
-  scripted sweep, the classical pipeline, the three value-decomposition learners, MAPPO,
-  IPPO and the four hybrids (VDN, MAPPO and IPPO inside the safety filter; VDN flying the
-  exact allocation).
+  scripted sweep, the classical pipeline, the three value-decomposition learners, MAPPO and
+  the three hybrids (VDN and MAPPO inside the safety filter; VDN flying the exact
+  allocation).
 scenarios:
   - paper
   - open_field
@@ -26,13 +26,11 @@ methods:
   - {name: qmix, train: {episodes: 2000, seed: 0}}
   - {name: idqn, train: {episodes: 2000, seed: 0}}
   - {name: mappo, train: {episodes: 2000, seed: 0}}
-  - {name: ippo, train: {episodes: 2000, seed: 0}}
   # Hybrids (docs/hybrids.md): vdn-shield's hook trains the bare learner, so with vdn's
-  # budget and seed it shares vdn's training run (mappo-shield mappo's, ippo-shield
-  # ippo's); assign-vdn trains with the allocation in the loop, a run of its own.
+  # budget and seed it shares vdn's training run (mappo-shield mappo's); assign-vdn trains
+  # with the allocation in the loop, a run of its own.
   - {name: vdn-shield, train: {episodes: 2000, seed: 0}}
   - {name: assign-vdn, train: {episodes: 2000, seed: 0}}
   - {name: mappo-shield, train: {episodes: 2000, seed: 0}}
-  - {name: ippo-shield, train: {episodes: 2000, seed: 0}}
 seeds: 10
 keep_logs: 1

@@ -1,7 +1,8 @@
 name: robustness
 description: The paper scenario in 0-6 m/s crosswind with turbulence, with a UAV failure
   and with noisy sensing, for the scripted sweep, the classical pipeline, the shipped
-  VDN, QMIX and IDQN policies and the two hybrids on the VDN policy.
+  VDN, QMIX and IDQN policies and the two hybrids on the VDN policy, and the shipped
+  MAPPO policy bare and inside the safety filter.
 scenarios:
 - scenarios/robustness/paper_wind0.yaml
 - scenarios/robustness/paper_wind2.yaml
@@ -28,6 +29,12 @@ methods:
 - name: assign-vdn
   label: assign-vdn-paper
   checkpoint: reports/checkpoints/vdn_paper_seed0.pt
+- name: mappo
+  label: mappo-paper
+  checkpoint: reports/checkpoints/mappo_paper_seed0.pt
+- name: mappo-shield
+  label: mappo-shield-paper
+  checkpoint: reports/checkpoints/mappo_paper_seed0.pt
 seeds:
 - 0
 - 1

@@ -11,6 +11,8 @@ the simulation itself.
 
 from __future__ import annotations
 
+import atexit
+import gc
 import math
 import time
 from dataclasses import dataclass
@@ -127,6 +129,28 @@ def _stats(controller: Controller) -> dict[str, Any]:
     return dict(stats()) if callable(stats) else {}
 
 
+_frozen = False
+
+
+def freeze_long_lived_objects() -> None:
+    """Once per process, before its first episode: collect, then move every object alive
+    now (the imported libraries: torch, pandas, scipy, the planners' bindings) out of the
+    cyclic garbage collector's reach (`gc.freeze`), and give them back to it at exit
+    (`gc.unfreeze`, so that the final collection frees them and nanobind finds no live
+    instance to warn about). Otherwise a full collection walks them all, and in a process
+    that had imported the CLI's libraries one that fell inside a decision of the pipeline
+    doubled it (409 ms of CPU against 175 ms without). Reference counting still frees the
+    frozen objects, and what the episodes create is collected as before; no value depends
+    on it, only where the collector's pauses fall."""
+    global _frozen
+    if _frozen:
+        return
+    _frozen = True
+    gc.collect()
+    gc.freeze()
+    atexit.register(gc.unfreeze)
+
+
 def _fly(sim: Simulation, controller: Controller, seed: int, team: TeamReturn,
          timer: dict[str, float]) -> int:
     """Fly the episode: reset, then act → checked commands → step until it is over; return
@@ -134,6 +158,7 @@ def _fly(sim: Simulation, controller: Controller, seed: int, team: TeamReturn,
     simulation cannot go on."""
     from toolkit.inform import make_briefing, make_percept
 
+    freeze_long_lived_objects()
     briefing = make_briefing(sim)
     start = time.perf_counter()
     call_guest("reset", controller.reset, briefing, seed)

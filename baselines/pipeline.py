@@ -145,7 +145,7 @@ class PipelineConfig(Settings):
     decision have spent it, the remaining UAVs' updates (new routes, searches, sweeps) wait
     for the next decision, so that no decision plans for every UAV at once. Counted in
     work, so a seed still fixes the episode; the UAV that crosses it finishes its update."""
-    reassign_checks: Annotated[int, Field(ge=0)] = 3000
+    reassign_checks: Annotated[int, Field(ge=0)] = 2000
     """Planning budget of a re-assignment during the episode (after a UAV is lost), in OMPL
     validity checks: the gain matrices' routes planned once it is spent are estimated on
     their straight segments (`baselines.gains`, "Budget"), and only the routes the

@@ -2,8 +2,8 @@ name: full
 description: "Full suite: the paper's scenario and nine others (open field, forest,\
   \ urban, 10-UAV swarm, moving targets, heavy threats, uncertain reports, a narrow\
   \ gap, the tiny world) \xD7 the scripted sweep, the classical pipeline, the three\
-  \ value-decomposition learners and the two hybrids (VDN inside the safety filter;\
-  \ VDN flying the exact allocation)."
+  \ value-decomposition learners, MAPPO and the three hybrids (VDN and MAPPO inside\
+  \ the safety filter; VDN flying the exact allocation)."
 scenarios:
 - scenarios/paper.yaml
 - scenarios/open_field.yaml
@@ -15,6 +15,7 @@ scenarios:
 - scenarios/uncertain_reports.yaml
 - scenarios/narrow_gap.yaml
 - scenarios/tiny.yaml
+families: []
 methods:
 - name: sweep
 - name: classical
@@ -33,12 +34,22 @@ methods:
     episodes: 2000
     seed: 0
     options: {}
+- name: mappo
+  train:
+    episodes: 2000
+    seed: 0
+    options: {}
 - name: vdn-shield
   train:
     episodes: 2000
     seed: 0
     options: {}
 - name: assign-vdn
+  train:
+    episodes: 2000
+    seed: 0
+    options: {}
+- name: mappo-shield
   train:
     episodes: 2000
     seed: 0

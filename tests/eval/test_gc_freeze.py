@@ -7,6 +7,10 @@ from __future__ import annotations
 import json
 import subprocess
 import sys
+from pathlib import Path
+
+#: The scenario file, by absolute path: the child may start in any folder.
+THREAT_HEAVY = Path(__file__).resolve().parents[2] / "scenarios" / "threat_heavy.yaml"
 
 CHILD = r"""
 import gc, json, sys, yaml
@@ -15,7 +19,7 @@ from toolkit.eval.metrics import TIMING_COLUMNS
 from toolkit.scenario import scenario_from_dict
 if sys.argv[1] == "off":
     harness._frozen = True  # as if already done: no freeze in this process
-data = yaml.safe_load(open("scenarios/threat_heavy.yaml"))
+data = yaml.safe_load(open(sys.argv[2]))
 data["timing"]["max_steps"] = 12
 scenario = scenario_from_dict(data)
 rows = [harness.run_episode(scenario, "classical", 1).row for _ in range(2)]
@@ -27,8 +31,8 @@ print(json.dumps({"frozen": frozen,
 
 
 def _child(mode: str) -> tuple[dict, str]:
-    done = subprocess.run([sys.executable, "-c", CHILD, mode], capture_output=True,
-                          text=True, timeout=600, check=True)
+    done = subprocess.run([sys.executable, "-c", CHILD, mode, str(THREAT_HEAVY)],
+                          capture_output=True, text=True, timeout=600, check=True)
     return json.loads(done.stdout.strip().splitlines()[-1]), done.stderr
 
 

@@ -165,6 +165,9 @@ class PettingZooAdapter:
         """Whether every step so far with a reward had rewards summing to zero over the agents
         (None until one has a reward); warned about once, when the first such episode ends."""
         self._warned_zero_sum = False
+        self.warn_zero_sum = True
+        """Whether to warn when the task turns out zero-sum (off for all but one of several
+        copies of a task)."""
         self._avail = np.zeros((len(self.agents), n_actions), np.bool_)
         self._base_avail = np.arange(n_actions)[None, :] < np.array(
             [lay.n_actions for lay in self.layouts])[:, None]
@@ -230,7 +233,7 @@ class PettingZooAdapter:
         total = float(np.abs(rewards).sum())
         if total > 0 and self.zero_sum is not False:
             self.zero_sum = abs(float(rewards.sum())) <= 1e-6 * total
-        if episode_end and self.zero_sum and not self._warned_zero_sum:
+        if episode_end and self.zero_sum and self.warn_zero_sum and not self._warned_zero_sum:
             self._warned_zero_sum = True
             print("warning: the agents' rewards sum to zero at every step (a zero-sum, "
                   "competitive task): VDN, QMIX and IDQN maximise the team's summed return, "

@@ -152,7 +152,18 @@ class LearnerConfig(Settings):
     """Episode step limit for environments that give none (recon takes the scenario's)."""
 
     num_envs: PositiveInt = 8
-    """Episode copies stepped together by the vector env (recon only; speed, not maths)."""
+    """Episode copies stepped together by the vector env, whose agents act in one batch: a
+    recon scenario's copies, or as many envs of a PettingZoo task built from its factory
+    (``--env``; a PettingZoo run written before this option kept one copy and resumes
+    with one). Speed, not maths: the episodes and their seeds are the same, though the
+    random draws of exploring or sampled actions fall in another order."""
+
+    pz_state: Literal["env", "observations"] = "env"
+    """What a learner that reads the global state (QMIX's mixer, MAPPO's critic) gets on a
+    PettingZoo task: the env's ``state()`` (``env``), or the agents' observations
+    concatenated (``observations``: EPyMARL's choice, its gymma wrapper's ``get_state``,
+    and on MPE the same numbers without a second observation pass). recon scenarios give
+    their own state either way."""
 
     vector_reset: Literal[VECTOR_RESETS] = "lockstep"
     """When a finished episode copy starts its next episode: ``lockstep`` (all copies start
@@ -392,7 +403,7 @@ PRESETS: dict[str, dict[str, Any]] = {
         "epsilon_max": 1.0, "epsilon_min": 0.05, "epsilon_anneal_steps": 50_000,
         "replay_episodes": 5000, "episode_batch": 32, "learning_starts": 0,
         "updates_per_train": 1, "learn_after_store": True, "standardise_rewards": True,
-        "team_reward": "sum", "num_envs": 1, "numpy_acting": True,
+        "team_reward": "sum", "num_envs": 1, "numpy_acting": True, "pz_state": "observations",
         # EPyMARL's cadence (gymma.yaml: test_interval 50000, test_nepisode 100; default.yaml
         # save_model_interval 50000) and its PettingZoo time-limit handling; no model
         # selection (EPyMARL reports its last test and keeps the final network)
@@ -417,7 +428,7 @@ _EPYMARL_PPO: dict[str, Any] = {
     "network": "gru", "hidden": 128, "critic_network": "mlp", "lr": 0.0003,
     "lr_min": 0.0003, "lr_decay": 1.0, "num_envs": 10, "rollout_episodes": 10,
     "vector_reset": "lockstep", "ppo_epochs": 4, "ppo_minibatches": 1, "ppo_clip": 0.2,
-    "entropy_coef": 0.001,
+    "entropy_coef": 0.001, "pz_state": "observations",
     "value_coef": 1.0, "value_norm": False, "advantage_norm": False, "value_clip": 0.0,
     "standardise_rewards": True, "advantage": "nstep", "q_nstep": 5, "tau": 0.01,
     "target_update_every": 0, "grad_clip_scope": "per_network",

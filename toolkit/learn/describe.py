@@ -57,6 +57,8 @@ def unused_options(cfg: LearnerConfig) -> set[str]:
         out.add("checkpoint_every")
     if not cfg.keep_best:
         out.add("select_on")
+    if not learner_class(cfg.method).uses_state(cfg):
+        out.add("pz_state")  # nothing reads the state
     if cfg.num_envs == 1:
         out.add("vector_reset")  # one copy never waits for another
     if "advantage" not in out:  # an on-policy learner: its estimator's own options

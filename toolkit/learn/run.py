@@ -100,11 +100,7 @@ def make_env(
     if cfg.allocator is not None and kind != "recon":
         raise ConfigError(source, "allocator", "only a recon scenario takes an allocator")
     if kind == "pettingzoo":
-        factory = str(info["factory"])
-        env = build_env(factory, info.get("args") or {})
-        return PettingZooAdapter(env, cfg.max_steps if explicit_max_steps else None,
-                                 source=factory, default_max_steps=cfg.max_steps,
-                                 use_state=learner_class(cfg.method, source).uses_state(cfg))
+        return _pettingzoo_env(info, cfg, explicit_max_steps, source)
     if kind == "family":
         return fits_learner(_family_env(info, cfg, str(info["split"]), check_hash), cfg,
                              str(info["family"]))
@@ -119,6 +115,37 @@ def make_env(
         allocator = None if cfg.allocator is None else load_allocator(cfg.allocator, source)
         return fits_learner(ReconAdapter(path, cfg.num_envs, allocator), cfg, str(path))
     raise ConfigError(CONFIG_FILE, "env.kind", f"unknown environment kind {kind!r}")
+
+
+def with_copies(info: Mapping[str, Any], cfg: LearnerConfig,
+                sources: Mapping[str, str]) -> dict[str, Any]:
+    """A new run's ``env`` section: a PettingZoo task's gains ``copies``, the envs stepped
+    together: ``cfg.num_envs`` where a preset or the user set it, else one (recon's
+    default of 8 is for its own scenarios). A section without it, written before copies
+    existed, builds one copy, as its run was trained with."""
+    out = dict(info)
+    if out.get("kind") == "pettingzoo":
+        out["copies"] = int(cfg.num_envs) if sources.get("num_envs", "default") != "default" \
+            else 1
+    return out
+
+
+def _pettingzoo_env(info: Mapping[str, Any], cfg: LearnerConfig, explicit_max_steps: bool,
+                    source: str) -> BatchEnv:
+    """The PettingZoo task of ``info``: one adapter, or ``info["copies"]`` of them."""
+    factory = str(info["factory"])
+    use_state = learner_class(cfg.method, source).uses_state(cfg) and cfg.pz_state == "env"
+    copies = int(info.get("copies", 1))
+    adapters = [PettingZooAdapter(build_env(factory, info.get("args") or {}),
+                                  cfg.max_steps if explicit_max_steps else None,
+                                  source=factory, default_max_steps=cfg.max_steps,
+                                  use_state=use_state)
+                for _ in range(copies)]
+    if copies == 1:
+        return adapters[0]
+    from toolkit.learn.pz_copies import PettingZooCopies
+
+    return PettingZooCopies(adapters, source=factory)
 
 
 def fits_learner(env: BatchEnv, cfg: LearnerConfig, source: str) -> BatchEnv:
@@ -217,7 +244,7 @@ def start_training(
         raise ConfigError("--seed", "seed", str(seed_problem(seed)))
     cfg = resolve_config(method, preset_name, overrides, options)
     sources = config_sources(method, preset_name, overrides, options)
-    info = env_info(scenario, env_factory, env_args, family)
+    info = with_copies(env_info(scenario, env_factory, env_args, family), cfg, sources)
     env = make_env(info, cfg, explicit_max_steps="max_steps" in sources,
                    source=sources.get("allocator", "config"))
     if env.spec.max_steps != cfg.max_steps or getattr(env, "limit_source", "").startswith("env"):

@@ -268,7 +268,13 @@ def main(argv: list[str] | None = None) -> None:
     runs = side_by_side(args.epymarl, python, args.t_max, args.seeds, args.work, args.method,
                         sides, on_run=show)
     if len(sides) == 2:
-        print(json.dumps(summary(runs)))
+        from toolkit.perf.mpe import env_alone
+
+        total = summary(runs)
+        alone = env_alone()["env_steps_per_cpu_s"]
+        # the ratio a learner that cost nothing beside the env would reach
+        print(json.dumps({**total, "env_alone_steps_per_cpu_s": alone,
+                          "ratio_bound": alone / total["epymarl_steps_per_cpu_s"]}))
 
 
 def summary(runs: list[SideRun]) -> dict[str, float]:

@@ -44,11 +44,19 @@ ENV_ARGS = {"N": 3, "max_cycles": 25, "continuous_actions": False}
 
 def build(method: str, seed: int, out_dir: Path, extra: tuple[str, ...] = ()) -> Any:
     """A Trainer of ``method`` with the epymarl preset on simple_spread."""
-    from toolkit.learn.run import env_info, make_env, resolve_config
+    from toolkit.learn.run import (
+        config_sources,
+        env_info,
+        make_env,
+        resolve_config,
+        with_copies,
+    )
     from toolkit.learn.train import Trainer
 
-    cfg = resolve_config(method, "epymarl", ("eval_every=0", *extra))
-    info = env_info(None, FACTORY, ENV_ARGS)
+    overrides = ("eval_every=0", *extra)
+    cfg = resolve_config(method, "epymarl", overrides)
+    info = with_copies(env_info(None, FACTORY, ENV_ARGS), cfg,
+                       config_sources(method, "epymarl", overrides))
     env = make_env(info, cfg, explicit_max_steps=False)
     return Trainer(cfg, env, out_dir, seed, run_info={"env": info, "preset": "epymarl"})
 
@@ -98,6 +106,27 @@ def greedy_returns(trainer: Any, episodes: int) -> dict[str, float]:
             "test_episodes": episodes}
 
 
+def env_alone(steps: int = 5000, seed: int = 0) -> dict[str, float]:
+    """simple_spread stepped alone with uniformly random actions, no learner and no
+    adapter: the environment's own CPU cost per step, which every learner stepping it pays
+    (EPyMARL's and recon's alike). Its rate over a learner's bounds how many times faster
+    than that learner any other can be on this task."""
+    from toolkit.learn.adapters import build_env
+
+    env = build_env(FACTORY, ENV_ARGS)
+    rng = np.random.default_rng(seed)
+    env.reset(seed=seed)
+    done = 0
+    cpu = time.process_time()
+    while done < steps:
+        env.step({a: int(rng.integers(env.action_space(a).n)) for a in env.agents})
+        done += 1
+        if not env.agents:
+            env.reset()
+    cpu = time.process_time() - cpu
+    return {"env_steps": done, "cpu_s": cpu, "env_steps_per_cpu_s": done / cpu}
+
+
 def measure() -> list[Figure]:
     """Steady-state VDN throughput on simple_spread (nothing without mpe2), or the
     side-by-side with EPyMARL when ``RECON_EPYMARL`` names a checkout."""
@@ -117,8 +146,18 @@ def measure() -> list[Figure]:
            "mpe2 simple_spread_v3 N=3 max_cycles=25 discrete, 1 torch thread; "
            f"{stats['env_steps']:.0f} env steps after 1000 of warm-up, per CPU second of "
            "the process (acting, env, replay, learning, checkpoints)")
+    alone = env_alone()
     return [Figure("mpe_spread_vdn_env_steps_per_cpu_s", stats["env_steps_per_cpu_s"],
-                   "env steps/s", how)]
+                   "env steps/s", how),
+            Figure("mpe_spread_env_alone_steps_per_cpu_s", alone["env_steps_per_cpu_s"],
+                   "env steps/s", _ALONE_HOW),
+            Figure("mpe_spread_vdn_env_share", alone["cpu_s"] / alone["env_steps"]
+                   * stats["env_steps_per_cpu_s"], "fraction",
+                   "share of the VDN run's CPU time per env step that the env alone costs")]
+
+
+_ALONE_HOW = ("mpe2 simple_spread_v3 (N=3, 25 steps, discrete) stepped alone with random "
+              "actions, 5000 steps: the env's own CPU cost, paid by every learner")
 
 
 def _side_by_side(root: Path) -> list[Figure]:
@@ -131,6 +170,7 @@ def _side_by_side(root: Path) -> list[Figure]:
     seeds = [int(s) for s in os.environ.get("RECON_EPYMARL_SEEDS", "0,1,2").split(",")]
     runs = side_by_side(root, epymarl_python(root), t_max, seeds)
     total = summary(runs)
+    alone = env_alone()
     how = (f"VDN on mpe2 simple_spread_v3 (N=3, 25 steps), t_max={t_max} env steps each, "
            f"seeds {seeds}, EPyMARL ({root}: vdn.yaml, gymma.yaml) and recon train --preset "
            "epymarl alternating; training env steps per CPU second of the whole process "
@@ -140,7 +180,13 @@ def _side_by_side(root: Path) -> list[Figure]:
                    "env steps/s", how),
             Figure("mpe_spread_vdn_epymarl_env_steps_per_cpu_s",
                    total["epymarl_steps_per_cpu_s"], "env steps/s", how),
-            Figure("mpe_spread_vdn_ratio_to_epymarl", total["ratio"], "x", how)]
+            Figure("mpe_spread_vdn_ratio_to_epymarl", total["ratio"], "x", how),
+            Figure("mpe_spread_env_alone_steps_per_cpu_s", alone["env_steps_per_cpu_s"],
+                   "env steps/s", _ALONE_HOW),
+            Figure("mpe_spread_ratio_bound", alone["env_steps_per_cpu_s"]
+                   / total["epymarl_steps_per_cpu_s"], "x",
+                   "the env alone over EPyMARL's rate: the ratio a learner that cost nothing "
+                   "would reach, in the same sitting")]
 
 
 def main(argv: list[str] | None = None) -> None:

@@ -42,6 +42,7 @@ PROVIDERS: dict[str, str] = {
     "startup": "toolkit.perf.startup:measure",
     "families": "toolkit.perf.families:measure",
     "render": "toolkit.perf.render:measure",
+    "learning_floor": "toolkit.perf.learning_floor:measure",
 }
 
 

@@ -26,9 +26,19 @@ def test_gru_sequence_equals_stepwise_forward() -> None:
     last = torch.randint(-1, 4, (2, 6, 3))
     seq = net.sequence(obs, last)
     h = net.initial_hidden(2)
+    steps = []
     for t in range(6):
         q, h = net(obs[:, t], last[:, t], h)
         torch.testing.assert_close(seq[:, t], q)
+        steps.append(q)
+    # the unrolled pass trains as the stepwise one does: the same gradients, to float32
+    # rounding (its input projection is one product over all steps)
+    weights = torch.randn_like(seq)
+    params = list(net.parameters())
+    by_sequence = torch.autograd.grad((seq * weights).sum(), params)
+    by_steps = torch.autograd.grad((torch.stack(steps, dim=1) * weights).sum(), params)
+    for a, b in zip(by_sequence, by_steps, strict=True):
+        torch.testing.assert_close(a, b)
 
 
 def test_inputs_carry_agent_id_and_previous_action() -> None:

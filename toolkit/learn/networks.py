@@ -198,10 +198,14 @@ class AgentNetwork(nn.Module):
         if not self.recurrent:
             return self.forward(obs, last_action)[0]
         b, t_len = obs.shape[:2]
+        n, h = self.n_agents, self.hidden
         x = self.encode(obs, last_action)
-        h = x.new_zeros(b * self.n_agents, self.hidden)
-        outs = []
-        for t in range(t_len):
-            h = self.core(x[:, t].reshape(b * self.n_agents, self.hidden), h)
-            outs.append(h.view(b, self.n_agents, self.hidden))
-        return self.head(torch.stack(outs, dim=1))
+        # the GRU cell unrolled by torch's own loop (time-major), with the cell's weights:
+        # the same kernels step by step as calling the cell T times, bit for bit, without a
+        # Python iteration per step
+        seq = x.permute(1, 0, 2, 3).reshape(t_len, b * n, h)
+        core = self.core
+        out, _ = torch.gru(seq, x.new_zeros(1, b * n, h),
+                           [core.weight_ih, core.weight_hh, core.bias_ih, core.bias_hh],
+                           True, 1, 0.0, self.training, False, False)
+        return self.head(out.view(t_len, b, n, h).permute(1, 0, 2, 3).contiguous())

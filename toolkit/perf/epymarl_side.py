@@ -268,7 +268,7 @@ def main(argv: list[str] | None = None) -> None:
     runs = side_by_side(args.epymarl, python, args.t_max, args.seeds, args.work, args.method,
                         sides, on_run=show)
     if len(sides) == 2:
-        from toolkit.perf.mpe import env_alone
+        from toolkit.perf.mpe_env import env_alone
 
         total = summary(runs)
         alone = env_alone()["env_steps_per_cpu_s"]

@@ -37,9 +37,7 @@ from typing import Any
 import numpy as np
 
 from toolkit.perf import Figure
-
-FACTORY = "mpe2.simple_spread_v3:parallel_env"
-ENV_ARGS = {"N": 3, "max_cycles": 25, "continuous_actions": False}
+from toolkit.perf.mpe_env import ENV_ARGS, FACTORY, env_alone
 
 
 def build(method: str, seed: int, out_dir: Path, extra: tuple[str, ...] = ()) -> Any:
@@ -104,27 +102,6 @@ def greedy_returns(trainer: Any, episodes: int) -> dict[str, float]:
         but_last.append(sum(rewards[:-1]))
     return {"test_return": float(np.mean(full)), "test_return_but_last": float(np.mean(but_last)),
             "test_episodes": episodes}
-
-
-def env_alone(steps: int = 5000, seed: int = 0) -> dict[str, float]:
-    """simple_spread stepped alone with uniformly random actions, no learner and no
-    adapter: the environment's own CPU cost per step, which every learner stepping it pays
-    (EPyMARL's and recon's alike). Its rate over a learner's bounds how many times faster
-    than that learner any other can be on this task."""
-    from toolkit.learn.adapters import build_env
-
-    env = build_env(FACTORY, ENV_ARGS)
-    rng = np.random.default_rng(seed)
-    env.reset(seed=seed)
-    done = 0
-    cpu = time.process_time()
-    while done < steps:
-        env.step({a: int(rng.integers(env.action_space(a).n)) for a in env.agents})
-        done += 1
-        if not env.agents:
-            env.reset()
-    cpu = time.process_time() - cpu
-    return {"env_steps": done, "cpu_s": cpu, "env_steps_per_cpu_s": done / cpu}
 
 
 def measure() -> list[Figure]:

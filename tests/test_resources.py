@@ -45,7 +45,16 @@ def installed(tmp_path, monkeypatch) -> Path:
                 target.mkdir(parents=True, exist_ok=True)
                 shutil.copyfile(file, target / file.name)
     monkeypatch.setattr(resources, "is_checkout", lambda: False)
-    monkeypatch.setattr(resources.importlib.resources, "files", lambda name: package.parent / name)
+    real_files = resources.importlib.resources.files
+
+    def files(name: object) -> object:
+        # recon's own packages from the wheel layout; any other (llvmlite loading its
+        # library the first time numba is imported) from where it is installed
+        if str(name).split(".")[0] == "toolkit":
+            return package.parent / str(name)
+        return real_files(name)
+
+    monkeypatch.setattr(resources.importlib.resources, "files", files)
     elsewhere = tmp_path / "elsewhere"
     elsewhere.mkdir()
     monkeypatch.chdir(elsewhere)

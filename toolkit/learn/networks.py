@@ -201,8 +201,9 @@ class AgentNetwork(nn.Module):
         n, h = self.n_agents, self.hidden
         x = self.encode(obs, last_action)
         # the GRU cell unrolled by torch's own loop (time-major), with the cell's weights:
-        # the same kernels step by step as calling the cell T times, bit for bit, without a
-        # Python iteration per step
+        # the maths of calling the cell T times, without a Python iteration per step; equal
+        # to float32 rounding, not bit for bit (the input projection is one product over
+        # all steps, and its gradient one sum)
         seq = x.permute(1, 0, 2, 3).reshape(t_len, b * n, h)
         core = self.core
         out, _ = torch.gru(seq, x.new_zeros(1, b * n, h),

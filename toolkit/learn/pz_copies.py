@@ -49,16 +49,6 @@ class PettingZooCopies:
         self._state = np.zeros((self.num_envs, self.spec.state_dim), np.float32)
         self._alive = np.zeros((self.num_envs, n), np.bool_)
 
-    @property
-    def masked(self) -> bool:
-        """Whether the task has action masks (the same for every copy)."""
-        return self.copies[0].masked
-
-    @property
-    def zero_sum(self) -> bool | None:
-        """Copy 0's finding on whether the task's rewards sum to zero."""
-        return self.copies[0].zero_sum
-
     def _keep(self, b: int, obs: np.ndarray, state: np.ndarray, alive: np.ndarray) -> None:
         self._obs[b], self._state[b], self._alive[b] = obs[0], state[0], alive[0]
 

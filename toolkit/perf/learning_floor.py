@@ -21,11 +21,18 @@ the 1/5 of the whole run's time that a five-times cheaper run would have.
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from toolkit.perf import Figure
 from toolkit.resources import shipped_path
+
+if TYPE_CHECKING:
+    from toolkit.learn.buffer import Batch
+    from toolkit.learn.config import LearnerConfig
+    from toolkit.learn.spec import EnvSpec
 
 SCENARIOS = ("paper", "swarm10")
 EPISODES = 2000
@@ -34,7 +41,7 @@ ROUNDS = 6
 STEPS_PER_ROUND = 4
 
 
-def _shapes(name: str) -> tuple[object, object]:
+def _shapes(name: str) -> tuple[LearnerConfig, EnvSpec]:
     """The ``paper`` preset's VDN config and the env spec of scenario ``name``."""
     from toolkit.learn.run import env_info, make_env, resolve_config
 
@@ -43,7 +50,7 @@ def _shapes(name: str) -> tuple[object, object]:
     return cfg, env.spec
 
 
-def synthetic_batch(spec: object, batch: int, seed: int = 0) -> object:
+def synthetic_batch(spec: EnvSpec, batch: int, seed: int = 0) -> Batch:
     """A batch of ``batch`` single transitions of random numbers in ``spec``'s shapes."""
     import torch
 
@@ -63,7 +70,7 @@ def synthetic_batch(spec: object, batch: int, seed: int = 0) -> object:
     )
 
 
-def _floor_step(cfg: object, spec: object) -> object:
+def _floor_step(cfg: LearnerConfig, spec: EnvSpec) -> Callable[[], None]:
     """A closure doing the floor's work once (module doc)."""
     import torch
     from torch import nn
@@ -92,7 +99,8 @@ def _floor_step(cfg: object, spec: object) -> object:
     return step
 
 
-def _fastest(step: object, rounds: list[float]) -> None:
+def _time_round(step: Callable[[], object], rounds: list[float]) -> None:
+    """Append the CPU seconds per call of ``STEPS_PER_ROUND`` calls of ``step``."""
     cpu = time.process_time()
     for _ in range(STEPS_PER_ROUND):
         step()
@@ -115,8 +123,8 @@ def measure_scenario(name: str) -> dict[str, float]:
     ours: list[float] = []
     bare: list[float] = []
     for _ in range(ROUNDS):
-        _fastest(recon_step, ours)
-        _fastest(floor, bare)
+        _time_round(recon_step, ours)
+        _time_round(floor, bare)
     steps = EPISODES * spec.max_steps / cfg.train_every * cfg.updates_per_train
     return {"recon_s": min(ours), "floor_s": min(bare), "gradient_steps": steps}
 

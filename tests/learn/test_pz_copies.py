@@ -143,6 +143,9 @@ def test_a_new_run_records_its_copies_and_a_section_without_them_builds_one(tmp_
     assert with_copies(info, cfg, {})["copies"] == 1  # recon's default is for its scenarios
     assert isinstance(make_env(info, cfg), PettingZooAdapter)  # written before copies
     assert make_env({**info, "copies": 4}, cfg).num_envs == 4
+    for bad in ("three", 0, 2.5, True):
+        with pytest.raises(ConfigError, match=r"env\.copies: must be a whole number >= 1"):
+            make_env({**info, "copies": bad}, cfg, source="run/config.json")
 
     start_training("mappo", tmp_path / "run", episodes=8, env_factory="test_pz_copies:seeded_walk",
                    overrides=("num_envs=4", "rollout_episodes=4", "eval_every=0",

@@ -135,7 +135,9 @@ def _pettingzoo_env(info: Mapping[str, Any], cfg: LearnerConfig, explicit_max_st
     """The PettingZoo task of ``info``: one adapter, or ``info["copies"]`` of them."""
     factory = str(info["factory"])
     use_state = learner_class(cfg.method, source).uses_state(cfg) and cfg.pz_state == "env"
-    copies = int(info.get("copies", 1))
+    copies = info.get("copies", 1)
+    if isinstance(copies, bool) or not isinstance(copies, int) or copies < 1:
+        raise ConfigError(source, "env.copies", f"must be a whole number >= 1, got {copies!r}")
     adapters = [PettingZooAdapter(build_env(factory, info.get("args") or {}),
                                   cfg.max_steps if explicit_max_steps else None,
                                   source=factory, default_max_steps=cfg.max_steps,
